@@ -1,0 +1,101 @@
+"""Wire formats for images, depth and masks (ARCHITECTURE §2), with errors that name the field."""
+from __future__ import annotations
+
+import io
+
+import cv2
+import numpy as np
+
+from .camera import InvalidInput
+
+MAX_IMAGE_SIDE = 4096
+MIN_IMAGE_SIDE = 16
+
+
+def _check_size(field: str, shape) -> None:
+    h, w = shape[:2]
+    if min(h, w) < MIN_IMAGE_SIDE or max(h, w) > MAX_IMAGE_SIDE:
+        raise InvalidInput(field, f"image size {w}×{h} outside the accepted {MIN_IMAGE_SIDE}–{MAX_IMAGE_SIDE} px per side")
+
+
+def encode_png(array: np.ndarray) -> bytes:
+    """uint8 RGB (H,W,3), uint8/uint16 single channel (H,W) → PNG bytes."""
+    if array.ndim == 3:
+        array = cv2.cvtColor(array, cv2.COLOR_RGB2BGR)
+    ok, buf = cv2.imencode(".png", array)
+    if not ok:
+        raise RuntimeError("PNG encoding failed")
+    return buf.tobytes()
+
+
+def decode_rgb(data: bytes, field: str = "rgb") -> np.ndarray:
+    """PNG or JPEG bytes → (H,W,3) uint8 RGB."""
+    if not data:
+        raise InvalidInput(field, "is empty")
+    img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED)
+    if img is None:
+        raise InvalidInput(field, "could not be decoded as PNG or JPEG")
+    if img.dtype != np.uint8:
+        img = (img / 257).astype(np.uint8) if img.dtype == np.uint16 else img.astype(np.uint8)
+    if img.ndim == 2:
+        img = cv2.cvtColor(img, cv2.COLOR_GRAY2RGB)
+    elif img.shape[2] == 4:
+        img = cv2.cvtColor(img, cv2.COLOR_BGRA2RGB)
+    else:
+        img = cv2.cvtColor(img, cv2.COLOR_BGR2RGB)
+    _check_size(field, img.shape)
+    return img
+
+
+def encode_depth_png(depth_m: np.ndarray) -> bytes:
+    """float32 metres → 16-bit PNG in millimetres (0 = no reading)."""
+    d = np.nan_to_num(depth_m.astype(np.float64), nan=0.0, posinf=0.0, neginf=0.0)
+    mm = np.clip(np.round(d * 1000.0), 0, 65535).astype(np.uint16)
+    return encode_png(mm)
+
+
+def decode_depth(data: bytes, field: str = "depth", depth_scale: float | None = None) -> np.ndarray:
+    """16-bit PNG (mm, or `depth_scale` metres per unit) or float32 `.npy` (metres) → (H,W) float32 m.
+
+    Invalid readings (0, NaN, inf, negative) become 0.
+    """
+    if not data:
+        raise InvalidInput(field, "is empty")
+    if data[:6] == b"\x93NUMPY":
+        try:
+            arr = np.load(io.BytesIO(data), allow_pickle=False)
+        except (ValueError, OSError) as exc:
+            raise InvalidInput(field, f"not a readable .npy array ({exc})") from None
+        if arr.ndim != 2:
+            raise InvalidInput(field, f".npy depth must be 2-D (H,W), got shape {arr.shape}")
+        if arr.dtype == np.uint16:
+            depth = arr.astype(np.float32) * (depth_scale or 0.001)
+        elif arr.dtype.kind == "f":
+            depth = arr.astype(np.float32) * (depth_scale or 1.0)
+        else:
+            raise InvalidInput(field, f".npy depth must be float32 metres or uint16 millimetres, got {arr.dtype}")
+    else:
+        img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED)
+        if img is None:
+            raise InvalidInput(field, "could not be decoded as a 16-bit PNG or a .npy array")
+        if img.ndim != 2 or img.dtype != np.uint16:
+            raise InvalidInput(field, "PNG depth must be single-channel 16-bit (millimetres)")
+        depth = img.astype(np.float32) * (depth_scale or 0.001)
+    _check_size(field, depth.shape)
+    depth[~np.isfinite(depth) | (depth < 0)] = 0.0
+    return depth
+
+
+def encode_mask_png(mask: np.ndarray) -> bytes:
+    return encode_png(mask.astype(np.uint8) * 255)
+
+
+def decode_mask(data: bytes, shape: tuple[int, int], field: str = "mask") -> np.ndarray:
+    img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED)
+    if img is None:
+        raise InvalidInput(field, "could not be decoded as a PNG mask")
+    if img.ndim == 3:
+        img = img[..., 0]
+    if img.shape != tuple(shape):
+        raise InvalidInput(field, f"mask is {img.shape[1]}×{img.shape[0]}, image is {shape[1]}×{shape[0]}")
+    return img > 0

@@ -1,0 +1,433 @@
+"""A MuJoCo tabletop: objects settled by physics, a Fetch-like head camera, and a parallel-jaw gripper.
+
+World frame: z up, table top at `TABLE_TOP`, the camera behind the table's near edge looking along +x.
+Camera frame of everything returned: optical (x right, y down, z forward), metres.
+"""
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass, field
+
+os.environ.setdefault("MUJOCO_GL", "egl")
+
+import mujoco  # noqa: E402
+import numpy as np  # noqa: E402
+
+from ovalgrasp.camera import Intrinsics  # noqa: E402
+
+from .objects import ObjectSpec, build_object  # noqa: E402
+
+TABLE_TOP = 0.72
+WIDTH, HEIGHT = 640, 480
+FETCH_INTRINSICS = Intrinsics(fx=554.25, fy=554.25, cx=320.5, cy=240.5, width=WIDTH, height=HEIGHT)
+GRIPPER_MAX_OPENING = 0.10
+# Gripper geometry in Contact-GraspNet's gripper frame (ARCHITECTURE §2): z approach, x closing.
+PALM_FACE_Z = 0.066
+FINGERTIP_Z = 0.112
+CONTACT_Z = 0.1034
+FINGER_THICKNESS = 0.012
+GRIPPER_GROUP = 3  # geom group hidden from the camera
+OPTICAL_FROM_MJCAM = np.diag([1.0, -1.0, -1.0])  # MuJoCo cameras look along −z with y up
+
+
+@dataclass
+class Placement:
+    """One object instance: its type, its shape seed, and where it is dropped (world x, y, yaw)."""
+    type: str
+    seed: int
+    x: float
+    y: float
+    yaw: float
+
+
+@dataclass
+class CameraSpec:
+    height: float = 1.1
+    distance: float = 0.8  # horizontal distance to the look-at point
+    target_y: float = 0.0
+    yaw: float = 0.0  # small sideways rotation of the viewpoint about the look-at point
+
+    def pose(self) -> tuple[np.ndarray, np.ndarray]:
+        """Camera position and R_world_optical (columns: optical x, y, z in the world)."""
+        target = np.array([self.distance, self.target_y, TABLE_TOP])
+        offset = np.array([-self.distance * math.cos(self.yaw), -self.distance * math.sin(self.yaw), 0.0])
+        pos = target + offset
+        pos[2] = self.height
+        forward = target - pos
+        forward /= np.linalg.norm(forward)
+        right = np.cross(forward, [0, 0, 1.0])
+        right /= np.linalg.norm(right)
+        down = np.cross(forward, right)
+        return pos, np.stack([right, down, forward], axis=1)
+
+
+@dataclass
+class SceneSpec:
+    scene_id: str
+    placements: list[Placement]
+    camera: CameraSpec = field(default_factory=CameraSpec)
+
+
+@dataclass
+class Render:
+    rgb: np.ndarray  # (H,W,3) uint8
+    depth: np.ndarray  # (H,W) float32 metres, 0 = no reading
+    labels: np.ndarray  # (H,W) int32, 0 = background, else 1 + index into World.part_labels
+    intrinsics: Intrinsics
+    T_world_cam: np.ndarray  # (4,4) optical camera → world
+
+
+@dataclass
+class GraspOutcome:
+    lifted: bool
+    touched_parts: list[str]  # parts of the target the fingers touched after closing
+    touched_other_objects: bool
+    reason: str  # "" when lifted, else why not
+    lift_height_m: float
+
+
+class InvalidGrasp(ValueError):
+    pass
+
+
+def _fmt(v) -> str:
+    return " ".join(f"{float(x):.6g}" for x in v)
+
+
+def _euler_to_quat(euler) -> np.ndarray:
+    q = np.zeros(4)
+    mujoco.mju_euler2Quat(q, np.asarray(euler, float), "xyz")
+    return q
+
+
+def _gripper_xml() -> str:
+    t = FINGER_THICKNESS
+    pad_half = (FINGERTIP_Z - PALM_FACE_Z) / 2
+    pad_z = PALM_FACE_Z + pad_half
+    g = f'group="{GRIPPER_GROUP}" contype="2" conaffinity="1"'
+    return f"""
+    <body name="gripper_target" mocap="true" pos="0 0 3"/>
+    <body name="gripper" pos="0 0 3" gravcomp="1">
+      <freejoint name="gripper_free"/>
+      <geom name="g_palm" type="box" size="0.065 0.02 0.016" pos="0 0 {PALM_FACE_Z - 0.016}" mass="0.4" {g} rgba=".3 .3 .3 1"/>
+      <geom name="g_wrist" type="cylinder" size="0.03 0.04" pos="0 0 {PALM_FACE_Z - 0.032 - 0.04}" mass="0.3" {g} rgba=".3 .3 .3 1"/>
+      <body name="finger_pos" gravcomp="1">
+        <joint name="finger_pos" type="slide" axis="1 0 0" range="-0.005 0.05" damping="2"/>
+        <geom name="g_finger_pos" type="box" size="{t / 2} 0.012 {pad_half}" pos="{t / 2} 0 {pad_z}" mass="0.05"
+              friction="1.2 0.02 0.002" condim="4" {g} rgba=".5 .5 .5 1"/>
+      </body>
+      <body name="finger_neg" gravcomp="1">
+        <joint name="finger_neg" type="slide" axis="-1 0 0" range="-0.005 0.05" damping="2"/>
+        <geom name="g_finger_neg" type="box" size="{t / 2} 0.012 {pad_half}" pos="{-t / 2} 0 {pad_z}" mass="0.05"
+              friction="1.2 0.02 0.002" condim="4" {g} rgba=".5 .5 .5 1"/>
+      </body>
+    </body>"""
+
+
+def scene_xml(scene: SceneSpec) -> tuple[str, dict[str, bytes], list[ObjectSpec]]:
+    """MJCF for the scene, its texture assets, and the built object specs (in placement order)."""
+    specs = [build_object(p.type, p.seed) for p in scene.placements]
+    assets: dict[str, bytes] = {}
+    asset_xml, bodies = [], []
+    for i, (pl, spec) in enumerate(zip(scene.placements, specs)):
+        for tex_name, png in spec.textures.items():
+            fname = f"o{i}_{tex_name}.png"
+            assets[fname] = png
+            asset_xml.append(f'<texture name="o{i}_{tex_name}" type="2d" file="{fname}"/>'
+                             f'<material name="o{i}_{tex_name}" texture="o{i}_{tex_name}" texuniform="false"/>')
+        quat = _euler_to_quat((0, 0, pl.yaw))
+        geoms = []
+        for k, g in enumerate(spec.geoms):
+            attrs = [f'name="o{i}/{g.part}/{k}"', f'type="{g.kind}"', f'size="{_fmt(g.size)}"',
+                     f'rgba="{_fmt(g.rgba)}"', f'friction="{spec.friction} 0.01 0.001"']
+            if g.fromto is not None:
+                attrs.append(f'fromto="{_fmt(g.fromto)}"')
+            else:
+                attrs.append(f'pos="{_fmt(g.pos)}"')
+                if g.euler is not None:
+                    attrs.append(f'euler="{_fmt(g.euler)}"')
+            if g.material:
+                attrs.append(f'material="o{i}_{g.material}"')
+            geoms.append(f"<geom {' '.join(attrs)}/>")
+        bodies.append(f'<body name="o{i}" pos="{pl.x:.6g} {pl.y:.6g} {TABLE_TOP + 0.004:.6g}" quat="{_fmt(quat)}">'
+                      f'<freejoint name="o{i}_free"/>{"".join(geoms)}</body>')
+    cam_pos, R = scene.camera.pose()
+    R_mj = R @ OPTICAL_FROM_MJCAM
+    fx, fy = FETCH_INTRINSICS.fx, FETCH_INTRINSICS.fy
+    # MuJoCo's principal point sits at (W−1)/2 in OpenCV pixel coordinates; shift it to cx, cy.
+    px = (WIDTH - 1) / 2 - FETCH_INTRINSICS.cx
+    py = (HEIGHT - 1) / 2 - FETCH_INTRINSICS.cy
+    xml = f"""<mujoco model="{scene.scene_id}">
+  <compiler angle="radian"/>
+  <option timestep="0.002" integrator="Euler" cone="elliptic" impratio="10"/>
+  <visual><map znear="0.05" zfar="6"/><quality shadowsize="2048"/><global offwidth="{WIDTH}" offheight="{HEIGHT}"/>
+    <headlight ambient="0.35 0.35 0.35" diffuse="0.4 0.4 0.4"/></visual>
+  <asset>{''.join(asset_xml)}
+    <texture name="wood" type="2d" builtin="flat" rgb1="0.62 0.5 0.38" width="64" height="64" mark="random"
+             random="0.08" markrgb="0.55 0.43 0.32"/>
+    <material name="table" texture="wood" texrepeat="4 4"/>
+  </asset>
+  <worldbody>
+    <light pos="0.6 0.3 2.5" dir="0 -0.1 -1" diffuse="0.6 0.6 0.6" castshadow="true"/>
+    <geom name="floor" type="plane" size="3 3 0.1" rgba="0.35 0.35 0.38 1"/>
+    <geom name="table" type="box" size="0.45 0.6 0.02" pos="0.85 0 {TABLE_TOP - 0.02}" material="table"
+          friction="0.8 0.01 0.001"/>
+    <camera name="head" pos="{_fmt(cam_pos)}" xyaxes="{_fmt(R_mj[:, 0])} {_fmt(R_mj[:, 1])}"
+            focalpixel="{fx} {fy}" principalpixel="{px} {py}" resolution="{WIDTH} {HEIGHT}" sensorsize="0.0064 0.0048"/>
+    {''.join(bodies)}
+    {_gripper_xml()}
+  </worldbody>
+  <equality><weld name="grip_hold" body1="gripper_target" body2="gripper" relpose="0 0 0 1 0 0 0"
+                  solref="0.004 1"/></equality>
+  <actuator>
+    <position name="act_pos" joint="finger_pos" kp="2000" kv="30" ctrlrange="-0.02 0.05" forcerange="-40 40"/>
+    <position name="act_neg" joint="finger_neg" kp="2000" kv="30" ctrlrange="-0.02 0.05" forcerange="-40 40"/>
+  </actuator>
+</mujoco>"""
+    return xml, assets, specs
+
+
+class World:
+    """One scene, compiled once: settle, render, and execute any number of grasps from the same state."""
+
+    def __init__(self, scene: SceneSpec, settled_qpos: np.ndarray | None = None):
+        self.scene = scene
+        xml, assets, self.specs = scene_xml(scene)
+        self.model = mujoco.MjModel.from_xml_string(xml, assets)
+        self.data = mujoco.MjData(self.model)
+        m = self.model
+        for i, spec in enumerate(self.specs):  # plausible masses regardless of the solid geoms' volume
+            bid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, f"o{i}")
+            scale = spec.mass / m.body_mass[bid]
+            m.body_mass[bid] *= scale
+            m.body_inertia[bid] *= scale
+        self.part_labels: list[tuple[int, str]] = []  # label − 1 → (instance, part)
+        self._geom_label = np.zeros(m.ngeom, np.int32)
+        self._geom_instance = np.full(m.ngeom, -1, np.int32)
+        for i, spec in enumerate(self.specs):
+            for part in spec.parts:
+                self.part_labels.append((i, part))
+        index = {key: n + 1 for n, key in enumerate(self.part_labels)}
+        for gid in range(m.ngeom):
+            name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, gid) or ""
+            if name.startswith("o") and "/" in name:
+                inst, part, _ = name.split("/")
+                self._geom_label[gid] = index[(int(inst[1:]), part)]
+                self._geom_instance[gid] = int(inst[1:])
+        self._gripper_geoms = {mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, n)
+                               for n in ("g_palm", "g_wrist", "g_finger_pos", "g_finger_neg")}
+        self._finger_geoms = {mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, n): n
+                              for n in ("g_finger_pos", "g_finger_neg")}
+        self._table_geoms = {mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, n) for n in ("table", "floor")}
+        self._obj_qadr = [m.jnt_qposadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, f"o{i}_free")]
+                          for i in range(len(self.specs))]
+        self._grip_qadr = m.jnt_qposadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, "gripper_free")]
+        self._grip_dadr = m.jnt_dofadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, "gripper_free")]
+        self._finger_qadr = [m.jnt_qposadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, n)]
+                             for n in ("finger_pos", "finger_neg")]
+        self._mocap = m.body_mocapid[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "gripper_target")]
+        self._grip_body = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "gripper")
+        self._renderer: mujoco.Renderer | None = None
+        if settled_qpos is None:
+            self.settle()
+        else:
+            self.settled_qpos = np.asarray(settled_qpos, np.float64).copy()
+            self._restore()
+
+    # --- state ------------------------------------------------------------------------------
+    def _restore(self) -> None:
+        mujoco.mj_resetData(self.model, self.data)
+        self.data.qpos[:] = self.settled_qpos
+        self._park_gripper()
+        mujoco.mj_forward(self.model, self.data)
+
+    def _park_gripper(self) -> None:
+        a = self._grip_qadr
+        self.data.qpos[a:a + 7] = [0, 0, 3, 1, 0, 0, 0]
+        self.data.mocap_pos[self._mocap] = [0, 0, 3]
+        self.data.mocap_quat[self._mocap] = [1, 0, 0, 0]
+        for q in self._finger_qadr:
+            self.data.qpos[q] = GRIPPER_MAX_OPENING / 2
+        self.data.ctrl[:] = GRIPPER_MAX_OPENING / 2
+
+    def settle(self, seconds: float = 1.5) -> None:
+        mujoco.mj_resetData(self.model, self.data)
+        self._park_gripper()
+        steps = int(seconds / self.model.opt.timestep)
+        for _ in range(steps):
+            mujoco.mj_step(self.model, self.data)
+        self.data.qvel[:] = 0
+        self.settled_qpos = self.data.qpos.copy()
+        mujoco.mj_forward(self.model, self.data)
+
+    def object_pose(self, instance: int) -> np.ndarray:
+        a = self._obj_qadr[instance]
+        T = np.eye(4)
+        mat = np.zeros(9)
+        mujoco.mju_quat2Mat(mat, self.data.qpos[a + 3:a + 7])
+        T[:3, :3] = mat.reshape(3, 3)
+        T[:3, 3] = self.data.qpos[a:a + 3]
+        return T
+
+    # --- camera -----------------------------------------------------------------------------
+    @property
+    def T_world_cam(self) -> np.ndarray:
+        pos, R = self.scene.camera.pose()
+        T = np.eye(4)
+        T[:3, :3], T[:3, 3] = R, pos
+        return T
+
+    def render(self, hide_instances: tuple[int, ...] = ()) -> Render:
+        """RGB, depth and part labels from the head camera; `hide_instances` are moved out of view."""
+        self._restore()
+        for i in hide_instances:
+            a = self._obj_qadr[i]
+            self.data.qpos[a:a + 3] = [0, 0, -5 - i]
+        mujoco.mj_forward(self.model, self.data)
+        if self._renderer is None:
+            self._renderer = mujoco.Renderer(self.model, HEIGHT, WIDTH)
+        r = self._renderer
+        opt = mujoco.MjvOption()
+        opt.geomgroup[GRIPPER_GROUP] = 0
+        r.update_scene(self.data, camera="head", scene_option=opt)
+        rgb = r.render().copy()
+        r.enable_depth_rendering()
+        r.update_scene(self.data, camera="head", scene_option=opt)
+        depth = r.render().astype(np.float32).copy()
+        r.disable_depth_rendering()
+        r.enable_segmentation_rendering()
+        r.update_scene(self.data, camera="head", scene_option=opt)
+        seg = r.render().copy()
+        r.disable_segmentation_rendering()
+        geom_ids = seg[..., 0]
+        is_geom = (seg[..., 1] == int(mujoco.mjtObj.mjOBJ_GEOM)) & (geom_ids >= 0)
+        labels = np.zeros((HEIGHT, WIDTH), np.int32)
+        labels[is_geom] = self._geom_label[geom_ids[is_geom]]
+        depth[depth >= self.model.vis.map.zfar * self.model.stat.extent * 0.99] = 0
+        self._restore()
+        return Render(rgb, depth, labels, FETCH_INTRINSICS, self.T_world_cam)
+
+    def close(self) -> None:
+        if self._renderer is not None:
+            self._renderer.close()
+            self._renderer = None
+
+    # --- grasp execution --------------------------------------------------------------------
+    def _gripper_contacts(self):
+        """Yield (gripper geom, other geom) for every active contact that involves the gripper."""
+        d = self.data
+        for c in d.contact[: d.ncon]:
+            g1, g2 = int(c.geom1), int(c.geom2)
+            if g1 in self._gripper_geoms and g2 not in self._gripper_geoms:
+                yield g1, g2
+            elif g2 in self._gripper_geoms and g1 not in self._gripper_geoms:
+                yield g2, g1
+
+    def _set_gripper(self, T_world_grip: np.ndarray) -> None:
+        quat = np.zeros(4)
+        mujoco.mju_mat2Quat(quat, T_world_grip[:3, :3].flatten())
+        self.data.mocap_pos[self._mocap] = T_world_grip[:3, 3]
+        self.data.mocap_quat[self._mocap] = quat
+
+    def _run(self, seconds: float, mocap_path=None, check=None) -> str:
+        """Step `seconds`; `mocap_path(t∈[0,1])` → 4×4 target; `check()` returns a failure reason or ''."""
+        steps = max(1, int(round(seconds / self.model.opt.timestep)))
+        for k in range(steps):
+            if mocap_path is not None:
+                self._set_gripper(mocap_path((k + 1) / steps))
+            mujoco.mj_step(self.model, self.data)
+            if check is not None:
+                reason = check()
+                if reason:
+                    return reason
+            if not np.all(np.isfinite(self.data.qpos)):
+                return "simulation became unstable"
+        return ""
+
+    def execute_grasp(self, T_cam_grasp: np.ndarray, target: int, width: float | None = None
+                      ) -> GraspOutcome:
+        """Pre-grasp 0.10 m back along the approach, approach, close, lift 0.15 m, hold, shake.
+
+        `T_cam_grasp` is the grasp in the optical camera frame (ARCHITECTURE §2). The gripper opens
+        fully for the approach (as Fetch does); `width` is validated but only reported.
+        """
+        T = np.asarray(T_cam_grasp, dtype=np.float64)
+        if T.shape != (4, 4) or not np.all(np.isfinite(T)):
+            raise InvalidGrasp("grasp pose must be a finite 4×4 matrix")
+        R = T[:3, :3]
+        if not np.allclose(R.T @ R, np.eye(3), atol=1e-3) or np.linalg.det(R) < 0:
+            raise InvalidGrasp("grasp rotation is not orthonormal and right-handed")
+        if not np.allclose(T[3], [0, 0, 0, 1]):
+            raise InvalidGrasp("grasp pose's last row must be [0, 0, 0, 1]")
+        if width is not None and (not np.isfinite(width) or width < 0 or width > GRIPPER_MAX_OPENING + 1e-6):
+            raise InvalidGrasp(f"width must be within [0, {GRIPPER_MAX_OPENING}] m, got {width}")
+        if not 0 <= target < len(self.specs):
+            raise InvalidGrasp(f"target instance {target} not in the scene")
+
+        self._restore()
+        T_wg = self.T_world_cam @ T
+        approach = T_wg[:3, 2]
+        T_pre = T_wg.copy()
+        T_pre[:3, 3] -= 0.10 * approach
+        a = self._grip_qadr
+        quat = np.zeros(4)
+        mujoco.mju_mat2Quat(quat, T_pre[:3, :3].flatten())
+        self.data.qpos[a:a + 3] = T_pre[:3, 3]
+        self.data.qpos[a + 3:a + 7] = quat
+        self._set_gripper(T_pre)
+        mujoco.mj_forward(self.model, self.data)
+        rest_z = self.object_pose(target)[2, 3]
+
+        def outcome(lifted, reason, touched=(), other=False):
+            return GraspOutcome(lifted, sorted(set(touched)), other, reason,
+                                float(self.object_pose(target)[2, 3] - rest_z))
+
+        if any(True for _ in self._gripper_contacts()):
+            return outcome(False, "collision at the pre-grasp pose")
+
+        def no_contact():
+            return "contact during the approach" if any(True for _ in self._gripper_contacts()) else ""
+
+        def lerp(T0, T1):
+            return lambda s: np.block([[T0[:3, :3], (T0[:3, 3] + s * (T1[:3, 3] - T0[:3, 3]))[:, None]],
+                                       [np.zeros((1, 3)), np.ones((1, 1))]])
+
+        reason = self._run(0.25, lerp(T_pre, T_wg), no_contact)
+        if reason:
+            return outcome(False, reason)
+        self.data.ctrl[:] = -0.02  # close with the actuators' force limit
+        reason = self._run(0.5)
+        touched, fingers = set(), set()
+        other = False
+        for grip_geom, geom in self._gripper_contacts():
+            if grip_geom in self._finger_geoms and self._geom_instance[geom] >= 0:
+                if self._geom_instance[geom] == target:
+                    touched.add(self.part_labels[self._geom_label[geom] - 1][1])
+                    fingers.add(grip_geom)
+                else:
+                    other = True
+        if reason:
+            return outcome(False, reason, touched, other)
+        if len(fingers) < 2:
+            return outcome(False, "the fingers did not close on the object", touched, other)
+        T_up = T_wg.copy()
+        T_up[2, 3] += 0.15
+        reason = self._run(1.0, lerp(T_wg, T_up)) or self._run(0.4)
+        if not reason:  # tug sideways and back (as VGN and GraspGen's data generator do)
+            def shake(s):
+                Ts = T_up.copy()
+                Ts[0, 3] += 0.02 * math.sin(2 * math.pi * 2 * s)
+                Ts[1, 3] += 0.02 * math.sin(2 * math.pi * 2 * s + math.pi / 2) * (s < 0.5)
+                return Ts
+            reason = self._run(0.8, shake) or self._run(0.2)
+        if reason:
+            return outcome(False, reason, touched, other)
+        height = self.object_pose(target)[2, 3] - rest_z
+        fingers_end = {g for g, o in self._gripper_contacts() if g in self._finger_geoms
+                       and self._geom_instance[o] == target}
+        if height < 0.10:
+            return outcome(False, f"object not lifted (rose {height:.3f} m)", touched, other)
+        if len(fingers_end) < 2:
+            return outcome(False, "object not held by both fingers at the end", touched, other)
+        return outcome(True, "", touched, other)
