@@ -1,0 +1,93 @@
+"""The paper's task heatmap and contact + z-axis grasp scoring (ARCHITECTURE §3). Arrays in, arrays out."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from ovalgrasp.camera import Intrinsics
+
+# Gripper closing box in Contact-GraspNet's frame: palm at z ≈ 0.066, fingertips at z ≈ 0.112.
+Z_SEGMENT = (0.0, 0.12)
+CLOSING_BOX_HALF = np.array([0.05, 0.012])  # |x| ≤ max half opening, |y| ≤ finger half-width
+
+
+@dataclass(frozen=True)
+class HeatmapConfig:
+    object_weight: float = 1.0
+    blur_kernel: int = 3  # odd; 0 or 1 disables the blur
+
+
+@dataclass
+class ScoredGrasps:
+    order: np.ndarray  # (N,) indices into the input grasps, best first
+    total: np.ndarray  # (N,) S = S_c + S_z, input order
+    contact: np.ndarray  # (N,) S_c
+    z_axis: np.ndarray  # (N,) S_z
+    z_fallback: np.ndarray  # (N,) bool: no object point in the closing box, nearest overall used
+    z_points: np.ndarray  # (N,3) the object point that gave S_z (camera frame), NaN when none
+
+
+def build_heatmap(shape: tuple[int, int], object_mask: np.ndarray | None,
+                  desirable: list[tuple[np.ndarray, float]], undesirable: list[tuple[np.ndarray, float]],
+                  config: HeatmapConfig = HeatmapConfig()) -> np.ndarray:
+    """H (H,W) float32 in [0,255]: + w_obj·M_object + Σ c_p·M_p − Σ c_u·M_u, min–max scaled, blurred."""
+    H = np.zeros(shape, np.float32)
+    if object_mask is not None:
+        H += config.object_weight * object_mask.astype(np.float32)
+    for mask, conf in desirable:
+        H += float(conf) * mask.astype(np.float32)
+    for mask, conf in undesirable:
+        H -= float(conf) * mask.astype(np.float32)
+    lo, hi = float(H.min()), float(H.max())
+    H = (H - lo) * (255.0 / (hi - lo)) if hi > lo else np.zeros_like(H)
+    if config.blur_kernel and config.blur_kernel > 1:
+        H = cv2.GaussianBlur(H, (config.blur_kernel, config.blur_kernel), 0)
+    return H.astype(np.float32)
+
+
+def _lookup(heatmap: np.ndarray, intr: Intrinsics, points: np.ndarray) -> np.ndarray:
+    pix, ok = intr.project(points)
+    values = np.full(len(points), float(heatmap.min()), np.float32)
+    values[ok] = heatmap[pix[ok, 1], pix[ok, 0]]
+    return values
+
+
+def score_grasps(heatmap: np.ndarray, intr: Intrinsics, poses: np.ndarray, contacts: np.ndarray,
+                 object_points: np.ndarray, chunk: int = 256) -> ScoredGrasps:
+    """Score grasps on the heatmap.
+
+    heatmap (H,W) float; poses (N,4,4) camera-frame gripper poses (z approach, x closing);
+    contacts (N,3) contact points, camera frame, metres; object_points (M,3) object mask ∩ valid
+    depth, camera frame. Off-image or invalid projections score as the heatmap's minimum.
+    """
+    poses = np.asarray(poses, np.float64).reshape(-1, 4, 4)
+    contacts = np.asarray(contacts, np.float64).reshape(-1, 3)
+    n = len(poses)
+    s_c = _lookup(heatmap, intr, contacts)
+    z_pts = np.full((n, 3), np.nan)
+    fallback = np.zeros(n, bool)
+    P = np.asarray(object_points, np.float64).reshape(-1, 3)
+    if len(P) and n:
+        for start in range(0, n, chunk):  # chunks bound memory at chunk × M floats
+            T = poses[start:start + chunk]
+            origin, R = T[:, :3, 3], T[:, :3, :3]
+            local = np.einsum("nij,nmi->nmj", R, P[None, :, :] - origin[:, None, :])  # (n,M,3) gripper frame
+            z = local[..., 2]
+            zc = np.clip(z, *Z_SEGMENT)
+            # Perpendicular distance to the palm→fingertip segment (clamped ends).
+            dist2 = local[..., 0] ** 2 + local[..., 1] ** 2 + (z - zc) ** 2
+            in_box = ((np.abs(local[..., 0]) <= CLOSING_BOX_HALF[0]) & (np.abs(local[..., 1]) <= CLOSING_BOX_HALF[1])
+                      & (z >= Z_SEGMENT[0]) & (z <= Z_SEGMENT[1]))
+            has_box = in_box.any(axis=1)
+            best = np.where(has_box, np.where(in_box, dist2, np.inf).argmin(axis=1), dist2.argmin(axis=1))
+            z_pts[start:start + chunk] = P[best]
+            fallback[start:start + chunk] = ~has_box
+        s_z = _lookup(heatmap, intr, z_pts)
+    else:
+        s_z = np.full(n, float(heatmap.min()), np.float32)
+        fallback[:] = True
+    total = s_c + s_z
+    order = np.argsort(-total, kind="stable")
+    return ScoredGrasps(order, total, s_c, s_z, fallback, z_pts)

@@ -1,0 +1,243 @@
+"""Geometric part segmenter (embedded default): table plane + clustering for the object, the knowledge
+base's part priors for its parts, image texture for visual parts (barcodes, labels)."""
+from __future__ import annotations
+
+import cv2
+import numpy as np
+
+from ovalgrasp.geometry import cluster_objects, lift_tabletop
+from ovalgrasp.knowledge import KnowledgeBase, ObjectInfo, load_knowledge_base
+from ovalgrasp.types import Frame, PartMask, Segmentation
+
+RULE_CONFIDENCE = {"core": 0.85, "protrusion": 0.75, "top": 0.75, "bottom": 0.7, "band": 0.65, "end": 0.75,
+                   "texture": 0.6}
+MIN_PART_PIXELS = 12
+
+
+def _rule_kind(rule) -> str:
+    return rule if isinstance(rule, str) else next(iter(rule))
+
+
+def _pick_target(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray) -> int:
+    """The cluster whose size best fits the object's prior (largest when the object is unknown)."""
+    ids = [int(i) for i in np.unique(labels) if i >= 0]
+    if info is None:
+        return ids[0]
+    lo, hi = info.size_m
+    best, best_cost = ids[0], np.inf
+    for i in ids:
+        pts = world[labels == i]
+        extent = np.ptp(pts, axis=0)
+        size = max(float(np.hypot(extent[0], extent[1])), float(extent[2]))
+        mid = (lo + hi) / 2
+        cost = abs(np.log(max(size, 1e-3) / mid)) - (0.3 if lo * 0.6 <= size <= hi * 1.3 else 0.0)
+        cost -= 0.05 * np.log(len(pts))  # prefer well-observed clusters among equals
+        if cost < best_cost:
+            best, best_cost = i, cost
+    return best
+
+
+def _texture_energy(gray: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Horizontal-gradient energy (bars) and local contrast (print), both (H,W) float32."""
+    g = gray.astype(np.float32)
+    gx = np.abs(cv2.Sobel(g, cv2.CV_32F, 1, 0, ksize=3))
+    gy = np.abs(cv2.Sobel(g, cv2.CV_32F, 0, 1, ksize=3))
+    bars = cv2.blur(gx, (5, 5)) - cv2.blur(gy, (5, 5))
+    mean = cv2.blur(g, (7, 7))
+    contrast = np.sqrt(np.maximum(cv2.blur(g * g, (7, 7)) - mean * mean, 0))
+    return bars, contrast
+
+
+def _largest_component(mask: np.ndarray) -> np.ndarray:
+    n, lab, stats, _ = cv2.connectedComponentsWithStats(mask.astype(np.uint8), connectivity=8)
+    if n <= 1:
+        return mask
+    k = 1 + int(np.argmax(stats[1:, cv2.CC_STAT_AREA]))
+    return lab == k
+
+
+class GeometricSegmenter:
+    name = "geometric"
+
+    def __init__(self, kb: KnowledgeBase | None = None):
+        self.kb = kb or load_knowledge_base()
+
+    def segment(self, frame: Frame, object_name: str, desirable: list[str], undesirable: list[str]) -> Segmentation:
+        H, W = frame.depth.shape
+        info = self.kb.objects.get(object_name)
+        top = lift_tabletop(frame.depth, frame.intrinsics, frame.T_world_cam)
+        labels = cluster_objects(top.points_world, top.height)
+        requested = [(p, "desirable") for p in desirable] + [(p, "undesirable") for p in undesirable]
+        if (labels < 0).all():
+            missing = PartMask(object_name, "object", False, 0.0, None)
+            return Segmentation(missing, [PartMask(p, r, False, 0.0, None) for p, r in requested])
+        target = _pick_target(info, labels, top.points_world)
+        sel = labels == target
+        pix = top.pixels[sel]
+        obj_mask = np.zeros((H, W), bool)
+        obj_mask[pix[:, 1], pix[:, 0]] = True
+        obj_mask = cv2.morphologyEx(obj_mask.astype(np.uint8), cv2.MORPH_CLOSE, np.ones((3, 3), np.uint8)) > 0
+        obj_conf = 0.9 if info is not None else 0.5
+        segmentation = Segmentation(PartMask(object_name, "object", True, obj_conf, obj_mask))
+        if info is None:
+            segmentation.parts = [PartMask(p, r, False, 0.0, None) for p, r in requested]
+            return segmentation
+        part_pixels = self._split_parts(info, frame, top.points_world[sel], top.height[sel], pix, obj_mask)
+        for name, role in requested:
+            canonical = self.kb.canonical_part(info.name, name)
+            mask = part_pixels.get(canonical) if canonical else None
+            if mask is None or mask.sum() < MIN_PART_PIXELS:
+                segmentation.parts.append(PartMask(name, role, False, 0.0, None))
+                continue
+            kind = _rule_kind(info.parts[canonical].rule)
+            conf = RULE_CONFIDENCE[kind] * min(1.0, float(mask.sum()) / 150.0) ** 0.25
+            segmentation.parts.append(PartMask(name, role, True, round(conf, 4), mask))
+        return segmentation
+
+    def _split_parts(self, info: ObjectInfo, frame: Frame, world: np.ndarray, height: np.ndarray, pix: np.ndarray,
+                     obj_mask: np.ndarray) -> dict[str, np.ndarray]:
+        """Canonical part → (H,W) mask. Rules claim points in order; `core` takes what is left."""
+        H, W = obj_mask.shape
+        n = len(world)
+        claimed = np.zeros(n, bool)
+        point_masks: dict[str, np.ndarray] = {}
+        z = height
+        z0, z1 = float(np.percentile(z, 1)), float(np.percentile(z, 99.5))
+        zf = (z - z0) / max(z1 - z0, 1e-3)
+        lateral, core_c, core_r = self._lateral_profile(frame, world, zf)
+        axis_t, end_sel = self._long_axis(world, z)
+        geometric = {p: r for p, r in ((p.name, p.rule) for p in info.parts.values()) if _rule_kind(r) != "texture"}
+        # Rules that name a height are claimed before protrusions, which beat the core.
+        order = sorted(geometric, key=lambda p: {"top": 0, "bottom": 0, "band": 1, "end": 1, "protrusion": 2,
+                                                 "core": 3}[_rule_kind(geometric[p])])
+        if info.shape == "upright":
+            protruding = np.abs(lateral - core_c) > core_r + 0.006
+        else:
+            protruding = np.zeros(n, bool)
+        for part in order:
+            rule = geometric[part]
+            kind = _rule_kind(rule)
+            if kind == "core":
+                sel = ~claimed
+            elif kind == "top":
+                sel = zf >= 1 - rule["top"]
+                if "inner" in rule:
+                    sel &= np.abs(lateral - core_c) <= rule["inner"] * core_r
+            elif kind == "bottom":
+                sel = zf <= rule["bottom"]
+            elif kind == "band":
+                lo, hi = rule["band"]
+                sel = (zf >= lo) & (zf <= hi) & ~protruding
+            elif kind == "end":
+                by, frac = rule["end"]
+                sel = end_sel(by, frac)
+            else:  # protrusion
+                sel = self._protrusion(rule["protrusion"], world, zf, protruding & ~claimed)
+            sel &= ~claimed
+            claimed |= sel
+            point_masks[part] = sel
+        out = {}
+        for part, sel in point_masks.items():
+            m = np.zeros((H, W), bool)
+            m[pix[sel, 1], pix[sel, 0]] = True
+            out[part] = m & obj_mask
+        self._visual_parts(info, frame.rgb, obj_mask, out)
+        return out
+
+    @staticmethod
+    def _lateral_profile(frame: Frame, world: np.ndarray, zf: np.ndarray):
+        """Coordinate across the view (horizontal, ⟂ to the camera's line of sight) and the core's centre, half-width."""
+        view = world.mean(axis=0) - (frame.T_world_cam[:3, 3] if frame.T_world_cam is not None else 0)
+        side = np.array([-view[1], view[0], 0.0])
+        side /= max(np.linalg.norm(side), 1e-9)
+        lateral = world @ side
+        widths, centres = [], []
+        for lo in np.arange(0.15, 0.85, 0.05):
+            band = (zf >= lo) & (zf < lo + 0.05)
+            if band.sum() >= 5:
+                a, b = np.percentile(lateral[band], [3, 97])
+                widths.append(b - a)
+                centres.append((a + b) / 2)
+        if not widths:
+            a, b = np.percentile(lateral, [3, 97])
+            return lateral, (a + b) / 2, (b - a) / 2
+        # The body is the narrowest consistent width: protrusions only widen slices.
+        k = np.argsort(widths)[len(widths) // 3]
+        return lateral, float(centres[k]), float(widths[k]) / 2
+
+    @staticmethod
+    def _long_axis(world: np.ndarray, height: np.ndarray):
+        xy = world[:, :2] - world[:, :2].mean(axis=0)
+        _, _, vt = np.linalg.svd(xy, full_matrices=False)
+        t = xy @ vt[0]
+        across = xy @ vt[1]
+        t0, t1 = np.percentile(t, [1, 99])
+        tf = (t - t0) / max(t1 - t0, 1e-3)
+
+        def end_sel(by: str, frac: float) -> np.ndarray:
+            a, b = tf <= 0.2, tf >= 0.8
+            if by in ("taller", "shorter"):
+                va = np.percentile(height[a], 90) if a.any() else 0
+                vb = np.percentile(height[b], 90) if b.any() else 0
+            else:
+                va = np.ptp(across[a]) if a.any() else 0
+                vb = np.ptp(across[b]) if b.any() else 0
+            pick_a = (va >= vb) if by in ("taller", "wider") else (va < vb)
+            return tf <= frac if pick_a else tf >= 1 - frac
+        return tf, end_sel
+
+    @staticmethod
+    def _protrusion(selector: str, world: np.ndarray, zf: np.ndarray, candidates: np.ndarray) -> np.ndarray:
+        from scipy.sparse.csgraph import connected_components
+        from scipy.spatial import cKDTree
+        idx = np.nonzero(candidates)[0]
+        sel = np.zeros(len(world), bool)
+        if len(idx) < 5:
+            return sel
+        pairs = cKDTree(world[idx]).query_pairs(0.012, output_type="ndarray")
+        import scipy.sparse as sp
+        graph = sp.coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(len(idx), len(idx)))
+        ncomp, comp = connected_components(graph, directed=False)
+        sizes = np.bincount(comp, minlength=ncomp)
+        big = [c for c in range(ncomp) if sizes[c] >= 5]
+        if not big:
+            return sel
+        if selector == "all":
+            chosen = big
+        elif selector in ("largest", "smallest"):
+            chosen = [max(big, key=lambda c: sizes[c]) if selector == "largest" else min(big, key=lambda c: sizes[c])]
+        else:
+            mean_z = {c: zf[idx[comp == c]].mean() for c in big}
+            chosen = [max(big, key=mean_z.get) if selector == "highest" else min(big, key=mean_z.get)]
+        sel[idx[np.isin(comp, chosen)]] = True
+        return sel
+
+    @staticmethod
+    def _visual_parts(info: ObjectInfo, rgb: np.ndarray, obj_mask: np.ndarray, out: dict[str, np.ndarray]) -> None:
+        """Barcodes by dense vertical bars, labels by printed texture; both carved out of the geometric parts."""
+        visual = {p.name: p.rule["texture"] for p in info.parts.values() if _rule_kind(p.rule) == "texture"}
+        if not visual:
+            return
+        gray = cv2.cvtColor(rgb, cv2.COLOR_RGB2GRAY)
+        bars, contrast = _texture_energy(gray)
+        inner = cv2.erode(obj_mask.astype(np.uint8), np.ones((3, 3), np.uint8)) > 0
+        found = {}
+        if "barcode" in visual.values():
+            m = inner & (bars > 40)
+            m = cv2.morphologyEx(m.astype(np.uint8), cv2.MORPH_CLOSE, np.ones((5, 5), np.uint8)) > 0
+            found["barcode"] = _largest_component(m) & obj_mask if m.sum() >= MIN_PART_PIXELS else m
+        if "label" in visual.values():
+            m = inner & (contrast > 12)
+            rows = m.sum(axis=1) >= max(3, 0.25 * obj_mask.sum(axis=1).max())
+            band = np.zeros_like(m)
+            band[rows] = obj_mask[rows]
+            band = cv2.morphologyEx(band.astype(np.uint8), cv2.MORPH_CLOSE, np.ones((7, 3), np.uint8)) > 0
+            found["label"] = band & obj_mask & ~found.get("barcode", np.zeros_like(m))
+        for part, kind in visual.items():
+            mask = found.get(kind)
+            if mask is None:
+                continue
+            out[part] = mask
+            for other in out:
+                if other != part and other not in visual:
+                    out[other] = out[other] & ~mask
