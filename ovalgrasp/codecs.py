@@ -99,3 +99,10 @@ def decode_mask(data: bytes, shape: tuple[int, int], field: str = "mask") -> np.
     if img.shape != tuple(shape):
         raise InvalidInput(field, f"mask is {img.shape[1]}×{img.shape[0]}, image is {shape[1]}×{shape[0]}")
     return img > 0
+
+
+def decode_png_gray(data: bytes) -> np.ndarray:
+    img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED)
+    if img is None:
+        raise ValueError("not a PNG image")
+    return img if img.ndim == 2 else img[..., 0]

@@ -91,3 +91,23 @@ def score_grasps(heatmap: np.ndarray, intr: Intrinsics, poses: np.ndarray, conta
     total = s_c + s_z
     order = np.argsort(-total, kind="stable")
     return ScoredGrasps(order, total, s_c, s_z, fallback, z_pts)
+
+
+def heatmap_from_segmentation(seg, shape: tuple[int, int], config: HeatmapConfig = HeatmapConfig()) -> np.ndarray:
+    """The heatmap of a `Segmentation` (found parts only, each weighted by its confidence)."""
+    obj = seg.object.mask if seg.object.found else None
+    desirable = [(p.mask, p.confidence) for p in seg.parts if p.found and p.role == "desirable"]
+    undesirable = [(p.mask, p.confidence) for p in seg.parts if p.found and p.role == "undesirable"]
+    return build_heatmap(shape, obj, desirable, undesirable, config)
+
+
+def score_segmented(seg, grasps, depth: np.ndarray, intr: Intrinsics,
+                    config: HeatmapConfig = HeatmapConfig()) -> tuple[ScoredGrasps, np.ndarray]:
+    """Heatmap from the segmentation, object cloud from mask ∩ valid depth, then score every grasp."""
+    from ovalgrasp.camera import backproject
+    heatmap = heatmap_from_segmentation(seg, depth.shape, config)
+    if seg.object.found:
+        points, _ = backproject(depth, intr, seg.object.mask)
+    else:
+        points = np.zeros((0, 3))
+    return score_grasps(heatmap, intr, grasps.poses, grasps.contacts, points), heatmap

@@ -1,0 +1,175 @@
+"""The `ovalgrasp` command: up, grasp, demo, decompose, sim build-suite, sim eval."""
+from __future__ import annotations
+
+import argparse
+import asyncio
+import json
+import sys
+import time
+from importlib import resources
+from pathlib import Path
+
+
+def _sample_dir() -> Path:
+    return Path(str(resources.files("ovalgrasp").joinpath("data/sample")))
+
+
+def _load_frame(rgb: str, depth: str, intrinsics: str, camera_pose: str | None):
+    from orchestrator.app import build_frame
+    pose = json.loads(Path(camera_pose).read_text()) if camera_pose else None
+    return build_frame(Path(rgb).read_bytes(), Path(depth).read_bytes(), Path(intrinsics).read_text(), pose, None)
+
+
+def _run_local(frame, task: str, top_k: int):
+    from orchestrator.pipeline import run_pipeline
+    from orchestrator.stages import LocalStages
+    return asyncio.run(run_pipeline(LocalStages(), frame, task))
+
+
+def cmd_grasp(args) -> int:
+    from ovalgrasp.camera import InvalidInput
+    if args.url:
+        from ovalgrasp.client import OvalGraspClient
+        client = OvalGraspClient(args.url)
+        pose = json.loads(Path(args.camera_pose).read_text()) if args.camera_pose else None
+        if isinstance(pose, dict):
+            pose = pose["T_world_cam"]
+        body = client.grasp(Path(args.rgb).read_bytes(), Path(args.depth).read_bytes(),
+                            json.loads(Path(args.intrinsics).read_text()), args.task, pose, {"top_k": args.top_k})
+        Path(args.out).write_bytes(client.artifact(body["request_id"]))
+    else:
+        try:
+            frame = _load_frame(args.rgb, args.depth, args.intrinsics, args.camera_pose)
+        except InvalidInput as exc:
+            print(f"error: {exc}", file=sys.stderr)
+            return 2
+        from orchestrator.app import render_overlay
+        from ovalgrasp.codecs import encode_png
+        result = _run_local(frame, args.task, args.top_k)
+        body = result.as_json(args.top_k)
+        Path(args.out).write_bytes(encode_png(render_overlay(result)))
+    print(json.dumps(body, indent=1))
+    print(f"overlay written to {args.out}", file=sys.stderr)
+    return 0
+
+
+def cmd_demo(args) -> int:
+    sample = _sample_dir()
+    meta = json.loads((sample / "task.json").read_text())
+    args.rgb, args.depth = str(sample / "rgb.png"), str(sample / "depth.png")
+    args.intrinsics, args.camera_pose = str(sample / "intrinsics.json"), str(sample / "camera_pose.json")
+    args.task = args.task or meta["task"]
+    args.url = None
+    start = time.perf_counter()
+    rc = cmd_grasp(args)
+    print(f"demo: task {args.task!r} on the bundled scene, embedded defaults, {time.perf_counter() - start:.2f} s",
+          file=sys.stderr)
+    return rc
+
+
+def cmd_up(args) -> int:
+    import signal
+
+    from ovalgrasp.launcher import start_cluster
+    cluster = start_cluster(http_port=args.port, log_to=None)
+    print(json.dumps({"url": cluster.url, "stages": cluster.addresses}), flush=True)
+    print(f"OVAL-Grasp is up: {cluster.url}/docs (Ctrl-C stops every service)", file=sys.stderr)
+    stop = []
+    signal.signal(signal.SIGTERM, lambda *a: stop.append(1))
+    try:
+        while not stop and all(p.poll() is None for p in cluster.processes.values()):
+            time.sleep(0.5)
+    except KeyboardInterrupt:
+        pass
+    finally:
+        cluster.stop()
+    return 0
+
+
+def cmd_decompose(args) -> int:
+    from llm_decomposer.registry import make_decomposer
+    backend = make_decomposer(args.backend)
+    start = time.perf_counter()
+    d = backend.decompose(args.task)
+    print(json.dumps({**d.as_dict(), "backend": backend.name, "cache_hit": False,
+                      "latency_s": round(time.perf_counter() - start, 4)}))
+    return 0
+
+
+def cmd_build_suite(args) -> int:
+    from tqdm import tqdm
+
+    from sim.suite import build_suite
+    start = time.time()
+    bar = tqdm(total=1, desc="build-suite")
+
+    def progress(k, n):
+        bar.total = n
+        bar.n = k
+        bar.refresh()
+    trials = build_suite(Path(args.out), seed=args.seed, depth_noise=not args.no_depth_noise, progress=progress)
+    bar.close()
+    kinds = {k: sum(t.kind == k for t in trials) for k in ("single", "clutter", "visual")}
+    print(json.dumps({"suite": str(args.out), "trials": len(trials), **kinds, "seconds": round(time.time() - start, 1)}))
+    return 0
+
+
+def cmd_eval(args) -> int:
+    from sim.evaluate import run_eval_cli
+    summary = run_eval_cli(args.suite, args.out, args.url, args.kinds, args.no_execute)
+    print(f"report: {Path(args.out) / 'report.md'}", file=sys.stderr)
+    print(json.dumps(summary))
+    return 0
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="ovalgrasp", description="Task-oriented grasping (OVAL-Grasp)")
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    def grasp_args(p, required: bool):
+        p.add_argument("--task", required=required, help="what the grasp is for, e.g. 'pour the tea'")
+        p.add_argument("--top-k", type=int, default=5)
+        p.add_argument("--out", default="overlay.png", help="where to save the overlay PNG")
+
+    p = sub.add_parser("grasp", help="grasp for one RGB-D frame (in-process, or --url of a running API)")
+    p.add_argument("--rgb", required=True)
+    p.add_argument("--depth", required=True, help="16-bit PNG (mm) or float32 .npy (m)")
+    p.add_argument("--intrinsics", required=True, help="JSON: fx, fy, cx, cy, width, height")
+    p.add_argument("--camera-pose", help="JSON 4×4 T_world_cam (optional)")
+    p.add_argument("--url", help="HTTP API base URL; in-process when absent")
+    grasp_args(p, True)
+    p.set_defaults(func=cmd_grasp)
+
+    p = sub.add_parser("demo", help="the main job on the bundled sample scene (embedded defaults, offline)")
+    grasp_args(p, False)
+    p.set_defaults(func=cmd_demo)
+
+    p = sub.add_parser("up", help="start every service as its own process on loopback")
+    p.add_argument("--port", type=int, default=8080)
+    p.set_defaults(func=cmd_up)
+
+    p = sub.add_parser("decompose", help="task → object, desirable and undesirable parts")
+    p.add_argument("--task", required=True)
+    p.add_argument("--backend", default="knowledge-base")
+    p.set_defaults(func=cmd_decompose)
+
+    sim = sub.add_parser("sim", help="the simulated evaluation world").add_subparsers(dest="sim_command", required=True)
+    p = sim.add_parser("build-suite", help="render the public suite to a folder")
+    p.add_argument("--out", required=True)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--no-depth-noise", action="store_true")
+    p.set_defaults(func=cmd_build_suite)
+    p = sim.add_parser("eval", help="run a pipeline over a suite; CSV, Markdown report, JSON summary last")
+    p.add_argument("--suite", required=True)
+    p.add_argument("--out", required=True)
+    p.add_argument("--url", help="evaluate a running HTTP API instead of the in-process pipeline")
+    p.add_argument("--kinds", nargs="+", default=["single", "clutter", "visual"])
+    p.add_argument("--no-execute", action="store_true", help="skip grasp execution in MuJoCo")
+    p.set_defaults(func=cmd_eval)
+
+    args = parser.parse_args(argv)
+    return args.func(args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,127 @@
+from google.protobuf.internal import containers as _containers
+from google.protobuf import descriptor as _descriptor
+from google.protobuf import message as _message
+from collections.abc import Iterable as _Iterable, Mapping as _Mapping
+from typing import ClassVar as _ClassVar, Optional as _Optional, Union as _Union
+
+DESCRIPTOR: _descriptor.FileDescriptor
+
+class Image(_message.Message):
+    __slots__ = ("png", "raw", "depth_scale")
+    PNG_FIELD_NUMBER: _ClassVar[int]
+    RAW_FIELD_NUMBER: _ClassVar[int]
+    DEPTH_SCALE_FIELD_NUMBER: _ClassVar[int]
+    png: bytes
+    raw: RawArray
+    depth_scale: float
+    def __init__(self, png: _Optional[bytes] = ..., raw: _Optional[_Union[RawArray, _Mapping]] = ..., depth_scale: _Optional[float] = ...) -> None: ...
+
+class RawArray(_message.Message):
+    __slots__ = ("dtype", "shape", "data")
+    DTYPE_FIELD_NUMBER: _ClassVar[int]
+    SHAPE_FIELD_NUMBER: _ClassVar[int]
+    DATA_FIELD_NUMBER: _ClassVar[int]
+    dtype: str
+    shape: _containers.RepeatedScalarFieldContainer[int]
+    data: bytes
+    def __init__(self, dtype: _Optional[str] = ..., shape: _Optional[_Iterable[int]] = ..., data: _Optional[bytes] = ...) -> None: ...
+
+class Intrinsics(_message.Message):
+    __slots__ = ("fx", "fy", "cx", "cy", "width", "height")
+    FX_FIELD_NUMBER: _ClassVar[int]
+    FY_FIELD_NUMBER: _ClassVar[int]
+    CX_FIELD_NUMBER: _ClassVar[int]
+    CY_FIELD_NUMBER: _ClassVar[int]
+    WIDTH_FIELD_NUMBER: _ClassVar[int]
+    HEIGHT_FIELD_NUMBER: _ClassVar[int]
+    fx: float
+    fy: float
+    cx: float
+    cy: float
+    width: int
+    height: int
+    def __init__(self, fx: _Optional[float] = ..., fy: _Optional[float] = ..., cx: _Optional[float] = ..., cy: _Optional[float] = ..., width: _Optional[int] = ..., height: _Optional[int] = ...) -> None: ...
+
+class Transform(_message.Message):
+    __slots__ = ("m",)
+    M_FIELD_NUMBER: _ClassVar[int]
+    m: _containers.RepeatedScalarFieldContainer[float]
+    def __init__(self, m: _Optional[_Iterable[float]] = ...) -> None: ...
+
+class Frame(_message.Message):
+    __slots__ = ("rgb", "depth", "intrinsics", "T_world_cam", "has_T_world_cam")
+    RGB_FIELD_NUMBER: _ClassVar[int]
+    DEPTH_FIELD_NUMBER: _ClassVar[int]
+    INTRINSICS_FIELD_NUMBER: _ClassVar[int]
+    T_WORLD_CAM_FIELD_NUMBER: _ClassVar[int]
+    HAS_T_WORLD_CAM_FIELD_NUMBER: _ClassVar[int]
+    rgb: Image
+    depth: Image
+    intrinsics: Intrinsics
+    T_world_cam: Transform
+    has_T_world_cam: bool
+    def __init__(self, rgb: _Optional[_Union[Image, _Mapping]] = ..., depth: _Optional[_Union[Image, _Mapping]] = ..., intrinsics: _Optional[_Union[Intrinsics, _Mapping]] = ..., T_world_cam: _Optional[_Union[Transform, _Mapping]] = ..., has_T_world_cam: _Optional[bool] = ...) -> None: ...
+
+class Decomposition(_message.Message):
+    __slots__ = ("object", "desirable", "undesirable")
+    OBJECT_FIELD_NUMBER: _ClassVar[int]
+    DESIRABLE_FIELD_NUMBER: _ClassVar[int]
+    UNDESIRABLE_FIELD_NUMBER: _ClassVar[int]
+    object: str
+    desirable: _containers.RepeatedScalarFieldContainer[str]
+    undesirable: _containers.RepeatedScalarFieldContainer[str]
+    def __init__(self, object: _Optional[str] = ..., desirable: _Optional[_Iterable[str]] = ..., undesirable: _Optional[_Iterable[str]] = ...) -> None: ...
+
+class PartMask(_message.Message):
+    __slots__ = ("name", "role", "found", "confidence", "mask_png")
+    NAME_FIELD_NUMBER: _ClassVar[int]
+    ROLE_FIELD_NUMBER: _ClassVar[int]
+    FOUND_FIELD_NUMBER: _ClassVar[int]
+    CONFIDENCE_FIELD_NUMBER: _ClassVar[int]
+    MASK_PNG_FIELD_NUMBER: _ClassVar[int]
+    name: str
+    role: str
+    found: bool
+    confidence: float
+    mask_png: bytes
+    def __init__(self, name: _Optional[str] = ..., role: _Optional[str] = ..., found: _Optional[bool] = ..., confidence: _Optional[float] = ..., mask_png: _Optional[bytes] = ...) -> None: ...
+
+class Grasp(_message.Message):
+    __slots__ = ("T_cam_grasp", "contact_m", "width_m", "proposer_score", "total_score", "contact_score", "z_axis_score", "z_axis_fallback", "candidate_index")
+    T_CAM_GRASP_FIELD_NUMBER: _ClassVar[int]
+    CONTACT_M_FIELD_NUMBER: _ClassVar[int]
+    WIDTH_M_FIELD_NUMBER: _ClassVar[int]
+    PROPOSER_SCORE_FIELD_NUMBER: _ClassVar[int]
+    TOTAL_SCORE_FIELD_NUMBER: _ClassVar[int]
+    CONTACT_SCORE_FIELD_NUMBER: _ClassVar[int]
+    Z_AXIS_SCORE_FIELD_NUMBER: _ClassVar[int]
+    Z_AXIS_FALLBACK_FIELD_NUMBER: _ClassVar[int]
+    CANDIDATE_INDEX_FIELD_NUMBER: _ClassVar[int]
+    T_cam_grasp: Transform
+    contact_m: _containers.RepeatedScalarFieldContainer[float]
+    width_m: float
+    proposer_score: float
+    total_score: float
+    contact_score: float
+    z_axis_score: float
+    z_axis_fallback: bool
+    candidate_index: int
+    def __init__(self, T_cam_grasp: _Optional[_Union[Transform, _Mapping]] = ..., contact_m: _Optional[_Iterable[float]] = ..., width_m: _Optional[float] = ..., proposer_score: _Optional[float] = ..., total_score: _Optional[float] = ..., contact_score: _Optional[float] = ..., z_axis_score: _Optional[float] = ..., z_axis_fallback: _Optional[bool] = ..., candidate_index: _Optional[int] = ...) -> None: ...
+
+class StageTiming(_message.Message):
+    __slots__ = ("stage", "seconds")
+    STAGE_FIELD_NUMBER: _ClassVar[int]
+    SECONDS_FIELD_NUMBER: _ClassVar[int]
+    stage: str
+    seconds: float
+    def __init__(self, stage: _Optional[str] = ..., seconds: _Optional[float] = ...) -> None: ...
+
+class ErrorDetail(_message.Message):
+    __slots__ = ("field", "problem", "stage")
+    FIELD_FIELD_NUMBER: _ClassVar[int]
+    PROBLEM_FIELD_NUMBER: _ClassVar[int]
+    STAGE_FIELD_NUMBER: _ClassVar[int]
+    field: str
+    problem: str
+    stage: str
+    def __init__(self, field: _Optional[str] = ..., problem: _Optional[str] = ..., stage: _Optional[str] = ...) -> None: ...

@@ -1,0 +1,159 @@
+"""Conversion between protobuf messages and domain types: the only place frames cross the wire boundary."""
+from __future__ import annotations
+
+import numpy as np
+
+from .camera import Intrinsics, InvalidInput
+from .codecs import decode_depth, decode_mask, decode_rgb, encode_depth_png, encode_mask_png, encode_png
+from .types import Decomposition, Frame, GraspSet, PartMask, Segmentation
+from .v1 import common_pb2 as pb
+
+
+def transform_to_pb(T: np.ndarray) -> pb.Transform:
+    return pb.Transform(m=[float(v) for v in np.asarray(T, float).reshape(16)])
+
+
+def transform_from_pb(msg: pb.Transform, field: str) -> np.ndarray:
+    if len(msg.m) != 16:
+        raise InvalidInput(field, f"needs 16 values (row-major 4×4), got {len(msg.m)}")
+    T = np.array(msg.m, float).reshape(4, 4)
+    if not np.all(np.isfinite(T)):
+        raise InvalidInput(field, "contains NaN or inf")
+    return T
+
+
+def validate_camera_pose(T: np.ndarray, field: str = "T_world_cam") -> np.ndarray:
+    T = np.asarray(T, float)
+    if T.shape != (4, 4) or not np.all(np.isfinite(T)):
+        raise InvalidInput(field, "must be a finite 4×4 matrix")
+    R = T[:3, :3]
+    if not np.allclose(R.T @ R, np.eye(3), atol=1e-3) or np.linalg.det(R) <= 0:
+        raise InvalidInput(field, "rotation part must be orthonormal and right-handed")
+    if not np.allclose(T[3], [0, 0, 0, 1], atol=1e-6):
+        raise InvalidInput(field, "last row must be [0, 0, 0, 1]")
+    return T
+
+
+def intrinsics_to_pb(i: Intrinsics) -> pb.Intrinsics:
+    return pb.Intrinsics(fx=i.fx, fy=i.fy, cx=i.cx, cy=i.cy, width=i.width, height=i.height)
+
+
+def intrinsics_from_pb(msg: pb.Intrinsics, field: str = "intrinsics") -> Intrinsics:
+    return Intrinsics(msg.fx, msg.fy, msg.cx, msg.cy, msg.width, msg.height).validate(field)
+
+
+def _raw_array(msg: pb.RawArray, field: str) -> np.ndarray:
+    try:
+        dtype = np.dtype(msg.dtype)
+    except TypeError:
+        raise InvalidInput(field, f"unknown dtype {msg.dtype!r}") from None
+    shape = tuple(msg.shape)
+    if not shape or int(np.prod(shape)) * dtype.itemsize != len(msg.data):
+        raise InvalidInput(field, f"{len(msg.data)} bytes do not match dtype {dtype} and shape {shape}")
+    return np.frombuffer(msg.data, dtype).reshape(shape).copy()
+
+
+def image_rgb_from_pb(msg: pb.Image, field: str = "rgb") -> np.ndarray:
+    if msg.WhichOneof("data") == "raw":
+        arr = _raw_array(msg.raw, field)
+        if arr.dtype != np.uint8 or arr.ndim != 3 or arr.shape[2] != 3:
+            raise InvalidInput(field, "raw RGB must be uint8 (H,W,3)")
+        return arr
+    return decode_rgb(msg.png, field)
+
+
+def depth_from_pb(msg: pb.Image, field: str = "depth") -> np.ndarray:
+    scale = msg.depth_scale or None
+    if msg.WhichOneof("data") == "raw":
+        arr = _raw_array(msg.raw, field)
+        if arr.ndim != 2:
+            raise InvalidInput(field, "raw depth must be 2-D (H,W)")
+        depth = arr.astype(np.float32) * (scale or (0.001 if arr.dtype == np.uint16 else 1.0))
+        depth[~np.isfinite(depth) | (depth < 0)] = 0
+        return depth
+    return decode_depth(msg.png, field, scale)
+
+
+def depth_to_pb(depth: np.ndarray) -> pb.Image:
+    d = np.ascontiguousarray(depth, np.float32)
+    return pb.Image(raw=pb.RawArray(dtype="float32", shape=list(d.shape), data=d.tobytes()))
+
+
+def rgb_to_pb(rgb: np.ndarray) -> pb.Image:
+    return pb.Image(png=encode_png(rgb))
+
+
+def frame_to_pb(frame: Frame) -> pb.Frame:
+    msg = pb.Frame(rgb=rgb_to_pb(frame.rgb), depth=depth_to_pb(frame.depth), intrinsics=intrinsics_to_pb(frame.intrinsics))
+    if frame.T_world_cam is not None:
+        msg.T_world_cam.CopyFrom(transform_to_pb(frame.T_world_cam))
+        msg.has_T_world_cam = True
+    return msg
+
+
+def check_frame(frame: Frame) -> Frame:
+    """Consistency of a frame, with the offending field named."""
+    from .camera import valid_depth
+    h, w = frame.depth.shape
+    if frame.rgb.shape[:2] != (h, w):
+        raise InvalidInput("depth", f"depth is {w}×{h} but rgb is {frame.rgb.shape[1]}×{frame.rgb.shape[0]}")
+    if (frame.intrinsics.width, frame.intrinsics.height) != (w, h):
+        raise InvalidInput("intrinsics", f"width×height {frame.intrinsics.width}×{frame.intrinsics.height} "
+                                         f"does not match the image's {w}×{h}")
+    if not valid_depth(frame.depth).any():
+        raise InvalidInput("depth", "has no valid pixel (all 0, NaN or inf)")
+    if frame.T_world_cam is not None:
+        validate_camera_pose(frame.T_world_cam)
+    return frame
+
+
+def frame_from_pb(msg: pb.Frame, need_rgb: bool = True) -> Frame:
+    depth = depth_from_pb(msg.depth, "frame.depth")
+    rgb = image_rgb_from_pb(msg.rgb, "frame.rgb") if need_rgb else np.zeros((*depth.shape, 3), np.uint8)
+    T = transform_from_pb(msg.T_world_cam, "frame.T_world_cam") if msg.has_T_world_cam else None
+    return check_frame(Frame(rgb, depth, intrinsics_from_pb(msg.intrinsics, "frame.intrinsics"), T))
+
+
+def decomposition_to_pb(d: Decomposition) -> pb.Decomposition:
+    return pb.Decomposition(object=d.object, desirable=list(d.desirable), undesirable=list(d.undesirable))
+
+
+def decomposition_from_pb(msg: pb.Decomposition) -> Decomposition:
+    if not msg.object:
+        raise InvalidInput("decomposition.object", "is empty")
+    return Decomposition(msg.object, tuple(msg.desirable), tuple(msg.undesirable))
+
+
+def part_to_pb(p: PartMask) -> pb.PartMask:
+    msg = pb.PartMask(name=p.name, role=p.role, found=p.found, confidence=float(p.confidence))
+    if p.found and p.mask is not None:
+        msg.mask_png = encode_mask_png(p.mask)
+    return msg
+
+
+def part_from_pb(msg: pb.PartMask, shape: tuple[int, int], field: str = "part") -> PartMask:
+    mask = decode_mask(msg.mask_png, shape, f"{field}.mask_png") if msg.found else None
+    if not 0.0 <= msg.confidence <= 1.0:
+        raise InvalidInput(f"{field}.confidence", f"must be in [0, 1], got {msg.confidence}")
+    return PartMask(msg.name, msg.role, msg.found, float(msg.confidence), mask)
+
+
+def segmentation_from_pb(obj: pb.PartMask, parts, shape) -> Segmentation:
+    return Segmentation(part_from_pb(obj, shape, "object"),
+                        [part_from_pb(p, shape, f"parts[{k}]") for k, p in enumerate(parts)])
+
+
+def grasps_to_pb(g: GraspSet) -> list[pb.Grasp]:
+    return [pb.Grasp(T_cam_grasp=transform_to_pb(g.poses[k]), contact_m=[float(v) for v in g.contacts[k]],
+                     width_m=float(g.widths[k]), proposer_score=float(g.scores[k])) for k in range(len(g))]
+
+
+def grasps_from_pb(msgs) -> GraspSet:
+    if not msgs:
+        return GraspSet.empty()
+    poses = np.stack([transform_from_pb(m.T_cam_grasp, f"grasps[{k}].T_cam_grasp") for k, m in enumerate(msgs)])
+    for k, m in enumerate(msgs):
+        if len(m.contact_m) != 3:
+            raise InvalidInput(f"grasps[{k}].contact_m", "needs 3 values")
+    contacts = np.array([list(m.contact_m) for m in msgs], float)
+    return GraspSet(poses, contacts, np.array([m.width_m for m in msgs]), np.array([m.proposer_score for m in msgs]))

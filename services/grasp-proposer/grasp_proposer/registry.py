@@ -1,0 +1,9 @@
+"""Proposer backends by name."""
+from __future__ import annotations
+
+BACKENDS = {"antipodal": "grasp_proposer.antipodal:AntipodalSampler"}
+
+
+def make_proposer(name: str):
+    from ovalgrasp.registry import instantiate
+    return instantiate("proposer", BACKENDS, name)

@@ -1,0 +1,40 @@
+"""gRPC server of the grasp proposer."""
+from __future__ import annotations
+
+import asyncio
+
+from ovalgrasp.codecs import decode_mask
+from ovalgrasp.service import rpc, serve_main
+from ovalgrasp.v1 import proposer_pb2, proposer_pb2_grpc
+from ovalgrasp.wire import frame_from_pb, grasps_to_pb
+
+from .registry import make_proposer
+
+FULL_NAME = proposer_pb2.DESCRIPTOR.services_by_name["GraspProposer"].full_name
+
+
+class ProposerServicer(proposer_pb2_grpc.GraspProposerServicer):
+    def __init__(self, backend):
+        self.backend = backend
+
+    @rpc("propose")
+    async def Propose(self, request, context):
+        frame = frame_from_pb(request.frame, need_rgb=False)
+        mask = decode_mask(request.object_mask_png, frame.depth.shape, "object_mask_png") if request.object_mask_png else None
+        grasps = await asyncio.to_thread(self.backend.propose, frame.depth, frame.intrinsics, frame.T_world_cam, mask)
+        return proposer_pb2.ProposeResponse(grasps=grasps_to_pb(grasps), backend=self.backend.name)
+
+
+def make_servicers(backend_name: str = "antipodal"):
+    servicer = ProposerServicer(make_proposer(backend_name))
+    return lambda server: proposer_pb2_grpc.add_GraspProposerServicer_to_server(servicer, server)
+
+
+def main(argv=None):
+    import os
+    serve_main("grasp-proposer", [FULL_NAME],
+               lambda: make_servicers(os.environ.get("OVALGRASP_PROPOSER_BACKEND", "antipodal")), argv)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,41 @@
+"""gRPC server of the decomposer: proto ⇄ domain, the knowledge-base core in a worker thread."""
+from __future__ import annotations
+
+import asyncio
+
+import grpc
+
+from ovalgrasp.service import rpc, serve_main
+from ovalgrasp.v1 import decomposer_pb2, decomposer_pb2_grpc
+from ovalgrasp.wire import decomposition_to_pb
+
+from .core import UnknownTask
+from .registry import make_decomposer
+
+FULL_NAME = decomposer_pb2.DESCRIPTOR.services_by_name["Decomposer"].full_name
+
+
+class DecomposerServicer(decomposer_pb2_grpc.DecomposerServicer):
+    def __init__(self, backend):
+        self.backend = backend
+
+    @rpc("decompose", {UnknownTask: grpc.StatusCode.NOT_FOUND})
+    async def Decompose(self, request, context):
+        d = await asyncio.to_thread(self.backend.decompose, request.task)
+        return decomposer_pb2.DecomposeResponse(decomposition=decomposition_to_pb(d), backend=self.backend.name,
+                                                model=self.backend.model)
+
+
+def make_servicers(backend_name: str = "knowledge-base"):
+    servicer = DecomposerServicer(make_decomposer(backend_name))
+    return lambda server: decomposer_pb2_grpc.add_DecomposerServicer_to_server(servicer, server)
+
+
+def main(argv=None):
+    import os
+    serve_main("llm-decomposer", [FULL_NAME],
+               lambda: make_servicers(os.environ.get("OVALGRASP_DECOMPOSER_BACKEND", "knowledge-base")), argv)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,88 @@
+"""One request end to end: decompose → segment in parallel with propose, then score (ARCHITECTURE §1)."""
+from __future__ import annotations
+
+import asyncio
+import time
+import uuid
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ovalgrasp.types import Decomposition, Frame, GraspSet, Segmentation
+
+from .stages import Ranked
+
+
+@dataclass
+class GraspResult:
+    request_id: str
+    task: str
+    decomposition: Decomposition
+    segmentation: Segmentation
+    grasps: GraspSet
+    ranked: Ranked
+    heatmap: np.ndarray
+    timings: dict[str, float]
+    backends: dict[str, str]
+    frame: Frame = field(repr=False)
+
+    @property
+    def selected(self) -> int | None:
+        return int(self.ranked.order[0]) if len(self.ranked.order) else None
+
+    def grasp_json(self, i: int) -> dict:
+        from scipy.spatial.transform import Rotation
+        T = self.grasps.poses[i]
+        return {"T_cam_grasp": T.round(6).tolist(), "position": T[:3, 3].round(6).tolist(),
+                "quaternion_xyzw": Rotation.from_matrix(T[:3, :3]).as_quat().round(6).tolist(),
+                "width_m": round(float(self.grasps.widths[i]), 5),
+                "contact_m": self.grasps.contacts[i].round(6).tolist(),
+                "proposer_score": round(float(self.grasps.scores[i]), 5),
+                "total_score": round(float(self.ranked.total[i]), 4),
+                "contact_score": round(float(self.ranked.contact[i]), 4),
+                "z_axis_score": round(float(self.ranked.z_axis[i]), 4),
+                "z_axis_fallback": bool(self.ranked.z_fallback[i])}
+
+    def as_json(self, top_k: int = 5) -> dict:
+        parts = [{"name": p.name, "role": p.role, "found": p.found, "confidence": round(p.confidence, 4),
+                  "pixels": int(p.mask.sum()) if p.found else 0}
+                 for p in [self.segmentation.object, *self.segmentation.parts]]
+        top = [self.grasp_json(int(i)) for i in self.ranked.order[:top_k]]
+        return {"request_id": self.request_id, "task": self.task, "decomposition": self.decomposition.as_dict(),
+                "parts": parts, "grasps": top, "selected_grasp": top[0] if top else None,
+                "candidates": len(self.grasps), "timings_s": {k: round(v, 4) for k, v in self.timings.items()},
+                "backends": self.backends}
+
+
+async def run_pipeline(stages, frame: Frame, task: str, request_id: str | None = None,
+                       parallel: bool = True) -> GraspResult:
+    rid = request_id or uuid.uuid4().hex[:16]
+    timings: dict[str, float] = {}
+    t0 = time.perf_counter()
+
+    async def timed(name, coro):
+        start = time.perf_counter()
+        out = await coro
+        timings[name] = time.perf_counter() - start
+        return out
+
+    async def decompose_then_segment():
+        d = await timed("decompose", stages.decompose(rid, task))
+        s = await timed("segment", stages.segment(rid, frame, d))
+        return d, s
+
+    if parallel:
+        branch = asyncio.ensure_future(decompose_then_segment())
+        proposal = asyncio.ensure_future(timed("propose", stages.propose(rid, frame)))
+        try:
+            (decomposition, seg), grasps = await asyncio.gather(branch, proposal)
+        except BaseException:
+            for f in (branch, proposal):
+                f.cancel()
+            raise
+    else:
+        decomposition, seg = await decompose_then_segment()
+        grasps = await timed("propose", stages.propose(rid, frame))
+    ranked, heatmap = await timed("score", stages.score(rid, frame, seg, grasps))
+    timings["total"] = time.perf_counter() - t0
+    return GraspResult(rid, task, decomposition, seg, grasps, ranked, heatmap, timings, dict(stages.backends), frame)

@@ -1,0 +1,171 @@
+"""The four stages behind one async interface: in-process (tests, embedded default) or over gRPC."""
+from __future__ import annotations
+
+import asyncio
+import json
+from dataclasses import dataclass
+
+import grpc
+import numpy as np
+
+from ovalgrasp.camera import InvalidInput
+from ovalgrasp.codecs import decode_png_gray
+from ovalgrasp.service import GRPC_OPTIONS
+from ovalgrasp.types import Decomposition, Frame, GraspSet, Segmentation
+from ovalgrasp.v1 import (decomposer_pb2, decomposer_pb2_grpc, proposer_pb2, proposer_pb2_grpc, scorer_pb2,
+                          scorer_pb2_grpc, segmenter_pb2, segmenter_pb2_grpc)
+from ovalgrasp.wire import (decomposition_from_pb, decomposition_to_pb, depth_to_pb, frame_to_pb, grasps_from_pb,
+                            grasps_to_pb, intrinsics_to_pb, part_to_pb, segmentation_from_pb)
+
+STAGES = ("decompose", "segment", "propose", "score")
+
+
+class StageUnavailable(Exception):
+    def __init__(self, stage: str, why: str):
+        super().__init__(f"stage {stage} unavailable: {why}")
+        self.stage = stage
+
+
+class UnknownObject(InvalidInput):
+    pass
+
+
+@dataclass
+class Ranked:
+    """Scores in proposer order plus the ranking (best first)."""
+    order: np.ndarray
+    total: np.ndarray
+    contact: np.ndarray
+    z_axis: np.ndarray
+    z_fallback: np.ndarray
+
+
+@dataclass
+class Deadlines:
+    decompose: float = 5.0
+    segment: float = 10.0
+    propose: float = 15.0
+    score: float = 5.0
+
+
+class LocalStages:
+    """Every stage's core in this process; CPU-bound work runs in worker threads."""
+
+    def __init__(self, decomposer="knowledge-base", segmenter="geometric", proposer="antipodal"):
+        from grasp_proposer.registry import make_proposer
+        from llm_decomposer.registry import make_decomposer
+        from segmenter.registry import make_segmenter
+        self.decomposer = make_decomposer(decomposer) if isinstance(decomposer, str) else decomposer
+        self.segmenter = make_segmenter(segmenter) if isinstance(segmenter, str) else segmenter
+        self.proposer = make_proposer(proposer) if isinstance(proposer, str) else proposer
+        self.backends = {"decompose": self.decomposer.name, "segment": self.segmenter.name,
+                         "propose": self.proposer.name, "score": "heatmap"}
+
+    async def decompose(self, rid: str, task: str) -> Decomposition:
+        from llm_decomposer.core import UnknownTask
+        try:
+            return await asyncio.to_thread(self.decomposer.decompose, task)
+        except UnknownTask as exc:
+            raise UnknownObject("task", str(exc)) from None
+
+    async def segment(self, rid: str, frame: Frame, d: Decomposition) -> Segmentation:
+        return await asyncio.to_thread(self.segmenter.segment, frame, d.object, list(d.desirable), list(d.undesirable))
+
+    async def propose(self, rid: str, frame: Frame) -> GraspSet:
+        return await asyncio.to_thread(self.proposer.propose, frame.depth, frame.intrinsics, frame.T_world_cam)
+
+    async def score(self, rid: str, frame: Frame, seg: Segmentation, grasps: GraspSet) -> tuple[Ranked, np.ndarray]:
+        from scorer.core import score_segmented
+        s, heatmap = await asyncio.to_thread(score_segmented, seg, grasps, frame.depth, frame.intrinsics)
+        return Ranked(s.order, s.total, s.contact, s.z_axis, s.z_fallback), heatmap
+
+    async def health(self) -> dict[str, bool]:
+        return {s: True for s in STAGES}
+
+    async def close(self) -> None:
+        pass
+
+
+def _service_config(service: str) -> str:
+    # Retries only on UNAVAILABLE, with backoff, declared in the channel (not hand-written loops).
+    return json.dumps({"methodConfig": [{"name": [{"service": service}], "retryPolicy": {
+        "maxAttempts": 3, "initialBackoff": "0.05s", "maxBackoff": "0.5s", "backoffMultiplier": 2,
+        "retryableStatusCodes": ["UNAVAILABLE"]}}]})
+
+
+class GrpcStages:
+    """Each stage a separate service; addresses are host:port."""
+
+    def __init__(self, decomposer: str, segmenter: str, proposer: str, scorer: str, deadlines: Deadlines = Deadlines()):
+        self.addresses = {"decompose": decomposer, "segment": segmenter, "propose": proposer, "score": scorer}
+        names = {"decompose": "ovalgrasp.v1.Decomposer", "segment": "ovalgrasp.v1.Segmenter",
+                 "propose": "ovalgrasp.v1.GraspProposer", "score": "ovalgrasp.v1.Scorer"}
+        self.channels = {s: grpc.aio.insecure_channel(a, options=[*GRPC_OPTIONS, ("grpc.enable_retries", 1),
+                                                                   ("grpc.service_config", _service_config(names[s]))])
+                         for s, a in self.addresses.items()}
+        self.deadlines = deadlines
+        self._decomposer = decomposer_pb2_grpc.DecomposerStub(self.channels["decompose"])
+        self._segmenter = segmenter_pb2_grpc.SegmenterStub(self.channels["segment"])
+        self._proposer = proposer_pb2_grpc.GraspProposerStub(self.channels["propose"])
+        self._scorer = scorer_pb2_grpc.ScorerStub(self.channels["score"])
+        self.backends = {s: "" for s in STAGES}
+
+    async def _call(self, stage: str, method, request):
+        try:
+            return await method(request, timeout=getattr(self.deadlines, stage))
+        except grpc.aio.AioRpcError as exc:
+            code = exc.code()
+            if code == grpc.StatusCode.INVALID_ARGUMENT:
+                field, _, problem = (exc.details() or "").partition(": ")
+                raise InvalidInput(field or stage, problem or exc.details()) from None
+            if code == grpc.StatusCode.NOT_FOUND and stage == "decompose":
+                raise UnknownObject("task", exc.details()) from None
+            raise StageUnavailable(stage, f"{code.name}: {exc.details()}") from None
+
+    async def decompose(self, rid: str, task: str) -> Decomposition:
+        r = await self._call("decompose", self._decomposer.Decompose, decomposer_pb2.DecomposeRequest(request_id=rid, task=task))
+        self.backends["decompose"] = r.backend
+        return decomposition_from_pb(r.decomposition)
+
+    async def segment(self, rid: str, frame: Frame, d: Decomposition) -> Segmentation:
+        r = await self._call("segment", self._segmenter.Segment, segmenter_pb2.SegmentRequest(
+            request_id=rid, frame=frame_to_pb(frame), decomposition=decomposition_to_pb(d)))
+        self.backends["segment"] = r.backend
+        return segmentation_from_pb(r.object, r.parts, frame.depth.shape)
+
+    async def propose(self, rid: str, frame: Frame) -> GraspSet:
+        msg = frame_to_pb(frame)
+        msg.ClearField("rgb")  # the proposer reads depth only
+        r = await self._call("propose", self._proposer.Propose, proposer_pb2.ProposeRequest(request_id=rid, frame=msg))
+        self.backends["propose"] = r.backend
+        return grasps_from_pb(r.grasps)
+
+    async def score(self, rid: str, frame: Frame, seg: Segmentation, grasps: GraspSet) -> tuple[Ranked, np.ndarray]:
+        r = await self._call("score", self._scorer.Score, scorer_pb2.ScoreRequest(
+            request_id=rid, intrinsics=intrinsics_to_pb(frame.intrinsics), depth=depth_to_pb(frame.depth),
+            object=part_to_pb(seg.object), parts=[part_to_pb(p) for p in seg.parts], grasps=grasps_to_pb(grasps)))
+        self.backends["score"] = "heatmap"
+        n = len(grasps)
+        total, contact, z, fb = np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n, bool)
+        order = np.array([g.candidate_index for g in r.grasps], int)
+        for g in r.grasps:
+            i = g.candidate_index
+            total[i], contact[i], z[i], fb[i] = g.total_score, g.contact_score, g.z_axis_score, g.z_axis_fallback
+        heatmap = decode_png_gray(r.heatmap_png).astype(np.float32)
+        return Ranked(order, total, contact, z, fb), heatmap
+
+    async def health(self) -> dict[str, bool]:
+        from grpc_health.v1 import health_pb2, health_pb2_grpc
+
+        async def one(stage):
+            try:
+                r = await health_pb2_grpc.HealthStub(self.channels[stage]).Check(health_pb2.HealthCheckRequest(), timeout=1.0)
+                return r.status == health_pb2.HealthCheckResponse.SERVING
+            except grpc.aio.AioRpcError:
+                return False
+        results = await asyncio.gather(*(one(s) for s in STAGES))
+        return dict(zip(STAGES, results))
+
+    async def close(self) -> None:
+        for ch in self.channels.values():
+            await ch.close()

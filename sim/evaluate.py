@@ -1,0 +1,201 @@
+"""Run a pipeline over a suite and measure the paper's metrics against ground truth.
+
+Part selection success: predicted desirable masks cover ≥ 80% of the visible ground-truth desirable
+pixels, and the selected grasp's contact lies on a desirable part and on no undesirable one.
+Grasp success: the executor lifted the object and the fingers touched a desirable part and no
+undesirable one.
+"""
+from __future__ import annotations
+
+import asyncio
+import csv
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ovalgrasp.camera import backproject
+
+from .suite import SceneOnDisk, Trial, load_scene, load_trials
+
+COVERAGE = 0.8
+CONTACT_RADIUS = 0.02
+PAPER = {"single": {"part": 95.0, "grasp": 78.3, "time": 19.86}, "clutter": {"part": 80.0}}
+
+
+@dataclass
+class TrialResult:
+    id: str
+    kind: str
+    task: str
+    predicted_object: str
+    predicted_desirable: str
+    coverage: float
+    contact_part: str
+    part_selection: bool
+    lifted: bool
+    touched: str
+    grasp_success: bool
+    failure: str
+    t_decompose: float
+    t_segment: float
+    t_propose: float
+    t_score: float
+    t_total: float
+
+
+def contact_part(scene: SceneOnDisk, instance: int, contact: np.ndarray) -> str:
+    """The ground-truth part nearest the contact point (within 2 cm), or '' when none."""
+    best, best_d = "", CONTACT_RADIUS
+    for entry in scene.meta["labels"]:
+        if entry["instance"] != instance:
+            continue
+        pts, _ = backproject(scene.depth, scene.intrinsics, scene.labels == entry["label"])
+        if len(pts):
+            d = float(np.min(np.linalg.norm(pts - contact, axis=1)))
+            if d < best_d:
+                best, best_d = entry["part"], d
+    return best
+
+
+def desirable_coverage(scene: SceneOnDisk, trial: Trial, result_parts: list[dict], masks: dict) -> float:
+    gt = np.zeros(scene.labels.shape, bool)
+    for p in trial.desirable:
+        gt |= scene.part_mask(trial.target, p)
+    if not gt.any():
+        return 1.0
+    pred = np.zeros_like(gt)
+    for name, m in masks.items():
+        pred |= m
+    return float((pred & gt).sum() / gt.sum())
+
+
+class InProcessRunner:
+    def __init__(self, stages=None):
+        from orchestrator.stages import LocalStages
+        self.stages = stages or LocalStages()
+
+    def run(self, scene: SceneOnDisk, task: str):
+        from orchestrator.pipeline import run_pipeline
+        from ovalgrasp.types import Frame
+        frame = Frame(scene.rgb, scene.depth, scene.intrinsics, scene.T_world_cam)
+        r = asyncio.run(run_pipeline(self.stages, frame, task))
+        body = r.as_json(top_k=1)
+        masks = {p.name: p.mask for p in r.segmentation.parts if p.found and p.role == "desirable"}
+        return body, masks, r.heatmap
+
+
+class HttpRunner:
+    def __init__(self, url: str):
+        from ovalgrasp.client import OvalGraspClient
+        self.client = OvalGraspClient(url)
+
+    def run(self, scene: SceneOnDisk, task: str):
+        from ovalgrasp.codecs import decode_png_gray
+        folder = scene.folder
+        body = self.client.grasp((folder / "rgb.png").read_bytes(), (folder / "depth.png").read_bytes(),
+                                 scene.intrinsics.as_dict(), task, scene.T_world_cam, {"top_k": 1})
+        heatmap = decode_png_gray(self.client.artifact(body["request_id"], "heatmap.png")).astype(np.float32)
+        # Part masks are not in the JSON response: the heatmap's desirable region stands in for coverage.
+        return body, {"heatmap>object": heatmap > 0.75 * max(float(heatmap.max()), 1.0)}, heatmap
+
+
+def evaluate(suite_dir: Path, runner, out: Path, kinds=("single", "clutter", "visual"), execute: bool = True,
+             progress=True) -> dict:
+    from tqdm import tqdm
+    name, trials = load_trials(suite_dir)
+    trials = [t for t in trials if t.kind in kinds]
+    out.mkdir(parents=True, exist_ok=True)
+    results: list[TrialResult] = []
+    for trial in tqdm(trials, disable=not progress, desc=f"sim eval {name}"):
+        scene = load_scene(Path(suite_dir) / "scenes" / trial.scene)
+        failure = ""
+        try:
+            body, masks, heatmap = runner.run(scene, trial.task)
+        except Exception as exc:  # a failed request is a failed trial, recorded with its reason
+            body, masks, heatmap, failure = None, {}, None, f"request failed: {exc}"
+        d = (body or {}).get("decomposition", {})
+        sel = (body or {}).get("selected_grasp")
+        cov = desirable_coverage(scene, trial, [], masks) if body else 0.0
+        cpart = contact_part(scene, trial.target, np.array(sel["contact_m"])) if sel else ""
+        part_ok = bool(sel) and cov >= COVERAGE and cpart in trial.desirable and cpart not in trial.undesirable
+        lifted, touched, grasp_ok = False, [], False
+        if sel and execute and trial.kind != "clutter":
+            world = scene.world()
+            outcome = world.execute_grasp(np.array(sel["T_cam_grasp"]), trial.target, min(sel["width_m"], 0.1))
+            world.close()
+            lifted, touched = outcome.lifted, outcome.touched_parts
+            grasp_ok = lifted and bool(set(touched) & set(trial.desirable)) and not set(touched) & set(trial.undesirable)
+            failure = failure or outcome.reason
+        elif not sel and not failure:
+            failure = "no grasp selected"
+        t = (body or {}).get("timings_s", {})
+        results.append(TrialResult(trial.id, trial.kind, trial.task, d.get("object", ""), "|".join(d.get("desirable", [])),
+                                   round(cov, 3), cpart, part_ok, lifted, "|".join(touched), grasp_ok, failure,
+                                   t.get("decompose", 0), t.get("segment", 0), t.get("propose", 0), t.get("score", 0),
+                                   t.get("total", 0)))
+        if not (part_ok and (grasp_ok or trial.kind == "clutter")) and heatmap is not None:
+            _failure_image(out / "failures" / f"{trial.id}.png", scene, heatmap, sel)
+    with open(out / "trials.csv", "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=list(asdict(results[0]).keys()))
+        writer.writeheader()
+        writer.writerows(asdict(r) for r in results)
+    summary = summarise(name, results)
+    (out / "report.md").write_text(report_markdown(summary))
+    return summary
+
+
+def _failure_image(path: Path, scene: SceneOnDisk, heatmap: np.ndarray, sel) -> None:
+    from ovalgrasp.codecs import encode_png
+
+    from .visualize import draw_gripper, heatmap_overlay
+    path.parent.mkdir(parents=True, exist_ok=True)
+    img = heatmap_overlay(scene.rgb, heatmap)
+    if sel:
+        img = draw_gripper(img, np.array(sel["T_cam_grasp"]), sel["width_m"], scene.intrinsics)
+    path.write_bytes(encode_png(np.concatenate([scene.rgb, img], axis=1)))
+
+
+def summarise(name: str, results: list[TrialResult]) -> dict:
+    summary = {"suite": name, "trials": len(results)}
+    for kind in ("single", "clutter", "visual"):
+        rs = [r for r in results if r.kind == kind]
+        if not rs:
+            continue
+        summary[f"{kind}_trials"] = len(rs)
+        summary[f"{kind}_part_selection"] = round(100 * np.mean([r.part_selection for r in rs]), 1)
+        if kind != "clutter":
+            summary[f"{kind}_grasp_success"] = round(100 * np.mean([r.grasp_success for r in rs]), 1)
+        summary[f"{kind}_time_p50_s"] = round(float(np.median([r.t_total for r in rs])), 3)
+    return summary
+
+
+def report_markdown(s: dict) -> str:
+    lines = [f"# OVAL-Grasp simulated evaluation: suite `{s['suite']}` ({s['trials']} trials)", "",
+             "## Table 1: 20 objects × 3 tasks", "",
+             "| Method | Segment source | Part selection | Grasp success | Time |", "|---|---|---|---|---|",
+             "| GraspGPT (paper) | ground truth | 60.0% | 56.7% | 128.67 s |",
+             "| ShapeGrasp (paper) | ground truth | 73.3% | 66.7% | 22.21 s |",
+             "| OVAL-Grasp (paper, Fetch) | PartGLEE | 95.0% | 78.3% | 19.86 s |"]
+    if "single_trials" in s:
+        lines.append(f"| OVAL-Grasp (ours, sim) | embedded default | {s['single_part_selection']}% | "
+                     f"{s['single_grasp_success']}% | {s['single_time_p50_s']} s (p50) |")
+    lines += ["", "## Table 2: 15 cluttered scenes", "", "| Method | Segment source | Part selection |", "|---|---|---|",
+              "| GraspGPT (paper) | ground truth | 26.7% |", "| ShapeGrasp (paper) | ground truth | 46.7% |",
+              "| OVAL-Grasp (paper) | PartGLEE | 80.0% |"]
+    if "clutter_trials" in s:
+        lines.append(f"| OVAL-Grasp (ours, sim) | embedded default | {s['clutter_part_selection']}% |")
+    if "visual_trials" in s:
+        lines += ["", "## Visual-semantic trials (barcode, label)", "",
+                  f"Part selection {s['visual_part_selection']}%, grasp success {s['visual_grasp_success']}% "
+                  f"over {s['visual_trials']} trials."]
+    return "\n".join(lines) + "\n"
+
+
+def run_eval_cli(suite: str, out: str, url: str | None, kinds: list[str], no_execute: bool) -> dict:
+    runner = HttpRunner(url) if url else InProcessRunner()
+    start = time.time()
+    summary = evaluate(Path(suite), runner, Path(out), tuple(kinds), execute=not no_execute)
+    summary["wall_s"] = round(time.time() - start, 1)
+    return summary

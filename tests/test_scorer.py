@@ -1,0 +1,82 @@
+"""The vectorised scorer against a straightforward per-grasp reference (ARCHITECTURE §3)."""
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from scipy.spatial.transform import Rotation
+
+from ovalgrasp.camera import Intrinsics
+from scorer.core import CLOSING_BOX_HALF, Z_SEGMENT, HeatmapConfig, build_heatmap, score_grasps
+
+INTR = Intrinsics(100.0, 100.0, 32.0, 24.0, 64, 48)
+
+
+def reference_score(heatmap, intr, pose, contact, points):
+    """One grasp at a time, written from the paper's definition."""
+    def lookup(p):
+        if p is None or p[2] <= 0:
+            return float(heatmap.min())
+        u = int(np.rint(intr.fx * p[0] / p[2] + intr.cx))
+        v = int(np.rint(intr.fy * p[1] / p[2] + intr.cy))
+        if 0 <= u < intr.width and 0 <= v < intr.height:
+            return float(heatmap[v, u])
+        return float(heatmap.min())
+    s_c = lookup(contact)
+    R, o = pose[:3, :3], pose[:3, 3]
+    best_box, best_any = None, None
+    for p in points:
+        local = R.T @ (p - o)
+        zc = min(max(local[2], Z_SEGMENT[0]), Z_SEGMENT[1])
+        d2 = local[0] ** 2 + local[1] ** 2 + (local[2] - zc) ** 2
+        if best_any is None or d2 < best_any[0]:
+            best_any = (d2, p)
+        inside = (abs(local[0]) <= CLOSING_BOX_HALF[0] and abs(local[1]) <= CLOSING_BOX_HALF[1]
+                  and Z_SEGMENT[0] <= local[2] <= Z_SEGMENT[1])
+        if inside and (best_box is None or d2 < best_box[0]):
+            best_box = (d2, p)
+    chosen = best_box or best_any
+    s_z = lookup(chosen[1] if chosen else None)
+    return s_c + s_z, best_box is None
+
+
+@settings(max_examples=40, deadline=None)
+@given(seed=st.integers(0, 10_000), n_grasps=st.integers(1, 12), n_points=st.integers(1, 60))
+def test_vectorised_matches_reference(seed, n_grasps, n_points):
+    rng = np.random.default_rng(seed)
+    heatmap = rng.uniform(0, 255, (INTR.height, INTR.width)).astype(np.float32)
+    points = rng.uniform([-0.15, -0.1, 0.4], [0.15, 0.1, 0.7], (n_points, 3))
+    poses = np.tile(np.eye(4), (n_grasps, 1, 1))
+    poses[:, :3, :3] = Rotation.random(n_grasps, random_state=seed).as_matrix()
+    poses[:, :3, 3] = rng.uniform([-0.2, -0.15, 0.2], [0.2, 0.15, 0.8], (n_grasps, 3))
+    contacts = rng.uniform([-0.3, -0.2, -0.1], [0.3, 0.2, 0.8], (n_grasps, 3))  # some behind the camera
+    scored = score_grasps(heatmap, INTR, poses, contacts, points, chunk=5)
+    for i in range(n_grasps):
+        total, fallback = reference_score(heatmap, INTR, poses[i], contacts[i], points)
+        assert abs(scored.total[i] - total) < 1e-3
+        assert scored.z_fallback[i] == fallback
+    assert np.all(np.diff(scored.total[scored.order]) <= 1e-6)
+
+
+def test_heatmap_follows_the_paper():
+    shape = (48, 64)
+    obj = np.zeros(shape, bool)
+    obj[10:40, 10:50] = True
+    handle = np.zeros(shape, bool)
+    handle[10:40, 40:50] = True
+    spout = np.zeros(shape, bool)
+    spout[10:40, 10:18] = True
+    H = build_heatmap(shape, obj, [(handle, 0.9)], [(spout, 0.8)], HeatmapConfig(blur_kernel=0))
+    assert H.min() == 0 and H.max() == 255
+    assert H[20, 45] == 255  # desirable part on the object is hottest
+    assert H[0, 0] == 0  # background: nothing added
+    assert H[0, 0] < H[20, 12] < H[20, 30] < H[20, 45]  # avoid (1 − 0.8) < body (1) < grasp (1 + 0.9)
+    blurred = build_heatmap(shape, obj, [(handle, 0.9)], [(spout, 0.8)])
+    assert 0 < blurred[20, 40] < 255  # the 3×3 blur softens the part edge
+
+
+def test_off_image_contacts_score_the_minimum():
+    heatmap = np.full((INTR.height, INTR.width), 100, np.float32)
+    heatmap[0, 0] = 7
+    poses = np.tile(np.eye(4), (2, 1, 1))
+    contacts = np.array([[0, 0, -1.0], [10.0, 0, 0.5]])
+    s = score_grasps(heatmap, INTR, poses, contacts, np.zeros((0, 3)))
+    assert np.all(s.contact == 7) and np.all(s.z_axis == 7) and np.all(s.z_fallback)
