@@ -1,0 +1,46 @@
+"""Scoring throughput: the vectorised scorer vs the per-grasp reference loop (tests/test_scorer.py).
+
+Run: .venv/bin/python bench/bench_scoring.py
+"""
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+from test_scorer import reference_score  # noqa: E402
+
+from ovalgrasp.camera import Intrinsics  # noqa: E402
+from scorer.core import score_grasps  # noqa: E402
+
+
+def main(n_grasps=2000, n_points=4000, repeats=5):
+    intr = Intrinsics(554.25, 554.25, 320.5, 240.5, 640, 480)
+    rng = np.random.default_rng(0)
+    heatmap = rng.uniform(0, 255, (480, 640)).astype(np.float32)
+    points = rng.uniform([-0.1, -0.1, 0.8], [0.1, 0.1, 1.0], (n_points, 3))
+    poses = np.tile(np.eye(4), (n_grasps, 1, 1))
+    poses[:, :3, :3] = Rotation.random(n_grasps, random_state=0).as_matrix()
+    poses[:, :3, 3] = rng.uniform([-0.1, -0.1, 0.7], [0.1, 0.1, 0.9], (n_grasps, 3))
+    contacts = poses[:, :3, 3] + 0.1 * poses[:, :3, 2]
+    times = []
+    for _ in range(repeats):
+        t = time.perf_counter()
+        score_grasps(heatmap, intr, poses, contacts, points)
+        times.append(time.perf_counter() - t)
+    vec = float(np.median(times))
+    k = 40  # the reference is slow: time a sample of grasps
+    t = time.perf_counter()
+    for i in range(k):
+        reference_score(heatmap, intr, poses[i], contacts[i], points)
+    ref = (time.perf_counter() - t) / k
+    print(f"grasps={n_grasps} object_points={n_points}")
+    print(f"vectorised: {n_grasps / vec:,.0f} grasps/s ({1e3 * vec / n_grasps:.3f} ms/grasp, median of {repeats})")
+    print(f"reference loop: {1 / ref:,.0f} grasps/s ({1e3 * ref:.2f} ms/grasp)")
+    print(f"speed-up: {ref * n_grasps / vec:.0f}x")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Everything a fresh machine needs: Debian libraries, a virtual environment, the pinned packages.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+DEBS="libegl1 libgl1-mesa-dri libusb-1.0-0"
+missing=$(for p in $DEBS; do dpkg -s "$p" >/dev/null 2>&1 || echo "$p"; done)
+if [ -n "$missing" ]; then
+  SUDO=$([ "$(id -u)" = 0 ] || echo sudo)
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq $missing
+fi
+PYTHON=${PYTHON:-python3}
+[ -x .venv/bin/python ] || "$PYTHON" -m venv .venv
+if ! .venv/bin/python -c "import ovalgrasp, mujoco, open3d, torch, zxingcpp" 2>/dev/null \
+   || [ requirements.txt -nt .venv/.installed ]; then
+  .venv/bin/pip install -q --disable-pip-version-check -r requirements.txt
+  .venv/bin/pip install -q --disable-pip-version-check --no-deps -e .
+  touch .venv/.installed
+fi
