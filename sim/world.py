@@ -114,12 +114,12 @@ def _gripper_xml() -> str:
       <geom name="g_wrist" type="cylinder" size="0.03 0.04" pos="0 0 {PALM_FACE_Z - 0.032 - 0.04}" mass="0.3" {g} rgba=".3 .3 .3 1"/>
       <body name="finger_pos" gravcomp="1">
         <joint name="finger_pos" type="slide" axis="1 0 0" range="-0.005 0.05" damping="2"/>
-        <geom name="g_finger_pos" type="box" size="{t / 2} 0.012 {pad_half}" pos="{t / 2} 0 {pad_z}" mass="0.05"
+        <geom name="g_finger_pos" type="box" size="{t / 2} 0.012 {pad_half}" pos="{t / 2} 0 {pad_z}" mass="0.15"
               friction="1.2 0.02 0.002" condim="4" {g} rgba=".5 .5 .5 1"/>
       </body>
       <body name="finger_neg" gravcomp="1">
         <joint name="finger_neg" type="slide" axis="-1 0 0" range="-0.005 0.05" damping="2"/>
-        <geom name="g_finger_neg" type="box" size="{t / 2} 0.012 {pad_half}" pos="{-t / 2} 0 {pad_z}" mass="0.05"
+        <geom name="g_finger_neg" type="box" size="{t / 2} 0.012 {pad_half}" pos="{-t / 2} 0 {pad_z}" mass="0.15"
               friction="1.2 0.02 0.002" condim="4" {g} rgba=".5 .5 .5 1"/>
       </body>
     </body>"""
@@ -161,6 +161,7 @@ def scene_xml(scene: SceneSpec) -> tuple[str, dict[str, bytes], list[ObjectSpec]
     xml = f"""<mujoco model="{scene.scene_id}">
   <compiler angle="radian"/>
   <option timestep="0.002" integrator="Euler" cone="elliptic" impratio="10"/>
+  <default><geom solref="0.004 1" solimp="0.95 0.99 0.001"/></default>
   <visual><map znear="0.05" zfar="6"/><quality shadowsize="2048"/><global offwidth="{WIDTH}" offheight="{HEIGHT}"/>
     <headlight ambient="0.35 0.35 0.35" diffuse="0.4 0.4 0.4"/></visual>
   <asset>{''.join(asset_xml)}

@@ -1,8 +1,11 @@
-"""Analytic grasp sampler for single-view clouds: sample gripper frames at surface points, keep those whose
-closing region holds object points, whose fingers and palm are free and whose fingertips clear the table.
+"""Analytic grasp sampler for single-view clouds.
 
-Works on the partial cloud a head camera sees (no back surfaces needed), in the gravity frame from
-`ovalgrasp.geometry`. Output in the camera frame, Contact-GraspNet convention (ARCHITECTURE §2).
+A head camera sees only the front of each object. The space right behind every seen surface point
+is unknown, so the sampler treats it as occupied (extruding each point along its viewing ray, down
+to the table, up to `occlusion_depth`). Then it samples gripper frames at surface points and keeps
+those whose closing region holds (seen or occluded) object points, whose fingers and palm are free
+along the whole approach, and whose fingertips clear the table. It works in the gravity frame from
+`ovalgrasp.geometry`; output is in the camera frame, Contact-GraspNet convention (ARCHITECTURE §2).
 """
 from __future__ import annotations
 
@@ -20,14 +23,17 @@ TIP_Z = 0.112  # fingertips
 CONTACT_Z = 0.1034
 FINGER_HALF_Y = 0.012
 FINGER_THICKNESS = 0.012
+PALM_HALF = (0.065, 0.03)  # palm half extent along x (closing) and y
+APPROACH_TRAVEL = 0.10  # the executor starts this far back along the approach
 
 
 @dataclass(frozen=True)
 class AntipodalConfig:
-    max_width: float = 0.10  # Fetch gripper opening
-    width_margin: float = 0.01  # opened this much wider than the object
-    samples: int = 150  # surface points tried
-    table_clearance: float = 0.008  # fingertips stay this far above the table
+    max_width: float = 0.10  # Fetch gripper opening; the fingers open fully on the approach
+    width_margin: float = 0.02  # clearance the open fingers keep around what they hold (both sides)
+    samples: int = 80  # surface points tried
+    occlusion_depth: float = 0.15  # cap on the unknown space assumed occupied behind an object
+    table_clearance: float = 0.004  # fingertips stay this far above the table
     max_grasps: int = 300
     seed: int = 0
 
@@ -38,21 +44,31 @@ def _voxel_downsample(points: np.ndarray, voxel: float) -> np.ndarray:
     return points[np.sort(first)]
 
 
-def _approach_directions() -> np.ndarray:
-    """Approach axes in the world frame (z up): straight down, tilted down, and horizontal."""
-    dirs = [np.array([0.0, 0.0, -1.0])]
-    for tilt in (np.radians(35), np.radians(70), np.radians(90)):
-        for az in np.radians(np.arange(0, 360, 45)):
-            dirs.append(np.array([np.sin(tilt) * np.cos(az), np.sin(tilt) * np.sin(az), -np.cos(tilt)]))
-    return np.array(dirs)
+def _frame_set(view_h: np.ndarray) -> dict[str, np.ndarray]:
+    """Candidate (x, y, z) gripper axes in the world frame, the approach coming from the robot's side.
 
-
-def _closing_axes(z: np.ndarray, count: int = 6) -> np.ndarray:
-    ref = np.array([1.0, 0.0, 0.0]) if abs(z[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
-    a = np.cross(z, ref)
-    a /= np.linalg.norm(a)
-    b = np.cross(z, a)
-    return np.array([np.cos(t) * a + np.sin(t) * b for t in np.linspace(0, np.pi, count, endpoint=False)])
+    view_h: horizontal unit vector from the camera towards the scene.
+    """
+    side = np.array([-view_h[1], view_h[0], 0.0])
+    approaches = [np.array([0.0, 0.0, -1.0])]
+    for tilt in np.radians([35, 65, 90]):
+        for az in np.radians([-60, -30, 0, 30, 60]):
+            horizontal = np.cos(az) * view_h + np.sin(az) * side
+            approaches.append(np.sin(tilt) * horizontal - np.cos(tilt) * np.array([0, 0, 1.0]))
+    xs, zs, depths = [], [], []
+    for z in approaches:
+        z = z / np.linalg.norm(z)
+        ref = side if abs(z @ side) < 0.9 else view_h
+        a = np.cross(z, ref)
+        a /= np.linalg.norm(a)
+        b = np.cross(z, a)
+        for t in np.linspace(0, np.pi, 6, endpoint=False):
+            for depth_in in (0.008, 0.02, 0.035):
+                xs.append(np.cos(t) * a + np.sin(t) * b)
+                zs.append(z)
+                depths.append(depth_in)
+    x, z = np.array(xs), np.array(zs)
+    return {"x": x, "y": np.cross(z, x), "z": z, "depth_in": np.array(depths)}
 
 
 class AntipodalSampler:
@@ -60,95 +76,151 @@ class AntipodalSampler:
 
     def __init__(self, config: AntipodalConfig = AntipodalConfig()):
         self.config = config
-        xs, zs, depths = [], [], []
-        for z in _approach_directions():
-            for x in _closing_axes(z):
-                for depth_in in (0.02, 0.035):
-                    xs.append(x)
-                    zs.append(z)
-                    depths.append(depth_in)
-        x, z = np.array(xs), np.array(zs)
-        self._frames = {"x": x, "y": np.cross(z, x), "z": z, "depth_in": np.array(depths)}
 
     def propose(self, depth: np.ndarray, intr: Intrinsics, T_world_cam: np.ndarray | None = None,
                 object_mask: np.ndarray | None = None) -> GraspSet:
+        """depth (H,W) metres → grasps (camera frame). `object_mask` restricts where grasps may be centred."""
         cfg = self.config
         top = lift_tabletop(depth, intr, T_world_cam, stride=2)
         labels = cluster_objects(top.points_world, top.height)
         on_object = labels >= 0
         if object_mask is not None:
             on_object &= object_mask[top.pixels[:, 1], top.pixels[:, 0]]
-        obj_idx = np.nonzero(on_object)[0]
-        if len(obj_idx) == 0:
+        if not on_object.any():
             return GraspSet.empty()
-        world = top.points_world
-        # Collisions count against everything above the table, not just the target.
-        obstacles = _voxel_downsample(world[top.height > 0.004], 0.005)
-        tree = cKDTree(obstacles)
+        camera = top.T_world_cam[:3, 3]  # camera centre in the world frame
+        seen = top.points_world[labels >= 0]
+        view = seen.mean(axis=0) - camera
+        view_h = np.array([view[0], view[1], 0.0]) / max(np.hypot(view[0], view[1]), 1e-9)
+        seen_pts, hidden_pts = self._with_occluded(top.points_world, labels, camera, view_h, top.table_z)
+        # Seen surfaces keep thin parts (handles); the hidden volume only needs to be coarse.
+        seen_pts = _voxel_downsample(seen_pts, 0.006)
+        solid = np.concatenate([seen_pts, _voxel_downsample(hidden_pts, 0.012)])
+        coarse = _voxel_downsample(solid, 0.012)
+        tree, seen_tree, coarse_tree = cKDTree(solid), cKDTree(seen_pts), cKDTree(coarse)
+        frames = _frame_set(view_h)
         rng = np.random.default_rng(cfg.seed)
-        centres_idx = rng.choice(obj_idx, min(cfg.samples, len(obj_idx)), replace=False)
-        frames = self._frames
+        candidates = top.points_world[on_object]
+        centres = candidates[rng.choice(len(candidates), min(cfg.samples, len(candidates)), replace=False)]
+        cluster_centre = {int(c): top.points_world[labels == c].mean(axis=0) for c in np.unique(labels[labels >= 0])}
         found_T, found_w, found_s = [], [], []
-        for ci in centres_idx:
-            p = world[ci]
-            near = obstacles[tree.query_ball_point(p, 0.16)]
-            if len(near) < 5:
+        for p in centres:
+            # Cheap pass on seen points near p: only frames whose closing region holds seen material go on.
+            held = self._held_count(seen_pts[seen_tree.query_ball_point(p, 0.07)], p, frames)
+            keep = held >= 4
+            if not keep.any():
                 continue
-            if len(near) > 800:
-                near = near[rng.choice(len(near), 800, replace=False)]
-            ok, width, fill, centre = self._check(near, p, frames, top.table_z)
+            sub = {k: v[keep] for k, v in frames.items()}
+            fine = solid[tree.query_ball_point(p, 0.085)]  # every point: a dropped one is a missed collision
+            reach = coarse[coarse_tree.query_ball_point(p, 0.26)]
+            ok, width, fill, centre = self._check(fine, reach, p, sub, top.table_z)
             if not ok.any():
                 continue
-            X, Z, depth_in = frames["x"][ok], frames["z"][ok], frames["depth_in"][ok]
+            X, Z, depth_in = sub["x"][ok], sub["z"][ok], sub["depth_in"][ok]
             origins = p - (TIP_Z - depth_in)[:, None] * Z + centre[ok][:, None] * X  # fingers centred on the hold
             T = np.tile(np.eye(4), (int(ok.sum()), 1, 1))
             T[:, :3, 0], T[:, :3, 1], T[:, :3, 2], T[:, :3, 3] = X, np.cross(Z, X), Z, origins
+            grip_point = origins + CONTACT_Z * Z
+            nearest = min(cluster_centre.values(), key=lambda c: np.linalg.norm(c[:2] - p[:2]))
+            centred = np.clip(1.0 - np.linalg.norm(grip_point[:, :2] - nearest[:2], axis=1) / 0.15, 0.2, 1.0)
+            top_down = 0.6 + 0.4 * np.maximum(0.0, -Z[:, 2])
             found_T.append(T)
             found_w.append(width[ok])
-            found_s.append(fill[ok] * (0.6 + 0.4 * np.maximum(0.0, -Z[:, 2])))  # favour top-down approaches
+            found_s.append(fill[ok] * top_down * centred)
         if not found_T:
             return GraspSet.empty()
         all_s = np.concatenate(found_s)
         order = np.argsort(-all_s, kind="stable")[: cfg.max_grasps]
         T_world = np.concatenate(found_T)[order]
         widths = np.concatenate(found_w)[order]
-        scores = all_s[order]
-        scores = scores / max(scores.max(), 1e-9)
-        T_cam_world = np.linalg.inv(top.T_world_cam)
-        poses = T_cam_world @ T_world
-        contacts = (poses[:, :3, 3] - (widths / 2)[:, None] * poses[:, :3, 0] + CONTACT_Z * poses[:, :3, 2])
+        scores = all_s[order] / max(float(all_s.max()), 1e-9)
+        poses = np.linalg.inv(top.T_world_cam) @ T_world
+        contacts = poses[:, :3, 3] - (widths / 2)[:, None] * poses[:, :3, 0] + CONTACT_Z * poses[:, :3, 2]
         return GraspSet(poses, contacts, widths, scores)
 
-    def _check(self, pts: np.ndarray, p: np.ndarray, frames: dict, table_z: float):
-        """Vectorised over F candidate frames at surface point p: (ok, width, fill, centre offset along x)."""
+    def _with_occluded(self, world: np.ndarray, labels: np.ndarray, camera: np.ndarray, view_h: np.ndarray,
+                       table_z: float) -> np.ndarray:
+        """Seen object points plus samples of the space each hides along its viewing ray, above the table.
+
+        An object is assumed about as deep as it is wide across the view (capped), so the hidden
+        space behind each cluster extends that far.
+        """
+        side = np.array([-view_h[1], view_h[0], 0.0])
+        seen_all, hidden_all = [], []
+        for c in np.unique(labels[labels >= 0]):
+            seen = world[labels == c]
+            lo, hi = np.percentile(seen @ side, [2, 98])
+            depth = float(np.clip(hi - lo, 0.02, self.config.occlusion_depth))
+            seen = _voxel_downsample(seen, 0.006)
+            rays = seen - camera
+            rays /= np.linalg.norm(rays, axis=1, keepdims=True)
+            steps = np.arange(0.01, depth + 1e-9, 0.01)
+            hidden = (seen[None, :, :] + steps[:, None, None] * rays[None, :, :]).reshape(-1, 3)
+            seen_all.append(seen)
+            hidden_all.append(hidden[hidden[:, 2] > table_z + 0.004])
+        return np.concatenate(seen_all), np.concatenate(hidden_all)
+
+    @staticmethod
+    def _local(pts: np.ndarray, origin: np.ndarray, frames: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Point coordinates in every frame, each (F,K), from one matrix product."""
+        axes = np.concatenate([frames["x"], frames["y"], frames["z"]])  # (3F,3)
+        proj = (pts @ axes.T).T  # (3F,K)
+        offset = np.einsum("fc,fc->f", np.tile(origin, (3, 1)), axes)[:, None]
+        f = len(frames["x"])
+        local = proj - offset
+        return local[:f], local[f:2 * f], local[2 * f:]
+
+    def _held_count(self, pts: np.ndarray, p: np.ndarray, frames: dict) -> np.ndarray:
+        """(F,) number of points inside each frame's closing region (fully open fingers)."""
+        if len(pts) == 0:
+            return np.zeros(len(frames["x"]), int)
+        origin = p - (TIP_Z - frames["depth_in"])[:, None] * frames["z"]
+        lx, ly, lz = self._local(pts, origin, frames)
+        return ((np.abs(ly) <= FINGER_HALF_Y) & (lz >= PALM_Z) & (lz <= TIP_Z) & (np.abs(lx) <= 0.05)).sum(axis=1)
+
+    def _check(self, fine: np.ndarray, coarse: np.ndarray, p: np.ndarray, frames: dict, table_z: float):
+        """Vectorised over F candidate frames at surface point p: (ok, width, fill, centre offset along x).
+
+        fine: points near p (seen surfaces at 6 mm) for what the fingers hold and touch at the grasp;
+        coarse: points in reach of the whole gripper for the sweep of palm and fingers along the approach.
+        """
         cfg = self.config
         X, Y, Z, depth_in = frames["x"], frames["y"], frames["z"], frames["depth_in"]
         origin = p - (TIP_Z - depth_in)[:, None] * Z  # (F,3): fingertips reach depth_in past p
-        local = pts[None, :, :] - origin[:, None, :]  # (F,K,3)
-        lx = np.einsum("fkc,fc->fk", local, X)
-        ly = np.einsum("fkc,fc->fk", local, Y)
-        lz = np.einsum("fkc,fc->fk", local, Z)
+        lx, ly, lz = self._local(fine, origin, frames)
         half = cfg.max_width / 2
         in_slab = (np.abs(ly) <= FINGER_HALF_Y) & (lz >= PALM_Z) & (lz <= TIP_Z)
         between = in_slab & (np.abs(lx) <= half)
         count = between.sum(axis=1)
         x_lo = np.where(between, lx, np.inf).min(axis=1)
         x_hi = np.where(between, lx, -np.inf).max(axis=1)
-        width = np.minimum(x_hi - x_lo + cfg.width_margin, 1.0)
-        centre = np.where(count > 0, (x_lo + x_hi) / 2, 0.0)
-        ok = (count >= 4) & (width <= cfg.max_width)
-        # The grasp plane must cut through the object, not graze its silhouette: it continues on both sides.
-        across = (lz >= PALM_Z) & (lz <= TIP_Z) & (lx >= x_lo[:, None]) & (lx <= x_hi[:, None])
-        for side in (-1.0, 1.0):
-            ok &= (across & (side * ly > FINGER_HALF_Y) & (side * ly < 2.5 * FINGER_HALF_Y)).any(axis=1)
+        has = count > 0
+        x_lo, x_hi = np.where(has, x_lo, 0.0), np.where(has, x_hi, 0.0)
+        width = x_hi - x_lo + cfg.width_margin
+        centre = (x_lo + x_hi) / 2
+        ok = (count >= 6) & (width <= cfg.max_width) & (x_hi - x_lo >= 0.008)
         rel = lx - centre[:, None]
-        # The fingers open fully (as the executor does): their pads must be free of obstacles.
-        fingers = in_slab & (np.abs(rel) >= half) & (np.abs(rel) <= half + FINGER_THICKNESS)
-        palm = (np.abs(ly) <= 0.03) & (lz < PALM_Z) & (lz > PALM_Z - 0.04) & (np.abs(rel) <= 0.065)
-        ok &= ~fingers.any(axis=1) & ~palm.any(axis=1)
-        for side in (-1.0, 1.0):  # both fingertips clear the table
-            tip = origin + (centre + side * half)[:, None] * X + TIP_Z * Z
-            ok &= tip[:, 2] >= table_z + cfg.table_clearance
+        fingers = in_slab & (np.abs(rel) >= half - 0.005) & (np.abs(rel) <= half + FINGER_THICKNESS)
+        ok &= ~fingers.any(axis=1)
+        # The grasp plane cuts through the object instead of grazing it: the object continues on both sides.
+        across = (lz >= PALM_Z) & (lz <= TIP_Z) & (lx >= x_lo[:, None]) & (lx <= x_hi[:, None])
+        for sign in (-1.0, 1.0):
+            ok &= (across & (sign * ly > FINGER_HALF_Y) & (sign * ly < 2.5 * FINGER_HALF_Y)).any(axis=1)
+            tip = origin + (centre + sign * half)[:, None] * X + TIP_Z * Z
+            corner_drop = FINGER_HALF_Y * np.abs(Y[:, 2]) + FINGER_THICKNESS * np.abs(X[:, 2])  # lowest pad corner
+            ok &= tip[:, 2] - corner_drop >= table_z + cfg.table_clearance
+        if ok.any() and len(coarse):
+            idx = np.nonzero(ok)[0]
+            sub = {k: v[idx] for k, v in frames.items()}
+            cx, cy, cz = self._local(coarse, origin[idx], sub)
+            crel = cx - centre[idx, None]
+            # Palm and fingers must be free over the whole approach, not only at the grasp.
+            finger_sweep = ((cz >= PALM_Z - APPROACH_TRAVEL) & (cz < PALM_Z) & (np.abs(cy) <= FINGER_HALF_Y)
+                            & (np.abs(crel) >= half) & (np.abs(crel) <= half + FINGER_THICKNESS))
+            palm = ((cz < PALM_Z) & (cz > PALM_Z - 0.04 - APPROACH_TRAVEL) & (np.abs(cy) <= PALM_HALF[1])
+                    & (np.abs(crel) <= PALM_HALF[0]))
+            ok[idx] &= ~finger_sweep.any(axis=1) & ~palm.any(axis=1)
         mean_z = np.where(between, lz, 0).sum(axis=1) / np.maximum(count, 1)
-        fill = np.minimum(1.0, count / 40.0) * np.clip(1.0 - np.abs(mean_z - CONTACT_Z) / 0.05, 0.01, 1.0)
+        # More held material along the pads grips better; contact near the fingertips only is fragile.
+        fill = np.minimum(1.0, count / 120.0) * np.clip(1.0 - np.abs(mean_z - 0.092) / 0.05, 0.05, 1.0)
         return ok, width, fill, centre
