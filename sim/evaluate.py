@@ -59,7 +59,8 @@ def contact_part(scene: SceneOnDisk, instance: int, contact: np.ndarray) -> str:
     return best
 
 
-def desirable_coverage(scene: SceneOnDisk, trial: Trial, result_parts: list[dict], masks: dict) -> float:
+def desirable_coverage(scene: SceneOnDisk, trial: Trial, masks: dict) -> float:
+    """Fraction of the visible ground-truth desirable pixels that the predicted desirable masks cover."""
     gt = np.zeros(scene.labels.shape, bool)
     for p in trial.desirable:
         gt |= scene.part_mask(trial.target, p)
@@ -72,13 +73,20 @@ def desirable_coverage(scene: SceneOnDisk, trial: Trial, result_parts: list[dict
 
 
 class InProcessRunner:
-    def __init__(self, stages=None):
+    """The pipeline in this process; `ground_truth` swaps in the sim-only ground-truth segmenter."""
+
+    def __init__(self, ground_truth=None):
         from orchestrator.stages import LocalStages
-        self.stages = stages or LocalStages()
+        self.stages = LocalStages()
+        self.ground_truth = ground_truth  # GroundTruthNoise, or None for the configured segmenter
 
     def run(self, scene: SceneOnDisk, task: str):
         from orchestrator.pipeline import run_pipeline
         from ovalgrasp.types import Frame
+        if self.ground_truth is not None:
+            from .ground_truth import GroundTruthSegmenter
+            self.stages.segmenter = GroundTruthSegmenter(scene, self.ground_truth)
+            self.stages.backends["segment"] = self.stages.segmenter.name
         frame = Frame(scene.rgb, scene.depth, scene.intrinsics, scene.T_world_cam)
         r = asyncio.run(run_pipeline(self.stages, frame, task))
         body = r.as_json(top_k=1)
@@ -92,17 +100,20 @@ class HttpRunner:
         self.client = OvalGraspClient(url)
 
     def run(self, scene: SceneOnDisk, task: str):
-        from ovalgrasp.codecs import decode_png_gray
+        import base64
+
+        from ovalgrasp.codecs import decode_mask, decode_png_gray
         folder = scene.folder
         body = self.client.grasp((folder / "rgb.png").read_bytes(), (folder / "depth.png").read_bytes(),
-                                 scene.intrinsics.as_dict(), task, scene.T_world_cam, {"top_k": 1})
+                                 scene.intrinsics.as_dict(), task, scene.T_world_cam, {"top_k": 1, "return_masks": True})
         heatmap = decode_png_gray(self.client.artifact(body["request_id"], "heatmap.png")).astype(np.float32)
-        # Part masks are not in the JSON response: the heatmap's desirable region stands in for coverage.
-        return body, {"heatmap>object": heatmap > 0.75 * max(float(heatmap.max()), 1.0)}, heatmap
+        masks = {p["name"]: decode_mask(base64.b64decode(p["mask_png_b64"]), scene.labels.shape)
+                 for p in body["parts"] if p["role"] == "desirable" and p["found"]}
+        return body, masks, heatmap
 
 
 def evaluate(suite_dir: Path, runner, out: Path, kinds=("single", "clutter", "visual"), execute: bool = True,
-             progress=True) -> dict:
+             progress=True, segmenter_label: str = "embedded default") -> dict:
     from tqdm import tqdm
     name, trials = load_trials(suite_dir)
     trials = [t for t in trials if t.kind in kinds]
@@ -117,9 +128,10 @@ def evaluate(suite_dir: Path, runner, out: Path, kinds=("single", "clutter", "vi
             body, masks, heatmap, failure = None, {}, None, f"request failed: {exc}"
         d = (body or {}).get("decomposition", {})
         sel = (body or {}).get("selected_grasp")
-        cov = desirable_coverage(scene, trial, [], masks) if body else 0.0
+        cov = desirable_coverage(scene, trial, masks) if body else 0.0
         cpart = contact_part(scene, trial.target, np.array(sel["contact_m"])) if sel else ""
-        part_ok = bool(sel) and cov >= COVERAGE and cpart in trial.desirable and cpart not in trial.undesirable
+        part_ok = (bool(sel) and d.get("object") == trial.object and cov >= COVERAGE and cpart in trial.desirable
+                   and cpart not in trial.undesirable)
         lifted, touched, grasp_ok = False, [], False
         if sel and execute and trial.kind != "clutter":
             world = scene.world()
@@ -142,6 +154,7 @@ def evaluate(suite_dir: Path, runner, out: Path, kinds=("single", "clutter", "vi
         writer.writeheader()
         writer.writerows(asdict(r) for r in results)
     summary = summarise(name, results)
+    summary["segmenter"] = segmenter_label
     (out / "report.md").write_text(report_markdown(summary))
     return summary
 
@@ -149,7 +162,7 @@ def evaluate(suite_dir: Path, runner, out: Path, kinds=("single", "clutter", "vi
 def _failure_image(path: Path, scene: SceneOnDisk, heatmap: np.ndarray, sel) -> None:
     from ovalgrasp.codecs import encode_png
 
-    from .visualize import draw_gripper, heatmap_overlay
+    from ovalgrasp.visualize import draw_gripper, heatmap_overlay
     path.parent.mkdir(parents=True, exist_ok=True)
     img = heatmap_overlay(scene.rgb, heatmap)
     if sel:
@@ -179,13 +192,13 @@ def report_markdown(s: dict) -> str:
              "| ShapeGrasp (paper) | ground truth | 73.3% | 66.7% | 22.21 s |",
              "| OVAL-Grasp (paper, Fetch) | PartGLEE | 95.0% | 78.3% | 19.86 s |"]
     if "single_trials" in s:
-        lines.append(f"| OVAL-Grasp (ours, sim) | embedded default | {s['single_part_selection']}% | "
+        lines.append(f"| OVAL-Grasp (ours, sim) | {s['segmenter']} | {s['single_part_selection']}% | "
                      f"{s['single_grasp_success']}% | {s['single_time_p50_s']} s (p50) |")
     lines += ["", "## Table 2: 15 cluttered scenes", "", "| Method | Segment source | Part selection |", "|---|---|---|",
               "| GraspGPT (paper) | ground truth | 26.7% |", "| ShapeGrasp (paper) | ground truth | 46.7% |",
               "| OVAL-Grasp (paper) | PartGLEE | 80.0% |"]
     if "clutter_trials" in s:
-        lines.append(f"| OVAL-Grasp (ours, sim) | embedded default | {s['clutter_part_selection']}% |")
+        lines.append(f"| OVAL-Grasp (ours, sim) | {s['segmenter']} | {s['clutter_part_selection']}% |")
     if "visual_trials" in s:
         lines += ["", "## Visual-semantic trials (barcode, label)", "",
                   f"Part selection {s['visual_part_selection']}%, grasp success {s['visual_grasp_success']}% "
@@ -193,9 +206,15 @@ def report_markdown(s: dict) -> str:
     return "\n".join(lines) + "\n"
 
 
-def run_eval_cli(suite: str, out: str, url: str | None, kinds: list[str], no_execute: bool) -> dict:
-    runner = HttpRunner(url) if url else InProcessRunner()
+def run_eval_cli(suite: str, out: str, url: str | None, kinds: list[str], no_execute: bool,
+                 ground_truth: str | None = None) -> dict:
+    from .ground_truth import GroundTruthNoise
+    if url and ground_truth is not None:
+        raise ValueError("the ground-truth segmenter runs in-process only; drop --url")
+    runner = HttpRunner(url) if url else InProcessRunner(
+        GroundTruthNoise.parse(ground_truth) if ground_truth is not None else None)
     start = time.time()
-    summary = evaluate(Path(suite), runner, Path(out), tuple(kinds), execute=not no_execute)
+    label = "ground truth (sim)" if ground_truth is not None else (f"API at {url}" if url else "embedded default")
+    summary = evaluate(Path(suite), runner, Path(out), tuple(kinds), execute=not no_execute, segmenter_label=label)
     summary["wall_s"] = round(time.time() - start, 1)
     return summary

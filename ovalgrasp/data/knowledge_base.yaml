@@ -7,7 +7,10 @@
 #   core                       what no other rule claims (the main body)
 #   top: f                     the top f of the height          bottom: f   the bottom f
 #   band: [lo, hi]             a height band, fractions of the height
-#   protrusion: sel            points outside the core's radius; sel = largest | smallest | highest | lowest | all
+#   protrusion: sel            points outside the core's radius; sel = largest | smallest | highest | lowest |
+#                              tallest | farthest | all; optional tip: f keeps the outer f of it,
+#                              split: upper | lower keeps the half above / below its median height
+# Rules claim points in the order the parts are listed; core takes what is left.
 #   end: [by, f]               one end of the long axis, f of the length; by = taller | shorter | wider | narrower (cross-section)
 #   texture: barcode | label   visual parts found in the RGB image inside the object
 # tasks: intents matched by keywords; "use" is the default, "handover" the generic hand-over.
@@ -19,7 +22,7 @@ objects:
     synonyms: [mug, cup, coffee mug, teacup]
     shape: upright
     size_m: [0.08, 0.12]
-    parts: {body: {synonyms: [body, cup body, side], rule: core}, handle: {synonyms: [handle, grip], rule: {protrusion: largest}}}
+    parts: {handle: {synonyms: [handle, grip], rule: {protrusion: tallest}}, body: {synonyms: [body, cup body, side], rule: core}}
     tasks:
       use: {desirable: [handle], undesirable: [body], keywords: [drink, sip, coffee, tea, carry, fill]}
       hang: {desirable: [body], undesirable: [handle], keywords: [hang, hook, rack]}
@@ -29,10 +32,10 @@ objects:
     shape: upright
     size_m: [0.15, 0.25]
     parts:
-      body: {synonyms: [body], rule: core}
-      handle: {synonyms: [handle, grip], rule: {protrusion: largest}}
+      handle: {synonyms: [handle, grip], rule: {protrusion: tallest}}
+      spout: {synonyms: [spout, nozzle, snout], rule: {protrusion: largest}}
       lid: {synonyms: [lid, cover, top], rule: {top: 0.12}}
-      spout: {synonyms: [spout, nozzle, snout], rule: {protrusion: smallest}}
+      body: {synonyms: [body], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [spout, lid], keywords: [pour, tea, serve, boil]}
       move: {desirable: [handle], undesirable: [spout], keywords: [move, carry, put, place, stove]}
@@ -43,10 +46,10 @@ objects:
     shape: upright
     size_m: [0.15, 0.25]
     parts:
-      body: {synonyms: [body], rule: core}
-      handle: {synonyms: [handle, grip], rule: {protrusion: largest}}
+      handle: {synonyms: [handle, grip], rule: {protrusion: tallest}}
+      spout: {synonyms: [spout, lip], rule: {protrusion: largest}}
       lid: {synonyms: [lid, cover], rule: {top: 0.06}}
-      spout: {synonyms: [spout, lip], rule: {protrusion: smallest}}
+      body: {synonyms: [body], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [spout], keywords: [pour, water, serve, fill]}
       open: {desirable: [lid], undesirable: [spout], keywords: [lid, open]}
@@ -158,10 +161,10 @@ objects:
     shape: upright
     size_m: [0.2, 0.3]
     parts:
-      body: {synonyms: [body, side], rule: core}
       side handles: {synonyms: [side handles, handles, handle, grips], rule: {protrusion: all}}
-      lid: {synonyms: [lid, cover], rule: {top: 0.15}}
       lid knob: {synonyms: [lid knob, knob, lid handle], rule: {top: 0.08, inner: 0.3}}
+      lid: {synonyms: [lid, cover], rule: {top: 0.15}}
+      body: {synonyms: [body, side], rule: core}
     tasks:
       use: {desirable: [side handles], undesirable: [lid], keywords: [carry, move, pour, lift, stove, drain]}
       check: {desirable: [lid knob], undesirable: [body], keywords: [check, inside, look, open, peek, stir]}
@@ -188,9 +191,9 @@ objects:
     shape: upright
     size_m: [0.2, 0.3]
     parts:
+      nozzle: {synonyms: [nozzle, spout, tip, sprayer head], rule: {protrusion: largest, split: upper}}
+      trigger: {synonyms: [trigger, lever], rule: {protrusion: largest}}
       body: {synonyms: [body, bottle, reservoir], rule: core}
-      nozzle: {synonyms: [nozzle, spout, tip, sprayer head], rule: {protrusion: highest}}
-      trigger: {synonyms: [trigger, lever], rule: {protrusion: lowest}}
     tasks:
       use: {desirable: [body], undesirable: [nozzle], keywords: [spray, water, mist, plants, clean]}
       squeeze: {desirable: [trigger], undesirable: [nozzle], keywords: [squeeze, trigger, pull the trigger]}
@@ -201,10 +204,10 @@ objects:
     shape: upright
     size_m: [0.2, 0.3]
     parts:
-      grip: {synonyms: [grip, handle, pistol grip], rule: {band: [0.2, 0.66]}}
-      body: {synonyms: [body, housing, motor], rule: {top: 0.34}}
-      chuck: {synonyms: [chuck, bit, drill bit, tip], rule: {protrusion: smallest}}
+      chuck: {synonyms: [chuck, bit, drill bit, tip], rule: {protrusion: farthest, tip: 0.25}}
       battery: {synonyms: [battery, battery pack, base], rule: {bottom: 0.2}}
+      grip: {synonyms: [grip, handle, pistol grip], rule: {band: [0.2, 0.66]}}
+      body: {synonyms: [body, housing, motor], rule: core}
     tasks:
       use: {desirable: [grip], undesirable: [chuck], keywords: [drill, hole, screw, bore]}
       change: {desirable: [body], undesirable: [chuck], keywords: [change, bit, replace, swap]}
@@ -215,9 +218,9 @@ objects:
     size_m: [0.15, 0.3]
     parts:
       head: {synonyms: [head, face, ears], rule: {top: 0.3}}
-      body: {synonyms: [body, torso, belly], rule: core}
       arms: {synonyms: [arms, arm, paw, paws], rule: {protrusion: highest}}
       legs: {synonyms: [legs, leg, feet, foot], rule: {protrusion: lowest}}
+      body: {synonyms: [body, torso, belly], rule: core}
     tasks:
       use: {desirable: [body], undesirable: [head], keywords: [hug, cuddle, hold, carry, squeeze]}
       wave: {desirable: [arms], undesirable: [], keywords: [wave, arm, arms, paw]}

@@ -30,8 +30,10 @@ APPROACH_TRAVEL = 0.10  # the executor starts this far back along the approach
 @dataclass(frozen=True)
 class AntipodalConfig:
     max_width: float = 0.10  # Fetch gripper opening; the fingers open fully on the approach
-    width_margin: float = 0.02  # clearance the open fingers keep around what they hold (both sides)
-    samples: int = 80  # surface points tried
+    clearance: float = 0.01  # each open finger keeps this much free space beside what it holds
+    extra_opening: float = 0.005  # reported width = held extent + this (Contact-GraspNet's convention)
+    per_centre: int = 4  # best grasps kept per sampled surface point
+    samples: int = 100  # surface points tried, spread over every object
     occlusion_depth: float = 0.15  # cap on the unknown space assumed occupied behind an object
     table_clearance: float = 0.004  # fingertips stay this far above the table
     max_grasps: int = 300
@@ -42,6 +44,24 @@ def _voxel_downsample(points: np.ndarray, voxel: float) -> np.ndarray:
     keys = np.floor(points / voxel).astype(np.int64)
     _, first = np.unique(keys, axis=0, return_index=True)
     return points[np.sort(first)]
+
+
+def _spread_centres(world: np.ndarray, labels: np.ndarray, total: int) -> np.ndarray:
+    """Surface points to grasp at: every cluster gets a share (at least 12), spread by farthest-point sampling."""
+    ids = [int(c) for c in np.unique(labels) if c >= 0]
+    if not ids:
+        return np.zeros((0, 3))
+    out = []
+    for c in ids:
+        pts = _voxel_downsample(world[labels == c], 0.008)
+        k = min(len(pts), max(12, total // len(ids)))
+        chosen = [int(np.argmin(pts[:, 2]))]  # deterministic start: the lowest point
+        dist = np.linalg.norm(pts - pts[chosen[0]], axis=1)
+        for _ in range(k - 1):
+            chosen.append(int(np.argmax(dist)))
+            dist = np.minimum(dist, np.linalg.norm(pts - pts[chosen[-1]], axis=1))
+        out.append(pts[chosen])
+    return np.concatenate(out)
 
 
 def _frame_set(view_h: np.ndarray) -> dict[str, np.ndarray]:
@@ -100,8 +120,7 @@ class AntipodalSampler:
         tree, seen_tree, coarse_tree = cKDTree(solid), cKDTree(seen_pts), cKDTree(coarse)
         frames = _frame_set(view_h)
         rng = np.random.default_rng(cfg.seed)
-        candidates = top.points_world[on_object]
-        centres = candidates[rng.choice(len(candidates), min(cfg.samples, len(candidates)), replace=False)]
+        centres = _spread_centres(top.points_world, np.where(on_object, labels, -1), cfg.samples)
         cluster_centre = {int(c): top.points_world[labels == c].mean(axis=0) for c in np.unique(labels[labels >= 0])}
         found_T, found_w, found_s = [], [], []
         for p in centres:
@@ -124,9 +143,12 @@ class AntipodalSampler:
             nearest = min(cluster_centre.values(), key=lambda c: np.linalg.norm(c[:2] - p[:2]))
             centred = np.clip(1.0 - np.linalg.norm(grip_point[:, :2] - nearest[:2], axis=1) / 0.15, 0.2, 1.0)
             top_down = 0.6 + 0.4 * np.maximum(0.0, -Z[:, 2])
-            found_T.append(T)
-            found_w.append(width[ok])
-            found_s.append(fill[ok] * top_down * centred)
+            level = 1.0 - 0.5 * np.abs(X[:, 2])  # closing across gravity holds upright shapes squarely
+            score = fill[ok] * top_down * centred * level
+            best = np.argsort(-score)[: cfg.per_centre]  # a few per centre keep the set spread over the scene
+            found_T.append(T[best])
+            found_w.append(width[ok][best])
+            found_s.append(score[best])
         if not found_T:
             return GraspSet.empty()
         all_s = np.concatenate(found_s)
@@ -196,9 +218,9 @@ class AntipodalSampler:
         x_hi = np.where(between, lx, -np.inf).max(axis=1)
         has = count > 0
         x_lo, x_hi = np.where(has, x_lo, 0.0), np.where(has, x_hi, 0.0)
-        width = x_hi - x_lo + cfg.width_margin
+        width = x_hi - x_lo + cfg.extra_opening
         centre = (x_lo + x_hi) / 2
-        ok = (count >= 6) & (width <= cfg.max_width) & (x_hi - x_lo >= 0.008)
+        ok = (count >= 6) & (x_hi - x_lo + 2 * cfg.clearance <= cfg.max_width) & (x_hi - x_lo >= 0.008)
         rel = lx - centre[:, None]
         fingers = in_slab & (np.abs(rel) >= half - 0.005) & (np.abs(rel) <= half + FINGER_THICKNESS)
         ok &= ~fingers.any(axis=1)

@@ -31,9 +31,10 @@ def make_servicers(backend_name: str = "antipodal"):
 
 
 def main(argv=None):
-    import os
+    from ovalgrasp.settings import ProposerSettings
+    settings = ProposerSettings()
     serve_main("grasp-proposer", [FULL_NAME],
-               lambda: make_servicers(os.environ.get("OVALGRASP_PROPOSER_BACKEND", "antipodal")), argv)
+               lambda: make_servicers(settings.backend), argv)
 
 
 if __name__ == "__main__":

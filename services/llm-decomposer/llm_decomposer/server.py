@@ -32,9 +32,10 @@ def make_servicers(backend_name: str = "knowledge-base"):
 
 
 def main(argv=None):
-    import os
+    from ovalgrasp.settings import DecomposerSettings
+    settings = DecomposerSettings()
     serve_main("llm-decomposer", [FULL_NAME],
-               lambda: make_servicers(os.environ.get("OVALGRASP_DECOMPOSER_BACKEND", "knowledge-base")), argv)
+               lambda: make_servicers(settings.backend), argv)
 
 
 if __name__ == "__main__":

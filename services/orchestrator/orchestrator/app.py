@@ -5,7 +5,6 @@ import base64
 import binascii
 import json
 import logging
-import os
 from collections import OrderedDict
 from contextlib import asynccontextmanager
 
@@ -25,7 +24,7 @@ from .pipeline import GraspResult, run_pipeline
 from .stages import STAGES, GrpcStages, LocalStages, StageUnavailable
 
 MAX_PAYLOAD_BYTES = 32 * 1024 * 1024
-OPTIONS = {"top_k": (int, 1, 100), "depth_scale": (float, 1e-6, 1.0)}
+OPTIONS = {"top_k": (int, 1, 100), "depth_scale": (float, 1e-6, 1.0), "return_masks": (bool, None, None)}
 KEEP_RESULTS = 64
 
 REQUESTS = Counter("ovalgrasp_requests_total", "Grasp requests by outcome", ["status"])
@@ -52,6 +51,11 @@ def _parse_options(raw) -> dict:
         if key not in OPTIONS:
             raise InvalidInput(f"options.{key}", f"unknown option; valid: {', '.join(OPTIONS)}")
         kind, lo, hi = OPTIONS[key]
+        if kind is bool:
+            if not isinstance(value, bool):
+                raise InvalidInput(f"options.{key}", "must be true or false")
+            out[key] = value
+            continue
         try:
             v = kind(value)
         except (TypeError, ValueError):
@@ -129,7 +133,7 @@ def create_app(stages=None) -> FastAPI:
     @app.post("/v1/grasp", summary="Task-oriented grasp for one RGB-D frame",
               description="multipart/form-data: rgb (PNG/JPEG file), depth (16-bit PNG mm or float32 .npy m), "
                           "intrinsics (JSON), task (text), optional T_world_cam (JSON 4×4), options (JSON: "
-                          "top_k, depth_scale). Or application/json with rgb_b64 and depth_b64 instead of files.")
+                          "top_k, depth_scale, return_masks). Or application/json with rgb_b64 and depth_b64 instead of files.")
     async def grasp(request: Request):
         try:
             body = await request.body()
@@ -165,7 +169,7 @@ def create_app(stages=None) -> FastAPI:
             results.popitem(last=False)
         REQUESTS.labels("200").inc()
         log.info("grasp for %r: %d candidates in %.3f s", task, len(result.grasps), result.timings["total"])
-        return result.as_json(options.get("top_k", 5))
+        return result.as_json(options.get("top_k", 5), masks=options.get("return_masks", False))
 
     def _result(request_id: str) -> GraspResult | JSONResponse:
         if request_id not in results:
@@ -190,7 +194,7 @@ def create_app(stages=None) -> FastAPI:
 
 
 def render_overlay(r: GraspResult) -> np.ndarray:
-    from sim.visualize import draw_gripper, heatmap_overlay
+    from ovalgrasp.visualize import draw_gripper, heatmap_overlay
     img = heatmap_overlay(r.frame.rgb, r.heatmap)
     if r.selected is not None:
         img = draw_gripper(img, r.grasps.poses[r.selected], float(r.grasps.widths[r.selected]), r.frame.intrinsics)
@@ -226,13 +230,14 @@ async def _read_fields(request: Request) -> dict:
 
 
 def _stages_from_env():
-    addresses = {s: os.environ.get(f"OVALGRASP_{s.upper()}_ADDR") for s in ("decomposer", "segmenter", "proposer", "scorer")}
-    if all(addresses.values()):
-        return GrpcStages(addresses["decomposer"], addresses["segmenter"], addresses["proposer"], addresses["scorer"])
-    if any(addresses.values()):
-        missing = [k for k, v in addresses.items() if not v]
-        raise RuntimeError(f"set all stage addresses or none; missing OVALGRASP_{missing[0].upper()}_ADDR")
-    return LocalStages()
+    from ovalgrasp.settings import OrchestratorSettings
+
+    from .stages import Deadlines
+    s = OrchestratorSettings()
+    if not s.remote:
+        return LocalStages()
+    deadlines = Deadlines(s.deadline_decompose_s, s.deadline_segment_s, s.deadline_propose_s, s.deadline_score_s)
+    return GrpcStages(s.decomposer_addr, s.segmenter_addr, s.proposer_addr, s.scorer_addr, deadlines)
 
 
 def main(argv=None):
@@ -246,6 +251,8 @@ def main(argv=None):
     parser.add_argument("--port", type=int, default=8080)
     args = parser.parse_args(argv)
     configure_logging("orchestrator")
+    from ovalgrasp.settings import OrchestratorSettings
+    OrchestratorSettings()  # a bad or partial configuration fails here, not at the first request
     uvicorn.run(create_app(), host=args.host, port=args.port, log_config=None)
 
 

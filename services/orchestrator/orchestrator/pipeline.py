@@ -43,10 +43,18 @@ class GraspResult:
                 "z_axis_score": round(float(self.ranked.z_axis[i]), 4),
                 "z_axis_fallback": bool(self.ranked.z_fallback[i])}
 
-    def as_json(self, top_k: int = 5) -> dict:
-        parts = [{"name": p.name, "role": p.role, "found": p.found, "confidence": round(p.confidence, 4),
-                  "pixels": int(p.mask.sum()) if p.found else 0}
-                 for p in [self.segmentation.object, *self.segmentation.parts]]
+    def as_json(self, top_k: int = 5, masks: bool = False) -> dict:
+        """The response body; `masks` adds each found part's full-size mask as base64 PNG."""
+        import base64
+
+        from ovalgrasp.codecs import encode_mask_png
+        parts = []
+        for p in [self.segmentation.object, *self.segmentation.parts]:
+            entry = {"name": p.name, "role": p.role, "found": p.found, "confidence": round(p.confidence, 4),
+                     "pixels": int(p.mask.sum()) if p.found else 0}
+            if masks and p.found:
+                entry["mask_png_b64"] = base64.b64encode(encode_mask_png(p.mask)).decode()
+            parts.append(entry)
         top = [self.grasp_json(int(i)) for i in self.ranked.order[:top_k]]
         return {"request_id": self.request_id, "task": self.task, "decomposition": self.decomposition.as_dict(),
                 "parts": parts, "grasps": top, "selected_grasp": top[0] if top else None,

@@ -72,13 +72,15 @@ def score_grasps(heatmap: np.ndarray, intr: Intrinsics, poses: np.ndarray, conta
     if len(P) and n:
         for start in range(0, n, chunk):  # chunks bound memory at chunk × M floats
             T = poses[start:start + chunk]
-            origin, R = T[:, :3, 3], T[:, :3, :3]
-            local = np.einsum("nij,nmi->nmj", R, P[None, :, :] - origin[:, None, :])  # (n,M,3) gripper frame
-            z = local[..., 2]
+            k = len(T)
+            axes = T[:, :3, :3].transpose(0, 2, 1).reshape(3 * k, 3)  # rows: x, y, z axis of each grasp
+            offset = np.einsum("kac,kc->ka", T[:, :3, :3].transpose(0, 2, 1), T[:, :3, 3]).reshape(3 * k, 1)
+            local = (axes @ P.T - offset).reshape(k, 3, -1)  # (k,3,M) gripper-frame coordinates, one GEMM
+            x, y, z = local[:, 0], local[:, 1], local[:, 2]
             zc = np.clip(z, *Z_SEGMENT)
             # Perpendicular distance to the palm→fingertip segment (clamped ends).
-            dist2 = local[..., 0] ** 2 + local[..., 1] ** 2 + (z - zc) ** 2
-            in_box = ((np.abs(local[..., 0]) <= CLOSING_BOX_HALF[0]) & (np.abs(local[..., 1]) <= CLOSING_BOX_HALF[1])
+            dist2 = x ** 2 + y ** 2 + (z - zc) ** 2
+            in_box = ((np.abs(x) <= CLOSING_BOX_HALF[0]) & (np.abs(y) <= CLOSING_BOX_HALF[1])
                       & (z >= Z_SEGMENT[0]) & (z <= Z_SEGMENT[1]))
             has_box = in_box.any(axis=1)
             best = np.where(has_box, np.where(in_box, dist2, np.inf).argmin(axis=1), dist2.argmin(axis=1))

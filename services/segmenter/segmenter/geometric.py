@@ -107,9 +107,8 @@ class GeometricSegmenter:
         lateral, core_c, core_r = self._lateral_profile(frame, world, zf)
         axis_t, end_sel = self._long_axis(world, z)
         geometric = {p: r for p, r in ((p.name, p.rule) for p in info.parts.values()) if _rule_kind(r) != "texture"}
-        # Rules that name a height are claimed before protrusions, which beat the core.
-        order = sorted(geometric, key=lambda p: {"top": 0, "bottom": 0, "band": 1, "end": 1, "protrusion": 2,
-                                                 "core": 3}[_rule_kind(geometric[p])])
+        # Rules claim points in the knowledge base's order; the core takes what is left.
+        order = sorted(geometric, key=lambda p: _rule_kind(geometric[p]) == "core")
         if info.shape == "upright":
             protruding = np.abs(lateral - core_c) > core_r + 0.006
         else:
@@ -132,7 +131,8 @@ class GeometricSegmenter:
                 by, frac = rule["end"]
                 sel = end_sel(by, frac)
             else:  # protrusion
-                sel = self._protrusion(rule["protrusion"], world, zf, protruding & ~claimed)
+                sel = self._protrusion(rule["protrusion"], world, zf, np.abs(lateral - core_c),
+                                       protruding & ~claimed, rule.get("tip"), rule.get("split"))
             sel &= ~claimed
             claimed |= sel
             point_masks[part] = sel
@@ -187,7 +187,13 @@ class GeometricSegmenter:
         return tf, end_sel
 
     @staticmethod
-    def _protrusion(selector: str, world: np.ndarray, zf: np.ndarray, candidates: np.ndarray) -> np.ndarray:
+    def _protrusion(selector: str, world: np.ndarray, zf: np.ndarray, reach: np.ndarray, candidates: np.ndarray,
+                    tip: float | None = None, split: str | None = None) -> np.ndarray:
+        """Points of the protruding component(s) chosen by `selector`; `tip` keeps only their outer fraction,
+        `split` (upper | lower) the half above or below their median height.
+
+        reach: (N,) distance from the core's axis across the view.
+        """
         from scipy.sparse.csgraph import connected_components
         from scipy.spatial import cKDTree
         idx = np.nonzero(candidates)[0]
@@ -206,10 +212,21 @@ class GeometricSegmenter:
             chosen = big
         elif selector in ("largest", "smallest"):
             chosen = [max(big, key=lambda c: sizes[c]) if selector == "largest" else min(big, key=lambda c: sizes[c])]
+        elif selector == "tallest":  # a handle bridges heights
+            chosen = [max(big, key=lambda c: np.ptp(zf[idx[comp == c]]))]
+        elif selector == "farthest":
+            chosen = [max(big, key=lambda c: reach[idx[comp == c]].max())]
         else:
             mean_z = {c: zf[idx[comp == c]].mean() for c in big}
             chosen = [max(big, key=mean_z.get) if selector == "highest" else min(big, key=mean_z.get)]
-        sel[idx[np.isin(comp, chosen)]] = True
+        members = idx[np.isin(comp, chosen)]
+        if tip is not None:
+            r = reach[members]
+            members = members[r >= r.max() - tip * (r.max() - r.min())]
+        if split is not None:
+            mid = np.median(zf[members])
+            members = members[zf[members] >= mid] if split == "upper" else members[zf[members] < mid]
+        sel[members] = True
         return sel
 
     @staticmethod

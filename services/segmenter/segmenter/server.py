@@ -31,8 +31,9 @@ def make_servicers(backend_name: str = "geometric"):
 
 
 def main(argv=None):
-    import os
-    serve_main("segmenter", [FULL_NAME], lambda: make_servicers(os.environ.get("OVALGRASP_SEGMENTER_BACKEND", "geometric")),
+    from ovalgrasp.settings import SegmenterSettings
+    settings = SegmenterSettings()
+    serve_main("segmenter", [FULL_NAME], lambda: make_servicers(settings.backend),
                argv)
 
 

@@ -1,0 +1,52 @@
+# docker compose -f deploy/docker-compose.yml up --build   (build context: the repository root)
+name: ovalgrasp
+x-stage: &stage
+  restart: unless-stopped
+  environment:
+    PYTHONUNBUFFERED: "1"
+services:
+  llm-decomposer:
+    <<: *stage
+    build: {context: .., dockerfile: services/llm-decomposer/Dockerfile}
+    image: ovalgrasp/llm-decomposer:0.1.0
+  segmenter:
+    <<: *stage
+    build: {context: .., dockerfile: services/segmenter/Dockerfile}
+    image: ovalgrasp/segmenter:0.1.0
+    deploy:
+      replicas: 2
+      resources:
+        reservations:
+          devices: [{driver: nvidia, count: 1, capabilities: [gpu]}]
+  grasp-proposer:
+    <<: *stage
+    build: {context: .., dockerfile: services/grasp-proposer/Dockerfile}
+    image: ovalgrasp/grasp-proposer:0.1.0
+    deploy:
+      resources:
+        reservations:
+          devices: [{driver: nvidia, count: 1, capabilities: [gpu]}]
+  scorer:
+    <<: *stage
+    build: {context: .., dockerfile: services/scorer/Dockerfile}
+    image: ovalgrasp/scorer:0.1.0
+  orchestrator:
+    <<: *stage
+    build: {context: .., dockerfile: services/orchestrator/Dockerfile}
+    image: ovalgrasp/orchestrator:0.1.0
+    command: ["python", "-m", "orchestrator.app", "--host", "0.0.0.0", "--port", "8080"]
+    environment:
+      OVALGRASP_DECOMPOSER_ADDR: llm-decomposer:50051
+      OVALGRASP_SEGMENTER_ADDR: segmenter:50052
+      OVALGRASP_PROPOSER_ADDR: grasp-proposer:50053
+      OVALGRASP_SCORER_ADDR: scorer:50054
+    ports: ["8080:8080"]
+    depends_on: [llm-decomposer, segmenter, grasp-proposer, scorer]
+  prometheus:
+    image: prom/prometheus:v3.1.0
+    volumes: ["./prometheus.yml:/etc/prometheus/prometheus.yml:ro"]
+    ports: ["9090:9090"]
+  grafana:
+    image: grafana/grafana:11.4.0
+    volumes: ["./grafana:/var/lib/grafana/dashboards:ro"]
+    ports: ["3000:3000"]

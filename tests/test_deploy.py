@@ -1,0 +1,71 @@
+"""Deployment files are validated here (no container engine or cluster runs on this machine)."""
+import importlib.util
+import json
+import re
+from pathlib import Path
+
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+SERVICES = ["llm-decomposer", "segmenter", "grasp-proposer", "scorer", "orchestrator"]
+
+
+def _canonical(name: str) -> str:
+    return re.sub(r"[-_.]+", "-", name).lower()
+
+
+LOCKED = {_canonical(line.split("==")[0]) for line in (ROOT / "requirements.txt").read_text().splitlines()
+          if "==" in line and not line.startswith("#")}
+
+
+def _cmd_module(dockerfile: str) -> str:
+    cmd = json.loads(re.search(r"^CMD (\[.*\])$", dockerfile, re.M).group(1))
+    return cmd[cmd.index("-m") + 1]
+
+
+def test_every_service_has_a_dockerfile_whose_command_exists():
+    for name in SERVICES:
+        text = (ROOT / "services" / name / "Dockerfile").read_text()
+        assert re.search(r"^FROM python:3\.11\.\d+-slim-bookworm$", text, re.M), name  # pinned base
+        assert "USER 10001" in text, f"{name} runs as root"
+        assert importlib.util.find_spec(_cmd_module(text)) is not None, name
+        for package in (ROOT / "services" / name / "requirements.in").read_text().split():
+            assert _canonical(package) in LOCKED, f"{name} needs {package}, which the lock does not pin"
+
+
+def test_compose_builds_every_service_and_reserves_gpus():
+    compose = yaml.safe_load((ROOT / "deploy/docker-compose.yml").read_text())
+    services = compose["services"]
+    for name in SERVICES:
+        assert (ROOT / "deploy" / services[name]["build"]["context"] / services[name]["build"]["dockerfile"]).exists()
+    for gpu_stage in ("segmenter", "grasp-proposer"):
+        devices = services[gpu_stage]["deploy"]["resources"]["reservations"]["devices"]
+        assert devices[0]["capabilities"] == ["gpu"]
+    env = services["orchestrator"]["environment"]
+    assert {k for k in env if k.endswith("_ADDR")} == {f"OVALGRASP_{s}_ADDR" for s in ("DECOMPOSER", "SEGMENTER", "PROPOSER", "SCORER")}
+
+
+def test_kubernetes_manifests():
+    docs = [d for f in sorted((ROOT / "deploy/k8s").glob("*.yaml")) for d in yaml.safe_load_all(f.read_text())]
+    deployments = {d["metadata"]["name"]: d for d in docs if d["kind"] == "Deployment"}
+    assert set(deployments) == set(SERVICES)
+    for name, d in deployments.items():
+        spec = d["spec"]["template"]["spec"]
+        assert spec["securityContext"]["runAsNonRoot"] is True
+        c = spec["containers"][0]
+        assert "readinessProbe" in c and "livenessProbe" in c and "limits" in c["resources"]
+        if name != "orchestrator":
+            assert "grpc" in c["readinessProbe"], f"{name} should probe gRPC health"
+    for gpu_stage in ("segmenter", "grasp-proposer"):
+        assert deployments[gpu_stage]["spec"]["template"]["spec"]["containers"][0]["resources"]["limits"]["nvidia.com/gpu"] == "1"
+    hpa = [d for d in docs if d["kind"] == "HorizontalPodAutoscaler"]
+    assert hpa and hpa[0]["spec"]["scaleTargetRef"]["name"] == "segmenter"
+    services = {d["metadata"]["name"] for d in docs if d["kind"] == "Service"}
+    assert services == set(SERVICES)
+
+
+def test_dashboard_queries_name_real_metrics():
+    dashboard = json.loads((ROOT / "deploy/grafana/ovalgrasp.json").read_text())
+    exprs = " ".join(t["expr"] for p in dashboard["panels"] for t in p["targets"])
+    for metric in ("ovalgrasp_requests_total", "ovalgrasp_stage_duration_seconds_bucket", "ovalgrasp_stage_errors_total"):
+        assert metric in exprs
