@@ -1,0 +1,71 @@
+"""The HTTP API on odd input, in-process (same app as served): a 4xx naming a field, never a 500."""
+import io
+import json
+
+import numpy as np
+import pytest
+from fastapi.testclient import TestClient
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from orchestrator.app import create_app
+from orchestrator.stages import LocalStages
+from ovalgrasp.codecs import encode_depth_png, encode_png
+
+
+@pytest.fixture(scope="module")
+def client():
+    with TestClient(create_app(LocalStages())) as c:
+        yield c
+
+
+def _npy(arr):
+    buf = io.BytesIO()
+    np.save(buf, arr)
+    return buf.getvalue()
+
+
+RGB = encode_png(np.full((48, 64, 3), 120, np.uint8))
+DEPTH = encode_depth_png(np.full((48, 64), 0.8, np.float32))
+INTR = json.dumps({"fx": 60, "fy": 60, "cx": 32, "cy": 24, "width": 64, "height": 48})
+
+junk = st.one_of(st.binary(max_size=64), st.just(b""), st.just(_npy(np.zeros((3, 3, 3)))),
+                 st.just(_npy(np.array(["a"]))), st.just(encode_png(np.zeros((20, 20), np.uint8))),
+                 st.just(encode_png(np.zeros((8, 8, 3), np.uint8))), st.just(RGB), st.just(DEPTH))
+json_junk = st.one_of(st.just(INTR), st.just("[]"), st.just("{"), st.just('{"fx": "a"}'), st.just("null"),
+                      st.just(json.dumps({"fx": 1e309})), st.just(json.dumps([[1, 2], [3]])),
+                      st.text(max_size=20))
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(rgb=junk, depth=junk, intr=json_junk, pose=st.one_of(st.none(), json_junk),
+       options=st.one_of(st.none(), st.just('{"top_k": 0}'), st.just('{"top_k": true}'), st.just("[1]"), json_junk),
+       task=st.one_of(st.just("drink from the mug"), st.text(max_size=30)))
+def test_odd_multipart_input_is_never_a_500(client, rgb, depth, intr, pose, options, task):
+    data = {"intrinsics": intr, "task": task}
+    if pose is not None:
+        data["T_world_cam"] = pose
+    if options is not None:
+        data["options"] = options
+    r = client.post("/v1/grasp", data=data, files={"rgb": ("a", rgb), "depth": ("b", depth)})
+    assert r.status_code in (200, 422), r.text
+    if r.status_code == 422:
+        assert r.json()["detail"][0]["field"]
+
+
+@pytest.mark.parametrize("body,field", [
+    ({"rgb_b64": 5}, "rgb_b64"), ({"rgb_b64": "!!"}, "rgb_b64"), ([1, 2], "body"),
+    ({"rgb_b64": "", "depth_b64": ""}, "rgb"), ({"colour": 1}, "colour"),
+])
+def test_odd_json_input(client, body, field):
+    r = client.post("/v1/grasp", json=body)
+    assert r.status_code == 422 and r.json()["detail"][0]["field"] == field
+
+
+def test_wrong_content_type(client):
+    r = client.post("/v1/grasp", content=b"x", headers={"content-type": "text/plain"})
+    assert r.status_code == 422 and r.json()["detail"][0]["field"] == "content-type"
+
+
+def test_unknown_request_artifacts_are_404(client):
+    assert client.get("/v1/requests/nope/heatmap.png").status_code == 404
