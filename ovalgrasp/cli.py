@@ -116,7 +116,7 @@ def cmd_build_suite(args) -> int:
 
 def cmd_eval(args) -> int:
     from sim.evaluate import run_eval_cli
-    summary = run_eval_cli(args.suite, args.out, args.url, args.kinds, args.no_execute, args.ground_truth)
+    summary = run_eval_cli(args.suite, args.out, args.url, args.kinds, args.no_execute, args.ground_truth, args.limit)
     print(f"report: {Path(args.out) / 'report.md'}", file=sys.stderr)
     print(json.dumps(summary))
     return 0
@@ -165,6 +165,7 @@ def main(argv=None) -> int:
     p.add_argument("--url", help="evaluate a running HTTP API instead of the in-process pipeline")
     p.add_argument("--kinds", nargs="+", default=["single", "clutter", "visual"])
     p.add_argument("--no-execute", action="store_true", help="skip grasp execution in MuJoCo")
+    p.add_argument("--limit", type=int, help="only the first N trials of the chosen kinds")
     p.add_argument("--ground-truth", nargs="?", const="", default=None, metavar="NOISE",
                    help="use the sim-only ground-truth segmenter, optionally degraded: 'drop=0.2,morph=-2,conf=0.1'")
     p.set_defaults(func=cmd_eval)

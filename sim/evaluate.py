@@ -113,10 +113,10 @@ class HttpRunner:
 
 
 def evaluate(suite_dir: Path, runner, out: Path, kinds=("single", "clutter", "visual"), execute: bool = True,
-             progress=True, segmenter_label: str = "embedded default") -> dict:
+             progress=True, segmenter_label: str = "embedded default", limit: int | None = None) -> dict:
     from tqdm import tqdm
     name, trials = load_trials(suite_dir)
-    trials = [t for t in trials if t.kind in kinds]
+    trials = [t for t in trials if t.kind in kinds][:limit]
     out.mkdir(parents=True, exist_ok=True)
     results: list[TrialResult] = []
     for trial in tqdm(trials, disable=not progress, desc=f"sim eval {name}"):
@@ -207,7 +207,7 @@ def report_markdown(s: dict) -> str:
 
 
 def run_eval_cli(suite: str, out: str, url: str | None, kinds: list[str], no_execute: bool,
-                 ground_truth: str | None = None) -> dict:
+                 ground_truth: str | None = None, limit: int | None = None) -> dict:
     from .ground_truth import GroundTruthNoise
     if url and ground_truth is not None:
         raise ValueError("the ground-truth segmenter runs in-process only; drop --url")
@@ -215,6 +215,7 @@ def run_eval_cli(suite: str, out: str, url: str | None, kinds: list[str], no_exe
         GroundTruthNoise.parse(ground_truth) if ground_truth is not None else None)
     start = time.time()
     label = "ground truth (sim)" if ground_truth is not None else (f"API at {url}" if url else "embedded default")
-    summary = evaluate(Path(suite), runner, Path(out), tuple(kinds), execute=not no_execute, segmenter_label=label)
+    summary = evaluate(Path(suite), runner, Path(out), tuple(kinds), execute=not no_execute, segmenter_label=label,
+                       limit=limit)
     summary["wall_s"] = round(time.time() - start, 1)
     return summary

@@ -108,3 +108,42 @@ def test_clutter_targets_are_partly_occluded(suite_dir):
         scene = load_scene(suite_dir / "scenes" / t.scene)
         assert 3 <= len(scene.meta["placements"]) <= 6
         assert all(scene.part_mask(t.target, p).sum() >= 20 for p in t.desirable), t.id
+
+
+def test_ground_truth_segmenter_and_its_noise(suite_dir):
+    from ovalgrasp.types import Frame
+    from sim.ground_truth import GroundTruthNoise, GroundTruthSegmenter
+    scene = load_scene(suite_dir / "scenes" / "single-00-mug")
+    frame = Frame(scene.rgb, scene.depth, scene.intrinsics, scene.T_world_cam)
+    exact = GroundTruthSegmenter(scene).segment(frame, "mug", ["handle"], ["body"])
+    assert np.array_equal(exact.parts[0].mask, scene.part_mask(0, "handle")) and exact.parts[0].confidence == 1.0
+    dropped = GroundTruthSegmenter(scene, GroundTruthNoise(drop_part=1.0)).segment(frame, "mug", ["handle"], ["body"])
+    assert not any(p.found for p in dropped.parts)
+    noisy = GroundTruthNoise.parse("morph=-2,conf=0.3,seed=5")
+    a = GroundTruthSegmenter(scene, noisy).segment(frame, "mug", ["handle"], ["body"])
+    b = GroundTruthSegmenter(scene, noisy).segment(frame, "mug", ["handle"], ["body"])
+    assert a.parts[1].mask.sum() < exact.parts[1].mask.sum()  # eroded
+    assert [p.confidence for p in a.parts] == [p.confidence for p in b.parts]  # seeded
+    missing = GroundTruthSegmenter(scene).segment(frame, "kettle", ["handle"], [])
+    assert not missing.object.found and not missing.parts[0].found
+    with pytest.raises(ValueError, match="unknown ground-truth noise"):
+        GroundTruthNoise.parse("blur=3")
+
+
+def test_sim_eval_cli_writes_csv_report_and_json_last_line(suite_dir, tmp_path):
+    import json
+    import subprocess
+    import sys
+    out = tmp_path / "eval"
+    r = subprocess.run([sys.executable, "-m", "ovalgrasp.cli", "sim", "eval", "--suite", str(suite_dir), "--out",
+                        str(out), "--kinds", "single", "--limit", "3", "--ground-truth"],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    summary = json.loads(r.stdout.strip().splitlines()[-1])
+    assert summary["trials"] == 3 and 0 <= summary["single_part_selection"] <= 100
+    assert "single_grasp_success" in summary
+    rows = (out / "trials.csv").read_text().strip().splitlines()
+    assert len(rows) == 4 and rows[0].startswith("id,kind,task")
+    report = (out / "report.md").read_text()
+    assert "| OVAL-Grasp (paper, Fetch) | PartGLEE | 95.0% | 78.3% | 19.86 s |" in report
+    assert "ground truth (sim)" in report

@@ -1,7 +1,8 @@
 """Proposer backends by name."""
 from __future__ import annotations
 
-BACKENDS = {"antipodal": "grasp_proposer.antipodal:AntipodalSampler"}
+BACKENDS = {"antipodal": "grasp_proposer.antipodal:AntipodalSampler",
+            "contact-graspnet": "grasp_proposer.contact_graspnet:ContactGraspNetProposer"}
 
 
 def make_proposer(name: str):

@@ -5,6 +5,7 @@ import base64
 import binascii
 import json
 import logging
+import uuid
 from collections import OrderedDict
 from contextlib import asynccontextmanager
 
@@ -153,14 +154,15 @@ def create_app(stages=None) -> FastAPI:
             task = validate_task(task if isinstance(task, str) else "")
             frame = build_frame(fields["rgb"], fields["depth"], fields.get("intrinsics"), fields.get("T_world_cam"),
                                 options.get("depth_scale"))
-            result = await run_pipeline(request.app.state.stages, frame, task)
+            request_id = uuid.uuid4().hex[:16]
+            request_id_var.set(request_id)  # every log line from here on carries it
+            result = await run_pipeline(request.app.state.stages, frame, task, request_id)
         except (InvalidInput, NoSupportPlane) as exc:
             field = exc.field if isinstance(exc, InvalidInput) else "depth"
             return _unprocessable(field, exc.problem if isinstance(exc, InvalidInput) else str(exc))
         except StageUnavailable as exc:
             REQUESTS.labels("503").inc()
             return JSONResponse(status_code=503, content={"detail": str(exc), "stage": exc.stage})
-        request_id_var.set(result.request_id)
         for stage in STAGES:
             if stage in result.timings:
                 STAGE_SECONDS.labels(stage).observe(result.timings[stage])
@@ -169,7 +171,8 @@ def create_app(stages=None) -> FastAPI:
             results.popitem(last=False)
         REQUESTS.labels("200").inc()
         log.info("grasp for %r: %d candidates in %.3f s", task, len(result.grasps), result.timings["total"])
-        return result.as_json(options.get("top_k", 5), masks=options.get("return_masks", False))
+        return JSONResponse(result.as_json(options.get("top_k", 5), masks=options.get("return_masks", False)),
+                            headers={"X-Request-ID": result.request_id})
 
     def _result(request_id: str) -> GraspResult | JSONResponse:
         if request_id not in results:

@@ -1,0 +1,96 @@
+"""Contact-GraspNet in plain torch: ops against brute force, strict checkpoint loading, the input path."""
+import hashlib
+import logging
+
+import numpy as np
+import pytest
+import torch
+
+from grasp_proposer.cgn_model import ContactGraspNet, FusedMLP, PointConv, ball_query, farthest_point_sample, mlp
+from grasp_proposer.contact_graspnet import CheckpointError, ContactGraspNetProposer, default_checkpoint, load_model
+
+
+def test_ball_query_takes_the_first_points_in_index_order():
+    g = torch.Generator().manual_seed(0)
+    src, dst = torch.rand(300, 3, generator=g), torch.rand(20, 3, generator=g)
+    (nb, ok), = ball_query(src, dst, [0.3], max_neighbours=16)
+    for i in range(len(dst)):
+        inside = torch.nonzero(torch.linalg.norm(src - dst[i], dim=1) <= 0.3)[:, 0][:16]
+        assert torch.equal(nb[i][ok[i]], inside)
+
+
+def test_farthest_point_sample_is_farthest_first():
+    pos = torch.tensor([[0.0, 0, 0], [1, 0, 0], [0.1, 0, 0], [0.5, 0, 0]])
+    assert farthest_point_sample(pos, 3).tolist() == [0, 1, 3]
+
+
+def test_point_conv_matches_torch_geometric_rule():
+    """Max over local_nn([x_j, pos_j − pos_i]) with edges src == dst (by index) dropped and i → i added."""
+    g = torch.Generator().manual_seed(1)
+    src_pos, x = torch.rand(40, 3, generator=g), torch.rand(40, 5, generator=g)
+    centres = torch.tensor([0, 7, 3, 20])
+    dst_pos = src_pos[centres]
+    net = mlp((8, 16, 12)).eval()
+    (nb, ok), = ball_query(src_pos, dst_pos, [0.5], max_neighbours=10)
+    out = PointConv(net)(x, src_pos, dst_pos, nb, ok)
+    for i in range(len(centres)):
+        sources = [int(j) for j in nb[i][ok[i]] if int(j) != i] + [i]
+        msgs = torch.cat([x[sources], src_pos[sources] - dst_pos[i]], dim=1)
+        assert torch.allclose(out[i], net(msgs).max(dim=0).values, atol=1e-5)
+
+
+def test_folded_batchnorm_is_exact():
+    net = mlp((6, 32, 16))
+    for m in net.modules():
+        if isinstance(m, torch.nn.BatchNorm1d):  # non-trivial statistics, negative scales included
+            m.running_mean.uniform_(-1, 1)
+            m.running_var.uniform_(0.5, 2)
+            m.weight.data.uniform_(-2, 2)
+            m.bias.data.uniform_(-1, 1)
+    net.eval()
+    x = torch.randn(7, 9, 6)
+    fused = FusedMLP(net)
+    with torch.no_grad():
+        assert torch.allclose(fused(x.reshape(-1, 6)), net(x.reshape(-1, 6)), atol=1e-5)
+        assert torch.allclose(fused.max_over(x), net(x.reshape(-1, 6)).reshape(7, 9, -1).max(dim=1).values, atol=1e-5)
+
+
+@pytest.fixture(scope="module")
+def checkpoint():
+    return default_checkpoint()
+
+
+def test_checkpoint_loads_strictly_and_logs_its_checksum(checkpoint, caplog):
+    with caplog.at_level(logging.INFO):
+        _, digest = load_model(checkpoint, "cpu")
+    assert digest == hashlib.sha256(checkpoint.read_bytes()).hexdigest()
+    assert digest in caplog.text
+
+
+def test_missing_or_mismatched_checkpoint_is_refused(tmp_path, checkpoint):
+    with pytest.raises(CheckpointError, match="not found"):
+        load_model(tmp_path / "nope.pth", "cpu")
+    state = torch.load(checkpoint, map_location="cpu", weights_only=True)["state_dict"]
+    state.pop(next(iter(state)))
+    torch.save({"state_dict": state}, tmp_path / "partial.pth")
+    with pytest.raises(CheckpointError, match="does not match"):
+        load_model(tmp_path / "partial.pth", "cpu")
+    (tmp_path / "junk.pth").write_bytes(b"not a checkpoint")
+    with pytest.raises(CheckpointError, match="cannot read"):
+        load_model(tmp_path / "junk.pth", "cpu")
+
+
+def test_grasps_on_a_simulated_mug_follow_the_contract(suite_dir):
+    from ovalgrasp.camera import backproject
+    from sim.suite import load_scene
+    scene = load_scene(suite_dir / "scenes" / "single-00-mug")
+    grasps = ContactGraspNetProposer().propose(scene.depth, scene.intrinsics, scene.T_world_cam)
+    assert len(grasps) >= 1
+    R = grasps.poses[:, :3, :3]
+    assert np.allclose(R.transpose(0, 2, 1) @ R, np.eye(3), atol=1e-4)
+    origin = grasps.contacts + (grasps.widths / 2)[:, None] * R[:, :, 0] - 0.1034 * R[:, :, 2]
+    assert np.allclose(origin, grasps.poses[:, :3, 3], atol=1e-6)
+    assert np.all((grasps.widths > 0) & (grasps.widths <= 0.10))
+    obj, _ = backproject(scene.depth, scene.intrinsics, scene.object_mask(0))
+    nearest = np.min(np.linalg.norm(grasps.contacts[:, None] - obj[None], axis=2), axis=1)
+    assert np.median(nearest) < 0.01  # contacts lie on the mug
