@@ -6,6 +6,7 @@ and scorer can be measured alone, and shows how grasp success degrades with segm
 """
 from __future__ import annotations
 
+import zlib
 from dataclasses import dataclass
 
 import cv2
@@ -57,7 +58,8 @@ class GroundTruthSegmenter:
         return float(np.clip(1.0 + rng.normal(0, self.noise.confidence_sigma), 0.05, 1.0)) if self.noise.confidence_sigma else 1.0
 
     def segment(self, frame: Frame, object_name: str, desirable: list[str], undesirable: list[str]) -> Segmentation:
-        rng = np.random.default_rng(self.noise.seed)
+        # Seeded per scene, so noise differs between trials yet repeats run to run.
+        rng = np.random.default_rng([self.noise.seed, zlib.crc32(self.scene.meta["scene_id"].encode())])
         requested = [(p, "desirable") for p in desirable] + [(p, "undesirable") for p in undesirable]
         instances = [i for i, p in enumerate(self.scene.meta["placements"]) if p["type"] == object_name]
         if not instances:

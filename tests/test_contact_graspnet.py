@@ -6,17 +6,20 @@ import numpy as np
 import pytest
 import torch
 
-from grasp_proposer.cgn_model import ContactGraspNet, FusedMLP, PointConv, ball_query, farthest_point_sample, mlp
+from grasp_proposer.cgn_model import FusedMLP, PointConv, ball_query, farthest_point_sample, mlp
 from grasp_proposer.contact_graspnet import CheckpointError, ContactGraspNetProposer, default_checkpoint, load_model
 
 
-def test_ball_query_takes_the_first_points_in_index_order():
+@pytest.mark.parametrize("impl", ["kdtree", "dense"])
+def test_ball_query_takes_the_first_points_in_index_order(impl):
+    import grasp_proposer.cgn_model as cgn
+    query = cgn._ball_query_kdtree if impl == "kdtree" else cgn._ball_query_dense
     g = torch.Generator().manual_seed(0)
-    src, dst = torch.rand(300, 3, generator=g), torch.rand(20, 3, generator=g)
-    (nb, ok), = ball_query(src, dst, [0.3], max_neighbours=16)
-    for i in range(len(dst)):
-        inside = torch.nonzero(torch.linalg.norm(src - dst[i], dim=1) <= 0.3)[:, 0][:16]
-        assert torch.equal(nb[i][ok[i]], inside)
+    src, dst = torch.rand(300, 3, generator=g, dtype=torch.float64), torch.rand(20, 3, generator=g, dtype=torch.float64)
+    for (nb, ok), r in zip(query(src, dst, [0.2, 0.3], 16), [0.2, 0.3]):
+        for i in range(len(dst)):
+            inside = torch.nonzero(torch.linalg.norm(src - dst[i], dim=1) <= r)[:, 0][:16]
+            assert torch.equal(nb[i][ok[i]], inside)
 
 
 def test_farthest_point_sample_is_farthest_first():
@@ -48,11 +51,14 @@ def test_folded_batchnorm_is_exact():
             m.weight.data.uniform_(-2, 2)
             m.bias.data.uniform_(-1, 1)
     net.eval()
-    x = torch.randn(7, 9, 6)
+    x_src, rel = torch.randn(30, 3), torch.randn(7, 9, 3)
+    neighbours = torch.randint(0, 30, (7, 9))
+    msg = torch.cat([x_src[neighbours], rel], dim=2)
     fused = FusedMLP(net)
     with torch.no_grad():
-        assert torch.allclose(fused(x.reshape(-1, 6)), net(x.reshape(-1, 6)), atol=1e-5)
-        assert torch.allclose(fused.max_over(x), net(x.reshape(-1, 6)).reshape(7, 9, -1).max(dim=1).values, atol=1e-5)
+        assert torch.allclose(fused(msg.reshape(-1, 6)), net(msg.reshape(-1, 6)), atol=1e-5)
+        expected = net(msg.reshape(-1, 6)).reshape(7, 9, -1).max(dim=1).values
+        assert torch.allclose(fused.max_over_neighbours(x_src, rel, neighbours), expected, atol=1e-5)
 
 
 @pytest.fixture(scope="module")
