@@ -97,6 +97,21 @@ def reference_forward(model, pos):
             "centres": [idx0, captured[1], captured[2]]}
 
 
+def cluster_neighbourhoods(src, dst, radii, max_neighbours):
+    """torch_cluster.radius's neighbour lists, laid out as our model's dense (M,K) index + mask."""
+    from torch_cluster import radius
+    out = []
+    for r in radii:
+        row, col = radius(src, dst, r, max_num_neighbors=max_neighbours)
+        counts = torch.bincount(row, minlength=dst.shape[0])
+        slot = torch.arange(len(row)) - torch.repeat_interleave(torch.cumsum(counts, 0) - counts, counts)
+        nb = torch.zeros((dst.shape[0], max_neighbours), dtype=torch.long)
+        ok = torch.zeros((dst.shape[0], max_neighbours), dtype=torch.bool)
+        nb[row, slot], ok[row, slot] = col, True
+        out.append((nb, ok))
+    return out
+
+
 def angle_deg(a, b):
     return np.degrees(np.arccos(np.clip(np.sum(a * b, axis=1), -1, 1)))
 
@@ -107,6 +122,9 @@ def main():
     parser.add_argument("--runs", type=int, default=10)
     parser.add_argument("--reference", action="store_true")
     parser.add_argument("--threads", type=int, default=2)
+    parser.add_argument("--same-neighbours", action="store_true",
+                        help="our model takes its ball neighbourhoods from torch_cluster.radius too: isolates the "
+                             "math from the choice of the 64 neighbours kept in a crowded ball")
     args = parser.parse_args()
     torch.set_num_threads(args.threads)
     model, digest = load_model(default_checkpoint(), args.device)
@@ -118,6 +136,9 @@ def main():
     if not args.reference:
         return
     ref = reference_model(args.device)
+    if args.same_neighbours:
+        import grasp_proposer.cgn_model as ours_model
+        ours_model._ball_query_kdtree = cluster_neighbourhoods
     ref_times, rows = [], []
     with torch.no_grad():
         for name, cloud in clouds:
@@ -134,13 +155,15 @@ def main():
             dw = np.abs(r["widths"].cpu().numpy() - o["widths"].cpu().numpy())
             dc = np.abs(conf_r - conf_o)
             confident = conf_r > 0.5
+            both = confident & (conf_o > 0.5)
             match = (dc < 0.05) & (dz < 5) & (dx < 5) & (dw < 0.005)
-            rows.append((name, np.median(dc), np.percentile(dc, 95), np.median(dz), np.median(dx), np.median(dw),
-                         match.mean(), (confident == (conf_o > 0.5)).mean()))
+            rows.append((name, np.median(dc), np.percentile(dc, 95), np.median(dz[both]) if both.any() else np.nan,
+                         np.median(dx[both]) if both.any() else np.nan, np.median(dw), match.mean(),
+                         (confident == (conf_o > 0.5)).mean()))
     refp = float(np.median(ref_times))
     print(f"reference: p50 {refp:.3f} s per forward pass; ours is {refp / ours:.2f}× faster")
-    print("| cloud | |Δconf| p50 | |Δconf| p95 | approach Δ° p50 | baseline Δ° p50 | |Δwidth| p50 (m) | "
-          "grasps matching | same >0.5 decision |")
+    print("| cloud | |Δconf| p50 | |Δconf| p95 | approach Δ° p50 (both >0.5) | baseline Δ° p50 (both >0.5) | "
+          "|Δwidth| p50 (m) | grasps matching | same >0.5 decision |")
     for name, c50, c95, z50, x50, w50, m, agree in rows:
         print(f"| {name} | {c50:.4f} | {c95:.4f} | {z50:.2f} | {x50:.2f} | {w50:.4f} | {100 * m:.1f}% | {100 * agree:.1f}% |")
 

@@ -55,6 +55,12 @@ class FusedMLP:
             scale = (bn.weight * inv).detach()
             shift = (bn.bias - bn.running_mean * bn.weight * inv).detach()
         self.scale, self.shift = scale, shift
+        # For the neighbour max: last layer's channels reordered so those with scale ≥ 0 come first.
+        self.order = torch.argsort((scale < 0).to(torch.int8), stable=True)
+        self.n_pos = int((scale >= 0).sum())
+        self.unorder = torch.argsort(self.order)
+        W, b = self.layers[-1]
+        self.last_reordered = (W[:, self.order].contiguous(), b[self.order].contiguous())
 
     def hidden(self, x: torch.Tensor) -> torch.Tensor:
         """Everything but the last affine: ReLU(x·W + b) per layer."""
@@ -78,10 +84,14 @@ class FusedMLP:
         if f:
             h += (x_src @ W[:f])[neighbours]
         h = torch.relu_(h).reshape(m * k, -1)
-        for W, b in self.layers[1:]:
+        layers = self.layers[1:-1] + [self.last_reordered] if len(self.layers) > 1 else []
+        for W, b in layers:
             h = torch.relu_(torch.addmm(b, h, W))
+        if len(self.layers) == 1:
+            h = h[:, self.order]
         h = h.reshape(m, k, -1)
-        picked = torch.where(self.scale >= 0, h.max(dim=1).values, h.min(dim=1).values)
+        p = self.n_pos
+        picked = torch.cat([h[:, :, :p].amax(dim=1), h[:, :, p:].amin(dim=1)], dim=1)[:, self.unorder]
         return picked * self.scale + self.shift
 
 
