@@ -100,3 +100,41 @@ def test_grasps_on_a_simulated_mug_follow_the_contract(suite_dir):
     obj, _ = backproject(scene.depth, scene.intrinsics, scene.object_mask(0))
     nearest = np.min(np.linalg.norm(grasps.contacts[:, None] - obj[None], axis=2), axis=1)
     assert np.median(nearest) < 0.01  # contacts lie on the mug
+
+
+def _start_proposer(env_extra):
+    import json
+    import os
+    import subprocess
+    import sys
+    env = dict(os.environ, OVALGRASP_PROPOSER_BACKEND="contact-graspnet", **env_extra)
+    p = subprocess.Popen([sys.executable, "-m", "grasp_proposer.server", "--port", "0"], stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, env=env, text=True)
+    line = p.stdout.readline()
+    return p, (json.loads(line)["port"] if line else None)
+
+
+def test_proposer_service_serves_contact_graspnet(suite_dir):
+    import grpc
+
+    from ovalgrasp.types import Frame
+    from ovalgrasp.v1 import proposer_pb2, proposer_pb2_grpc
+    from ovalgrasp.wire import frame_to_pb
+    from sim.suite import load_scene
+    p, port = _start_proposer({})
+    try:
+        scene = load_scene(suite_dir / "scenes" / "single-00-mug")
+        frame = frame_to_pb(Frame(scene.rgb, scene.depth, scene.intrinsics, scene.T_world_cam))
+        with grpc.insecure_channel(f"127.0.0.1:{port}") as ch:
+            r = proposer_pb2_grpc.GraspProposerStub(ch).Propose(proposer_pb2.ProposeRequest(frame=frame), timeout=120)
+        assert r.backend == "contact-graspnet" and len(r.grasps) >= 1
+    finally:
+        p.terminate()
+        p.wait()
+
+
+def test_proposer_service_refuses_to_start_on_a_bad_checkpoint(tmp_path):
+    (tmp_path / "bad.pth").write_bytes(b"junk")
+    p, port = _start_proposer({"OVALGRASP_PROPOSER_CHECKPOINT": str(tmp_path / "bad.pth")})
+    assert port is None and p.wait(timeout=60) != 0
+    assert "cannot read checkpoint" in p.stderr.read()

@@ -5,6 +5,6 @@ BACKENDS = {"antipodal": "grasp_proposer.antipodal:AntipodalSampler",
             "contact-graspnet": "grasp_proposer.contact_graspnet:ContactGraspNetProposer"}
 
 
-def make_proposer(name: str):
+def make_proposer(name: str, **kwargs):
     from ovalgrasp.registry import instantiate
-    return instantiate("proposer", BACKENDS, name)
+    return instantiate("proposer", BACKENDS, name, **kwargs)

@@ -25,8 +25,8 @@ class ProposerServicer(proposer_pb2_grpc.GraspProposerServicer):
         return proposer_pb2.ProposeResponse(grasps=grasps_to_pb(grasps), backend=self.backend.name)
 
 
-def make_servicers(backend_name: str = "antipodal"):
-    servicer = ProposerServicer(make_proposer(backend_name))
+def make_servicers(backend_name: str = "antipodal", **backend_kwargs):
+    servicer = ProposerServicer(make_proposer(backend_name, **backend_kwargs))
     return lambda server: proposer_pb2_grpc.add_GraspProposerServicer_to_server(servicer, server)
 
 
@@ -34,7 +34,7 @@ def main(argv=None):
     from ovalgrasp.settings import ProposerSettings
     settings = ProposerSettings()
     serve_main("grasp-proposer", [FULL_NAME],
-               lambda: make_servicers(settings.backend), argv)
+               lambda: make_servicers(settings.backend, **settings.backend_kwargs()), argv)
 
 
 if __name__ == "__main__":
