@@ -11,6 +11,7 @@ demo: setup
 	$(VENV)/ovalgrasp demo --out overlay.png
 
 test: setup
+	./scripts/start_redis.sh
 	$(VENV)/python -m pytest -q
 
 proto: setup

@@ -87,11 +87,20 @@ def cmd_up(args) -> int:
 
 
 def cmd_decompose(args) -> int:
+    from llm_decomposer.core import UnknownTask
     from llm_decomposer.registry import make_decomposer
-    backend = make_decomposer(args.backend)
+    from ovalgrasp.camera import InvalidInput
+    backend = make_decomposer(args.backend, redis_url=args.redis_url)
     start = time.perf_counter()
-    d = backend.decompose(args.task)
-    print(json.dumps({**d.as_dict(), "backend": backend.name, "cache_hit": False,
+    try:
+        if hasattr(backend, "decompose_with_status"):
+            d, hit = backend.decompose_with_status(args.task)
+        else:
+            d, hit = backend.decompose(args.task), False
+    except (UnknownTask, InvalidInput) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    print(json.dumps({**d.as_dict(), "backend": backend.name, "model": backend.model, "cache_hit": hit,
                       "latency_s": round(time.perf_counter() - start, 4)}))
     return 0
 
@@ -151,6 +160,7 @@ def main(argv=None) -> int:
     p = sub.add_parser("decompose", help="task → object, desirable and undesirable parts")
     p.add_argument("--task", required=True)
     p.add_argument("--backend", default="knowledge-base")
+    p.add_argument("--redis-url", help="cache decompositions in Redis, e.g. redis://127.0.0.1:6379/0")
     p.set_defaults(func=cmd_decompose)
 
     sim = sub.add_parser("sim", help="the simulated evaluation world").add_subparsers(dest="sim_command", required=True)

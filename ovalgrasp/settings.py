@@ -8,6 +8,8 @@ from pydantic_settings import BaseSettings, SettingsConfigDict
 class DecomposerSettings(BaseSettings):
     model_config = SettingsConfigDict(env_prefix="OVALGRASP_DECOMPOSER_")
     backend: str = "knowledge-base"
+    redis_url: str | None = None  # e.g. redis://127.0.0.1:6379/0; unset = no cache
+    cache_ttl_s: int = Field(86_400, gt=0)
 
 
 class SegmenterSettings(BaseSettings):

@@ -21,13 +21,16 @@ class DecomposerServicer(decomposer_pb2_grpc.DecomposerServicer):
 
     @rpc("decompose", {UnknownTask: grpc.StatusCode.NOT_FOUND})
     async def Decompose(self, request, context):
-        d = await asyncio.to_thread(self.backend.decompose, request.task)
+        if hasattr(self.backend, "decompose_with_status"):
+            d, hit = await asyncio.to_thread(self.backend.decompose_with_status, request.task)
+        else:
+            d, hit = await asyncio.to_thread(self.backend.decompose, request.task), False
         return decomposer_pb2.DecomposeResponse(decomposition=decomposition_to_pb(d), backend=self.backend.name,
-                                                model=self.backend.model)
+                                                model=self.backend.model, cache_hit=hit)
 
 
-def make_servicers(backend_name: str = "knowledge-base"):
-    servicer = DecomposerServicer(make_decomposer(backend_name))
+def make_servicers(backend_name: str = "knowledge-base", **cache):
+    servicer = DecomposerServicer(make_decomposer(backend_name, **cache))
     return lambda server: decomposer_pb2_grpc.add_DecomposerServicer_to_server(servicer, server)
 
 
@@ -35,7 +38,8 @@ def main(argv=None):
     from ovalgrasp.settings import DecomposerSettings
     settings = DecomposerSettings()
     serve_main("llm-decomposer", [FULL_NAME],
-               lambda: make_servicers(settings.backend), argv)
+               lambda: make_servicers(settings.backend, redis_url=settings.redis_url,
+                                                           cache_ttl_s=settings.cache_ttl_s), argv)
 
 
 if __name__ == "__main__":

@@ -1,0 +1,73 @@
+"""Decompositions cached in Redis. A cache outage degrades to no cache, never to a failed request."""
+from __future__ import annotations
+
+import hashlib
+import json
+import logging
+
+from ovalgrasp.knowledge import normalise
+from ovalgrasp.types import Decomposition
+
+log = logging.getLogger(__name__)
+PREFIX = "ovalgrasp:decomposition:v1:"
+
+
+def cache_key(backend: str, model: str, prompt_version: str, task: str, object_hint: str = "") -> str:
+    payload = json.dumps([backend, model, prompt_version, normalise(task), normalise(object_hint)])
+    return PREFIX + hashlib.sha256(payload.encode()).hexdigest()
+
+
+class DecompositionCache:
+    def __init__(self, url: str, ttl_s: int = 86_400, timeout_s: float = 0.2):
+        import redis
+        self.ttl_s = ttl_s
+        self.client = redis.Redis.from_url(url, socket_timeout=timeout_s, socket_connect_timeout=timeout_s)
+        self.errors = 0
+
+    def get(self, key: str) -> Decomposition | None:
+        import redis
+        try:
+            raw = self.client.get(key)
+        except redis.RedisError as exc:
+            self.errors += 1
+            log.warning("decomposition cache unavailable, continuing without it: %s", exc)
+            return None
+        if raw is None:
+            return None
+        try:
+            d = json.loads(raw)
+            return Decomposition(d["object"], tuple(d["desirable"]), tuple(d["undesirable"]))
+        except (ValueError, KeyError, TypeError):
+            log.warning("ignoring a malformed cache entry %s", key)
+            return None
+
+    def put(self, key: str, value: Decomposition) -> None:
+        import redis
+        try:
+            self.client.set(key, json.dumps(value.as_dict()), ex=self.ttl_s)
+        except redis.RedisError as exc:
+            self.errors += 1
+            log.warning("decomposition cache unavailable, not stored: %s", exc)
+
+
+class CachedDecomposer:
+    """Any decomposer behind the cache."""
+
+    def __init__(self, backend, cache: DecompositionCache):
+        self.backend = backend
+        self.cache = cache
+        self.name = backend.name
+        self.model = backend.model
+        self.prompt_version = getattr(backend, "prompt_version", "-")
+
+    def decompose(self, task: str) -> Decomposition:
+        return self.decompose_with_status(task)[0]
+
+    def decompose_with_status(self, task: str, object_hint: str = "") -> tuple[Decomposition, bool]:
+        key = cache_key(self.name, self.model, self.prompt_version, task, object_hint)
+        cached = self.cache.get(key)
+        if cached is not None:
+            return cached, True
+        result = self.backend.decompose(task)
+        self.cache.put(key, result)
+        return result, False

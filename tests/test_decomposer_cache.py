@@ -1,0 +1,58 @@
+"""The decomposition cache against the real Redis server (127.0.0.1:6379), and its outage."""
+import socket
+import uuid
+
+import pytest
+import redis
+
+from llm_decomposer.cache import CachedDecomposer, DecompositionCache, cache_key
+from llm_decomposer.core import KnowledgeBaseDecomposer
+from llm_decomposer.registry import make_decomposer
+
+REDIS_URL = "redis://127.0.0.1:6379/15"
+
+
+class CountingDecomposer(KnowledgeBaseDecomposer):
+    """The real knowledge-base backend, counting how often it is asked."""
+    calls = 0
+
+    def decompose(self, task):
+        self.calls += 1
+        return super().decompose(task)
+
+
+@pytest.fixture()
+def cache():
+    r = redis.Redis.from_url(REDIS_URL)
+    r.ping()  # the CI script starts Redis; fail loudly if it is not there
+    c = DecompositionCache(REDIS_URL, ttl_s=120)
+    yield c
+    for key in r.scan_iter("ovalgrasp:decomposition:*"):
+        r.delete(key)
+
+
+def test_second_request_is_a_cache_hit_with_a_ttl(cache):
+    backend = CountingDecomposer()
+    d = CachedDecomposer(backend, cache)
+    task = f"pour the tea {uuid.uuid4().hex[:6]} from the kettle"
+    first, hit1 = d.decompose_with_status(task)
+    second, hit2 = d.decompose_with_status(task.upper())  # normalised key
+    assert (hit1, hit2) == (False, True) and first == second and backend.calls == 1
+    key = cache_key("knowledge-base", "kb-v1", "-", task)
+    assert 0 < cache.client.ttl(key) <= 120
+
+
+def test_keys_separate_backend_model_prompt_and_hint():
+    keys = {cache_key("a", "m", "p1", "t"), cache_key("b", "m", "p1", "t"), cache_key("a", "n", "p1", "t"),
+            cache_key("a", "m", "p2", "t"), cache_key("a", "m", "p1", "t", "mug")}
+    assert len(keys) == 5
+
+
+def test_redis_outage_degrades_to_no_cache():
+    with socket.socket() as s:  # a port with nothing listening
+        s.bind(("127.0.0.1", 0))
+        dead = f"redis://127.0.0.1:{s.getsockname()[1]}/0"
+    d = make_decomposer("knowledge-base", redis_url=dead)
+    result, hit = d.decompose_with_status("cut the bread with the knife")
+    assert result.object == "knife" and not hit
+    assert d.cache.errors == 2  # the failed read and the failed write, both swallowed
