@@ -8,7 +8,7 @@
 #   top: f                     the top f of the height          bottom: f   the bottom f
 #   band: [lo, hi]             a height band, fractions of the height
 #   protrusion: sel            points outside the core's radius; sel = largest | smallest | highest | lowest |
-#                              tallest | farthest | all; optional tip: f keeps the outer f of it,
+#                              tallest | farthest | looped (returns to the body at its top) | all; optional tip: f keeps the outer f of it,
 #                              split: upper | lower keeps the half above / below its median height
 # Rules claim points in the order the parts are listed; core takes what is left.
 #   end: [by, f]               one end of the long axis, f of the length; by = taller | shorter | wider | narrower (cross-section)
@@ -22,7 +22,7 @@ objects:
     synonyms: [mug, cup, coffee mug, teacup]
     shape: upright
     size_m: [0.08, 0.12]
-    parts: {handle: {synonyms: [handle, grip], rule: {protrusion: tallest}}, body: {synonyms: [body, cup body, side], rule: core}}
+    parts: {handle: {synonyms: [handle, grip], rule: {protrusion: looped}}, body: {synonyms: [body, cup body, side], rule: core}}
     tasks:
       use: {desirable: [handle], undesirable: [body], keywords: [drink, sip, coffee, tea, carry, fill]}
       hang: {desirable: [body], undesirable: [handle], keywords: [hang, hook, rack]}
@@ -32,7 +32,7 @@ objects:
     shape: upright
     size_m: [0.15, 0.25]
     parts:
-      handle: {synonyms: [handle, grip], rule: {protrusion: tallest}}
+      handle: {synonyms: [handle, grip], rule: {protrusion: looped}}
       spout: {synonyms: [spout, nozzle, snout], rule: {protrusion: largest}}
       lid: {synonyms: [lid, cover, top], rule: {top: 0.12}}
       body: {synonyms: [body], rule: core}
@@ -46,7 +46,7 @@ objects:
     shape: upright
     size_m: [0.15, 0.25]
     parts:
-      handle: {synonyms: [handle, grip], rule: {protrusion: tallest}}
+      handle: {synonyms: [handle, grip], rule: {protrusion: looped}}
       spout: {synonyms: [spout, lip], rule: {protrusion: largest}}
       lid: {synonyms: [lid, cover], rule: {top: 0.06}}
       body: {synonyms: [body], rule: core}

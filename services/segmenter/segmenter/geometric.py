@@ -212,8 +212,14 @@ class GeometricSegmenter:
             chosen = big
         elif selector in ("largest", "smallest"):
             chosen = [max(big, key=lambda c: sizes[c]) if selector == "largest" else min(big, key=lambda c: sizes[c])]
-        elif selector == "tallest":  # a handle bridges heights
+        elif selector == "tallest":
             chosen = [max(big, key=lambda c: np.ptp(zf[idx[comp == c]]))]
+        elif selector == "looped":  # a handle returns to the body at its top; a spout's top is its free tip
+            def top_reach(c):
+                pts = idx[comp == c]
+                top = pts[zf[pts] >= np.percentile(zf[pts], 80)]
+                return reach[top].mean() / max(reach[pts].max(), 1e-6)
+            chosen = [min(big, key=top_reach)]
         elif selector == "farthest":
             chosen = [max(big, key=lambda c: reach[idx[comp == c]].max())]
         else:
