@@ -1,0 +1,47 @@
+"""The geometric segmenter on simulated frames: well-formed masks, 'not found' for unknown phrases, size limits."""
+import numpy as np
+import pytest
+
+from ovalgrasp.camera import InvalidInput
+from ovalgrasp.codecs import decode_rgb, encode_png
+from ovalgrasp.types import Frame
+from segmenter.geometric import GeometricSegmenter
+from sim.suite import load_scene
+
+
+@pytest.fixture(scope="module")
+def kettle(suite_dir):
+    s = load_scene(suite_dir / "scenes" / "single-01-kettle")
+    return s, Frame(s.rgb, s.depth, s.intrinsics, s.T_world_cam)
+
+
+def test_masks_for_three_or_more_phrases_are_well_formed(kettle):
+    scene, frame = kettle
+    seg = GeometricSegmenter().segment(frame, "kettle", ["handle"], ["spout", "lid"])
+    assert [p.name for p in seg.parts] == ["handle", "spout", "lid"]
+    assert seg.object.found and seg.object.mask.shape == scene.depth.shape
+    obj_iou = (seg.object.mask & scene.object_mask(0)).sum() / (seg.object.mask | scene.object_mask(0)).sum()
+    assert obj_iou > 0.8
+    for p in seg.parts:
+        assert p.found and p.mask.dtype == bool and p.mask.shape == scene.depth.shape and 0 < p.confidence <= 1
+        assert not (p.mask & ~seg.object.mask).any()  # parts lie inside the object
+    # the handle and the spout land on the right sides
+    for p in seg.parts:
+        gt = scene.part_mask(0, p.name)
+        assert (p.mask & gt).sum() > 0.5 * (p.mask & scene.object_mask(0)).sum(), p.name
+
+
+def test_unknown_phrases_are_not_found_not_errors(kettle):
+    _, frame = kettle
+    seg = GeometricSegmenter().segment(frame, "kettle", ["flux capacitor"], ["handle"])
+    assert seg.parts[0].found is False and seg.parts[0].mask is None and seg.parts[0].confidence == 0.0
+    assert seg.parts[1].found
+    unknown_object = GeometricSegmenter().segment(frame, "spaceship", ["wing"], [])
+    assert unknown_object.object.found and not unknown_object.parts[0].found  # nothing to split it by
+
+
+@pytest.mark.parametrize("size", [(1, 1), (8000, 8000)])
+def test_tiny_and_huge_images_are_refused(size):
+    h, w = size
+    with pytest.raises(InvalidInput, match="image size"):
+        decode_rgb(encode_png(np.zeros((h, w, 3), np.uint8)))
