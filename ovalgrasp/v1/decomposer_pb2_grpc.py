@@ -45,7 +45,8 @@ class DecomposerServicer:
     """Missing associated documentation comment in .proto file."""
 
     def Decompose(self, request, context):
-        """INVALID_ARGUMENT: empty or over-long task; NOT_FOUND: no known object in the task.
+        """INVALID_ARGUMENT: empty or over-long task; NOT_FOUND: no known object in the task, or no answer
+        that passes validation.
         """
         context.set_code(grpc.StatusCode.UNIMPLEMENTED)
         context.set_details('Method not implemented!')

@@ -75,4 +75,5 @@ class KnowledgeBaseDecomposer:
             s = self._intent_score(text, keywords)
             if s > best_score:
                 best, best_score = intent, s
-        return Decomposition(obj.name, best.desirable, best.undesirable)
+        from .validation import validate  # the same checks every backend's answer passes
+        return validate(Decomposition(obj.name, best.desirable, best.undesirable), task, self.kb)

@@ -10,6 +10,7 @@ from ovalgrasp.v1 import decomposer_pb2, decomposer_pb2_grpc
 from ovalgrasp.wire import decomposition_to_pb
 
 from .core import UnknownTask
+from .validation import DecompositionRejected
 from .registry import make_decomposer
 
 FULL_NAME = decomposer_pb2.DESCRIPTOR.services_by_name["Decomposer"].full_name
@@ -19,7 +20,7 @@ class DecomposerServicer(decomposer_pb2_grpc.DecomposerServicer):
     def __init__(self, backend):
         self.backend = backend
 
-    @rpc("decompose", {UnknownTask: grpc.StatusCode.NOT_FOUND})
+    @rpc("decompose", {UnknownTask: grpc.StatusCode.NOT_FOUND, DecompositionRejected: grpc.StatusCode.NOT_FOUND})
     async def Decompose(self, request, context):
         if hasattr(self.backend, "decompose_with_status"):
             d, hit = await asyncio.to_thread(self.backend.decompose_with_status, request.task)

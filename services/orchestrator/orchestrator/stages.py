@@ -63,9 +63,10 @@ class LocalStages:
 
     async def decompose(self, rid: str, task: str) -> Decomposition:
         from llm_decomposer.core import UnknownTask
+        from llm_decomposer.validation import DecompositionRejected
         try:
             return await asyncio.to_thread(self.decomposer.decompose, task)
-        except UnknownTask as exc:
+        except (UnknownTask, DecompositionRejected) as exc:
             raise UnknownObject("task", str(exc)) from None
 
     async def segment(self, rid: str, frame: Frame, d: Decomposition) -> Segmentation:
