@@ -16,6 +16,7 @@ import argparse
 import glob
 import os
 import time
+from pathlib import Path
 
 import numpy as np
 import torch
@@ -41,7 +42,7 @@ def sim_clouds(n_scenes: int = 3) -> list[tuple[str, np.ndarray]]:
     for k, kind in enumerate(["mug", "kettle", "power drill"][:n_scenes]):
         folder = os.path.join(tempfile.mkdtemp(), "scene")
         world = World(single_scene(f"cgn-bench-{k}", kind, 900 + k))
-        write_scene(__import__("pathlib").Path(folder), world, world.render(), depth_noise=True, seed=k)
+        write_scene(Path(folder), world, world.render(), depth_noise=True, seed=k)
         s = load_scene(folder)
         top = lift_tabletop(s.depth, s.intrinsics, s.T_world_cam)
         keep = (top.points_cam[:, 2] > 0.2) & (top.points_cam[:, 2] < 1.8)

@@ -13,6 +13,8 @@ from typing import Callable
 
 import numpy as np
 
+from ovalgrasp.codecs import encode_png
+
 from . import textures
 
 
@@ -258,7 +260,7 @@ def bottle(rng):
              Geom("cap", "cylinder", (r * 0.5, 0.011), pos=(0, 0, h + 0.011), rgba=_colour(rng, BRIGHT + DARK)),
              Geom("label", "cylinder", (r + 0.0012, h * 0.16), pos=(0, 0, h * 0.42), rgba=(1, 1, 1, 1), material=tex)]
     spec = ObjectSpec("bottle", ["cap", "body", "label"], geoms, mass=rng.uniform(0.4, 0.6))
-    spec.textures[tex] = textures.png_bytes(textures.label_image(rng, label_rgb))
+    spec.textures[tex] = encode_png(textures.label_image(rng, label_rgb))
     return spec
 
 
@@ -279,8 +281,8 @@ def soup_can(rng):
                   material="barcode")]
     spec = ObjectSpec("soup can", ["body", "label", "barcode"], geoms, mass=rng.uniform(0.35, 0.45), barcode=code,
                       yaw_range=(-0.35, 0.35))
-    spec.textures["label"] = textures.png_bytes(textures.label_image(rng, _colour(rng, BRIGHT)[:3]))
-    spec.textures["barcode"] = textures.png_bytes(textures.barcode_image(code))
+    spec.textures["label"] = encode_png(textures.label_image(rng, _colour(rng, BRIGHT)[:3]))
+    spec.textures["barcode"] = encode_png(textures.barcode_image(code))
     return spec
 
 
@@ -293,7 +295,7 @@ def cereal_box(rng):
                   material="barcode")]
     spec = ObjectSpec("cereal box", ["box", "barcode"], geoms, mass=rng.uniform(0.35, 0.5), barcode=code,
                       yaw_range=(-0.3, 0.3))
-    spec.textures["barcode"] = textures.png_bytes(textures.barcode_image(code))
+    spec.textures["barcode"] = encode_png(textures.barcode_image(code))
     return spec
 
 

@@ -62,10 +62,3 @@ def label_image(rng: np.random.Generator, base_rgb: tuple[float, float, float], 
         w = int(rng.integers(20, 60))
         cv2.rectangle(img, (x, y), (x + w, y + 6), tuple(int(c) for c in accent), -1)
     return img
-
-
-def png_bytes(rgb: np.ndarray) -> bytes:
-    ok, buf = cv2.imencode(".png", cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR))
-    if not ok:
-        raise RuntimeError("PNG encoding failed")
-    return buf.tobytes()

@@ -8,7 +8,7 @@
 #   top: f                     the top f of the height          bottom: f   the bottom f
 #   band: [lo, hi]             a height band, fractions of the height
 #   protrusion: sel            points outside the core's radius; sel = largest | smallest | highest | lowest |
-#                              tallest | farthest | looped (returns to the body at its top) | all; optional tip: f keeps the outer f of it,
+#                              farthest | looped (returns to the body at its top) | all; optional tip: f keeps the outer f of it,
 #                              split: upper | lower keeps the half above / below its median height
 # Rules claim points in the order the parts are listed; core takes what is left.
 #   end: [by, f]               one end of the long axis, f of the length; by = taller | shorter | wider | narrower (cross-section)

@@ -37,7 +37,6 @@ class AntipodalConfig:
     occlusion_depth: float = 0.15  # cap on the unknown space assumed occupied behind an object
     table_clearance: float = 0.004  # fingertips stay this far above the table
     max_grasps: int = 300
-    seed: int = 0
 
 
 def _voxel_downsample(points: np.ndarray, voxel: float) -> np.ndarray:
@@ -119,7 +118,6 @@ class AntipodalSampler:
         coarse = _voxel_downsample(solid, 0.012)
         tree, seen_tree, coarse_tree = cKDTree(solid), cKDTree(seen_pts), cKDTree(coarse)
         frames = _frame_set(view_h)
-        rng = np.random.default_rng(cfg.seed)
         centres = _spread_centres(top.points_world, np.where(on_object, labels, -1), cfg.samples)
         cluster_centre = {int(c): top.points_world[labels == c].mean(axis=0) for c in np.unique(labels[labels >= 0])}
         found_T, found_w, found_s = [], [], []

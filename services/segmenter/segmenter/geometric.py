@@ -212,8 +212,6 @@ class GeometricSegmenter:
             chosen = big
         elif selector in ("largest", "smallest"):
             chosen = [max(big, key=lambda c: sizes[c]) if selector == "largest" else min(big, key=lambda c: sizes[c])]
-        elif selector == "tallest":
-            chosen = [max(big, key=lambda c: np.ptp(zf[idx[comp == c]]))]
         elif selector == "looped":  # a handle returns to the body at its top; a spout's top is its free tip
             def top_reach(c):
                 pts = idx[comp == c]
