@@ -88,16 +88,25 @@ def cmd_up(args) -> int:
 
 def cmd_decompose(args) -> int:
     from llm_decomposer.core import UnknownTask
+    from llm_decomposer.llm import LLMUnavailable
     from llm_decomposer.registry import make_decomposer
+    from llm_decomposer.validation import DecompositionRejected
     from ovalgrasp.camera import InvalidInput
-    backend = make_decomposer(args.backend, redis_url=args.redis_url)
+    from ovalgrasp.settings import DecomposerSettings
+    settings = DecomposerSettings(backend=args.backend, **({"redis_url": args.redis_url} if args.redis_url else {}))
+    backend = make_decomposer(settings.backend, redis_url=settings.redis_url, cache_ttl_s=settings.cache_ttl_s,
+                              **settings.backend_kwargs())
+    image = None
+    if args.image:
+        from ovalgrasp.codecs import decode_rgb, encode_png
+        image = encode_png(decode_rgb(Path(args.image).read_bytes(), "image"))  # checked, and always PNG
     start = time.perf_counter()
     try:
         if hasattr(backend, "decompose_with_status"):
-            d, hit = backend.decompose_with_status(args.task)
+            d, hit = backend.decompose_with_status(args.task, image)
         else:
-            d, hit = backend.decompose(args.task), False
-    except (UnknownTask, InvalidInput) as exc:
+            d, hit = backend.decompose(args.task, image), False
+    except (UnknownTask, InvalidInput, DecompositionRejected, LLMUnavailable) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     print(json.dumps({**d.as_dict(), "backend": backend.name, "model": backend.model, "cache_hit": hit,
@@ -159,7 +168,9 @@ def main(argv=None) -> int:
 
     p = sub.add_parser("decompose", help="task → object, desirable and undesirable parts")
     p.add_argument("--task", required=True)
-    p.add_argument("--backend", default="knowledge-base")
+    p.add_argument("--backend", default="knowledge-base", help="knowledge-base | openai | openai-compatible "
+                   "(LLM options from OVALGRASP_DECOMPOSER_* variables, e.g. BASE_URL, MODEL, SCHEMA_MODE)")
+    p.add_argument("--image", help="RGB image (PNG/JPEG) shown to vision-capable LLMs")
     p.add_argument("--redis-url", help="cache decompositions in Redis, e.g. redis://127.0.0.1:6379/0")
     p.set_defaults(func=cmd_decompose)
 

@@ -52,3 +52,76 @@ PARAPHRASES: list[Task] = [
     _t("wrench", "turn the nut using the spanner", ["handle"], ["head"]),
     _t("paintbrush", "brush paint onto the fence", ["handle"], ["bristles"]),
 ]
+
+
+def _by_intent(obj: str, text: str, intent: str) -> Task:
+    from ovalgrasp.knowledge import load_knowledge_base
+    i = load_knowledge_base().objects[obj].intents[intent]
+    return _t(obj, text, i.desirable, i.undesirable)
+
+
+# Written before the embedding matcher existed, and not used to tune it: object words outside the
+# knowledge base's synonyms ("cleaver", "wok", "lantern"), verbs outside its keywords ("sear",
+# "julienne"), and requests with no graspable object (object None: the answer must be "unknown").
+HELD_OUT: list[Task] = [
+    _by_intent("mug", "I want to enjoy my cappuccino", "use"),
+    _by_intent("mug", "hook the coffee cup onto the peg", "hang"),
+    _by_intent("kettle", "decant the hot water from the teakettle", "use"),
+    _by_intent("kettle", "put the whistling kettle on the hob", "move"),
+    _by_intent("pitcher", "top up my glass with lemonade from the pitcher", "use"),
+    _by_intent("pitcher", "pour lemonade from the ewer", "use"),
+    _by_intent("knife", "julienne the carrots", "use"),
+    _by_intent("knife", "cut the bread with the cleaver", "use"),
+    _by_intent("knife", "carve the roast chicken", "use"),
+    _by_intent("hammer", "drive the tack into the wall with the sledgehammer", "use"),
+    _by_intent("hammer", "knock the nail in", "use"),
+    _by_intent("frying pan", "sear the steak", "use"),
+    _by_intent("frying pan", "scramble eggs in the wok", "use"),
+    _by_intent("frying pan", "hand the wok to the chef", "handover"),
+    _by_intent("spatula", "use the fish slice to lift the fillet", "use"),
+    _by_intent("scissors", "clip the coupon out of the magazine", "use"),
+    _by_intent("scissors", "give the clippers to your colleague", "handover"),
+    _by_intent("bottle", "take a swig from the flask", "use"),
+    _by_intent("bottle", "pass the thermos to the hiker", "handover"),
+    _by_intent("soup can", "put the tin of beans in the pantry", "use"),
+    _by_intent("toothbrush", "scrub my molars", "use"),
+    _by_intent("wine glass", "swirl the merlot in the stemware", "use"),
+    _by_intent("cooking pot", "carry the dutch oven to the table", "use"),
+    _by_intent("ladle", "dish out the chowder with the soup ladle", "use"),
+    _by_intent("flashlight", "light up the crawl space with the lantern", "use"),
+    _by_intent("flashlight", "give the torch to the kid", "handover"),
+    _by_intent("spray bottle", "spritz the window cleaner on the glass pane", "use"),
+    _by_intent("power drill", "make holes in the brick with the hammer drill", "use"),
+    _by_intent("teddy bear", "snuggle the plush toy", "use"),
+    _by_intent("cereal box", "stack the corn flakes packet on the shelf", "use"),
+    _by_intent("spoon", "stir my latte", "use"),
+    _by_intent("spoon", "feed the baby some porridge", "use"),
+    _by_intent("wrench", "loosen the bolt with the monkey wrench", "use"),
+    _by_intent("paintbrush", "varnish the table", "use"),
+    _by_intent("screwdriver", "tighten the screw in the hinge by hand", "use"),
+    Task("tell me a joke", None, ()),
+    Task("what is the weather like today", None, ()),
+    Task("open the front door", None, ()),
+    Task("turn on the lights in the hall", None, ()),
+    Task("sing me a song", None, ()),
+]
+
+# Phrasings for tuning the embedding matcher's thresholds (HELD_OUT is kept for measuring it).
+DEV: list[Task] = [
+    _by_intent("knife", "dice the onions", "use"),
+    _by_intent("mug", "drink hot cocoa from the beaker", "use"),
+    _by_intent("bottle", "sip from the canteen", "use"),
+    _by_intent("teddy bear", "hug the stuffed rabbit", "use"),
+    _by_intent("flashlight", "shine the headlamp into the cave", "use"),
+    _by_intent("spoon", "eat my yoghurt", "use"),
+    _by_intent("paintbrush", "apply primer to the door", "use"),
+    _by_intent("wine glass", "fill the chalice with wine", "use"),
+    _by_intent("kettle", "boil some water", "use"),
+    _by_intent("spatula", "flip the crepe over", "use"),
+    _by_intent("power drill", "drive the screws with the impact driver", "use"),
+    _by_intent("ladle", "serve the broth", "use"),
+    _by_intent("hammer", "smash the walnut with the gavel", "use"),
+    _by_intent("frying pan", "fry an egg in the griddle pan", "use"),
+    Task("book a flight to paris", None, ()),
+    Task("close the window", None, ()),
+]

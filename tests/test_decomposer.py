@@ -25,9 +25,44 @@ def test_unseen_phrasings(text, obj, desirable):
     assert r.object == obj and set(r.desirable) == desirable
 
 
-def test_unknown_object_is_unknown_not_a_guess():
+@pytest.mark.parametrize("embeddings", [True, False])
+def test_unknown_object_is_unknown_not_a_guess(embeddings):
+    for task in ("recalibrate the spectrometer", "tell me a joke", "book a flight to paris"):
+        with pytest.raises(UnknownTask):
+            KnowledgeBaseDecomposer(embeddings=embeddings).decompose(task)
+
+
+@pytest.fixture(scope="module")
+def with_embeddings():
+    d = KnowledgeBaseDecomposer(embeddings=True)
+    d.warm()
+    return d
+
+
+@pytest.mark.parametrize("text,obj,desirable", [
+    ("dice the onions", "knife", {"handle"}),  # one keyword, no object named
+    ("hug the stuffed rabbit", "teddy bear", {"body"}),  # an object close to a known one
+    ("boil some water", "kettle", {"handle"}),
+])
+def test_embeddings_decompose_what_keywords_miss(with_embeddings, text, obj, desirable):
     with pytest.raises(UnknownTask):
-        KnowledgeBaseDecomposer().decompose("recalibrate the spectrometer")
+        KnowledgeBaseDecomposer(embeddings=False).decompose(text)
+    r = with_embeddings.decompose(text)
+    assert r.object == obj and set(r.desirable) == desirable
+
+
+def test_compound_name_takes_the_head_noun():
+    r = KnowledgeBaseDecomposer(embeddings=False).decompose("make holes in the brick with the hammer drill")
+    assert r.object == "power drill"
+
+
+def test_encoder_loads_offline_from_the_package(monkeypatch):
+    from llm_decomposer.embedding import MiniLMEncoder, model_dir
+    monkeypatch.setenv("HF_HUB_OFFLINE", "1")
+    e = MiniLMEncoder(model_dir())
+    v = e.encode(["pour the tea", "pour some tea", "tighten the bolt"])
+    assert v.shape == (3, 384) and abs(float(v[0] @ v[0]) - 1) < 1e-5
+    assert v[0] @ v[1] > v[0] @ v[2] + 0.2
 
 
 @pytest.mark.parametrize("task", ["", "   ", "x" * 501])

@@ -16,9 +16,9 @@ class CountingDecomposer(KnowledgeBaseDecomposer):
     """The real knowledge-base backend, counting how often it is asked."""
     calls = 0
 
-    def decompose(self, task):
+    def decompose(self, task, image_png=None):
         self.calls += 1
-        return super().decompose(task)
+        return super().decompose(task, image_png)
 
 
 @pytest.fixture()
@@ -38,14 +38,15 @@ def test_second_request_is_a_cache_hit_with_a_ttl(cache):
     first, hit1 = d.decompose_with_status(task)
     second, hit2 = d.decompose_with_status(task.upper())  # normalised key
     assert (hit1, hit2) == (False, True) and first == second and backend.calls == 1
-    key = cache_key("knowledge-base", "kb-v1", "-", task)
+    key = cache_key("knowledge-base", backend.model, "-", task)
     assert 0 < cache.client.ttl(key) <= 120
 
 
 def test_keys_separate_backend_model_prompt_and_hint():
     keys = {cache_key("a", "m", "p1", "t"), cache_key("b", "m", "p1", "t"), cache_key("a", "n", "p1", "t"),
-            cache_key("a", "m", "p2", "t"), cache_key("a", "m", "p1", "t", "mug")}
-    assert len(keys) == 5
+            cache_key("a", "m", "p2", "t"), cache_key("a", "m", "p1", "t", "mug"),
+            cache_key("a", "m", "p1", "t", "", "image-digest")}
+    assert len(keys) == 6
 
 
 def test_redis_outage_degrades_to_no_cache():

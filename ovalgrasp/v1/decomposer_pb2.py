@@ -25,7 +25,7 @@ _sym_db = _symbol_database.Default()
 from ovalgrasp.v1 import common_pb2 as ovalgrasp_dot_v1_dot_common__pb2
 
 
-DESCRIPTOR = _descriptor_pool.Default().AddSerializedFile(b'\n\x1dovalgrasp/v1/decomposer.proto\x12\x0covalgrasp.v1\x1a\x19ovalgrasp/v1/common.proto\"4\n\x10\x44\x65\x63omposeRequest\x12\x12\n\nrequest_id\x18\x01 \x01(\t\x12\x0c\n\x04task\x18\x02 \x01(\t\"z\n\x11\x44\x65\x63omposeResponse\x12\x32\n\rdecomposition\x18\x01 \x01(\x0b\x32\x1b.ovalgrasp.v1.Decomposition\x12\x0f\n\x07\x62\x61\x63kend\x18\x02 \x01(\t\x12\r\n\x05model\x18\x03 \x01(\t\x12\x11\n\tcache_hit\x18\x04 \x01(\x08\x32Z\n\nDecomposer\x12L\n\tDecompose\x12\x1e.ovalgrasp.v1.DecomposeRequest\x1a\x1f.ovalgrasp.v1.DecomposeResponseb\x06proto3')
+DESCRIPTOR = _descriptor_pool.Default().AddSerializedFile(b'\n\x1dovalgrasp/v1/decomposer.proto\x12\x0covalgrasp.v1\x1a\x19ovalgrasp/v1/common.proto\"X\n\x10\x44\x65\x63omposeRequest\x12\x12\n\nrequest_id\x18\x01 \x01(\t\x12\x0c\n\x04task\x18\x02 \x01(\t\x12\"\n\x05image\x18\x03 \x01(\x0b\x32\x13.ovalgrasp.v1.Image\"z\n\x11\x44\x65\x63omposeResponse\x12\x32\n\rdecomposition\x18\x01 \x01(\x0b\x32\x1b.ovalgrasp.v1.Decomposition\x12\x0f\n\x07\x62\x61\x63kend\x18\x02 \x01(\t\x12\r\n\x05model\x18\x03 \x01(\t\x12\x11\n\tcache_hit\x18\x04 \x01(\x08\x32Z\n\nDecomposer\x12L\n\tDecompose\x12\x1e.ovalgrasp.v1.DecomposeRequest\x1a\x1f.ovalgrasp.v1.DecomposeResponseb\x06proto3')
 
 _globals = globals()
 _builder.BuildMessageAndEnumDescriptors(DESCRIPTOR, _globals)
@@ -33,9 +33,9 @@ _builder.BuildTopDescriptorsAndMessages(DESCRIPTOR, 'ovalgrasp.v1.decomposer_pb2
 if not _descriptor._USE_C_DESCRIPTORS:
   DESCRIPTOR._loaded_options = None
   _globals['_DECOMPOSEREQUEST']._serialized_start=74
-  _globals['_DECOMPOSEREQUEST']._serialized_end=126
-  _globals['_DECOMPOSERESPONSE']._serialized_start=128
-  _globals['_DECOMPOSERESPONSE']._serialized_end=250
-  _globals['_DECOMPOSER']._serialized_start=252
-  _globals['_DECOMPOSER']._serialized_end=342
+  _globals['_DECOMPOSEREQUEST']._serialized_end=162
+  _globals['_DECOMPOSERESPONSE']._serialized_start=164
+  _globals['_DECOMPOSERESPONSE']._serialized_end=286
+  _globals['_DECOMPOSER']._serialized_start=288
+  _globals['_DECOMPOSER']._serialized_end=378
 # @@protoc_insertion_point(module_scope)

@@ -7,12 +7,14 @@ from typing import ClassVar as _ClassVar, Optional as _Optional, Union as _Union
 DESCRIPTOR: _descriptor.FileDescriptor
 
 class DecomposeRequest(_message.Message):
-    __slots__ = ("request_id", "task")
+    __slots__ = ("request_id", "task", "image")
     REQUEST_ID_FIELD_NUMBER: _ClassVar[int]
     TASK_FIELD_NUMBER: _ClassVar[int]
+    IMAGE_FIELD_NUMBER: _ClassVar[int]
     request_id: str
     task: str
-    def __init__(self, request_id: _Optional[str] = ..., task: _Optional[str] = ...) -> None: ...
+    image: _common_pb2.Image
+    def __init__(self, request_id: _Optional[str] = ..., task: _Optional[str] = ..., image: _Optional[_Union[_common_pb2.Image, _Mapping]] = ...) -> None: ...
 
 class DecomposeResponse(_message.Message):
     __slots__ = ("decomposition", "backend", "model", "cache_hit")

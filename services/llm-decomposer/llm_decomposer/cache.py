@@ -12,8 +12,9 @@ log = logging.getLogger(__name__)
 PREFIX = "ovalgrasp:decomposition:v1:"
 
 
-def cache_key(backend: str, model: str, prompt_version: str, task: str, object_hint: str = "") -> str:
-    payload = json.dumps([backend, model, prompt_version, normalise(task), normalise(object_hint)])
+def cache_key(backend: str, model: str, prompt_version: str, task: str, object_hint: str = "",
+              image_digest: str = "") -> str:
+    payload = json.dumps([backend, model, prompt_version, normalise(task), normalise(object_hint), image_digest])
     return PREFIX + hashlib.sha256(payload.encode()).hexdigest()
 
 
@@ -60,14 +61,20 @@ class CachedDecomposer:
         self.model = backend.model
         self.prompt_version = getattr(backend, "prompt_version", "-")
 
-    def decompose(self, task: str) -> Decomposition:
-        return self.decompose_with_status(task)[0]
+    def warm(self) -> None:
+        getattr(self.backend, "warm", lambda: None)()
 
-    def decompose_with_status(self, task: str, object_hint: str = "") -> tuple[Decomposition, bool]:
-        key = cache_key(self.name, self.model, self.prompt_version, task, object_hint)
+    def decompose(self, task: str, image_png: bytes | None = None) -> Decomposition:
+        return self.decompose_with_status(task, image_png)[0]
+
+    def decompose_with_status(self, task: str, image_png: bytes | None = None,
+                              object_hint: str = "") -> tuple[Decomposition, bool]:
+        # The knowledge base ignores images; for a vision LLM the answer depends on the scene.
+        seen = hashlib.sha256(image_png).hexdigest() if image_png and self.prompt_version != "-" else ""
+        key = cache_key(self.name, self.model, self.prompt_version, task, object_hint, seen)
         cached = self.cache.get(key)
         if cached is not None:
             return cached, True
-        result = self.backend.decompose(task)
+        result = self.backend.decompose(task, image_png)
         self.cache.put(key, result)
         return result, False

@@ -10,8 +10,9 @@ from ovalgrasp.v1 import decomposer_pb2, decomposer_pb2_grpc
 from ovalgrasp.wire import decomposition_to_pb
 
 from .core import UnknownTask
-from .validation import DecompositionRejected
+from .llm import LLMUnavailable
 from .registry import make_decomposer
+from .validation import DecompositionRejected
 
 FULL_NAME = decomposer_pb2.DESCRIPTOR.services_by_name["Decomposer"].full_name
 
@@ -20,18 +21,22 @@ class DecomposerServicer(decomposer_pb2_grpc.DecomposerServicer):
     def __init__(self, backend):
         self.backend = backend
 
-    @rpc("decompose", {UnknownTask: grpc.StatusCode.NOT_FOUND, DecompositionRejected: grpc.StatusCode.NOT_FOUND})
+    @rpc("decompose", {UnknownTask: grpc.StatusCode.NOT_FOUND, DecompositionRejected: grpc.StatusCode.NOT_FOUND,
+                       LLMUnavailable: grpc.StatusCode.UNAVAILABLE})
     async def Decompose(self, request, context):
+        image = request.image.png if request.HasField("image") and request.image.png else None
         if hasattr(self.backend, "decompose_with_status"):
-            d, hit = await asyncio.to_thread(self.backend.decompose_with_status, request.task)
+            d, hit = await asyncio.to_thread(self.backend.decompose_with_status, request.task, image)
         else:
-            d, hit = await asyncio.to_thread(self.backend.decompose, request.task), False
+            d, hit = await asyncio.to_thread(self.backend.decompose, request.task, image), False
         return decomposer_pb2.DecomposeResponse(decomposition=decomposition_to_pb(d), backend=self.backend.name,
                                                 model=self.backend.model, cache_hit=hit)
 
 
-def make_servicers(backend_name: str = "knowledge-base", **cache):
-    servicer = DecomposerServicer(make_decomposer(backend_name, **cache))
+def make_servicers(backend_name: str = "knowledge-base", **options):
+    backend = make_decomposer(backend_name, **options)
+    getattr(backend, "warm", lambda: None)()  # load the encoder before the port reports SERVING
+    servicer = DecomposerServicer(backend)
     return lambda server: decomposer_pb2_grpc.add_DecomposerServicer_to_server(servicer, server)
 
 
@@ -39,8 +44,8 @@ def main(argv=None):
     from ovalgrasp.settings import DecomposerSettings
     settings = DecomposerSettings()
     serve_main("llm-decomposer", [FULL_NAME],
-               lambda: make_servicers(settings.backend, redis_url=settings.redis_url,
-                                                           cache_ttl_s=settings.cache_ttl_s), argv)
+               lambda: make_servicers(settings.backend, redis_url=settings.redis_url, cache_ttl_s=settings.cache_ttl_s,
+                                      **settings.backend_kwargs()), argv)
 
 
 if __name__ == "__main__":

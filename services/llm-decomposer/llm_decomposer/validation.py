@@ -3,7 +3,8 @@
 An answer is normalised (lower case, articles dropped, singular, knowledge-base synonyms → canonical
 part names) and rejected, with the reason, when: no desirable part; a part in both lists; a part that
 names the object itself ("the mug" as a part of a mug); or an object that the task does not plausibly
-mean (the task names another known object and nothing ties it to this one). A backend re-asks once
+mean (the task names another known object and nothing ties it to this one), or a substance or action
+of a known task rather than an object ("tea" for "pour the tea"). A backend re-asks once
 with the reason; a second rejection is an error, never passed on.
 """
 from __future__ import annotations
@@ -71,6 +72,12 @@ def validate(answer: Decomposition, task: str, kb: KnowledgeBase | None = None) 
         raise DecompositionRejected(f"{whole[0]!r} is the whole object, not a part of it: name parts such as "
                                     f"{', '.join(kb.objects[obj].parts) if obj in kb.objects else 'handle, body'}")
     text = normalise(task)
+    if obj not in kb.objects:
+        holders = sorted(o.name for o in kb.objects.values()
+                         if any(normalise(k) == obj for i in o.intents.values() for k in i.keywords))
+        if holders:  # "tea", "coffee", "paint": what the task is about, not what the robot holds
+            raise DecompositionRejected(f"{obj!r} is what the task acts on, not an object to grasp: name the "
+                                        f"object the robot picks up, e.g. {' or '.join(holders[:2])}")
     if obj in kb.objects and not any(_mentions(text, n) for n in names):
         tied = any(_mentions(text, normalise(k)) for i in kb.objects[obj].intents.values() for k in i.keywords)
         named_other = [o for o in kb.objects if o != obj and any(_mentions(text, n) for n in _object_names(kb, o))]

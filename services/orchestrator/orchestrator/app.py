@@ -238,9 +238,10 @@ def _stages_from_env():
     from .stages import Deadlines
     s = OrchestratorSettings()
     if not s.remote:
-        return LocalStages()
+        return LocalStages(decomposer_image=s.decomposer_image)
     deadlines = Deadlines(s.deadline_decompose_s, s.deadline_segment_s, s.deadline_propose_s, s.deadline_score_s)
-    return GrpcStages(s.decomposer_addr, s.segmenter_addr, s.proposer_addr, s.scorer_addr, deadlines)
+    return GrpcStages(s.decomposer_addr, s.segmenter_addr, s.proposer_addr, s.scorer_addr, deadlines,
+                      decomposer_image=s.decomposer_image)
 
 
 def main(argv=None):

@@ -75,7 +75,7 @@ async def run_pipeline(stages, frame: Frame, task: str, request_id: str | None =
         return out
 
     async def decompose_then_segment():
-        d = await timed("decompose", stages.decompose(rid, task))
+        d = await timed("decompose", stages.decompose(rid, task, frame))
         s = await timed("segment", stages.segment(rid, frame, d))
         return d, s
 

@@ -15,7 +15,7 @@ from ovalgrasp.types import Decomposition, Frame, GraspSet, Segmentation
 from ovalgrasp.v1 import (decomposer_pb2, decomposer_pb2_grpc, proposer_pb2, proposer_pb2_grpc, scorer_pb2,
                           scorer_pb2_grpc, segmenter_pb2, segmenter_pb2_grpc)
 from ovalgrasp.wire import (decomposition_from_pb, decomposition_to_pb, depth_to_pb, frame_to_pb, grasps_from_pb,
-                            grasps_to_pb, intrinsics_to_pb, part_to_pb, segmentation_from_pb)
+                            grasps_to_pb, intrinsics_to_pb, part_to_pb, rgb_to_pb, segmentation_from_pb)
 
 STAGES = ("decompose", "segment", "propose", "score")
 
@@ -51,23 +51,34 @@ class Deadlines:
 class LocalStages:
     """Every stage's core in this process; CPU-bound work runs in worker threads."""
 
-    def __init__(self, decomposer="knowledge-base", segmenter="geometric", proposer="antipodal"):
+    def __init__(self, decomposer=None, segmenter="geometric", proposer="antipodal", decomposer_image: bool = False):
         from grasp_proposer.registry import make_proposer
         from llm_decomposer.registry import make_decomposer
         from segmenter.registry import make_segmenter
-        self.decomposer = make_decomposer(decomposer) if isinstance(decomposer, str) else decomposer
+        if decomposer is None or isinstance(decomposer, str):
+            from ovalgrasp.settings import DecomposerSettings
+            s = DecomposerSettings(**({"backend": decomposer} if decomposer else {}))
+            decomposer = make_decomposer(s.backend, redis_url=s.redis_url, cache_ttl_s=s.cache_ttl_s,
+                                         **s.backend_kwargs())
+        self.decomposer = decomposer
+        self.decomposer_image = decomposer_image
         self.segmenter = make_segmenter(segmenter) if isinstance(segmenter, str) else segmenter
         self.proposer = make_proposer(proposer) if isinstance(proposer, str) else proposer
         self.backends = {"decompose": self.decomposer.name, "segment": self.segmenter.name,
                          "propose": self.proposer.name, "score": "heatmap"}
 
-    async def decompose(self, rid: str, task: str) -> Decomposition:
+    async def decompose(self, rid: str, task: str, frame: Frame | None = None) -> Decomposition:
         from llm_decomposer.core import UnknownTask
+        from llm_decomposer.llm import LLMUnavailable
         from llm_decomposer.validation import DecompositionRejected
+        from ovalgrasp.codecs import encode_png
+        image = encode_png(frame.rgb) if self.decomposer_image and frame is not None else None
         try:
-            return await asyncio.to_thread(self.decomposer.decompose, task)
+            return await asyncio.to_thread(self.decomposer.decompose, task, image)
         except (UnknownTask, DecompositionRejected) as exc:
             raise UnknownObject("task", str(exc)) from None
+        except LLMUnavailable as exc:
+            raise StageUnavailable("decompose", str(exc)) from None
 
     async def segment(self, rid: str, frame: Frame, d: Decomposition) -> Segmentation:
         return await asyncio.to_thread(self.segmenter.segment, frame, d.object, list(d.desirable), list(d.undesirable))
@@ -97,7 +108,9 @@ def _service_config(service: str) -> str:
 class GrpcStages:
     """Each stage a separate service; addresses are host:port."""
 
-    def __init__(self, decomposer: str, segmenter: str, proposer: str, scorer: str, deadlines: Deadlines = Deadlines()):
+    def __init__(self, decomposer: str, segmenter: str, proposer: str, scorer: str, deadlines: Deadlines = Deadlines(),
+                 decomposer_image: bool = False):
+        self.decomposer_image = decomposer_image
         self.addresses = {"decompose": decomposer, "segment": segmenter, "propose": proposer, "score": scorer}
         names = {"decompose": "ovalgrasp.v1.Decomposer", "segment": "ovalgrasp.v1.Segmenter",
                  "propose": "ovalgrasp.v1.GraspProposer", "score": "ovalgrasp.v1.Scorer"}
@@ -123,8 +136,11 @@ class GrpcStages:
                 raise UnknownObject("task", exc.details()) from None
             raise StageUnavailable(stage, f"{code.name}: {exc.details()}") from None
 
-    async def decompose(self, rid: str, task: str) -> Decomposition:
-        r = await self._call("decompose", self._decomposer.Decompose, decomposer_pb2.DecomposeRequest(request_id=rid, task=task))
+    async def decompose(self, rid: str, task: str, frame: Frame | None = None) -> Decomposition:
+        request = decomposer_pb2.DecomposeRequest(request_id=rid, task=task)
+        if self.decomposer_image and frame is not None:
+            request.image.CopyFrom(rgb_to_pb(frame.rgb))
+        r = await self._call("decompose", self._decomposer.Decompose, request)
         self.backends["decompose"] = r.backend
         return decomposition_from_pb(r.decomposition)
 
