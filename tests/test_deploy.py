@@ -69,3 +69,21 @@ def test_dashboard_queries_name_real_metrics():
     exprs = " ".join(t["expr"] for p in dashboard["panels"] for t in p["targets"])
     for metric in ("ovalgrasp_requests_total", "ovalgrasp_stage_duration_seconds_bucket", "ovalgrasp_stage_errors_total"):
         assert metric in exprs
+
+
+DISTRIBUTIONS = {"grpc": "grpcio", "grpc_health": "grpcio-health-checking", "grpc_reflection": "grpcio-reflection",
+                 "google": "protobuf", "yaml": "pyyaml", "cv2": "opencv-python-headless",
+                 "prometheus_client": "prometheus-client", "pydantic_settings": "pydantic-settings"}
+OURS = {"ovalgrasp", "sim", "llm_decomposer", "segmenter", "grasp_proposer", "scorer", "orchestrator"}
+
+
+def test_every_service_requirement_covers_its_imports():
+    import sys
+    for name in SERVICES:
+        wanted = {_canonical(p) for p in (ROOT / "services" / name / "requirements.in").read_text().split()}
+        for path in (ROOT / "services" / name).rglob("*.py"):
+            for module in re.findall(r"^\s*(?:import|from) ([A-Za-z_][A-Za-z_0-9]*)", path.read_text(), re.M):
+                if module in sys.stdlib_module_names or module in OURS or module == "__future__":
+                    continue
+                assert _canonical(DISTRIBUTIONS.get(module, module)) in wanted, \
+                    f"{path.relative_to(ROOT)} imports {module}, missing from {name}/requirements.in"
