@@ -51,7 +51,7 @@ class Deadlines:
 class LocalStages:
     """Every stage's core in this process; CPU-bound work runs in worker threads."""
 
-    def __init__(self, decomposer=None, segmenter="geometric", proposer="antipodal", decomposer_image: bool = False):
+    def __init__(self, decomposer=None, segmenter=None, proposer="antipodal", decomposer_image: bool = False):
         from grasp_proposer.registry import make_proposer
         from llm_decomposer.registry import make_decomposer
         from segmenter.registry import make_segmenter
@@ -62,7 +62,11 @@ class LocalStages:
                                          **s.backend_kwargs())
         self.decomposer = decomposer
         self.decomposer_image = decomposer_image
-        self.segmenter = make_segmenter(segmenter) if isinstance(segmenter, str) else segmenter
+        if segmenter is None or isinstance(segmenter, str):
+            from ovalgrasp.settings import SegmenterSettings
+            s = SegmenterSettings(**({"backend": segmenter} if segmenter else {}))
+            segmenter = make_segmenter(s.backend, **s.backend_kwargs())
+        self.segmenter = segmenter
         self.proposer = make_proposer(proposer) if isinstance(proposer, str) else proposer
         self.backends = {"decompose": self.decomposer.name, "segment": self.segmenter.name,
                          "propose": self.proposer.name, "score": "heatmap"}

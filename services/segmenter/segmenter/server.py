@@ -1,40 +1,46 @@
-"""gRPC server of the segmenter."""
+"""gRPC server of the segmenter: requests batched per forward pass; SERVING only once the model is warm."""
 from __future__ import annotations
 
-import asyncio
+import grpc
 
 from ovalgrasp.service import rpc, serve_main
 from ovalgrasp.v1 import segmenter_pb2, segmenter_pb2_grpc
 from ovalgrasp.wire import decomposition_from_pb, frame_from_pb, part_to_pb
 
+from .batching import Batcher, QueueFull
+from .open_vocab import SegmentRequest
 from .registry import make_segmenter
 
 FULL_NAME = segmenter_pb2.DESCRIPTOR.services_by_name["Segmenter"].full_name
 
 
 class SegmenterServicer(segmenter_pb2_grpc.SegmenterServicer):
-    def __init__(self, backend):
+    def __init__(self, backend, batcher: Batcher):
         self.backend = backend
+        self.batcher = batcher
 
-    @rpc("segment")
+    @rpc("segment", {QueueFull: grpc.StatusCode.RESOURCE_EXHAUSTED})
     async def Segment(self, request, context):
         frame = frame_from_pb(request.frame)
         d = decomposition_from_pb(request.decomposition)
-        seg = await asyncio.to_thread(self.backend.segment, frame, d.object, list(d.desirable), list(d.undesirable))
+        seg = await self.batcher.submit(SegmentRequest(frame, d.object, d.desirable, d.undesirable))
         return segmenter_pb2.SegmentResponse(object=part_to_pb(seg.object), parts=[part_to_pb(p) for p in seg.parts],
                                              backend=self.backend.name)
 
 
-def make_servicers(backend_name: str = "geometric"):
-    servicer = SegmenterServicer(make_segmenter(backend_name))
+def make_servicers(backend_name: str = "geometric", max_batch: int = 8, max_wait_ms: float = 10.0,
+                   max_queue: int = 64, **backend_kwargs):
+    backend = make_segmenter(backend_name, **backend_kwargs)
+    getattr(backend, "warm", lambda: None)()  # weights loaded and one pass run before SERVING
+    servicer = SegmenterServicer(backend, Batcher(backend, max_batch, max_wait_ms / 1000, max_queue))
     return lambda server: segmenter_pb2_grpc.add_SegmenterServicer_to_server(servicer, server)
 
 
 def main(argv=None):
     from ovalgrasp.settings import SegmenterSettings
-    settings = SegmenterSettings()
-    serve_main("segmenter", [FULL_NAME], lambda: make_servicers(settings.backend),
-               argv)
+    s = SegmenterSettings()
+    serve_main("segmenter", [FULL_NAME], lambda: make_servicers(s.backend, s.max_batch, s.max_wait_ms, s.max_queue,
+                                                                **s.backend_kwargs()), argv)
 
 
 if __name__ == "__main__":
