@@ -29,7 +29,8 @@ class ObjectInfo:
     name: str
     synonyms: tuple[str, ...]
     shape: str
-    size_m: tuple[float, float]
+    footprint_m: tuple[float, float]
+    height_m: tuple[float, float]
     parts: dict[str, PartInfo]
     intents: dict[str, Intent]
 
@@ -77,5 +78,6 @@ def load_knowledge_base() -> KnowledgeBase:
             unknown = set(intent.desirable + intent.undesirable) - set(parts)
             if unknown:
                 raise ValueError(f"knowledge base: {name}.{intent.name} names unknown parts {sorted(unknown)}")
-        objects[name] = ObjectInfo(name, tuple(o["synonyms"]), o["shape"], tuple(o["size_m"]), parts, intents)
+        objects[name] = ObjectInfo(name, tuple(o["synonyms"]), o["shape"], tuple(o["footprint_m"]),
+                                   tuple(o["height_m"]), parts, intents)
     return KnowledgeBase(raw["version"], objects, tuple(raw["generic_intents"]["handover"]))

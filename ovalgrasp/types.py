@@ -21,9 +21,13 @@ class Decomposition:
     object: str
     desirable: tuple[str, ...]
     undesirable: tuple[str, ...]
+    attributes: tuple[str, ...] = ()  # colour words for the object ("red"), from the task
 
     def as_dict(self) -> dict:
-        return {"object": self.object, "desirable": list(self.desirable), "undesirable": list(self.undesirable)}
+        out = {"object": self.object, "desirable": list(self.desirable), "undesirable": list(self.undesirable)}
+        if self.attributes:
+            out["attributes"] = list(self.attributes)
+        return out
 
 
 @dataclass

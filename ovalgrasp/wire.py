@@ -115,13 +115,14 @@ def frame_from_pb(msg: pb.Frame, need_rgb: bool = True) -> Frame:
 
 
 def decomposition_to_pb(d: Decomposition) -> pb.Decomposition:
-    return pb.Decomposition(object=d.object, desirable=list(d.desirable), undesirable=list(d.undesirable))
+    return pb.Decomposition(object=d.object, desirable=list(d.desirable), undesirable=list(d.undesirable),
+                            attributes=list(d.attributes))
 
 
 def decomposition_from_pb(msg: pb.Decomposition) -> Decomposition:
     if not msg.object:
         raise InvalidInput("decomposition.object", "is empty")
-    return Decomposition(msg.object, tuple(msg.desirable), tuple(msg.undesirable))
+    return Decomposition(msg.object, tuple(msg.desirable), tuple(msg.undesirable), tuple(msg.attributes))
 
 
 def part_to_pb(p: PartMask) -> pb.PartMask:

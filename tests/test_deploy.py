@@ -87,3 +87,15 @@ def test_every_service_requirement_covers_its_imports():
                     continue
                 assert _canonical(DISTRIBUTIONS.get(module, module)) in wanted, \
                     f"{path.relative_to(ROOT)} imports {module}, missing from {name}/requirements.in"
+
+
+def test_a_built_wheel_carries_the_data_files(tmp_path):
+    import subprocess
+    import sys
+    import zipfile
+    subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation", "-q", "-w", str(tmp_path),
+                    str(ROOT)], check=True, capture_output=True)
+    names = set(zipfile.ZipFile(next(tmp_path.glob("ovalgrasp-*.whl"))).namelist())
+    for needed in ("llm_decomposer/prompts/decompose-v1.yaml", "segmenter/data/geometric_calibration.json",
+                   "ovalgrasp/data/knowledge_base.yaml", "ovalgrasp/data/sample/rgb.png"):
+        assert needed in names, needed

@@ -45,3 +45,37 @@ def test_tiny_and_huge_images_are_refused(size):
     h, w = size
     with pytest.raises(InvalidInput, match="image size"):
         decode_rgb(encode_png(np.zeros((h, w, 3), np.uint8)))
+
+
+def test_a_colour_word_picks_the_target_in_clutter_and_an_absent_colour_is_not_found(suite_dir):
+    from ovalgrasp.colours import COLOURS, colour_share
+    from sim.suite import load_trials
+    _, trials = load_trials(suite_dir)
+    g = GeometricSegmenter()
+    plain = coloured = absent_checked = 0
+    for t in (t for t in trials if t.kind == "clutter"):
+        scene = load_scene(suite_dir / "scenes" / t.scene)
+        frame = Frame(scene.rgb, scene.depth, scene.intrinsics, scene.T_world_cam)
+        gt = scene.object_mask(t.target)
+        colour = max(COLOURS, key=lambda c: colour_share(scene.rgb, gt, c))
+
+        def on_target(attributes):
+            seg = g.segment(frame, t.object, list(t.desirable), [], attributes)
+            return seg.object.found and (seg.object.mask & gt).sum() > 0.5 * seg.object.mask.sum()
+        plain += on_target(())
+        coloured += on_target((colour,))
+        everywhere = scene.labels > 0
+        missing = [c for c in COLOURS if colour_share(scene.rgb, everywhere, c) < 0.005]
+        if missing and absent_checked < 3:
+            seg = g.segment(frame, t.object, list(t.desirable), [], (missing[0],))
+            assert not seg.object.found and not any(p.found for p in seg.parts)
+            absent_checked += 1
+    assert coloured >= plain + 2 and absent_checked == 3
+
+
+def test_colour_words_before_the_object_become_attributes():
+    from llm_decomposer.core import KnowledgeBaseDecomposer
+    d = KnowledgeBaseDecomposer(embeddings=False)
+    assert d.decompose("hand me the red mug").attributes == ("red",)
+    assert d.decompose("put the mug on the red shelf").attributes == ()
+    assert d.decompose("pour the tea from the dark blue kettle").attributes == ("blue",)

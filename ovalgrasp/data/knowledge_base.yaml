@@ -1,6 +1,8 @@
 # OVAL-Grasp knowledge base: objects, their parts (with synonyms and geometric priors), and how
 # tasks map to parts. Used by the embedded decomposer (roles) and the geometric segmenter (priors).
 #
+# footprint_m, height_m: the usual range of the object's extent on the table (xy diagonal) and its height
+#        above it, resting as usual (segmenter prior for picking the object among several)
 # shape: upright (stands on its base; parts by height and side protrusions) | elongated (lies
 #        flat; parts along its long axis) | box
 # part rules (segmenter priors, in the object's gravity-aligned frame):
@@ -21,7 +23,8 @@ objects:
   mug:
     synonyms: [mug, cup, coffee mug, teacup]
     shape: upright
-    size_m: [0.08, 0.12]
+    footprint_m: [0.09, 0.16]  # diagonal of its extent on the table, resting as usual
+    height_m: [0.07, 0.13]
     parts: {handle: {synonyms: [handle, grip], rule: {protrusion: looped}}, body: {synonyms: [body, cup body, side], rule: core}}
     tasks:
       use: {desirable: [handle], undesirable: [body], keywords: [drink, sip, coffee, tea, carry, fill]}
@@ -30,7 +33,8 @@ objects:
   kettle:
     synonyms: [kettle, teakettle, teapot]
     shape: upright
-    size_m: [0.15, 0.25]
+    footprint_m: [0.18, 0.34]
+    height_m: [0.14, 0.28]
     parts:
       handle: {synonyms: [handle, grip], rule: {protrusion: looped}}
       spout: {synonyms: [spout, nozzle, snout], rule: {protrusion: largest}}
@@ -44,7 +48,8 @@ objects:
   pitcher:
     synonyms: [pitcher, jug, carafe]
     shape: upright
-    size_m: [0.15, 0.25]
+    footprint_m: [0.15, 0.3]
+    height_m: [0.15, 0.28]
     parts:
       handle: {synonyms: [handle, grip], rule: {protrusion: looped}}
       spout: {synonyms: [spout, lip], rule: {protrusion: largest}}
@@ -57,7 +62,8 @@ objects:
   knife:
     synonyms: [knife, kitchen knife, chef's knife, butter knife, blade]
     shape: elongated
-    size_m: [0.18, 0.32]
+    footprint_m: [0.17, 0.34]
+    height_m: [0.005, 0.03]
     parts: {handle: {synonyms: [handle, grip, hilt], rule: {end: [taller, 0.45]}}, blade: {synonyms: [blade, edge, cutting edge], rule: core}}
     tasks:
       use: {desirable: [handle], undesirable: [blade], keywords: [cut, slice, chop, spread, carve, dice]}
@@ -65,7 +71,8 @@ objects:
   hammer:
     synonyms: [hammer, mallet]
     shape: elongated
-    size_m: [0.2, 0.35]
+    footprint_m: [0.2, 0.36]
+    height_m: [0.02, 0.06]
     parts: {handle: {synonyms: [handle, grip, shaft], rule: core}, head: {synonyms: [head, face, claw], rule: {end: [taller, 0.15]}}}
     tasks:
       use: {desirable: [handle], undesirable: [head], keywords: [nail, hammer, pound, hit, pull, strike]}
@@ -73,7 +80,8 @@ objects:
   frying pan:
     synonyms: [frying pan, pan, skillet, frypan]
     shape: upright
-    size_m: [0.3, 0.45]
+    footprint_m: [0.3, 0.5]
+    height_m: [0.03, 0.08]
     parts: {pan: {synonyms: [pan, bowl, cooking surface, body], rule: core}, handle: {synonyms: [handle, grip], rule: {protrusion: largest}}}
     tasks:
       use: {desirable: [handle], undesirable: [pan], keywords: [fry, flip, cook, saute, toss, egg, pancake]}
@@ -81,7 +89,8 @@ objects:
   spatula:
     synonyms: [spatula, turner, flipper]
     shape: elongated
-    size_m: [0.2, 0.32]
+    footprint_m: [0.22, 0.36]
+    height_m: [0.005, 0.04]
     parts: {handle: {synonyms: [handle, grip], rule: {end: [taller, 0.6]}}, head: {synonyms: [head, blade, paddle], rule: core}}
     tasks:
       use: {desirable: [handle], undesirable: [head], keywords: [flip, scrape, turn, lift, burger, griddle]}
@@ -89,7 +98,8 @@ objects:
   screwdriver:
     synonyms: [screwdriver, screw driver]
     shape: elongated
-    size_m: [0.15, 0.25]
+    footprint_m: [0.12, 0.3]
+    height_m: [0.015, 0.04]
     parts: {handle: {synonyms: [handle, grip], rule: {end: [taller, 0.5]}}, shaft: {synonyms: [shaft, tip, bit, blade], rule: core}}
     tasks:
       use: {desirable: [handle], undesirable: [shaft], keywords: [screw, tighten, loosen, pry, turn]}
@@ -97,7 +107,8 @@ objects:
   scissors:
     synonyms: [scissors, shears, pair of scissors]
     shape: elongated
-    size_m: [0.12, 0.2]
+    footprint_m: [0.12, 0.22]
+    height_m: [0.003, 0.02]
     parts: {finger loops: {synonyms: [finger loops, loops, handles, handle, finger holes, rings], rule: {end: [wider, 0.4]}}, blades: {synonyms: [blades, blade, edges, tips], rule: core}}
     tasks:
       use: {desirable: [finger loops], undesirable: [blades], keywords: [cut, trim, snip, open the package]}
@@ -105,7 +116,8 @@ objects:
   bottle:
     synonyms: [bottle, water bottle, wine bottle, soda bottle]
     shape: upright
-    size_m: [0.15, 0.3]
+    footprint_m: [0.06, 0.12]
+    height_m: [0.15, 0.32]
     parts:
       cap: {synonyms: [cap, lid, top, cork], rule: {top: 0.1}}
       body: {synonyms: [body, side, bottle body], rule: core}
@@ -117,7 +129,8 @@ objects:
   soda can:
     synonyms: [soda can, can of soda, coke can, beer can, drink can, soda]
     shape: upright
-    size_m: [0.1, 0.14]
+    footprint_m: [0.08, 0.12]
+    height_m: [0.1, 0.14]
     parts: {body: {synonyms: [body, side], rule: core}, pull tab: {synonyms: [pull tab, tab, ring pull, top], rule: {top: 0.04}}}
     tasks:
       use: {desirable: [body], undesirable: [pull tab], keywords: [open, drink, sip, shake, pour]}
@@ -126,7 +139,8 @@ objects:
   soup can:
     synonyms: [soup can, can of soup, tin can, can, tin]
     shape: upright
-    size_m: [0.09, 0.14]
+    footprint_m: [0.09, 0.15]
+    height_m: [0.08, 0.14]
     parts:
       body: {synonyms: [body, side, rim], rule: core}
       label: {synonyms: [label, wrapper, sticker], rule: {texture: label}}
@@ -139,7 +153,8 @@ objects:
   toothbrush:
     synonyms: [toothbrush, tooth brush]
     shape: elongated
-    size_m: [0.15, 0.2]
+    footprint_m: [0.15, 0.22]
+    height_m: [0.008, 0.03]
     parts: {handle: {synonyms: [handle, grip], rule: core}, head: {synonyms: [head, bristles, brush head], rule: {end: [taller, 0.2]}}}
     tasks:
       use: {desirable: [handle], undesirable: [head], keywords: [brush, teeth, toothpaste, clean]}
@@ -147,7 +162,8 @@ objects:
   wine glass:
     synonyms: [wine glass, glass, goblet, champagne glass]
     shape: upright
-    size_m: [0.15, 0.22]
+    footprint_m: [0.07, 0.14]
+    height_m: [0.15, 0.26]
     parts:
       base: {synonyms: [base, foot], rule: {bottom: 0.06}}
       stem: {synonyms: [stem, neck], rule: {band: [0.06, 0.48]}}
@@ -159,7 +175,8 @@ objects:
   cooking pot:
     synonyms: [cooking pot, pot, saucepan, stockpot, casserole]
     shape: upright
-    size_m: [0.2, 0.3]
+    footprint_m: [0.2, 0.4]
+    height_m: [0.1, 0.22]
     parts:
       side handles: {synonyms: [side handles, handles, handle, grips], rule: {protrusion: all}}
       lid knob: {synonyms: [lid knob, knob, lid handle], rule: {top: 0.08, inner: 0.3}}
@@ -172,7 +189,8 @@ objects:
   ladle:
     synonyms: [ladle, scoop, dipper]
     shape: elongated
-    size_m: [0.25, 0.35]
+    footprint_m: [0.25, 0.38]
+    height_m: [0.03, 0.1]
     parts: {handle: {synonyms: [handle, grip], rule: core}, bowl: {synonyms: [bowl, cup, scoop], rule: {end: [taller, 0.3]}}}
     tasks:
       use: {desirable: [handle], undesirable: [bowl], keywords: [serve, stir, scoop, ladle, soup, stew]}
@@ -180,7 +198,8 @@ objects:
   flashlight:
     synonyms: [flashlight, torch, flash light]
     shape: elongated
-    size_m: [0.14, 0.22]
+    footprint_m: [0.14, 0.26]
+    height_m: [0.02, 0.06]
     parts: {barrel: {synonyms: [barrel, body, handle, grip], rule: core}, head: {synonyms: [head, lens, bulb], rule: {end: [taller, 0.25]}}}
     tasks:
       use: {desirable: [barrel], undesirable: [head], keywords: [shine, light, illuminate, point, dark]}
@@ -189,7 +208,8 @@ objects:
   spray bottle:
     synonyms: [spray bottle, sprayer, mister, spritzer]
     shape: upright
-    size_m: [0.2, 0.3]
+    footprint_m: [0.08, 0.18]
+    height_m: [0.2, 0.32]
     parts:
       nozzle: {synonyms: [nozzle, spout, tip, sprayer head], rule: {protrusion: largest, split: upper}}
       trigger: {synonyms: [trigger, lever], rule: {protrusion: largest}}
@@ -202,7 +222,8 @@ objects:
   power drill:
     synonyms: [power drill, drill, cordless drill, electric drill]
     shape: upright
-    size_m: [0.2, 0.3]
+    footprint_m: [0.15, 0.3]
+    height_m: [0.15, 0.3]
     parts:
       chuck: {synonyms: [chuck, bit, drill bit, tip], rule: {protrusion: farthest, tip: 0.25}}
       battery: {synonyms: [battery, battery pack, base], rule: {bottom: 0.2}}
@@ -215,7 +236,8 @@ objects:
   teddy bear:
     synonyms: [teddy bear, teddy, stuffed bear, plush bear, stuffed animal, bear]
     shape: upright
-    size_m: [0.15, 0.3]
+    footprint_m: [0.12, 0.35]
+    height_m: [0.12, 0.35]
     parts:
       head: {synonyms: [head, face, ears], rule: {top: 0.3}}
       arms: {synonyms: [arms, arm, paw, paws], rule: {protrusion: highest}}
@@ -229,7 +251,8 @@ objects:
   cereal box:
     synonyms: [cereal box, box of cereal, cereal, box, carton]
     shape: box
-    size_m: [0.2, 0.35]
+    footprint_m: [0.15, 0.35]
+    height_m: [0.2, 0.35]
     parts: {box: {synonyms: [box, side, body, carton], rule: core}, barcode: {synonyms: [barcode, bar code, upc, code], rule: {texture: barcode}}}
     tasks:
       use: {desirable: [box], undesirable: [], keywords: [put, shelf, store, place, move, stack]}
@@ -238,7 +261,8 @@ objects:
   spoon:
     synonyms: [spoon, teaspoon, tablespoon]
     shape: elongated
-    size_m: [0.12, 0.22]
+    footprint_m: [0.12, 0.22]
+    height_m: [0.005, 0.04]
     parts: {handle: {synonyms: [handle], rule: core}, bowl: {synonyms: [bowl, head, scoop], rule: {end: [taller, 0.3]}}}
     tasks:
       use: {desirable: [handle], undesirable: [bowl], keywords: [eat, stir, scoop, taste, soup, coffee]}
@@ -246,7 +270,8 @@ objects:
   wrench:
     synonyms: [wrench, spanner]
     shape: elongated
-    size_m: [0.15, 0.3]
+    footprint_m: [0.1, 0.3]
+    height_m: [0.005, 0.025]
     parts: {handle: {synonyms: [handle, shaft, grip], rule: core}, head: {synonyms: [head, jaw, jaws], rule: {end: [wider, 0.3]}}}
     tasks:
       use: {desirable: [handle], undesirable: [head], keywords: [tighten, loosen, bolt, nut, turn]}
@@ -254,7 +279,8 @@ objects:
   paintbrush:
     synonyms: [paintbrush, paint brush]
     shape: elongated
-    size_m: [0.18, 0.28]
+    footprint_m: [0.15, 0.3]
+    height_m: [0.01, 0.03]
     parts: {handle: {synonyms: [handle], rule: core}, bristles: {synonyms: [bristles, brush, tip, hairs], rule: {end: [wider, 0.3]}}}
     tasks:
       use: {desirable: [handle], undesirable: [bristles], keywords: [paint, dip, brush, wall, stroke]}

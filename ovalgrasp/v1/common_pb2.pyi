@@ -63,14 +63,16 @@ class Frame(_message.Message):
     def __init__(self, rgb: _Optional[_Union[Image, _Mapping]] = ..., depth: _Optional[_Union[Image, _Mapping]] = ..., intrinsics: _Optional[_Union[Intrinsics, _Mapping]] = ..., T_world_cam: _Optional[_Union[Transform, _Mapping]] = ..., has_T_world_cam: _Optional[bool] = ...) -> None: ...
 
 class Decomposition(_message.Message):
-    __slots__ = ("object", "desirable", "undesirable")
+    __slots__ = ("object", "desirable", "undesirable", "attributes")
     OBJECT_FIELD_NUMBER: _ClassVar[int]
     DESIRABLE_FIELD_NUMBER: _ClassVar[int]
     UNDESIRABLE_FIELD_NUMBER: _ClassVar[int]
+    ATTRIBUTES_FIELD_NUMBER: _ClassVar[int]
     object: str
     desirable: _containers.RepeatedScalarFieldContainer[str]
     undesirable: _containers.RepeatedScalarFieldContainer[str]
-    def __init__(self, object: _Optional[str] = ..., desirable: _Optional[_Iterable[str]] = ..., undesirable: _Optional[_Iterable[str]] = ...) -> None: ...
+    attributes: _containers.RepeatedScalarFieldContainer[str]
+    def __init__(self, object: _Optional[str] = ..., desirable: _Optional[_Iterable[str]] = ..., undesirable: _Optional[_Iterable[str]] = ..., attributes: _Optional[_Iterable[str]] = ...) -> None: ...
 
 class PartMask(_message.Message):
     __slots__ = ("name", "role", "found", "confidence", "mask_png")

@@ -37,7 +37,8 @@ class DecompositionCache:
             return None
         try:
             d = json.loads(raw)
-            return Decomposition(d["object"], tuple(d["desirable"]), tuple(d["undesirable"]))
+            return Decomposition(d["object"], tuple(d["desirable"]), tuple(d["undesirable"]),
+                                 tuple(d.get("attributes", ())))
         except (ValueError, KeyError, TypeError):
             log.warning("ignoring a malformed cache entry %s", key)
             return None

@@ -83,4 +83,16 @@ def validate(answer: Decomposition, task: str, kb: KnowledgeBase | None = None) 
         named_other = [o for o in kb.objects if o != obj and any(_mentions(text, n) for n in _object_names(kb, o))]
         if named_other and not tied:
             raise DecompositionRejected(f"the task is about the {named_other[0]}, not the {obj}")
-    return Decomposition(obj, tuple(desirable), tuple(undesirable))
+    return Decomposition(obj, tuple(desirable), tuple(undesirable), _object_colours(text, names | {obj}))
+
+
+def _object_colours(text: str, names: set[str]) -> tuple[str, ...]:
+    """Colour words right before a name of the object ("the red mug", "the dark blue kettle"), not elsewhere
+    ("put the mug on the red shelf")."""
+    from ovalgrasp.colours import colour_words
+    words = text.split()
+    found = []
+    for i in range(len(words)):
+        if any(" ".join(words[i:i + len(n.split())]) == n for n in names):
+            found += [c for c in colour_words(" ".join(words[max(0, i - 2):i])) if c not in found]
+    return tuple(found)

@@ -85,7 +85,8 @@ class LocalStages:
             raise StageUnavailable("decompose", str(exc)) from None
 
     async def segment(self, rid: str, frame: Frame, d: Decomposition) -> Segmentation:
-        return await asyncio.to_thread(self.segmenter.segment, frame, d.object, list(d.desirable), list(d.undesirable))
+        return await asyncio.to_thread(self.segmenter.segment, frame, d.object, list(d.desirable), list(d.undesirable),
+                                       d.attributes)
 
     async def propose(self, rid: str, frame: Frame) -> GraspSet:
         return await asyncio.to_thread(self.proposer.propose, frame.depth, frame.intrinsics, frame.T_world_cam)

@@ -9,32 +9,61 @@ from ovalgrasp.geometry import cluster_objects, lift_tabletop
 from ovalgrasp.knowledge import KnowledgeBase, ObjectInfo, load_knowledge_base
 from ovalgrasp.types import Frame, PartMask, Segmentation
 
-RULE_CONFIDENCE = {"core": 0.85, "protrusion": 0.75, "top": 0.75, "bottom": 0.7, "band": 0.65, "end": 0.75,
-                   "texture": 0.6}
+from .calibration import load_calibration
+
 MIN_PART_PIXELS = 12
+COLOUR_WEIGHT = 2.0  # a colour the task names outweighs any size prior
+MIN_COLOUR_SHARE = 0.1  # below this share of pixels no cluster is "the red one"
 
 
 def _rule_kind(rule) -> str:
     return rule if isinstance(rule, str) else next(iter(rule))
 
 
-def _pick_target(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray) -> int:
-    """The cluster whose size best fits the object's prior (largest when the object is unknown)."""
+def _range_cost(value: float, lo: float, hi: float, under_weight: float = 1.0) -> float:
+    """0 inside [lo, hi], else the log-distance to the range (scaled by under_weight below it)."""
+    value = max(value, 1e-3)
+    if value < lo:
+        return under_weight * float(np.log(lo / value))
+    return float(np.log(value / hi)) if value > hi else 0.0
+
+
+def colour_costs(rgb: np.ndarray, labels: np.ndarray, pixels: np.ndarray, colours: tuple[str, ...]) -> dict[int, float]:
+    """Cluster id → cost of its colour against the task's colour words (0 when it is mostly that colour)."""
+    from ovalgrasp.colours import colour_share
+    out = {}
+    for i in (int(i) for i in np.unique(labels) if i >= 0):
+        mask = np.zeros(rgb.shape[:2], bool)
+        pix = pixels[labels == i]
+        mask[pix[:, 1], pix[:, 0]] = True
+        share = min(colour_share(rgb, mask, c) for c in colours)
+        out[i] = COLOUR_WEIGHT * (1.0 - min(1.0, share / 0.5))  # half the pixels that colour is a full match
+    return out
+
+
+def target_costs(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray, rgb: np.ndarray | None = None,
+                 pixels: np.ndarray | None = None, colours: tuple[str, ...] = ()) -> dict[int, float]:
+    """Cluster id → how badly it misses the object's priors (lower is better): footprint and height, and the
+    colour the task names. Empty when the task names a colour no cluster has (that object is not here).
+    (Whether parts stick out, e.g. a handle, was tried as a further cue: occlusion made it noisier than useful.)"""
     ids = [int(i) for i in np.unique(labels) if i >= 0]
-    if info is None:
-        return ids[0]
-    lo, hi = info.size_m
-    best, best_cost = ids[0], np.inf
+    costs = {}
     for i in ids:
         pts = world[labels == i]
+        if info is None:
+            costs[i] = -0.01 * np.log(len(pts))  # unknown object: the best-observed cluster
+            continue
         extent = np.ptp(pts, axis=0)
-        size = max(float(np.hypot(extent[0], extent[1])), float(extent[2]))
-        mid = (lo + hi) / 2
-        cost = abs(np.log(max(size, 1e-3) / mid)) - (0.3 if lo * 0.6 <= size <= hi * 1.3 else 0.0)
-        cost -= 0.05 * np.log(len(pts))  # prefer well-observed clusters among equals
-        if cost < best_cost:
-            best, best_cost = i, cost
-    return best
+        footprint, height = float(np.hypot(extent[0], extent[1])), float(extent[2])
+        # Occlusion hides footprint, so a small one costs half; height is seen whole more often.
+        costs[i] = (_range_cost(footprint, *info.footprint_m, under_weight=0.5) + _range_cost(height, *info.height_m)
+                    - 0.02 * np.log(len(pts)))  # prefer well-observed clusters among equals
+    if colours and rgb is not None and costs:
+        by_colour = colour_costs(rgb, labels, pixels, colours)
+        if min(by_colour.values()) >= COLOUR_WEIGHT * (1.0 - MIN_COLOUR_SHARE / 0.5):
+            return {}
+        costs = {i: c + by_colour[i] for i, c in costs.items()}
+    return costs
 
 
 def _texture_energy(gray: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -62,26 +91,38 @@ class GeometricSegmenter:
     def __init__(self, kb: KnowledgeBase | None = None):
         self.kb = kb or load_knowledge_base()
 
-    def segment(self, frame: Frame, object_name: str, desirable: list[str], undesirable: list[str]) -> Segmentation:
+    def segment(self, frame: Frame, object_name: str, desirable: list[str], undesirable: list[str],
+                attributes: tuple[str, ...] = ()) -> Segmentation:
+        return self.segment_with_evidence(frame, object_name, desirable, undesirable, attributes)[0]
+
+    def segment_with_evidence(self, frame: Frame, object_name: str, desirable: list[str], undesirable: list[str],
+                              attributes: tuple[str, ...] = ()) -> tuple[Segmentation, dict]:
+        """The segmentation and the raw evidence its confidences come from (for fitting the calibration):
+        {"object_margin": cost gap to the runner-up cluster, "parts": {name: (rule kind, pixels)}}."""
         H, W = frame.depth.shape
         info = self.kb.objects.get(object_name)
+        calibration = load_calibration()
+        evidence: dict = {"object_margin": None, "parts": {}}
         top = lift_tabletop(frame.depth, frame.intrinsics, frame.T_world_cam)
         labels = cluster_objects(top.points_world, top.height)
         requested = [(p, "desirable") for p in desirable] + [(p, "undesirable") for p in undesirable]
-        if (labels < 0).all():
+        costs = {} if (labels < 0).all() else target_costs(info, labels, top.points_world, frame.rgb, top.pixels,
+                                                           tuple(attributes))
+        if not costs:  # nothing on the table, or nothing of the colour the task names
             missing = PartMask(object_name, "object", False, 0.0, None)
-            return Segmentation(missing, [PartMask(p, r, False, 0.0, None) for p, r in requested])
-        target = _pick_target(info, labels, top.points_world)
-        sel = labels == target
+            return Segmentation(missing, [PartMask(p, r, False, 0.0, None) for p, r in requested]), evidence
+        ranked = sorted(costs.values())
+        evidence["object_margin"] = margin = ranked[1] - ranked[0] if len(ranked) > 1 else 3.0
+        sel = labels == min(costs, key=costs.get)
         pix = top.pixels[sel]
         obj_mask = np.zeros((H, W), bool)
         obj_mask[pix[:, 1], pix[:, 0]] = True
         obj_mask = cv2.morphologyEx(obj_mask.astype(np.uint8), cv2.MORPH_CLOSE, np.ones((3, 3), np.uint8)) > 0
-        obj_conf = 0.9 if info is not None else 0.5
-        segmentation = Segmentation(PartMask(object_name, "object", True, obj_conf, obj_mask))
+        obj_conf = calibration.object(margin) if info is not None else 0.3  # unknown object: the best-seen cluster
+        segmentation = Segmentation(PartMask(object_name, "object", True, round(obj_conf, 4), obj_mask))
         if info is None:
             segmentation.parts = [PartMask(p, r, False, 0.0, None) for p, r in requested]
-            return segmentation
+            return segmentation, evidence
         part_pixels = self._split_parts(info, frame, top.points_world[sel], top.height[sel], pix, obj_mask)
         for name, role in requested:
             canonical = self.kb.canonical_part(info.name, name)
@@ -90,9 +131,10 @@ class GeometricSegmenter:
                 segmentation.parts.append(PartMask(name, role, False, 0.0, None))
                 continue
             kind = _rule_kind(info.parts[canonical].rule)
-            conf = RULE_CONFIDENCE[kind] * min(1.0, float(mask.sum()) / 150.0) ** 0.25
+            evidence["parts"][name] = (kind, int(mask.sum()))
+            conf = calibration.part(kind, int(mask.sum()))
             segmentation.parts.append(PartMask(name, role, True, round(conf, 4), mask))
-        return segmentation
+        return segmentation, evidence
 
     def _split_parts(self, info: ObjectInfo, frame: Frame, world: np.ndarray, height: np.ndarray, pix: np.ndarray,
                      obj_mask: np.ndarray) -> dict[str, np.ndarray]:

@@ -27,10 +27,12 @@ class SegmentRequest:
     object_name: str
     desirable: tuple[str, ...]
     undesirable: tuple[str, ...]
+    attributes: tuple[str, ...] = ()
 
     def phrases(self) -> list[str]:
-        """The object, then each part qualified by its object (detectors ground 'kettle handle' better)."""
-        return [self.object_name] + [f"{self.object_name} {p}" for p in (*self.desirable, *self.undesirable)]
+        """The object ("red mug"), then each part qualified by its object (detectors ground 'mug handle' better)."""
+        described = " ".join((*self.attributes, self.object_name))
+        return [described] + [f"{self.object_name} {p}" for p in (*self.desirable, *self.undesirable)]
 
     def roles(self) -> list[tuple[str, str]]:
         return [(p, "desirable") for p in self.desirable] + [(p, "undesirable") for p in self.undesirable]
@@ -120,8 +122,10 @@ class _BatchedSegmenter:
 
     name = ""
 
-    def segment(self, frame: Frame, object_name: str, desirable: list[str], undesirable: list[str]) -> Segmentation:
-        return self.segment_batch([SegmentRequest(frame, object_name, tuple(desirable), tuple(undesirable))])[0]
+    def segment(self, frame: Frame, object_name: str, desirable: list[str], undesirable: list[str],
+                attributes: tuple[str, ...] = ()) -> Segmentation:
+        return self.segment_batch([SegmentRequest(frame, object_name, tuple(desirable), tuple(undesirable),
+                                                  tuple(attributes))])[0]
 
     def warm(self) -> None:
         from ovalgrasp.camera import Intrinsics

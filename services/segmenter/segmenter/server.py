@@ -23,7 +23,7 @@ class SegmenterServicer(segmenter_pb2_grpc.SegmenterServicer):
     async def Segment(self, request, context):
         frame = frame_from_pb(request.frame)
         d = decomposition_from_pb(request.decomposition)
-        seg = await self.batcher.submit(SegmentRequest(frame, d.object, d.desirable, d.undesirable))
+        seg = await self.batcher.submit(SegmentRequest(frame, d.object, d.desirable, d.undesirable, d.attributes))
         return segmenter_pb2.SegmentResponse(object=part_to_pb(seg.object), parts=[part_to_pb(p) for p in seg.parts],
                                              backend=self.backend.name)
 
