@@ -7,7 +7,6 @@ import httpx
 import numpy as np
 import pytest
 
-from ovalgrasp.camera import backproject
 from ovalgrasp.codecs import encode_png
 from ovalgrasp.launcher import start_cluster
 from sim.suite import load_scene
@@ -38,11 +37,6 @@ def _post(url, scene, task, **overrides):
     return httpx.post(f"{url}/v1/grasp", data=data, files=files, timeout=60)
 
 
-def _contact_on_object(scene, contact, radius=0.02):
-    pts, _ = backproject(scene.depth, scene.intrinsics, scene.object_mask(0))
-    return float(np.min(np.linalg.norm(pts - np.array(contact), axis=1))) < radius
-
-
 def test_grasp_over_http_matches_in_process(cluster, suite_dir):
     from orchestrator.pipeline import run_pipeline
     from orchestrator.stages import LocalStages
@@ -55,7 +49,10 @@ def test_grasp_over_http_matches_in_process(cluster, suite_dir):
     assert set(body["timings_s"]) >= {"decompose", "segment", "propose", "score", "total"}
     assert body["backends"]["segment"] == "geometric"
     sel = body["selected_grasp"]
-    assert sel is not None and _contact_on_object(scene, sel["contact_m"])
+    assert sel is not None
+    # The judge is the simulated world: the grasp lifts the mug (its contact may lie on the hidden side).
+    outcome = scene.world().execute_grasp(np.array(sel["T_cam_grasp"]), 0, min(sel["width_m"], 0.1))
+    assert outcome.lifted and not outcome.touched_other_objects, outcome
     local = asyncio.run(run_pipeline(LocalStages(), Frame(scene.rgb, scene.depth, scene.intrinsics, scene.T_world_cam),
                                      "drink coffee from the mug")).as_json(1)["selected_grasp"]
     np.testing.assert_allclose(local["T_cam_grasp"], sel["T_cam_grasp"], atol=1e-5)

@@ -12,12 +12,36 @@ from ovalgrasp.types import Frame, PartMask, Segmentation
 from .calibration import load_calibration
 
 MIN_PART_PIXELS = 12
+TABLE_HEIGHT = 0.008  # points this close to the support plane count as table (clustering ignores them too)
+COMPLETION_STEPS = 2  # pixels grown around the clustered silhouette (tuned on a seed-1 suite)
+COMPLETION_TABLE_DISTANCE = 30.0  # Lab distance from the table's colour that marks a pixel as not-table
 COLOUR_WEIGHT = 2.0  # a colour the task names outweighs any size prior
 MIN_COLOUR_SHARE = 0.1  # below this share of pixels no cluster is "the red one"
 
 
 def _rule_kind(rule) -> str:
     return rule if isinstance(rule, str) else next(iter(rule))
+
+
+def complete_silhouette(mask: np.ndarray, rgb: np.ndarray, table: np.ndarray,
+                        others: np.ndarray) -> np.ndarray:
+    """Grow the clustered object mask over the pixels clustering misses (edges without a depth reading, the
+    low rim of flat objects near the table) where their colour is not the table's. Other objects stay out;
+    so do shadows without depth that look like the table (a grasp there would be behind the object)."""
+    ring_kernel = np.ones((3, 3), np.uint8)
+    grown = lambda m, k: cv2.dilate(m.astype(np.uint8), ring_kernel, iterations=k) > 0  # noqa: E731
+    lab = cv2.cvtColor(rgb, cv2.COLOR_RGB2LAB).astype(np.float32)
+    around = grown(mask, 12) & ~grown(mask, 4) & table
+    not_table = (np.linalg.norm(lab - np.median(lab[around], axis=0), axis=2) > COMPLETION_TABLE_DISTANCE
+                 if around.sum() > 20 else ~table)
+    out = mask.copy()
+    for _ in range(COMPLETION_STEPS):
+        ring = grown(out, 1) & ~out & ~others
+        add = ring & not_table
+        if not add.any():
+            break
+        out |= add
+    return out
 
 
 def _range_cost(value: float, lo: float, hi: float, under_weight: float = 1.0) -> float:
@@ -118,12 +142,20 @@ class GeometricSegmenter:
         obj_mask = np.zeros((H, W), bool)
         obj_mask[pix[:, 1], pix[:, 0]] = True
         obj_mask = cv2.morphologyEx(obj_mask.astype(np.uint8), cv2.MORPH_CLOSE, np.ones((3, 3), np.uint8)) > 0
+        table = np.zeros((H, W), bool)
+        low = top.height < TABLE_HEIGHT
+        table[top.pixels[low, 1], top.pixels[low, 0]] = True
+        others = np.zeros((H, W), bool)
+        rest = (labels >= 0) & ~sel
+        others[top.pixels[rest, 1], top.pixels[rest, 0]] = True
+        clustered = obj_mask
+        obj_mask = complete_silhouette(obj_mask, frame.rgb, table, others & ~clustered)
         obj_conf = calibration.object(margin) if info is not None else 0.3  # unknown object: the best-seen cluster
         segmentation = Segmentation(PartMask(object_name, "object", True, round(obj_conf, 4), obj_mask))
         if info is None:
             segmentation.parts = [PartMask(p, r, False, 0.0, None) for p, r in requested]
             return segmentation, evidence
-        part_pixels = self._split_parts(info, frame, top.points_world[sel], top.height[sel], pix, obj_mask)
+        part_pixels = self._split_parts(info, frame, top.points_world[sel], top.height[sel], pix, clustered, obj_mask)
         for name, role in requested:
             canonical = self.kb.canonical_part(info.name, name)
             mask = part_pixels.get(canonical) if canonical else None
@@ -137,8 +169,9 @@ class GeometricSegmenter:
         return segmentation, evidence
 
     def _split_parts(self, info: ObjectInfo, frame: Frame, world: np.ndarray, height: np.ndarray, pix: np.ndarray,
-                     obj_mask: np.ndarray) -> dict[str, np.ndarray]:
-        """Canonical part → (H,W) mask. Rules claim points in order; `core` takes what is left."""
+                     clustered: np.ndarray, obj_mask: np.ndarray) -> dict[str, np.ndarray]:
+        """Canonical part → (H,W) mask. Rules claim points in order; `core` takes what is left. Pixels the
+        silhouette completion added (obj_mask beyond `clustered`) join the part they touch."""
         H, W = obj_mask.shape
         n = len(world)
         claimed = np.zeros(n, bool)
@@ -182,7 +215,13 @@ class GeometricSegmenter:
         for part, sel in point_masks.items():
             m = np.zeros((H, W), bool)
             m[pix[sel, 1], pix[sel, 0]] = True
-            out[part] = m & obj_mask
+            out[part] = m & clustered
+        unassigned = obj_mask & ~np.any(list(out.values()), axis=0) if out else obj_mask.copy()
+        for _ in range(COMPLETION_STEPS + 1):
+            for part in order:  # each part grows into the added pixels it touches, in rule order
+                add = (cv2.dilate(out[part].astype(np.uint8), np.ones((3, 3), np.uint8)) > 0) & unassigned
+                out[part] |= add
+                unassigned &= ~add
         self._visual_parts(info, frame.rgb, obj_mask, out)
         return out
 
