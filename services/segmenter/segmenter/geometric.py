@@ -12,6 +12,7 @@ from ovalgrasp.types import Frame, PartMask, Segmentation
 from .calibration import load_calibration
 
 MIN_PART_PIXELS = 12
+RADIAL_FIT_TOLERANCE = 0.25  # fitted body radius vs half the body's width across the view
 TABLE_HEIGHT = 0.008  # points this close to the support plane count as table (clustering ignores them too)
 COMPLETION_STEPS = 2  # pixels grown around the clustered silhouette (tuned on a seed-1 suite)
 COMPLETION_TABLE_DISTANCE = 30.0  # Lab distance from the table's colour that marks a pixel as not-table
@@ -180,12 +181,19 @@ class GeometricSegmenter:
         z0, z1 = float(np.percentile(z, 1)), float(np.percentile(z, 99.5))
         zf = (z - z0) / max(z1 - z0, 1e-3)
         lateral, core_c, core_r = self._lateral_profile(frame, world, zf)
+        radial, body_r = self._radial_profile(world, zf)
         axis_t, end_sel = self._long_axis(world, z)
         geometric = {p: r for p, r in ((p.name, p.rule) for p in info.parts.values()) if _rule_kind(r) != "texture"}
         # Rules claim points in the knowledge base's order; the core takes what is left.
         order = sorted(geometric, key=lambda p: _rule_kind(geometric[p]) == "core")
         if info.shape == "upright":
-            protruding = np.abs(lateral - core_c) > core_r + 0.006
+            # Sticking out of the body's cylinder, whichever way it points relative to the camera, when the
+            # fitted cylinder agrees with the body's width across the view; else across the view only.
+            if abs(body_r - core_r) <= RADIAL_FIT_TOLERANCE * core_r:
+                protruding = radial > body_r + 0.006
+            else:
+                radial = np.abs(lateral - core_c)
+                protruding = radial > core_r + 0.006
         else:
             protruding = np.zeros(n, bool)
         for part in order:
@@ -206,7 +214,7 @@ class GeometricSegmenter:
                 by, frac = rule["end"]
                 sel = end_sel(by, frac)
             else:  # protrusion
-                sel = self._protrusion(rule["protrusion"], world, zf, np.abs(lateral - core_c),
+                sel = self._protrusion(rule["protrusion"], world, zf, radial,
                                        protruding & ~claimed, rule.get("tip"), rule.get("split"))
             sel &= ~claimed
             claimed |= sel
@@ -245,6 +253,32 @@ class GeometricSegmenter:
         # The body is the narrowest consistent width: protrusions only widen slices.
         k = np.argsort(widths)[len(widths) // 3]
         return lateral, float(centres[k]), float(widths[k]) / 2
+
+    @staticmethod
+    def _radial_profile(world: np.ndarray, zf: np.ndarray, rounds: int = 4):
+        """Distance of each point from the body's vertical axis, and the body's radius: a circle fitted to the
+        visible arc of the middle heights, refitted without the points that stick out (handles, spouts)."""
+        xy = world[:, :2]
+        use = (zf >= 0.15) & (zf <= 0.85)
+        if use.sum() < 10:
+            use = np.ones(len(xy), bool)
+        centre, radius = np.median(xy[use], axis=0), float(np.percentile(np.ptp(xy[use], axis=0), 50) / 2)
+        for _ in range(rounds):
+            p = xy[use]
+            # algebraic circle fit: x² + y² + D x + E y + F = 0
+            A = np.c_[p, np.ones(len(p))]
+            sol, *_ = np.linalg.lstsq(A, -(p ** 2).sum(axis=1), rcond=None)
+            c = -sol[:2] / 2
+            r2 = float(c @ c - sol[2])
+            if r2 <= 0 or not np.isfinite(r2):
+                break
+            centre, radius = c, float(np.sqrt(r2))
+            d = np.linalg.norm(xy - centre, axis=1)
+            keep = use & (d <= radius * 1.15 + 0.004)
+            if keep.sum() < 10 or (keep == use).all():
+                break
+            use = keep
+        return np.linalg.norm(xy - centre, axis=1), radius
 
     @staticmethod
     def _long_axis(world: np.ndarray, height: np.ndarray):
