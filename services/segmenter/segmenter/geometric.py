@@ -102,6 +102,19 @@ def _texture_energy(gray: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return bars, contrast
 
 
+def _longest_run(flags: np.ndarray, max_gap: int = 0) -> np.ndarray:
+    """Only the longest run of True (gaps up to max_gap bridged): a label is one band, not scattered rows."""
+    idx = np.nonzero(flags)[0]
+    out = np.zeros_like(flags)
+    if len(idx) == 0:
+        return out
+    breaks = np.nonzero(np.diff(idx) > max_gap + 1)[0]
+    starts, ends = np.r_[0, breaks + 1], np.r_[breaks, len(idx) - 1]
+    k = int(np.argmax(idx[ends] - idx[starts]))
+    out[idx[starts[k]]:idx[ends[k]] + 1] = True
+    return out
+
+
 def _largest_component(mask: np.ndarray) -> np.ndarray:
     n, lab, stats, _ = cv2.connectedComponentsWithStats(mask.astype(np.uint8), connectivity=8)
     if n <= 1:
@@ -230,7 +243,11 @@ class GeometricSegmenter:
                 add = (cv2.dilate(out[part].astype(np.uint8), np.ones((3, 3), np.uint8)) > 0) & unassigned
                 out[part] |= add
                 unassigned &= ~add
-        self._visual_parts(info, frame.rgb, obj_mask, out)
+        # A label wraps the side: the flat top and bottom faces (seen from above) are not label.
+        faces = (zf >= 0.96) | (zf <= 0.04)
+        side = obj_mask.copy()
+        side[pix[faces, 1], pix[faces, 0]] = False
+        self._visual_parts(info, frame.rgb, obj_mask, out, side)
         return out
 
     @staticmethod
@@ -349,7 +366,8 @@ class GeometricSegmenter:
         return sel
 
     @staticmethod
-    def _visual_parts(info: ObjectInfo, rgb: np.ndarray, obj_mask: np.ndarray, out: dict[str, np.ndarray]) -> None:
+    def _visual_parts(info: ObjectInfo, rgb: np.ndarray, obj_mask: np.ndarray, out: dict[str, np.ndarray],
+                      side: np.ndarray) -> None:
         """Barcodes by dense vertical bars, labels by printed texture; both carved out of the geometric parts."""
         visual = {p.name: p.rule["texture"] for p in info.parts.values() if _rule_kind(p.rule) == "texture"}
         if not visual:
@@ -363,12 +381,12 @@ class GeometricSegmenter:
             m = cv2.morphologyEx(m.astype(np.uint8), cv2.MORPH_CLOSE, np.ones((5, 5), np.uint8)) > 0
             found["barcode"] = _largest_component(m) & obj_mask if m.sum() >= MIN_PART_PIXELS else m
         if "label" in visual.values():
-            m = inner & (contrast > 12)
-            rows = m.sum(axis=1) >= max(3, 0.25 * obj_mask.sum(axis=1).max())
+            m = inner & side & (contrast > 12)
+            rows = _longest_run(m.sum(axis=1) >= max(3, 0.25 * obj_mask.sum(axis=1).max()), max_gap=10)
             band = np.zeros_like(m)
             band[rows] = obj_mask[rows]
             band = cv2.morphologyEx(band.astype(np.uint8), cv2.MORPH_CLOSE, np.ones((7, 3), np.uint8)) > 0
-            found["label"] = band & obj_mask & ~found.get("barcode", np.zeros_like(m))
+            found["label"] = band & side & ~found.get("barcode", np.zeros_like(m))
         for part, kind in visual.items():
             mask = found.get(kind)
             if mask is None:
