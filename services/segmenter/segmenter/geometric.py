@@ -14,6 +14,7 @@ from .calibration import load_calibration
 MIN_PART_PIXELS = 12
 RADIAL_FIT_TOLERANCE = 0.25  # fitted body radius vs half the body's width across the view
 TABLE_HEIGHT = 0.008  # points this close to the support plane count as table (clustering ignores them too)
+FLAT_MIN_HEIGHT = 0.003  # … unless this high and joined to the object (flat parts); at least 5σ of the table
 COMPLETION_STEPS = 2  # pixels grown around the clustered silhouette (tuned on a seed-1 suite)
 COMPLETION_TABLE_DISTANCE = 30.0  # Lab distance from the table's colour that marks a pixel as not-table
 COLOUR_WEIGHT = 2.0  # a colour the task names outweighs any size prior
@@ -22,6 +23,24 @@ MIN_COLOUR_SHARE = 0.1  # below this share of pixels no cluster is "the red one"
 
 def _rule_kind(rule) -> str:
     return rule if isinstance(rule, str) else next(iter(rule))
+
+
+def _flat_rim(height: np.ndarray, pixels: np.ndarray, labels: np.ndarray, sel: np.ndarray,
+              shape: tuple[int, int]) -> np.ndarray:
+    """Points too low for clustering (a spatula's blade, scissors lying flat) yet clearly above the table's
+    noise, joined to the chosen cluster in the image: they belong to the object."""
+    near_table = np.abs(height) < TABLE_HEIGHT
+    noise = 1.4826 * float(np.median(np.abs(height[near_table]))) if near_table.any() else 0.001
+    low = (labels < 0) & (height > max(FLAT_MIN_HEIGHT, 5 * noise)) & (height < TABLE_HEIGHT)
+    if not low.any():
+        return np.zeros(len(height), bool)
+    image = np.zeros(shape, np.uint8)
+    image[pixels[low, 1], pixels[low, 0]] = 1
+    image[pixels[sel, 1], pixels[sel, 0]] = 2
+    n, comp = cv2.connectedComponents((image > 0).astype(np.uint8), connectivity=8)
+    touching = np.unique(comp[image == 2])
+    joined = np.isin(comp, touching[touching > 0])
+    return low & joined[pixels[:, 1], pixels[:, 0]]
 
 
 def complete_silhouette(mask: np.ndarray, rgb: np.ndarray, table: np.ndarray,
@@ -152,6 +171,7 @@ class GeometricSegmenter:
         ranked = sorted(costs.values())
         evidence["object_margin"] = margin = ranked[1] - ranked[0] if len(ranked) > 1 else 3.0
         sel = labels == min(costs, key=costs.get)
+        sel |= _flat_rim(top.height, top.pixels, labels, sel, (H, W))
         pix = top.pixels[sel]
         obj_mask = np.zeros((H, W), bool)
         obj_mask[pix[:, 1], pix[:, 0]] = True
