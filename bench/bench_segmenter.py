@@ -64,35 +64,38 @@ def reliability(samples):
 
 
 def clutter_target_choice(suite: Path):
-    """On the cluttered trials: is the chosen object the target, with the task's words alone and with the
-    target's colour word added ("the red kettle", its colour read off its ground-truth pixels)? And does a
-    colour no object has give "not found"?"""
+    """Cluttered scenes: is the chosen object the trial's target (task words only)? Then every object of
+    those scenes asked for by its type, without and with its colour word ("the red kettle", the colour read
+    off its ground-truth pixels); and does a colour no object has give "not found"?"""
     from ovalgrasp.colours import COLOURS, colour_share
     from segmenter.geometric import GeometricSegmenter
     _, trials = load_trials(suite)
     g = GeometricSegmenter()
-    plain = coloured = absent_ok = absent_n = n = 0
+    targets = n_targets = plain = coloured = asked = absent_ok = absent_n = 0
+
+    def on(frame, obj, mask, attributes=(), parts=()):
+        seg = g.segment(frame, obj, list(parts), [], attributes)
+        return seg.object.found and (seg.object.mask & mask).sum() > 0.5 * seg.object.mask.sum()
     for t in (t for t in trials if t.kind == "clutter"):
         scene = load_scene(suite / "scenes" / t.scene)
         frame = Frame(scene.rgb, scene.depth, scene.intrinsics, scene.T_world_cam)
-        gt = scene.object_mask(t.target)
-        shares = {c: colour_share(scene.rgb, gt, c) for c in COLOURS}
-        colour = max(shares, key=shares.get)
-
-        def on_target(attributes):
-            seg = g.segment(frame, t.object, list(t.desirable), list(t.undesirable), attributes)
-            return seg.object.found and (seg.object.mask & gt).sum() > 0.5 * seg.object.mask.sum()
-        n += 1
-        plain += on_target(())
-        coloured += on_target((colour,))
-        present = {c: max(colour_share(scene.rgb, scene.object_mask(i), c) for i in range(len(scene.meta["placements"])))
-                   for c in COLOURS}
-        missing = [c for c, v in present.items() if v < 0.02]
+        n_targets += 1
+        targets += on(frame, t.object, scene.object_mask(t.target), parts=t.desirable)
+        for j, placement in enumerate(scene.meta["placements"]):
+            obj, mask = placement["type"].replace("_", " "), scene.object_mask(j)
+            if mask.sum() < 200 or obj not in g.kb.objects:
+                continue
+            colour = max(COLOURS, key=lambda c: colour_share(scene.rgb, mask, c))
+            asked += 1
+            plain += on(frame, obj, mask)
+            coloured += on(frame, obj, mask, (colour,))
+        missing = [c for c in COLOURS if colour_share(scene.rgb, scene.labels > 0, c) < 0.005]
         if missing:
             absent_n += 1
             absent_ok += not g.segment(frame, t.object, list(t.desirable), [], (missing[0],)).object.found
-    print(f"clutter target choice: {plain}/{n} from the object's size priors, {coloured}/{n} with its colour word; "
-          f"a colour no object has → not found in {absent_ok}/{absent_n}")
+    print(f"clutter: the target chosen in {targets}/{n_targets} trials; every object asked for by its type: "
+          f"{plain}/{asked} right, {coloured}/{asked} with its colour word; a colour absent from the scene → "
+          f"not found in {absent_ok}/{absent_n}")
 
 
 def tiny_latency(suite: Path, runs: int = 5):

@@ -47,30 +47,34 @@ def test_tiny_and_huge_images_are_refused(size):
         decode_rgb(encode_png(np.zeros((h, w, 3), np.uint8)))
 
 
-def test_a_colour_word_picks_the_target_in_clutter_and_an_absent_colour_is_not_found(suite_dir):
+def test_a_colour_word_picks_the_object_in_clutter_and_an_absent_colour_is_not_found(suite_dir):
+    """Every object of the cluttered scenes, asked for by its type, with and without its colour word."""
     from ovalgrasp.colours import COLOURS, colour_share
     from sim.suite import load_trials
     _, trials = load_trials(suite_dir)
     g = GeometricSegmenter()
-    plain = coloured = absent_checked = 0
+    plain = coloured = asked = absent_checked = 0
     for t in (t for t in trials if t.kind == "clutter"):
         scene = load_scene(suite_dir / "scenes" / t.scene)
         frame = Frame(scene.rgb, scene.depth, scene.intrinsics, scene.T_world_cam)
-        gt = scene.object_mask(t.target)
-        colour = max(COLOURS, key=lambda c: colour_share(scene.rgb, gt, c))
+        for j, placement in enumerate(scene.meta["placements"]):
+            obj, mask = placement["type"].replace("_", " "), scene.object_mask(j)
+            if mask.sum() < 200 or obj not in g.kb.objects:
+                continue
+            colour = max(COLOURS, key=lambda c: colour_share(scene.rgb, mask, c))
 
-        def on_target(attributes):
-            seg = g.segment(frame, t.object, list(t.desirable), [], attributes)
-            return seg.object.found and (seg.object.mask & gt).sum() > 0.5 * seg.object.mask.sum()
-        plain += on_target(())
-        coloured += on_target((colour,))
-        everywhere = scene.labels > 0
-        missing = [c for c in COLOURS if colour_share(scene.rgb, everywhere, c) < 0.005]
+            def on_it(attributes):
+                seg = g.segment(frame, obj, [], [], attributes)
+                return seg.object.found and (seg.object.mask & mask).sum() > 0.5 * seg.object.mask.sum()
+            asked += 1
+            plain += on_it(())
+            coloured += on_it((colour,))
+        missing = [c for c in COLOURS if colour_share(scene.rgb, scene.labels > 0, c) < 0.005]
         if missing and absent_checked < 3:
             seg = g.segment(frame, t.object, list(t.desirable), [], (missing[0],))
             assert not seg.object.found and not any(p.found for p in seg.parts)
             absent_checked += 1
-    assert coloured >= plain + 2 and absent_checked == 3
+    assert coloured >= plain + 5 and coloured >= 0.85 * asked and absent_checked == 3
 
 
 def test_colour_words_before_the_object_become_attributes():

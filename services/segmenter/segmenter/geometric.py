@@ -17,6 +17,7 @@ TABLE_HEIGHT = 0.008  # points this close to the support plane count as table (c
 FLAT_MIN_HEIGHT = 0.003  # … unless this high and joined to the object (flat parts); at least 5σ of the table
 COMPLETION_STEPS = 2  # pixels grown around the clustered silhouette (tuned on a seed-1 suite)
 COMPLETION_TABLE_DISTANCE = 30.0  # Lab distance from the table's colour that marks a pixel as not-table
+TYPICAL_WEIGHT = 0.3  # pull towards the middle of the size ranges (tuned on seed 0 and seed 1 suites)
 COLOUR_WEIGHT = 2.0  # a colour the task names outweighs any size prior
 MIN_COLOUR_SHARE = 0.1  # below this share of pixels no cluster is "the red one"
 
@@ -64,6 +65,11 @@ def complete_silhouette(mask: np.ndarray, rgb: np.ndarray, table: np.ndarray,
     return out
 
 
+def _from_typical(value: float, bounds: tuple[float, float]) -> float:
+    """Log-distance from the range's geometric middle: among clusters inside the range, the typical one wins."""
+    return abs(float(np.log(max(value, 1e-3) / np.sqrt(bounds[0] * bounds[1]))))
+
+
 def _range_cost(value: float, lo: float, hi: float, under_weight: float = 1.0) -> float:
     """0 inside [lo, hi], else the log-distance to the range (scaled by under_weight below it)."""
     value = max(value, 1e-3)
@@ -101,6 +107,7 @@ def target_costs(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray,
         footprint, height = float(np.hypot(extent[0], extent[1])), float(extent[2])
         # Occlusion hides footprint, so a small one costs half; height is seen whole more often.
         costs[i] = (_range_cost(footprint, *info.footprint_m, under_weight=0.5) + _range_cost(height, *info.height_m)
+                    + TYPICAL_WEIGHT * (_from_typical(footprint, info.footprint_m) + _from_typical(height, info.height_m))
                     - 0.02 * np.log(len(pts)))  # prefer well-observed clusters among equals
     if colours and rgb is not None and costs:
         by_colour = colour_costs(rgb, labels, pixels, colours)
