@@ -17,6 +17,8 @@ TABLE_HEIGHT = 0.008  # points this close to the support plane count as table (c
 FLAT_MIN_HEIGHT = 0.003  # … unless this high and joined to the object (flat parts); at least 5σ of the table
 COMPLETION_STEPS = 2  # pixels grown around the clustered silhouette (tuned on a seed-1 suite)
 COMPLETION_TABLE_DISTANCE = 30.0  # Lab distance from the table's colour that marks a pixel as not-table
+REJOIN_GAP_M = 0.03
+REJOIN_GAIN = 0.05
 TYPICAL_WEIGHT = 0.3  # pull towards the middle of the size ranges (tuned on seed 0 and seed 1 suites)
 COLOUR_WEIGHT = 2.0  # a colour the task names outweighs any size prior
 MIN_COLOUR_SHARE = 0.1  # below this share of pixels no cluster is "the red one"
@@ -24,6 +26,27 @@ MIN_COLOUR_SHARE = 0.1  # below this share of pixels no cluster is "the red one"
 
 def _rule_kind(rule) -> str:
     return rule if isinstance(rule, str) else next(iter(rule))
+
+
+def _rejoin_occluded(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray, best: int, costs: dict,
+                     rgb: np.ndarray, pixels: np.ndarray, colours: tuple[str, ...]) -> np.ndarray:
+    """An object cut in two by an occluder comes out as two nearby clusters: join a neighbour (within
+    REJOIN_GAP_M) to the chosen one when together they fit the object's priors better than apart."""
+    if info is None:
+        return labels
+    from scipy.spatial import cKDTree
+    labels = labels.copy()
+    tree = cKDTree(world[labels == best][:, :2])
+    for other in sorted((i for i in costs if i != best), key=costs.get):
+        pts = world[labels == other]
+        if len(pts) == 0 or tree.query(pts[:, :2], distance_upper_bound=REJOIN_GAP_M)[0].min() > REJOIN_GAP_M:
+            continue
+        trial = np.where(labels == other, best, labels)
+        joined = target_costs(info, trial, world, rgb, pixels, colours).get(best, np.inf)
+        if joined < costs[best] - REJOIN_GAIN:
+            labels, costs = trial, {**costs, best: joined}
+            tree = cKDTree(world[labels == best][:, :2])
+    return labels
 
 
 def _flat_rim(height: np.ndarray, pixels: np.ndarray, labels: np.ndarray, sel: np.ndarray,
@@ -177,7 +200,9 @@ class GeometricSegmenter:
             return Segmentation(missing, [PartMask(p, r, False, 0.0, None) for p, r in requested]), evidence
         ranked = sorted(costs.values())
         evidence["object_margin"] = margin = ranked[1] - ranked[0] if len(ranked) > 1 else 3.0
-        sel = labels == min(costs, key=costs.get)
+        best = min(costs, key=costs.get)
+        labels = _rejoin_occluded(info, labels, top.points_world, best, costs, frame.rgb, top.pixels, tuple(attributes))
+        sel = labels == best
         sel |= _flat_rim(top.height, top.pixels, labels, sel, (H, W))
         pix = top.pixels[sel]
         obj_mask = np.zeros((H, W), bool)
