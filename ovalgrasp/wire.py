@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 
 from .camera import Intrinsics, InvalidInput
-from .codecs import decode_depth, decode_mask, decode_rgb, encode_depth_png, encode_mask_png, encode_png
+from .codecs import decode_depth, decode_mask, decode_rgb, encode_mask_png, encode_png
 from .types import Decomposition, Frame, GraspSet, PartMask, Segmentation
 from .v1 import common_pb2 as pb
 

@@ -7,17 +7,14 @@ decompose; below the similarity threshold the answer is "unknown" (UnknownTask),
 """
 from __future__ import annotations
 
-import logging
 import re
 import threading
 
-import numpy as np
 
 from ovalgrasp.knowledge import KnowledgeBase, load_knowledge_base, normalise
 from ovalgrasp.types import Decomposition
 
 MAX_TASK_CHARS = 500
-log = logging.getLogger(__name__)
 
 # Task-to-prototype cosine needed to accept an object the task does not name (tuned on sim.paraphrases.DEV):
 # alone, or when one of the object's task keywords also occurs in the task.

@@ -32,6 +32,7 @@ log = logging.getLogger(__name__)
 
 SCHEMA_MODES = ("json_schema", "json_object")
 UNKNOWN_OBJECT = "unknown"
+MAX_WAIT_S = 8.0  # longest pause between attempts, whatever Retry-After asks
 
 
 class LLMUnavailable(RuntimeError):
@@ -146,10 +147,9 @@ class ChatDecomposer:
         self.client.close()
 
     def _post(self, body: dict) -> dict:
-        last = ""
+        last, wait = "", 0.0
         for attempt in range(self.config.max_retries + 1):
-            if attempt:
-                time.sleep(wait)
+            time.sleep(wait)
             try:
                 r = self.client.post("/chat/completions", json=body)
             except httpx.TimeoutException:
@@ -164,7 +164,7 @@ class ChatDecomposer:
                                      f"{self.config.schema_mode!r}; for llama.cpp set "
                                      f"OVALGRASP_DECOMPOSER_SCHEMA_MODE=json_object ({_error_message(r)[:120]})")
             if r.status_code == 429 or r.status_code >= 500:
-                last, wait = f"HTTP {r.status_code}", _retry_after(r) or self._backoff(attempt)
+                last, wait = f"HTTP {r.status_code}", min(_retry_after(r) or self._backoff(attempt), MAX_WAIT_S)
                 continue
             if r.status_code >= 400:  # a request the server will never accept: retrying cannot help
                 raise LLMUnavailable(f"LLM server {self.config.base_url} refused the request: HTTP {r.status_code} "
@@ -177,7 +177,7 @@ class ChatDecomposer:
                              f"{self.config.max_retries + 1} attempts: {last}")
 
     def _backoff(self, attempt: int) -> float:
-        return min(8.0, self.config.backoff_s * 2 ** attempt) * (0.5 + random.random() / 2)
+        return min(MAX_WAIT_S, self.config.backoff_s * 2 ** attempt) * (0.5 + random.random() / 2)
 
     def chat(self, messages: list[dict]) -> str:
         body = {"model": self.model, "messages": messages, "temperature": self.config.temperature,

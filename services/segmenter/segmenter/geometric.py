@@ -17,8 +17,8 @@ TABLE_HEIGHT = 0.008  # points this close to the support plane count as table (c
 FLAT_MIN_HEIGHT = 0.003  # … unless this high and joined to the object (flat parts); at least 5σ of the table
 COMPLETION_STEPS = 2  # pixels grown around the clustered silhouette (tuned on a seed-1 suite)
 COMPLETION_TABLE_DISTANCE = 30.0  # Lab distance from the table's colour that marks a pixel as not-table
-REJOIN_GAP_M = 0.03
-REJOIN_GAIN = 0.05
+REJOIN_GAP_M = 0.03  # clusters this close on the table may be one object cut by an occluder …
+REJOIN_GAIN = 0.05  # … and are joined when that lowers the prior cost by at least this
 TYPICAL_WEIGHT = 0.3  # pull towards the middle of the size ranges (tuned on seed 0 and seed 1 suites)
 COLOUR_WEIGHT = 2.0  # a colour the task names outweighs any size prior
 MIN_COLOUR_SHARE = 0.1  # below this share of pixels no cluster is "the red one"
@@ -61,7 +61,7 @@ def _flat_rim(height: np.ndarray, pixels: np.ndarray, labels: np.ndarray, sel: n
     image = np.zeros(shape, np.uint8)
     image[pixels[low, 1], pixels[low, 0]] = 1
     image[pixels[sel, 1], pixels[sel, 0]] = 2
-    n, comp = cv2.connectedComponents((image > 0).astype(np.uint8), connectivity=8)
+    _, comp = cv2.connectedComponents((image > 0).astype(np.uint8), connectivity=8)
     touching = np.unique(comp[image == 2])
     joined = np.isin(comp, touching[touching > 0])
     return low & joined[pixels[:, 1], pixels[:, 0]]
