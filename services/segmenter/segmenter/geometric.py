@@ -17,6 +17,7 @@ TABLE_HEIGHT = 0.008  # points this close to the support plane count as table (c
 FLAT_MIN_HEIGHT = 0.003  # … unless this high and joined to the object (flat parts); at least 5σ of the table
 COMPLETION_STEPS = 2  # pixels grown around the clustered silhouette (tuned on a seed-1 suite)
 COMPLETION_TABLE_DISTANCE = 30.0  # Lab distance from the table's colour that marks a pixel as not-table
+STEP_PRIOR_WEIGHT = 1.0  # how strongly an end's cut stays near the knowledge base's fraction
 REJOIN_GAP_M = 0.03  # clusters this close on the table may be one object cut by an occluder …
 REJOIN_GAIN = 0.05  # … and are joined when that lowers the prior cost by at least this
 TYPICAL_WEIGHT = 0.3  # pull towards the middle of the size ranges (tuned on seed 0 and seed 1 suites)
@@ -26,6 +27,27 @@ MIN_COLOUR_SHARE = 0.1  # below this share of pixels no cluster is "the red one"
 
 def _rule_kind(rule) -> str:
     return rule if isinstance(rule, str) else next(iter(rule))
+
+
+def _step_along(tf: np.ndarray, value: np.ndarray, prior: float, bins: int = 20) -> float:
+    """Where along the long axis the cross-section steps (a handle's end, a blade's start): the cut that
+    best separates the profile's two sides, pulled towards the knowledge base's fraction `prior`."""
+    edges = np.linspace(0, 1, bins + 1)
+    profile = np.array([np.percentile(value[(tf >= lo) & (tf < hi)], 90) if ((tf >= lo) & (tf < hi)).sum() >= 3
+                        else np.nan for lo, hi in zip(edges[:-1], edges[1:])])
+    ok = ~np.isnan(profile)
+    if ok.sum() < 6:
+        return prior
+    scale = max(float(np.nanmax(profile) - np.nanmin(profile)), 1e-6)
+    best, best_score = prior, -np.inf
+    for k in range(3, bins - 2):  # cuts between 15% and 85% of the length
+        left, right = profile[:k][ok[:k]], profile[k:][ok[k:]]
+        if len(left) < 2 or len(right) < 2:
+            continue
+        score = abs(left.mean() - right.mean()) / scale - STEP_PRIOR_WEIGHT * abs(edges[k] - prior)
+        if score > best_score:
+            best, best_score = float(edges[k]), score
+    return best
 
 
 def _rejoin_occluded(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray, best: int, costs: dict,
@@ -367,7 +389,8 @@ class GeometricSegmenter:
                 va = np.ptp(across[a]) if a.any() else 0
                 vb = np.ptp(across[b]) if b.any() else 0
             pick_a = (va >= vb) if by in ("taller", "wider") else (va < vb)
-            return tf <= frac if pick_a else tf >= 1 - frac
+            cut = _step_along(tf, height if by in ("taller", "shorter") else np.abs(across), frac if pick_a else 1 - frac)
+            return tf <= cut if pick_a else tf >= cut
         return tf, end_sel
 
     @staticmethod
