@@ -12,6 +12,8 @@ from ovalgrasp.types import Frame, PartMask, Segmentation
 from .calibration import load_calibration
 
 MIN_PART_PIXELS = 12
+PROTRUSION_MARGIN = 0.006  # beyond the body's surface: part of a handle or spout
+ATTACHMENT_MARGIN = 0.002  # … and this far out it still belongs to one it touches
 RADIAL_FIT_TOLERANCE = 0.25  # fitted body radius vs half the body's width across the view
 TABLE_HEIGHT = 0.008  # points this close to the support plane count as table (clustering ignores them too)
 FLAT_MIN_HEIGHT = 0.003  # … unless this high and joined to the object (flat parts); at least 5σ of the table
@@ -48,6 +50,28 @@ def _step_along(tf: np.ndarray, value: np.ndarray, prior: float, bins: int = 20)
         if score > best_score:
             best, best_score = float(edges[k]), score
     return best
+
+
+def _attached(world: np.ndarray, part: np.ndarray, candidates: np.ndarray, reach: float = 0.008) -> np.ndarray:
+    """Candidate points joined to `part` through chains of neighbours within `reach` (hysteresis: a handle
+    keeps the stretch where it meets the body, just inside the stricter protrusion margin)."""
+    from scipy.spatial import cKDTree
+    idx = np.nonzero(candidates)[0]
+    out = np.zeros(len(world), bool)
+    if len(idx) == 0:
+        return out
+    tree = cKDTree(world[idx])
+    frontier = world[part]
+    taken = np.zeros(len(idx), bool)
+    for _ in range(10):
+        hits = {j for js in tree.query_ball_point(frontier, reach) for j in js}
+        new = np.array(sorted(j for j in hits if not taken[j]), int)
+        if len(new) == 0:
+            break
+        taken[new] = True
+        frontier = world[idx[new]]
+    out[idx[taken]] = True
+    return out
 
 
 def _rejoin_occluded(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray, best: int, costs: dict,
@@ -277,12 +301,13 @@ class GeometricSegmenter:
             # Sticking out of the body's cylinder, whichever way it points relative to the camera, when the
             # fitted cylinder agrees with the body's width across the view; else across the view only.
             if abs(body_r - core_r) <= RADIAL_FIT_TOLERANCE * core_r:
-                protruding = radial > body_r + 0.006
+                surface = body_r
             else:
-                radial = np.abs(lateral - core_c)
-                protruding = radial > core_r + 0.006
+                radial, surface = np.abs(lateral - core_c), core_r
+            protruding = radial > surface + PROTRUSION_MARGIN
+            touching = radial > surface + ATTACHMENT_MARGIN  # where a protrusion meets the body
         else:
-            protruding = np.zeros(n, bool)
+            protruding = touching = np.zeros(n, bool)
         for part in order:
             rule = geometric[part]
             kind = _rule_kind(rule)
@@ -303,6 +328,8 @@ class GeometricSegmenter:
             else:  # protrusion
                 sel = self._protrusion(rule["protrusion"], world, zf, radial,
                                        protruding & ~claimed, rule.get("tip"), rule.get("split"))
+                if sel.any() and "tip" not in rule and "split" not in rule:
+                    sel |= _attached(world, sel, touching & ~claimed)
             sel &= ~claimed
             claimed |= sel
             point_masks[part] = sel
