@@ -153,3 +153,19 @@ def test_service_serves_only_after_warm_up_and_reports_its_backend(tiny, frame):
     finally:
         proc.terminate()
         proc.wait(10)
+
+
+def test_per_request_backends_run_side_by_side_not_in_batches(frame):
+    from segmenter.geometric import GeometricSegmenter
+    batcher_config = Batcher(GeometricSegmenter(), max_batch=8, max_wait_s=0.05)
+    assert batcher_config.max_batch == 1 and batcher_config.concurrency == max(1, os.cpu_count() or 1)
+
+    async def scenario():
+        batcher = Batcher(GeometricSegmenter(), concurrency=2)
+        r = SegmentRequest(frame, "kettle", ("handle",), ("spout",))
+        results = await asyncio.gather(*(batcher.submit(r) for _ in range(3)))
+        sizes = list(batcher.batches)
+        await batcher.stop()
+        return results, sizes
+    results, sizes = asyncio.run(scenario())
+    assert sizes == [1, 1, 1] and all(s.object.found and s.parts[0].found for s in results)

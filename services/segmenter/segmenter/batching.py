@@ -3,11 +3,15 @@
 A bounded queue: a full queue refuses at once (RESOURCE_EXHAUSTED upstream) rather than letting
 latency grow without bound. A batch closes at `max_batch` requests or `max_wait_s` after its first
 request. If a batch fails, its requests are retried one by one so one bad request fails alone.
+Up to `concurrency` batches run at once: 1 for a GPU model (one forward pass at a time), one per core
+for a backend that segments request by request on the CPU (the geometric default), so batching never
+serialises work that used to run side by side.
 """
 from __future__ import annotations
 
 import asyncio
 import logging
+import os
 import time
 
 from prometheus_client import Gauge, Histogram
@@ -35,9 +39,12 @@ def run_batch(backend, requests: list[SegmentRequest]) -> list[Segmentation]:
 
 
 class Batcher:
-    def __init__(self, backend, max_batch: int = 8, max_wait_s: float = 0.01, max_queue: int = 64):
+    def __init__(self, backend, max_batch: int = 8, max_wait_s: float = 0.01, max_queue: int = 64,
+                 concurrency: int | None = None):
         self.backend = backend
-        self.max_batch, self.max_wait_s = max_batch, max_wait_s
+        batched = hasattr(backend, "segment_batch")
+        self.concurrency = concurrency or (1 if batched else max(1, os.cpu_count() or 1))
+        self.max_batch, self.max_wait_s = (max_batch, max_wait_s) if batched else (1, 0.0)
         self.queue: asyncio.Queue = asyncio.Queue(max_queue)
         self.batches: list[int] = []  # sizes of recent batches (tests, logs)
         self._task: asyncio.Task | None = None
@@ -77,30 +84,43 @@ class Batcher:
         return [item for item in batch if not item[1].cancelled()]  # callers that gave up
 
     async def _run(self) -> None:
-        while True:
-            batch = await self._collect()
-            if not batch:
-                continue
-            now = time.perf_counter()
-            for _, _, arrived in batch:
-                QUEUE_WAIT.observe(now - arrived)
-            BATCH_SIZE.observe(len(batch))
-            self.batches = [*self.batches[-99:], len(batch)]
-            requests = [r for r, _, _ in batch]
-            try:
-                results = await asyncio.to_thread(run_batch, self.backend, requests)
-            except Exception:
-                log.warning("a batch of %d failed; running its requests one by one", len(batch))
-                results = []
-                for r in requests:
-                    try:
-                        results.append((await asyncio.to_thread(run_batch, self.backend, [r]))[0])
-                    except Exception as exc:  # noqa: BLE001 — handed to that request's caller
-                        results.append(exc)
-            for (_, future, _), result in zip(batch, results):
-                if future.done():
+        slots = asyncio.Semaphore(self.concurrency)
+        running: set[asyncio.Task] = set()
+        try:
+            while True:
+                await slots.acquire()
+                batch = await self._collect()
+                if not batch:
+                    slots.release()
                     continue
-                if isinstance(result, Exception):
-                    future.set_exception(result)
-                else:
-                    future.set_result(result)
+                task = asyncio.get_running_loop().create_task(self._process(batch))
+                running.add(task)
+                task.add_done_callback(lambda t: (running.discard(t), slots.release()))
+        finally:
+            for task in running:
+                task.cancel()
+
+    async def _process(self, batch: list) -> None:
+        now = time.perf_counter()
+        for _, _, arrived in batch:
+            QUEUE_WAIT.observe(now - arrived)
+        BATCH_SIZE.observe(len(batch))
+        self.batches = [*self.batches[-99:], len(batch)]
+        requests = [r for r, _, _ in batch]
+        try:
+            results = await asyncio.to_thread(run_batch, self.backend, requests)
+        except Exception:
+            log.warning("a batch of %d failed; running its requests one by one", len(batch))
+            results = []
+            for r in requests:
+                try:
+                    results.append((await asyncio.to_thread(run_batch, self.backend, [r]))[0])
+                except Exception as exc:  # noqa: BLE001 — handed to that request's caller
+                    results.append(exc)
+        for (_, future, _), result in zip(batch, results):
+            if future.done():
+                continue
+            if isinstance(result, Exception):
+                future.set_exception(result)
+            else:
+                future.set_result(result)
