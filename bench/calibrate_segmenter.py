@@ -8,15 +8,11 @@ Then measure on the other suite: bench/bench_segmenter.py --suite runs/suite (it
 import argparse
 from pathlib import Path
 
+from bench_segmenter import iou  # the same "right mask" measure the reliability table uses
 from ovalgrasp.types import Frame
 from segmenter.calibration import fit
 from segmenter.geometric import GeometricSegmenter
 from sim.suite import load_scene, load_trials
-
-
-def iou(a, b) -> float:
-    union = (a | b).sum()
-    return float((a & b).sum() / union) if union else 0.0
 
 
 def main():

@@ -89,13 +89,12 @@ def cmd_up(args) -> int:
 def cmd_decompose(args) -> int:
     from llm_decomposer.core import UnknownTask
     from llm_decomposer.llm import LLMUnavailable
-    from llm_decomposer.registry import make_decomposer
+    from llm_decomposer.registry import decomposer_from_settings
     from llm_decomposer.validation import DecompositionRejected
     from ovalgrasp.camera import InvalidInput
     from ovalgrasp.settings import DecomposerSettings
     settings = DecomposerSettings(backend=args.backend, **({"redis_url": args.redis_url} if args.redis_url else {}))
-    backend = make_decomposer(settings.backend, redis_url=settings.redis_url, cache_ttl_s=settings.cache_ttl_s,
-                              **settings.backend_kwargs())
+    backend = decomposer_from_settings(settings)
     image = None
     if args.image:
         from ovalgrasp.codecs import decode_rgb, encode_png

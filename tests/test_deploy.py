@@ -93,8 +93,17 @@ def test_a_built_wheel_carries_the_data_files(tmp_path):
     import subprocess
     import sys
     import zipfile
-    subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation", "-q", "-w", str(tmp_path),
-                    str(ROOT)], check=True, capture_output=True)
+    import shutil
+    # Build from a copy of the checkout: an in-tree build/ would keep stale files and could hide a missing one.
+    files = subprocess.run(["git", "ls-files", "-co", "--exclude-standard"], cwd=ROOT, check=True,
+                           capture_output=True, text=True).stdout.split()
+    src = tmp_path / "src"
+    for f in files:
+        if (ROOT / f).is_file():
+            (src / f).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(ROOT / f, src / f)
+    subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation", "-q", "-w",
+                    str(tmp_path), str(src)], check=True, capture_output=True)
     names = set(zipfile.ZipFile(next(tmp_path.glob("ovalgrasp-*.whl"))).namelist())
     for needed in ("llm_decomposer/prompts/decompose-v1.yaml", "segmenter/data/geometric_calibration.json",
                    "ovalgrasp/data/knowledge_base.yaml", "ovalgrasp/data/sample/rgb.png"):

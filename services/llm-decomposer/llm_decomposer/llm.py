@@ -158,17 +158,18 @@ class ChatDecomposer:
             except httpx.TransportError as exc:
                 last, wait = f"cannot connect ({type(exc).__name__})", self._backoff(attempt)
                 continue
-            if r.status_code >= 500 and "response_format" in _error_message(r):
+            message = _error_message(r) if r.status_code >= 400 else ""
+            if r.status_code >= 500 and "response_format" in message:
                 # llama-cpp-python's server answers the json_schema form with a 500 validation error
                 raise LLMUnavailable(f"LLM server {self.config.base_url} does not take response_format "
                                      f"{self.config.schema_mode!r}; for llama.cpp set "
-                                     f"OVALGRASP_DECOMPOSER_SCHEMA_MODE=json_object ({_error_message(r)[:120]})")
+                                     f"OVALGRASP_DECOMPOSER_SCHEMA_MODE=json_object ({message[:120]})")
             if r.status_code == 429 or r.status_code >= 500:
                 last, wait = f"HTTP {r.status_code}", min(_retry_after(r) or self._backoff(attempt), MAX_WAIT_S)
                 continue
             if r.status_code >= 400:  # a request the server will never accept: retrying cannot help
                 raise LLMUnavailable(f"LLM server {self.config.base_url} refused the request: HTTP {r.status_code} "
-                                     f"{_error_message(r)}")
+                                     f"{message}")
             try:
                 return r.json()
             except ValueError:

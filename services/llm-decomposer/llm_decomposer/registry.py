@@ -14,3 +14,12 @@ def make_decomposer(name: str, redis_url: str | None = None, cache_ttl_s: int = 
         from .cache import CachedDecomposer, DecompositionCache
         return CachedDecomposer(backend, DecompositionCache(redis_url, cache_ttl_s))
     return backend
+
+
+def decomposer_from_settings(settings=None):
+    """The backend `DecomposerSettings` (OVALGRASP_DECOMPOSER_*) describe: service, CLI and in-process stages."""
+    if settings is None:
+        from ovalgrasp.settings import DecomposerSettings
+        settings = DecomposerSettings()
+    return make_decomposer(settings.backend, redis_url=settings.redis_url, cache_ttl_s=settings.cache_ttl_s,
+                           **settings.backend_kwargs())

@@ -11,7 +11,7 @@ from ovalgrasp.wire import decomposition_to_pb
 
 from .core import UnknownTask
 from .llm import LLMUnavailable
-from .registry import make_decomposer
+from .registry import decomposer_from_settings
 from .validation import DecompositionRejected
 
 FULL_NAME = decomposer_pb2.DESCRIPTOR.services_by_name["Decomposer"].full_name
@@ -33,8 +33,8 @@ class DecomposerServicer(decomposer_pb2_grpc.DecomposerServicer):
                                                 model=self.backend.model, cache_hit=hit)
 
 
-def make_servicers(backend_name: str = "knowledge-base", **options):
-    backend = make_decomposer(backend_name, **options)
+def make_servicers(settings=None):
+    backend = decomposer_from_settings(settings)
     getattr(backend, "warm", lambda: None)()  # load the encoder before the port reports SERVING
     servicer = DecomposerServicer(backend)
     return lambda server: decomposer_pb2_grpc.add_DecomposerServicer_to_server(servicer, server)
@@ -43,9 +43,7 @@ def make_servicers(backend_name: str = "knowledge-base", **options):
 def main(argv=None):
     from ovalgrasp.settings import DecomposerSettings
     settings = DecomposerSettings()
-    serve_main("llm-decomposer", [FULL_NAME],
-               lambda: make_servicers(settings.backend, redis_url=settings.redis_url, cache_ttl_s=settings.cache_ttl_s,
-                                      **settings.backend_kwargs()), argv)
+    serve_main("llm-decomposer", [FULL_NAME], lambda: make_servicers(settings), argv)
 
 
 if __name__ == "__main__":

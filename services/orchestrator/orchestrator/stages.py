@@ -53,19 +53,15 @@ class LocalStages:
 
     def __init__(self, decomposer=None, segmenter=None, proposer="antipodal", decomposer_image: bool = False):
         from grasp_proposer.registry import make_proposer
-        from llm_decomposer.registry import make_decomposer
-        from segmenter.registry import make_segmenter
+        from llm_decomposer.registry import decomposer_from_settings
+        from ovalgrasp.settings import DecomposerSettings, SegmenterSettings
+        from segmenter.registry import segmenter_from_settings
         if decomposer is None or isinstance(decomposer, str):
-            from ovalgrasp.settings import DecomposerSettings
-            s = DecomposerSettings(**({"backend": decomposer} if decomposer else {}))
-            decomposer = make_decomposer(s.backend, redis_url=s.redis_url, cache_ttl_s=s.cache_ttl_s,
-                                         **s.backend_kwargs())
+            decomposer = decomposer_from_settings(DecomposerSettings(**({"backend": decomposer} if decomposer else {})))
         self.decomposer = decomposer
         self.decomposer_image = decomposer_image
         if segmenter is None or isinstance(segmenter, str):
-            from ovalgrasp.settings import SegmenterSettings
-            s = SegmenterSettings(**({"backend": segmenter} if segmenter else {}))
-            segmenter = make_segmenter(s.backend, **s.backend_kwargs())
+            segmenter = segmenter_from_settings(SegmenterSettings(**({"backend": segmenter} if segmenter else {})))
         self.segmenter = segmenter
         self.proposer = make_proposer(proposer) if isinstance(proposer, str) else proposer
         self.backends = {"decompose": self.decomposer.name, "segment": self.segmenter.name,

@@ -12,3 +12,8 @@ BACKENDS = {"geometric": "segmenter.geometric:GeometricSegmenter",
 def make_segmenter(name: str, **kwargs):
     from ovalgrasp.registry import instantiate
     return instantiate("segmenter", BACKENDS, name, **kwargs)
+
+
+def segmenter_from_settings(settings):
+    """The backend `SegmenterSettings` (OVALGRASP_SEGMENTER_*) describe: service and in-process stages."""
+    return make_segmenter(settings.backend, **settings.backend_kwargs())

@@ -9,7 +9,7 @@ from ovalgrasp.wire import decomposition_from_pb, frame_from_pb, part_to_pb
 
 from .batching import Batcher, QueueFull
 from .open_vocab import SegmentRequest
-from .registry import make_segmenter
+from .registry import segmenter_from_settings
 
 FULL_NAME = segmenter_pb2.DESCRIPTOR.services_by_name["Segmenter"].full_name
 
@@ -28,19 +28,18 @@ class SegmenterServicer(segmenter_pb2_grpc.SegmenterServicer):
                                              backend=self.backend.name)
 
 
-def make_servicers(backend_name: str = "geometric", max_batch: int = 8, max_wait_ms: float = 10.0,
-                   max_queue: int = 64, **backend_kwargs):
-    backend = make_segmenter(backend_name, **backend_kwargs)
+def make_servicers(settings):
+    backend = segmenter_from_settings(settings)
     getattr(backend, "warm", lambda: None)()  # weights loaded and one pass run before SERVING
-    servicer = SegmenterServicer(backend, Batcher(backend, max_batch, max_wait_ms / 1000, max_queue))
+    batcher = Batcher(backend, settings.max_batch, settings.max_wait_ms / 1000, settings.max_queue)
+    servicer = SegmenterServicer(backend, batcher)
     return lambda server: segmenter_pb2_grpc.add_SegmenterServicer_to_server(servicer, server)
 
 
 def main(argv=None):
     from ovalgrasp.settings import SegmenterSettings
-    s = SegmenterSettings()
-    serve_main("segmenter", [FULL_NAME], lambda: make_servicers(s.backend, s.max_batch, s.max_wait_ms, s.max_queue,
-                                                                **s.backend_kwargs()), argv)
+    settings = SegmenterSettings()
+    serve_main("segmenter", [FULL_NAME], lambda: make_servicers(settings), argv)
 
 
 if __name__ == "__main__":
