@@ -86,7 +86,19 @@ def lift_tabletop(depth: np.ndarray, intr: Intrinsics, T_world_cam: np.ndarray |
     return Tabletop(T, 0.0, pix, pts, world, world[:, 2], True)
 
 
-def cluster_objects(points_world: np.ndarray, height: np.ndarray, min_height: float = 0.008,
+CLUSTER_MIN_HEIGHT = 0.008  # clustering starts this far above the support plane (clear of its depth noise)
+FLAT_MIN_HEIGHT = 0.003  # flat objects (scissors lying down) start here, at least 5σ of the plane's noise
+
+
+def flat_floor(height: np.ndarray) -> float:
+    """Height above which a point is surely not the table: 5σ of the support plane's depth noise
+    (robust σ from the points near the plane), and at least FLAT_MIN_HEIGHT."""
+    near_table = np.abs(height) < CLUSTER_MIN_HEIGHT
+    noise = 1.4826 * float(np.median(np.abs(height[near_table]))) if near_table.any() else 0.001
+    return max(FLAT_MIN_HEIGHT, 5 * noise)
+
+
+def cluster_objects(points_world: np.ndarray, height: np.ndarray, min_height: float = CLUSTER_MIN_HEIGHT,
                     max_height: float = 0.5, voxel: float = 0.006, eps: float = 0.014, min_points: int = 8
                     ) -> np.ndarray:
     """Label (N,) per point: −1 for table/background, else an object cluster id (0 = largest)."""

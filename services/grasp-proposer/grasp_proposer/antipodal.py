@@ -15,7 +15,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from ovalgrasp.camera import Intrinsics
-from ovalgrasp.geometry import cluster_objects, lift_tabletop
+from ovalgrasp.geometry import cluster_objects, flat_floor, lift_tabletop
 from ovalgrasp.types import GraspSet
 
 PALM_Z = 0.066  # palm face along the approach axis
@@ -25,6 +25,7 @@ FINGER_HALF_Y = 0.012
 FINGER_THICKNESS = 0.012
 PALM_HALF = (0.065, 0.03)  # palm half extent along x (closing) and y
 APPROACH_TRAVEL = 0.10  # the executor starts this far back along the approach
+MIN_REACH = 0.003  # fingertips reach at least this far past the surface point they close around
 
 
 @dataclass(frozen=True)
@@ -90,6 +91,22 @@ def _frame_set(view_h: np.ndarray) -> dict[str, np.ndarray]:
     return {"x": x, "y": np.cross(z, x), "z": z, "depth_in": np.array(depths)}
 
 
+def _table_limited(frames: dict, p: np.ndarray, table_z: float, cfg: AntipodalConfig) -> dict:
+    """The frames at surface point p with each reach past p (`depth_in`) cut to what the table leaves
+    room for, so that objects lower than the deepest reach (scissors lying flat) are held as deep as
+    the fingertips may go. A cut reach that repeats a shallower one of the same direction is dropped."""
+    Z, X, Y = frames["z"], frames["x"], frames["y"]
+    drop = (cfg.max_width / 2 + FINGER_THICKNESS) * np.abs(X[:, 2]) + FINGER_HALF_Y * np.abs(Y[:, 2])
+    room = p[2] - table_z - cfg.table_clearance - drop  # how far the lowest fingertip corner may go below p
+    down = -Z[:, 2]
+    allowed = np.where(down > 1e-6, room / np.maximum(down, 1e-6), np.inf)
+    depth = np.minimum(frames["depth_in"], allowed)
+    keep = depth >= MIN_REACH
+    same_direction = np.r_[False, (X[1:] == X[:-1]).all(axis=1) & (Z[1:] == Z[:-1]).all(axis=1)]
+    keep &= ~(same_direction & np.r_[False, depth[1:] <= depth[:-1]])
+    return {**{k: v[keep] for k, v in frames.items()}, "depth_in": depth[keep]}
+
+
 class AntipodalSampler:
     name = "antipodal"
 
@@ -101,7 +118,8 @@ class AntipodalSampler:
         """depth (H,W) metres → grasps (camera frame). `object_mask` restricts where grasps may be centred."""
         cfg = self.config
         top = lift_tabletop(depth, intr, T_world_cam, stride=2)
-        labels = cluster_objects(top.points_world, top.height)
+        # Down to the plane's noise floor, so that flat objects (scissors lying down) are graspable too.
+        labels = cluster_objects(top.points_world, top.height, min_height=flat_floor(top.height))
         on_object = labels >= 0
         if object_mask is not None:
             on_object &= object_mask[top.pixels[:, 1], top.pixels[:, 0]]
@@ -115,26 +133,30 @@ class AntipodalSampler:
         # Seen surfaces keep thin parts (handles); the hidden volume only needs to be coarse.
         seen_pts = _voxel_downsample(seen_pts, 0.006)
         solid = np.concatenate([seen_pts, _voxel_downsample(hidden_pts, 0.012)])
+        solid_seen = np.arange(len(solid)) < len(seen_pts)
         coarse = _voxel_downsample(solid, 0.012)
         tree, seen_tree, coarse_tree = cKDTree(solid), cKDTree(seen_pts), cKDTree(coarse)
         frames = _frame_set(view_h)
         centres = _spread_centres(top.points_world, np.where(on_object, labels, -1), cfg.samples)
         cluster_centre = {int(c): top.points_world[labels == c].mean(axis=0) for c in np.unique(labels[labels >= 0])}
-        found_T, found_w, found_s = [], [], []
+        found_T, found_w, found_s, found_c = [], [], [], []
         for p in centres:
+            at_p = _table_limited(frames, p, top.table_z, cfg)
             # Cheap pass on seen points near p: only frames whose closing region holds seen material go on.
-            held = self._held_count(seen_pts[seen_tree.query_ball_point(p, 0.07)], p, frames)
+            held = self._held_count(seen_pts[seen_tree.query_ball_point(p, 0.07)], p, at_p)
             keep = held >= 4
             if not keep.any():
                 continue
-            sub = {k: v[keep] for k, v in frames.items()}
-            fine = solid[tree.query_ball_point(p, 0.085)]  # every point: a dropped one is a missed collision
+            sub = {k: v[keep] for k, v in at_p.items()}
+            near = tree.query_ball_point(p, 0.085)
+            fine = solid[near]  # every point: a dropped one is a missed collision
             reach = coarse[coarse_tree.query_ball_point(p, 0.26)]
-            ok, width, fill, centre = self._check(fine, reach, p, sub, top.table_z)
+            ok, width, fill, centre, touched, flip = self._check(fine, solid_seen[near], reach, p, sub, top.table_z)
             if not ok.any():
                 continue
             X, Z, depth_in = sub["x"][ok], sub["z"][ok], sub["depth_in"][ok]
             origins = p - (TIP_Z - depth_in)[:, None] * Z + centre[ok][:, None] * X  # fingers centred on the hold
+            X = np.where(flip[ok][:, None], -X, X)  # x points from the contact finger across the hold
             T = np.tile(np.eye(4), (int(ok.sum()), 1, 1))
             T[:, :3, 0], T[:, :3, 1], T[:, :3, 2], T[:, :3, 3] = X, np.cross(Z, X), Z, origins
             grip_point = origins + CONTACT_Z * Z
@@ -147,6 +169,7 @@ class AntipodalSampler:
             found_T.append(T[best])
             found_w.append(width[ok][best])
             found_s.append(score[best])
+            found_c.append(fine[touched[ok][best]])
         if not found_T:
             return GraspSet.empty()
         all_s = np.concatenate(found_s)
@@ -154,8 +177,9 @@ class AntipodalSampler:
         T_world = np.concatenate(found_T)[order]
         widths = np.concatenate(found_w)[order]
         scores = all_s[order] / max(float(all_s.max()), 1e-9)
-        poses = np.linalg.inv(top.T_world_cam) @ T_world
-        contacts = poses[:, :3, 3] - (widths / 2)[:, None] * poses[:, :3, 0] + CONTACT_Z * poses[:, :3, 2]
+        T_cam_world = np.linalg.inv(top.T_world_cam)
+        poses = T_cam_world @ T_world
+        contacts = np.concatenate(found_c)[order] @ T_cam_world[:3, :3].T + T_cam_world[:3, 3]
         return GraspSet(poses, contacts, widths, scores)
 
     def _with_occluded(self, world: np.ndarray, labels: np.ndarray, camera: np.ndarray, view_h: np.ndarray,
@@ -198,10 +222,16 @@ class AntipodalSampler:
         lx, ly, lz = self._local(pts, origin, frames)
         return ((np.abs(ly) <= FINGER_HALF_Y) & (lz >= PALM_Z) & (lz <= TIP_Z) & (np.abs(lx) <= 0.05)).sum(axis=1)
 
-    def _check(self, fine: np.ndarray, coarse: np.ndarray, p: np.ndarray, frames: dict, table_z: float):
-        """Vectorised over F candidate frames at surface point p: (ok, width, fill, centre offset along x).
+    def _check(self, fine: np.ndarray, fine_seen: np.ndarray, coarse: np.ndarray, p: np.ndarray, frames: dict,
+               table_z: float):
+        """Vectorised over F candidate frames at surface point p: (ok, width, fill, centre offset along x,
+        index into `fine` of the contact, whether the contact finger is the one at +x).
 
-        fine: points near p (seen surfaces at 6 mm) for what the fingers hold and touch at the grasp;
+        The contact is a seen point the fingers hold, nearest either finger's pad (as Contact-GraspNet's
+        contacts are observed points): projected into the image it lands on the part that is held, where
+        the pad's ideal position can fall beside a thin object or on its hidden side.
+        fine: points near p (seen surfaces at 6 mm, then the assumed hidden volume; fine_seen marks the
+        seen) for what the fingers hold and touch at the grasp;
         coarse: points in reach of the whole gripper for the sweep of palm and fingers along the approach.
         """
         cfg = self.config
@@ -240,7 +270,13 @@ class AntipodalSampler:
             palm = ((cz < PALM_Z) & (cz > PALM_Z - 0.04 - APPROACH_TRAVEL) & (np.abs(cy) <= PALM_HALF[1])
                     & (np.abs(crel) <= PALM_HALF[0]))
             ok[idx] &= ~finger_sweep.any(axis=1) & ~palm.any(axis=1)
+        held_seen = between & fine_seen[None, :]
+        gap_lo = np.where(held_seen, lx - x_lo[:, None], np.inf)
+        gap_hi = np.where(held_seen, x_hi[:, None] - lx, np.inf)
+        flip = gap_hi.min(axis=1) < gap_lo.min(axis=1)
+        touched = np.where(flip, gap_hi.argmin(axis=1), gap_lo.argmin(axis=1))
+        ok &= held_seen.any(axis=1)
         mean_z = np.where(between, lz, 0).sum(axis=1) / np.maximum(count, 1)
         # More held material along the pads grips better; contact near the fingertips only is fragile.
         fill = np.minimum(1.0, count / 120.0) * np.clip(1.0 - np.abs(mean_z - 0.092) / 0.05, 0.05, 1.0)
-        return ok, width, fill, centre
+        return ok, width, fill, centre, touched, flip
