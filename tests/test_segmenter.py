@@ -83,3 +83,28 @@ def test_colour_words_before_the_object_become_attributes():
     assert d.decompose("hand me the red mug").attributes == ("red",)
     assert d.decompose("put the mug on the red shelf").attributes == ()
     assert d.decompose("pour the tea from the dark blue kettle").attributes == ("blue",)
+
+
+def test_a_qr_code_on_the_box_is_found_by_opencvs_detector(suite_dir):
+    """A QR code large enough for OpenCV's detector, printed on the cereal box's front, is the box's code."""
+    import cv2
+    scene = load_scene(suite_dir / "scenes" / "single-19-cereal_box")
+    rgb = scene.rgb.copy()
+    qr = cv2.QRCodeEncoder.create().encode("ovalgrasp part test")
+    qr = cv2.resize(qr, None, fx=3, fy=3, interpolation=cv2.INTER_NEAREST)
+    box = scene.object_mask(0)
+    ys, xs = np.nonzero(cv2.erode(box.astype(np.uint8), np.ones((qr.shape[0] + 9,) * 2, np.uint8)))
+    assert len(ys), "the box's face must hold the code"
+    y0, x0 = int(np.median(ys)) - qr.shape[0] // 2, int(np.median(xs)) - qr.shape[1] // 2
+    rgb[y0:y0 + qr.shape[0], x0:x0 + qr.shape[1]] = qr[..., None]
+    printed = np.zeros(box.shape, bool)  # the code itself, without its white quiet zone
+    dark_y, dark_x = np.nonzero(qr < 128)
+    printed[y0 + dark_y.min():y0 + dark_y.max() + 1, x0 + dark_x.min():x0 + dark_x.max() + 1] = True
+    from segmenter.geometric import _opencv_codes
+    assert len(_opencv_codes(rgb)) == 1  # the detector's path, not the bar-density fallback
+    seg = GeometricSegmenter().segment(Frame(rgb, scene.depth, scene.intrinsics, scene.T_world_cam), "cereal box",
+                                       ["box"], ["qr code"])
+    code = seg.parts[1]
+    assert code.found
+    assert (code.mask & printed).sum() / (code.mask | printed).sum() > 0.85
+    assert not (seg.parts[0].mask & code.mask).any()  # the box part gives the code's pixels up

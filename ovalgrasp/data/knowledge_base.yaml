@@ -144,7 +144,7 @@ objects:
     parts:
       body: {synonyms: [body, side, rim], rule: core}
       label: {synonyms: [label, wrapper, sticker], rule: {texture: label}}
-      barcode: {synonyms: [barcode, bar code, upc, code], rule: {texture: barcode}}
+      barcode: {synonyms: [barcode, bar code, upc, code, qr code], rule: {texture: barcode}}
     tasks:
       use: {desirable: [label], undesirable: [], keywords: [put, store, pantry, place, stack, shelf]}
       scan: {desirable: [body], undesirable: [barcode], keywords: [barcode, scan, code, checkout]}
@@ -179,8 +179,8 @@ objects:
     height_m: [0.1, 0.22]
     parts:
       side handles: {synonyms: [side handles, handles, handle, grips], rule: {protrusion: all}}
-      lid knob: {synonyms: [lid knob, knob, lid handle], rule: {top: 0.08, inner: 0.3}}
-      lid: {synonyms: [lid, cover], rule: {top: 0.15}}
+      lid knob: {synonyms: [lid knob, knob, lid handle], rule: {top: 0.16, inner: 0.3}}
+      lid: {synonyms: [lid, cover], rule: {top: 0.3}}
       body: {synonyms: [body, side], rule: core}
     tasks:
       use: {desirable: [side handles], undesirable: [lid], keywords: [carry, move, pour, lift, stove, drain]}
@@ -253,7 +253,7 @@ objects:
     shape: box
     footprint_m: [0.15, 0.35]
     height_m: [0.2, 0.35]
-    parts: {box: {synonyms: [box, side, body, carton], rule: core}, barcode: {synonyms: [barcode, bar code, upc, code], rule: {texture: barcode}}}
+    parts: {box: {synonyms: [box, side, body, carton], rule: core}, barcode: {synonyms: [barcode, bar code, upc, code, qr code], rule: {texture: barcode}}}
     tasks:
       use: {desirable: [box], undesirable: [], keywords: [put, shelf, store, place, move, stack]}
       scan: {desirable: [box], undesirable: [barcode], keywords: [barcode, scan, code, visible, pour, checkout]}

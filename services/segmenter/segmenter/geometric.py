@@ -5,7 +5,7 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
-from ovalgrasp.geometry import cluster_objects, lift_tabletop
+from ovalgrasp.geometry import CLUSTER_MIN_HEIGHT, cluster_objects, flat_floor, lift_tabletop
 from ovalgrasp.knowledge import KnowledgeBase, ObjectInfo, load_knowledge_base
 from ovalgrasp.types import Frame, PartMask, Segmentation
 
@@ -15,8 +15,8 @@ MIN_PART_PIXELS = 12
 PROTRUSION_MARGIN = 0.006  # beyond the body's surface: part of a handle or spout
 ATTACHMENT_MARGIN = 0.002  # … and this far out it still belongs to one it touches
 RADIAL_FIT_TOLERANCE = 0.25  # fitted body radius vs half the body's width across the view
-TABLE_HEIGHT = 0.008  # points this close to the support plane count as table (clustering ignores them too)
-FLAT_MIN_HEIGHT = 0.003  # … unless this high and joined to the object (flat parts); at least 5σ of the table
+TABLE_HEIGHT = CLUSTER_MIN_HEIGHT  # points this close to the support plane count as table, unless above its
+# noise floor and joined to the object (flat parts)
 COMPLETION_STEPS = 2  # pixels grown around the clustered silhouette (tuned on a seed-1 suite)
 COMPLETION_TABLE_DISTANCE = 30.0  # Lab distance from the table's colour that marks a pixel as not-table
 STEP_PRIOR_WEIGHT = 1.0  # how strongly an end's cut stays near the knowledge base's fraction
@@ -25,6 +25,10 @@ REJOIN_GAIN = 0.05  # … and are joined when that lowers the prior cost by at l
 TYPICAL_WEIGHT = 0.3  # pull towards the middle of the size ranges (tuned on seed 0 and seed 1 suites)
 COLOUR_WEIGHT = 2.0  # a colour the task names outweighs any size prior
 MIN_COLOUR_SHARE = 0.1  # below this share of pixels no cluster is "the red one"
+COLOUR_PART_CONTRAST = 25.0  # Lab distance between a protrusion's and the body's colours that tells them apart
+COLOUR_GROW_STEPS = 6  # pixels a protrusion may grow into the body along its own colour
+BAR_EDGE = 90.0  # horizontal Sobel response of a bar's edge (black on white steps reach ~1000)
+BAR_DENSITY = 0.18  # share of an 11×5 window that is rising edge, and falling edge: many bars side by side
 
 
 def _rule_kind(rule) -> str:
@@ -99,9 +103,7 @@ def _flat_rim(height: np.ndarray, pixels: np.ndarray, labels: np.ndarray, sel: n
               shape: tuple[int, int]) -> np.ndarray:
     """Points too low for clustering (a spatula's blade, scissors lying flat) yet clearly above the table's
     noise, joined to the chosen cluster in the image: they belong to the object."""
-    near_table = np.abs(height) < TABLE_HEIGHT
-    noise = 1.4826 * float(np.median(np.abs(height[near_table]))) if near_table.any() else 0.001
-    low = (labels < 0) & (height > max(FLAT_MIN_HEIGHT, 5 * noise)) & (height < TABLE_HEIGHT)
+    low = (labels < 0) & (height > flat_floor(height)) & (height < TABLE_HEIGHT)
     if not low.any():
         return np.zeros(len(height), bool)
     image = np.zeros(shape, np.uint8)
@@ -186,15 +188,52 @@ def target_costs(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray,
     return costs
 
 
-def _texture_energy(gray: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Horizontal-gradient energy (bars) and local contrast (print), both (H,W) float32."""
+def _local_contrast(gray: np.ndarray) -> np.ndarray:
+    """Standard deviation of grey levels in a 7×7 window (print), (H,W) float32."""
     g = gray.astype(np.float32)
-    gx = np.abs(cv2.Sobel(g, cv2.CV_32F, 1, 0, ksize=3))
-    gy = np.abs(cv2.Sobel(g, cv2.CV_32F, 0, 1, ksize=3))
-    bars = cv2.blur(gx, (5, 5)) - cv2.blur(gy, (5, 5))
     mean = cv2.blur(g, (7, 7))
-    contrast = np.sqrt(np.maximum(cv2.blur(g * g, (7, 7)) - mean * mean, 0))
-    return bars, contrast
+    return np.sqrt(np.maximum(cv2.blur(g * g, (7, 7)) - mean * mean, 0))
+
+
+def _opencv_codes(rgb: np.ndarray) -> list[np.ndarray]:
+    """Quadrilaterals (4,2) of the barcodes and QR codes OpenCV's detectors localise (large, sharp codes)."""
+    bgr = cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR)
+    quads = []
+    for detector in (cv2.barcode.BarcodeDetector(), cv2.QRCodeDetector()):
+        try:
+            ok, points = detector.detectMulti(bgr) if hasattr(detector, "detectMulti") else detector.detect(bgr)
+        except cv2.error:
+            continue
+        if ok and points is not None:
+            quads += [q.reshape(4, 2) for q in np.asarray(points, np.float32).reshape(-1, 4, 2)]
+    return quads
+
+
+def _code_mask(rgb: np.ndarray, gray: np.ndarray, obj_mask: np.ndarray) -> np.ndarray:
+    """The object's barcode or QR code: where OpenCV's detectors localise one on the object; else (codes too
+    small for them, as at 640×480 from a robot's head) the densest run of bars: rising and falling
+    black-white edges close together, filled to their enclosing rectangle."""
+    on_object = []
+    for quad in _opencv_codes(rgb):
+        area = np.zeros(obj_mask.shape, np.uint8)
+        cv2.fillConvexPoly(area, np.round(quad).astype(np.int32), 1)
+        if (area > 0).sum() and (area.astype(bool) & obj_mask).sum() >= 0.5 * (area > 0).sum():
+            on_object.append(area > 0)
+    if on_object:
+        return np.any(on_object, axis=0) & obj_mask
+    gx = cv2.Sobel(gray.astype(np.float32), cv2.CV_32F, 1, 0, ksize=3)
+    rising = cv2.blur((gx > BAR_EDGE).astype(np.float32), (11, 5))
+    falling = cv2.blur((gx < -BAR_EDGE).astype(np.float32), (11, 5))
+    inner = cv2.erode(obj_mask.astype(np.uint8), np.ones((3, 3), np.uint8)) > 0
+    bars = (np.minimum(rising, falling) >= BAR_DENSITY) & inner
+    bars = cv2.morphologyEx(bars.astype(np.uint8), cv2.MORPH_CLOSE, np.ones((5, 5), np.uint8)) > 0
+    if bars.sum() < MIN_PART_PIXELS:
+        return np.zeros_like(obj_mask)
+    ys, xs = np.nonzero(_largest_component(bars))
+    box = cv2.boxPoints(cv2.minAreaRect(np.c_[xs, ys].astype(np.float32)))
+    out = np.zeros(obj_mask.shape, np.uint8)
+    cv2.fillConvexPoly(out, np.round(box).astype(np.int32), 1)
+    return (out > 0) & obj_mask
 
 
 def _longest_run(flags: np.ndarray, max_gap: int = 0) -> np.ndarray:
@@ -208,6 +247,25 @@ def _longest_run(flags: np.ndarray, max_gap: int = 0) -> np.ndarray:
     k = int(np.argmax(idx[ends] - idx[starts]))
     out[idx[starts[k]]:idx[ends[k]] + 1] = True
     return out
+
+
+def _grow_by_colour(rgb: np.ndarray, part: np.ndarray, core: np.ndarray) -> None:
+    """A protrusion of its own colour (a dark handle on a bright kettle) takes back, from the core, the
+    pixels of its colour that it touches: where it meets the body it lies within the geometric margin.
+    Both masks change in place; nothing moves when the two colours are alike (a spout of the body's)."""
+    if part.sum() < MIN_PART_PIXELS or core.sum() < MIN_PART_PIXELS:
+        return
+    lab = cv2.cvtColor(rgb, cv2.COLOR_RGB2LAB).astype(np.float32)
+    part_colour, core_colour = np.median(lab[part], axis=0), np.median(lab[core], axis=0)
+    if np.linalg.norm(part_colour - core_colour) < COLOUR_PART_CONTRAST:
+        return
+    closer = np.linalg.norm(lab - part_colour, axis=2) < np.linalg.norm(lab - core_colour, axis=2)
+    for _ in range(COLOUR_GROW_STEPS):
+        add = (cv2.dilate(part.astype(np.uint8), np.ones((3, 3), np.uint8)) > 0) & core & closer
+        if not add.any():
+            break
+        part |= add
+        core &= ~add
 
 
 def _largest_component(mask: np.ndarray) -> np.ndarray:
@@ -344,6 +402,11 @@ class GeometricSegmenter:
                 add = (cv2.dilate(out[part].astype(np.uint8), np.ones((3, 3), np.uint8)) > 0) & unassigned
                 out[part] |= add
                 unassigned &= ~add
+        core = next((p for p in order if _rule_kind(geometric[p]) == "core"), None)
+        if core is not None:
+            for part in order:
+                if _rule_kind(geometric[part]) == "protrusion":
+                    _grow_by_colour(frame.rgb, out[part], out[core])
         # A label wraps the side: the flat top and bottom faces (seen from above) are not label.
         faces = (zf >= 0.96) | (zf <= 0.04)
         side = obj_mask.copy()
@@ -475,15 +538,14 @@ class GeometricSegmenter:
         if not visual:
             return
         gray = cv2.cvtColor(rgb, cv2.COLOR_RGB2GRAY)
-        bars, contrast = _texture_energy(gray)
-        inner = cv2.erode(obj_mask.astype(np.uint8), np.ones((3, 3), np.uint8)) > 0
+        contrast = _local_contrast(gray)
         found = {}
         if "barcode" in visual.values():
-            m = inner & (bars > 40)
-            m = cv2.morphologyEx(m.astype(np.uint8), cv2.MORPH_CLOSE, np.ones((5, 5), np.uint8)) > 0
-            found["barcode"] = _largest_component(m) & obj_mask if m.sum() >= MIN_PART_PIXELS else m
+            found["barcode"] = _code_mask(rgb, gray, obj_mask)
         if "label" in visual.values():
-            m = inner & side & (contrast > 12)
+            # Away from the silhouette and the rims of the end faces: their edges are contrast, not print.
+            away = cv2.erode(side.astype(np.uint8), np.ones((9, 9), np.uint8)) > 0
+            m = away & (contrast > 12)
             rows = _longest_run(m.sum(axis=1) >= max(3, 0.25 * obj_mask.sum(axis=1).max()), max_gap=10)
             band = np.zeros_like(m)
             band[rows] = obj_mask[rows]
