@@ -15,8 +15,7 @@ MIN_PART_PIXELS = 12
 PROTRUSION_MARGIN = 0.006  # beyond the body's surface: part of a handle or spout
 ATTACHMENT_MARGIN = 0.002  # … and this far out it still belongs to one it touches
 RADIAL_FIT_TOLERANCE = 0.25  # fitted body radius vs half the body's width across the view
-TABLE_HEIGHT = CLUSTER_MIN_HEIGHT  # points this close to the support plane count as table, unless above its
-# noise floor and joined to the object (flat parts)
+TABLE_HEIGHT = CLUSTER_MIN_HEIGHT  # points this close to the support plane count as table for its colour
 COMPLETION_STEPS = 2  # pixels grown around the clustered silhouette (tuned on a seed-1 suite)
 COMPLETION_TABLE_DISTANCE = 30.0  # Lab distance from the table's colour that marks a pixel as not-table
 STEP_PRIOR_WEIGHT = 1.0  # how strongly an end's cut stays near the knowledge base's fraction
@@ -97,22 +96,6 @@ def _rejoin_occluded(info: ObjectInfo | None, labels: np.ndarray, world: np.ndar
             labels, costs = trial, {**costs, best: joined}
             tree = cKDTree(world[labels == best][:, :2])
     return labels
-
-
-def _flat_rim(height: np.ndarray, pixels: np.ndarray, labels: np.ndarray, sel: np.ndarray,
-              shape: tuple[int, int]) -> np.ndarray:
-    """Points too low for clustering (a spatula's blade, scissors lying flat) yet clearly above the table's
-    noise, joined to the chosen cluster in the image: they belong to the object."""
-    low = (labels < 0) & (height > flat_floor(height)) & (height < TABLE_HEIGHT)
-    if not low.any():
-        return np.zeros(len(height), bool)
-    image = np.zeros(shape, np.uint8)
-    image[pixels[low, 1], pixels[low, 0]] = 1
-    image[pixels[sel, 1], pixels[sel, 0]] = 2
-    _, comp = cv2.connectedComponents((image > 0).astype(np.uint8), connectivity=8)
-    touching = np.unique(comp[image == 2])
-    joined = np.isin(comp, touching[touching > 0])
-    return low & joined[pixels[:, 1], pixels[:, 0]]
 
 
 def complete_silhouette(mask: np.ndarray, rgb: np.ndarray, table: np.ndarray,
@@ -295,7 +278,8 @@ class GeometricSegmenter:
         calibration = load_calibration()
         evidence: dict = {"object_margin": None, "parts": {}}
         top = lift_tabletop(frame.depth, frame.intrinsics, frame.T_world_cam)
-        labels = cluster_objects(top.points_world, top.height)
+        # Down to the plane's noise floor: flat objects and flat parts (a spatula's blade) are clusters too.
+        labels = cluster_objects(top.points_world, top.height, min_height=flat_floor(top.height))
         requested = [(p, "desirable") for p in desirable] + [(p, "undesirable") for p in undesirable]
         costs = {} if (labels < 0).all() else target_costs(info, labels, top.points_world, frame.rgb, top.pixels,
                                                            tuple(attributes))
@@ -307,7 +291,6 @@ class GeometricSegmenter:
         best = min(costs, key=costs.get)
         labels = _rejoin_occluded(info, labels, top.points_world, best, costs, frame.rgb, top.pixels, tuple(attributes))
         sel = labels == best
-        sel |= _flat_rim(top.height, top.pixels, labels, sel, (H, W))
         pix = top.pixels[sel]
         obj_mask = np.zeros((H, W), bool)
         obj_mask[pix[:, 1], pix[:, 0]] = True
