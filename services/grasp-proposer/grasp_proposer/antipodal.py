@@ -102,6 +102,7 @@ def _table_limited(frames: dict, p: np.ndarray, table_z: float, cfg: AntipodalCo
     allowed = np.where(down > 1e-6, room / np.maximum(down, 1e-6), np.inf)
     depth = np.minimum(frames["depth_in"], allowed)
     keep = depth >= MIN_REACH
+    # _frame_set lists each direction's reaches consecutively, shallowest first.
     same_direction = np.r_[False, (X[1:] == X[:-1]).all(axis=1) & (Z[1:] == Z[:-1]).all(axis=1)]
     keep &= ~(same_direction & np.r_[False, depth[1:] <= depth[:-1]])
     return {**{k: v[keep] for k, v in frames.items()}, "depth_in": depth[keep]}

@@ -184,7 +184,7 @@ def _opencv_codes(rgb: np.ndarray) -> list[np.ndarray]:
     quads = []
     for detector in (cv2.barcode.BarcodeDetector(), cv2.QRCodeDetector()):
         try:
-            ok, points = detector.detectMulti(bgr) if hasattr(detector, "detectMulti") else detector.detect(bgr)
+            ok, points = detector.detectMulti(bgr)
         except cv2.error:
             continue
         if ok and points is not None:
@@ -200,8 +200,9 @@ def _code_mask(rgb: np.ndarray, gray: np.ndarray, obj_mask: np.ndarray) -> np.nd
     for quad in _opencv_codes(rgb):
         area = np.zeros(obj_mask.shape, np.uint8)
         cv2.fillConvexPoly(area, np.round(quad).astype(np.int32), 1)
-        if (area > 0).sum() and (area.astype(bool) & obj_mask).sum() >= 0.5 * (area > 0).sum():
-            on_object.append(area > 0)
+        area = area > 0
+        if area.any() and (area & obj_mask).sum() >= 0.5 * area.sum():
+            on_object.append(area)
     if on_object:
         return np.any(on_object, axis=0) & obj_mask
     gx = cv2.Sobel(gray.astype(np.float32), cv2.CV_32F, 1, 0, ksize=3)
@@ -516,7 +517,7 @@ class GeometricSegmenter:
     @staticmethod
     def _visual_parts(info: ObjectInfo, rgb: np.ndarray, obj_mask: np.ndarray, out: dict[str, np.ndarray],
                       side: np.ndarray) -> None:
-        """Barcodes by dense vertical bars, labels by printed texture; both carved out of the geometric parts."""
+        """Barcodes and QR codes (`_code_mask`), labels by printed texture; both carved out of the geometric parts."""
         visual = {p.name: p.rule["texture"] for p in info.parts.values() if _rule_kind(p.rule) == "texture"}
         if not visual:
             return
