@@ -108,3 +108,27 @@ def test_a_qr_code_on_the_box_is_found_by_opencvs_detector(suite_dir):
     assert code.found
     assert (code.mask & printed).sum() / (code.mask | printed).sum() > 0.85
     assert not (seg.parts[0].mask & code.mask).any()  # the box part gives the code's pixels up
+
+
+def _box_points(lo, hi, step=0.004):
+    axes = [np.arange(a, b + 1e-9, step) for a, b in zip(lo, hi)]
+    return np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
+
+
+@pytest.mark.parametrize("gap,joined", [(0.04, True), (0.09, False)])
+def test_fragments_of_an_occluded_object_compete_as_one(gap, joined):
+    """A ladle cut in two by an occluder: bowl and handle fragments, each too small alone, beat a whole
+    flashlight-sized distractor when they are close enough to be one object; far apart they are not joined."""
+    from ovalgrasp.knowledge import load_knowledge_base
+    from segmenter.geometric import REJOIN_GAP_M, choose_target
+    assert 0.04 < REJOIN_GAP_M < 0.09
+    bowl = _box_points((0.0, 0.0, 0.005), (0.08, 0.07, 0.045))
+    handle = _box_points((0.08 + gap, 0.03, 0.005), (0.08 + gap + 0.14, 0.05, 0.012))
+    distractor = _box_points((0.5, 0.0, 0.005), (0.66, 0.12, 0.05))
+    world = np.concatenate([bowl, handle, distractor])
+    labels = np.repeat([0, 1, 2], [len(bowl), len(handle), len(distractor)])
+    pixels = np.stack(np.unravel_index(np.arange(len(world)), (480, 640))[::-1], axis=1)
+    members, margin = choose_target(load_knowledge_base().objects["ladle"], labels, world,
+                                    np.zeros((480, 640, 3), np.uint8), pixels)
+    assert sorted(members) == ([0, 1] if joined else [2])
+    assert margin > 0

@@ -19,7 +19,7 @@ TABLE_HEIGHT = CLUSTER_MIN_HEIGHT  # points this close to the support plane coun
 COMPLETION_STEPS = 2  # pixels grown around the clustered silhouette (tuned on a seed-1 suite)
 COMPLETION_TABLE_DISTANCE = 30.0  # Lab distance from the table's colour that marks a pixel as not-table
 STEP_PRIOR_WEIGHT = 1.0  # how strongly an end's cut stays near the knowledge base's fraction
-REJOIN_GAP_M = 0.03  # clusters this close on the table may be one object cut by an occluder …
+REJOIN_GAP_M = 0.06  # clusters this close on the table may be one object cut by an occluder …
 REJOIN_GAIN = 0.05  # … and are joined when that lowers the prior cost by at least this
 TYPICAL_WEIGHT = 0.3  # pull towards the middle of the size ranges (tuned on seed 0 and seed 1 suites)
 COLOUR_WEIGHT = 2.0  # a colour the task names outweighs any size prior
@@ -77,27 +77,6 @@ def _attached(world: np.ndarray, part: np.ndarray, candidates: np.ndarray, reach
     return out
 
 
-def _rejoin_occluded(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray, best: int, costs: dict,
-                     rgb: np.ndarray, pixels: np.ndarray, colours: tuple[str, ...]) -> np.ndarray:
-    """An object cut in two by an occluder comes out as two nearby clusters: join a neighbour (within
-    REJOIN_GAP_M) to the chosen one when together they fit the object's priors better than apart."""
-    if info is None:
-        return labels
-    from scipy.spatial import cKDTree
-    labels = labels.copy()
-    tree = cKDTree(world[labels == best][:, :2])
-    for other in sorted((i for i in costs if i != best), key=costs.get):
-        pts = world[labels == other]
-        if len(pts) == 0 or tree.query(pts[:, :2], distance_upper_bound=REJOIN_GAP_M)[0].min() > REJOIN_GAP_M:
-            continue
-        trial = np.where(labels == other, best, labels)
-        joined = target_costs(info, trial, world, rgb, pixels, colours).get(best, np.inf)
-        if joined < costs[best] - REJOIN_GAIN:
-            labels, costs = trial, {**costs, best: joined}
-            tree = cKDTree(world[labels == best][:, :2])
-    return labels
-
-
 def complete_silhouette(mask: np.ndarray, rgb: np.ndarray, table: np.ndarray,
                         others: np.ndarray) -> np.ndarray:
     """Grow the clustered object mask over the pixels clustering misses (edges without a depth reading, the
@@ -132,43 +111,80 @@ def _range_cost(value: float, lo: float, hi: float, under_weight: float = 1.0) -
     return float(np.log(value / hi)) if value > hi else 0.0
 
 
-def colour_costs(rgb: np.ndarray, labels: np.ndarray, pixels: np.ndarray, colours: tuple[str, ...]) -> dict[int, float]:
-    """Cluster id → cost of its colour against the task's colour words (0 when it is mostly that colour)."""
-    from ovalgrasp.colours import colour_share
-    out = {}
-    for i in (int(i) for i in np.unique(labels) if i >= 0):
-        mask = np.zeros(rgb.shape[:2], bool)
-        pix = pixels[labels == i]
-        mask[pix[:, 1], pix[:, 0]] = True
-        share = min(colour_share(rgb, mask, c) for c in colours)
-        out[i] = COLOUR_WEIGHT * (1.0 - min(1.0, share / 0.5))  # half the pixels that colour is a full match
-    return out
+def _size_cost(info: ObjectInfo, lo: np.ndarray, hi: np.ndarray, n: int) -> float:
+    """How badly points spanning the box [lo, hi] miss the object's footprint and height priors."""
+    extent = hi - lo
+    footprint, height = float(np.hypot(extent[0], extent[1])), float(extent[2])
+    # Occlusion hides footprint, so a small one costs half; height is seen whole more often.
+    return (_range_cost(footprint, *info.footprint_m, under_weight=0.5) + _range_cost(height, *info.height_m)
+            + TYPICAL_WEIGHT * (_from_typical(footprint, info.footprint_m) + _from_typical(height, info.height_m))
+            - 0.02 * np.log(n))  # prefer well-observed clusters among equals
 
 
-def target_costs(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray, rgb: np.ndarray | None = None,
-                 pixels: np.ndarray | None = None, colours: tuple[str, ...] = ()) -> dict[int, float]:
-    """Cluster id → how badly it misses the object's priors (lower is better): footprint and height, and the
-    colour the task names. Empty when the task names a colour no cluster has (that object is not here).
+def _colour_cost(share: float) -> float:
+    return COLOUR_WEIGHT * (1.0 - min(1.0, share / 0.5))  # half the pixels that colour is a full match
+
+
+def choose_target(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray, rgb: np.ndarray,
+                  pixels: np.ndarray, colours: tuple[str, ...] = ()) -> tuple[list[int], float] | None:
+    """The clusters that make up the requested object, and the cost gap to the runner-up (a confidence cue);
+    None when the task names a colour no cluster has (that object is not here).
+
+    Cost: how badly a cluster misses the object's footprint and height priors, plus the colour the task
+    names. An object cut in pieces by an occluder comes out as nearby clusters (within REJOIN_GAP_M): each
+    cluster is tried as the seed of a candidate that takes in neighbours while that lowers the cost by
+    REJOIN_GAIN, so that fragments compete as the object they belong to, not piece by piece.
     (Whether parts stick out, e.g. a handle, was tried as a further cue: occlusion made it noisier than useful.)"""
+    from scipy.spatial import cKDTree
+
+    from ovalgrasp.colours import colour_share
     ids = [int(i) for i in np.unique(labels) if i >= 0]
-    costs = {}
-    for i in ids:
-        pts = world[labels == i]
-        if info is None:
-            costs[i] = -0.01 * np.log(len(pts))  # unknown object: the best-observed cluster
-            continue
-        extent = np.ptp(pts, axis=0)
-        footprint, height = float(np.hypot(extent[0], extent[1])), float(extent[2])
-        # Occlusion hides footprint, so a small one costs half; height is seen whole more often.
-        costs[i] = (_range_cost(footprint, *info.footprint_m, under_weight=0.5) + _range_cost(height, *info.height_m)
-                    + TYPICAL_WEIGHT * (_from_typical(footprint, info.footprint_m) + _from_typical(height, info.height_m))
-                    - 0.02 * np.log(len(pts)))  # prefer well-observed clusters among equals
-    if colours and rgb is not None and costs:
-        by_colour = colour_costs(rgb, labels, pixels, colours)
-        if min(by_colour.values()) >= COLOUR_WEIGHT * (1.0 - MIN_COLOUR_SHARE / 0.5):
-            return {}
-        costs = {i: c + by_colour[i] for i, c in costs.items()}
-    return costs
+    points = {i: world[labels == i] for i in ids}
+    if info is None:  # unknown object: the best-observed cluster
+        ranked = sorted(ids, key=lambda i: -len(points[i]))
+        gap = 0.01 * np.log(len(points[ranked[0]]) / len(points[ranked[1]])) if len(ranked) > 1 else 3.0
+        return [ranked[0]], gap
+    lo = {i: points[i].min(axis=0) for i in ids}
+    hi = {i: points[i].max(axis=0) for i in ids}
+    shares = {i: np.zeros(len(colours)) for i in ids}
+    if colours:
+        for i in ids:
+            mask = np.zeros(rgb.shape[:2], bool)
+            pix = pixels[labels == i]
+            mask[pix[:, 1], pix[:, 0]] = True
+            shares[i] = np.array([colour_share(rgb, mask, c) for c in colours])
+        if max(float(shares[i].min()) for i in ids) <= MIN_COLOUR_SHARE:
+            return None
+
+    def cost(members: list[int]) -> float:
+        n = sum(len(points[i]) for i in members)
+        c = _size_cost(info, np.min([lo[i] for i in members], axis=0), np.max([hi[i] for i in members], axis=0), n)
+        if colours:
+            share = sum(len(points[i]) * shares[i] for i in members) / n
+            c += _colour_cost(float(share.min()))
+        return c
+
+    trees = {i: cKDTree(points[i][::4, :2]) for i in ids}
+    near = {i: {j for j in ids if j != i
+                and trees[i].query(points[j][::4, :2], distance_upper_bound=REJOIN_GAP_M)[0].min() <= REJOIN_GAP_M}
+            for i in ids}
+    alone = {i: cost([i]) for i in ids}
+    candidates = []
+    for seed in ids:
+        members, best = [seed], alone[seed]
+        grown = True
+        while grown:
+            grown = False
+            for j in sorted(set().union(*(near[m] for m in members)) - set(members), key=alone.get):
+                joined = cost(members + [j])
+                if joined < best - REJOIN_GAIN:
+                    members, best, grown = members + [j], joined, True
+                    break
+        candidates.append((best, members))
+    candidates.sort(key=lambda c: c[0])
+    best_cost, chosen = candidates[0]
+    rivals = [c for c, m in candidates[1:] if not set(m) & set(chosen)]
+    return chosen, (rivals[0] - best_cost) if rivals else 3.0
 
 
 def _local_contrast(gray: np.ndarray) -> np.ndarray:
@@ -282,16 +298,14 @@ class GeometricSegmenter:
         # Down to the plane's noise floor: flat objects and flat parts (a spatula's blade) are clusters too.
         labels = cluster_objects(top.points_world, top.height, min_height=flat_floor(top.height))
         requested = [(p, "desirable") for p in desirable] + [(p, "undesirable") for p in undesirable]
-        costs = {} if (labels < 0).all() else target_costs(info, labels, top.points_world, frame.rgb, top.pixels,
-                                                           tuple(attributes))
-        if not costs:  # nothing on the table, or nothing of the colour the task names
+        target = None if (labels < 0).all() else choose_target(info, labels, top.points_world, frame.rgb,
+                                                                  top.pixels, tuple(attributes))
+        if target is None:  # nothing on the table, or nothing of the colour the task names
             missing = PartMask(object_name, "object", False, 0.0, None)
             return Segmentation(missing, [PartMask(p, r, False, 0.0, None) for p, r in requested]), evidence
-        ranked = sorted(costs.values())
-        evidence["object_margin"] = margin = ranked[1] - ranked[0] if len(ranked) > 1 else 3.0
-        best = min(costs, key=costs.get)
-        labels = _rejoin_occluded(info, labels, top.points_world, best, costs, frame.rgb, top.pixels, tuple(attributes))
-        sel = labels == best
+        members, margin = target
+        evidence["object_margin"] = margin
+        sel = np.isin(labels, members)
         pix = top.pixels[sel]
         obj_mask = np.zeros((H, W), bool)
         obj_mask[pix[:, 1], pix[:, 0]] = True
