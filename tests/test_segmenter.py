@@ -132,3 +132,21 @@ def test_fragments_of_an_occluded_object_compete_as_one(gap, joined):
                                     np.zeros((480, 640, 3), np.uint8), pixels)
     assert sorted(members) == ([0, 1] if joined else [2])
     assert margin > 0
+
+
+def test_an_unknown_object_named_by_its_colour_is_the_cluster_of_that_colour():
+    """No priors for a "spaceship", but "the red spaceship" is the red cluster, not the biggest one; a
+    colour no cluster has → not found."""
+    from segmenter.geometric import choose_target
+    big = _box_points((0.0, 0.0, 0.01), (0.12, 0.12, 0.1))
+    small = _box_points((0.3, 0.0, 0.01), (0.36, 0.06, 0.05))
+    world = np.concatenate([big, small])
+    labels = np.repeat([0, 1], [len(big), len(small)])
+    pixels = np.stack(np.unravel_index(np.arange(len(world)), (480, 640))[::-1], axis=1)
+    rgb = np.full((480, 640, 3), (40, 90, 200), np.uint8)  # blue
+    red = np.zeros((480, 640), bool)
+    red[pixels[labels == 1, 1], pixels[labels == 1, 0]] = True
+    rgb[red] = (200, 30, 30)
+    assert choose_target(None, labels, world, rgb, pixels)[0] == [0]
+    assert choose_target(None, labels, world, rgb, pixels, ("red",))[0] == [1]
+    assert choose_target(None, labels, world, rgb, pixels, ("yellow",)) is None

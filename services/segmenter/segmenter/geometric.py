@@ -140,12 +140,6 @@ def choose_target(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray
     from ovalgrasp.colours import colour_share
     ids = [int(i) for i in np.unique(labels) if i >= 0]
     points = {i: world[labels == i] for i in ids}
-    if info is None:  # unknown object: the best-observed cluster
-        ranked = sorted(ids, key=lambda i: -len(points[i]))
-        gap = 0.01 * np.log(len(points[ranked[0]]) / len(points[ranked[1]])) if len(ranked) > 1 else 3.0
-        return [ranked[0]], gap
-    lo = {i: points[i].min(axis=0) for i in ids}
-    hi = {i: points[i].max(axis=0) for i in ids}
     shares = {i: np.zeros(len(colours)) for i in ids}
     if colours:
         for i in ids:
@@ -155,20 +149,28 @@ def choose_target(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray
             shares[i] = np.array([colour_share(rgb, mask, c) for c in colours])
         if max(float(shares[i].min()) for i in ids) <= MIN_COLOUR_SHARE:
             return None
+    lo = {i: points[i].min(axis=0) for i in ids}
+    hi = {i: points[i].max(axis=0) for i in ids}
 
     def cost(members: list[int]) -> float:
         n = sum(len(points[i]) for i in members)
-        c = _size_cost(info, np.min([lo[i] for i in members], axis=0), np.max([hi[i] for i in members], axis=0), n)
+        if info is None:  # unknown object: the best-observed cluster (of the colour named)
+            c = -0.01 * np.log(n)
+        else:
+            c = _size_cost(info, np.min([lo[i] for i in members], axis=0), np.max([hi[i] for i in members], axis=0), n)
         if colours:
             share = sum(len(points[i]) * shares[i] for i in members) / n
             c += _colour_cost(float(share.min()))
         return c
 
+    alone = {i: cost([i]) for i in ids}
+    if info is None:  # no priors to join fragments by
+        ranked = sorted(ids, key=alone.get)
+        return [ranked[0]], (alone[ranked[1]] - alone[ranked[0]]) if len(ranked) > 1 else 3.0
     trees = {i: cKDTree(points[i][::4, :2]) for i in ids}
     near = {i: {j for j in ids if j != i
                 and trees[i].query(points[j][::4, :2], distance_upper_bound=REJOIN_GAP_M)[0].min() <= REJOIN_GAP_M}
             for i in ids}
-    alone = {i: cost([i]) for i in ids}
     candidates = []
     for seed in ids:
         members, best = [seed], alone[seed]
