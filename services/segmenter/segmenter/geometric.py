@@ -77,14 +77,14 @@ def _attached(world: np.ndarray, part: np.ndarray, candidates: np.ndarray, reach
     return out
 
 
-def complete_silhouette(mask: np.ndarray, rgb: np.ndarray, table: np.ndarray,
+def complete_silhouette(mask: np.ndarray, lab: np.ndarray, table: np.ndarray,
                         others: np.ndarray) -> np.ndarray:
     """Grow the clustered object mask over the pixels clustering misses (edges without a depth reading, the
     low rim of flat objects near the table) where their colour is not the table's. Other objects stay out;
-    so do shadows without depth that look like the table (a grasp there would be behind the object)."""
+    so do shadows without depth that look like the table (a grasp there would be behind the object).
+    lab: the frame in CIE Lab, float32 (`_lab`)."""
     ring_kernel = np.ones((3, 3), np.uint8)
     grown = lambda m, k: cv2.dilate(m.astype(np.uint8), ring_kernel, iterations=k) > 0  # noqa: E731
-    lab = cv2.cvtColor(rgb, cv2.COLOR_RGB2LAB).astype(np.float32)
     around = grown(mask, 12) & ~grown(mask, 4) & table
     not_table = (np.linalg.norm(lab - np.median(lab[around], axis=0), axis=2) > COMPLETION_TABLE_DISTANCE
                  if around.sum() > 20 else ~table)
@@ -139,12 +139,13 @@ def choose_target(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray
 
     from ovalgrasp.colours import colour_share
     ids = [int(i) for i in np.unique(labels) if i >= 0]
-    points = {i: world[labels == i] for i in ids}
+    members_of = {i: labels == i for i in ids}
+    points = {i: world[members_of[i]] for i in ids}
     shares = {i: np.zeros(len(colours)) for i in ids}
     if colours:
         for i in ids:
             mask = np.zeros(rgb.shape[:2], bool)
-            pix = pixels[labels == i]
+            pix = pixels[members_of[i]]
             mask[pix[:, 1], pix[:, 0]] = True
             shares[i] = np.array([colour_share(rgb, mask, c) for c in colours])
         if max(float(shares[i].min()) for i in ids) <= MIN_COLOUR_SHARE:
@@ -168,9 +169,12 @@ def choose_target(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray
         ranked = sorted(ids, key=alone.get)
         return [ranked[0]], (alone[ranked[1]] - alone[ranked[0]]) if len(ranked) > 1 else 3.0
     trees = {i: cKDTree(points[i][::4, :2]) for i in ids}
-    near = {i: {j for j in ids if j != i
-                and trees[i].query(points[j][::4, :2], distance_upper_bound=REJOIN_GAP_M)[0].min() <= REJOIN_GAP_M}
-            for i in ids}
+    near = {i: set() for i in ids}
+    for k, i in enumerate(ids):
+        for j in ids[k + 1:]:  # the gap is symmetric: each pair once
+            if trees[i].query(points[j][::4, :2], distance_upper_bound=REJOIN_GAP_M)[0].min() <= REJOIN_GAP_M:
+                near[i].add(j)
+                near[j].add(i)
     candidates = []
     for seed in ids:
         members, best = [seed], alone[seed]
@@ -251,13 +255,16 @@ def _longest_run(flags: np.ndarray, max_gap: int = 0) -> np.ndarray:
     return out
 
 
-def _grow_by_colour(rgb: np.ndarray, part: np.ndarray, core: np.ndarray) -> None:
+def _lab(rgb: np.ndarray) -> np.ndarray:
+    return cv2.cvtColor(rgb, cv2.COLOR_RGB2LAB).astype(np.float32)
+
+
+def _grow_by_colour(lab: np.ndarray, part: np.ndarray, core: np.ndarray) -> None:
     """A protrusion of its own colour (a dark handle on a bright kettle) takes back, from the core, the
     pixels of its colour that it touches: where it meets the body it lies within the geometric margin.
     Both masks change in place; nothing moves when the two colours are alike (a spout of the body's)."""
     if part.sum() < MIN_PART_PIXELS or core.sum() < MIN_PART_PIXELS:
         return
-    lab = cv2.cvtColor(rgb, cv2.COLOR_RGB2LAB).astype(np.float32)
     part_colour, core_colour = np.median(lab[part], axis=0), np.median(lab[core], axis=0)
     if np.linalg.norm(part_colour - core_colour) < COLOUR_PART_CONTRAST:
         return
@@ -319,13 +326,15 @@ class GeometricSegmenter:
         rest = (labels >= 0) & ~sel
         others[top.pixels[rest, 1], top.pixels[rest, 0]] = True
         clustered = obj_mask
-        obj_mask = complete_silhouette(obj_mask, frame.rgb, table, others & ~clustered)
+        lab = _lab(frame.rgb)  # once per frame: the silhouette completion and the parts' colours use it
+        obj_mask = complete_silhouette(obj_mask, lab, table, others & ~clustered)
         obj_conf = calibration.object(margin) if info is not None else 0.3  # unknown object: the best-seen cluster
         segmentation = Segmentation(PartMask(object_name, "object", True, round(obj_conf, 4), obj_mask))
         if info is None:
             segmentation.parts = [PartMask(p, r, False, 0.0, None) for p, r in requested]
             return segmentation, evidence
-        part_pixels = self._split_parts(info, frame, top.points_world[sel], top.height[sel], pix, clustered, obj_mask)
+        part_pixels = self._split_parts(info, frame, lab, top.points_world[sel], top.height[sel], pix, clustered,
+                                        obj_mask)
         for name, role in requested:
             canonical = self.kb.canonical_part(info.name, name)
             mask = part_pixels.get(canonical) if canonical else None
@@ -338,8 +347,8 @@ class GeometricSegmenter:
             segmentation.parts.append(PartMask(name, role, True, round(conf, 4), mask))
         return segmentation, evidence
 
-    def _split_parts(self, info: ObjectInfo, frame: Frame, world: np.ndarray, height: np.ndarray, pix: np.ndarray,
-                     clustered: np.ndarray, obj_mask: np.ndarray) -> dict[str, np.ndarray]:
+    def _split_parts(self, info: ObjectInfo, frame: Frame, lab: np.ndarray, world: np.ndarray, height: np.ndarray,
+                     pix: np.ndarray, clustered: np.ndarray, obj_mask: np.ndarray) -> dict[str, np.ndarray]:
         """Canonical part → (H,W) mask. Rules claim points in order; `core` takes what is left. Pixels the
         silhouette completion added (obj_mask beyond `clustered`) join the part they touch."""
         H, W = obj_mask.shape
@@ -406,7 +415,7 @@ class GeometricSegmenter:
         if core is not None:
             for part in order:
                 if _rule_kind(geometric[part]) == "protrusion":
-                    _grow_by_colour(frame.rgb, out[part], out[core])
+                    _grow_by_colour(lab, out[part], out[core])
         # A label wraps the side: the flat top and bottom faces (seen from above) are not label.
         faces = (zf >= 0.96) | (zf <= 0.04)
         side = obj_mask.copy()
