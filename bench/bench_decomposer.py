@@ -4,6 +4,10 @@ the llama.cpp server (llama-cpp-python + Gemma 3 270M GGUF; protocol cost only, 
 Run: .venv/bin/python bench/bench_decomposer.py [--redis-url redis://127.0.0.1:6379/0] [--llama]
 Correct = object and desirable set match the ground truth, and no desirable part is listed as undesirable;
 a task with no graspable object is correct when the answer is "unknown".
+Open-world sets (bench/data/decomposer_{test,dev}_v2.yaml, written by someone who never saw the matcher or the
+knowledge base; the test set frozen before tuning): correct = the object is one of the accepted names, one
+desirable part is among the accepted parts and none among the parts to avoid; abstaining is right only where
+the set says there is no graspable object.
 """
 import argparse
 import subprocess
@@ -17,7 +21,58 @@ import numpy as np
 from llm_decomposer.core import KnowledgeBaseDecomposer, UnknownTask
 from llm_decomposer.registry import make_decomposer
 from llm_decomposer.validation import DecompositionRejected
+from ovalgrasp.knowledge import normalise
 from sim.paraphrases import DEV, HELD_OUT, PARAPHRASES
+
+OPEN_WORLD = {"open-world test (frozen)": "bench/data/decomposer_test_v2.yaml",
+              "open-world dev (tuning)": "bench/data/decomposer_dev_v2.yaml"}
+
+
+def load_open_world(path: str) -> list[dict]:
+    import yaml
+    return yaml.safe_load(open(path))
+
+
+def open_world_accuracy(decomposer, entries: list[dict]) -> dict:
+    """Accuracy, analogies, abstentions and false accepts over an open-world set."""
+    kb = decomposer.kb
+    counts = {"correct": 0, "analogy": 0, "analogy_correct": 0, "abstained": 0, "false_accepts": 0,
+              "abstain_expected": 0, "outside": 0, "outside_correct": 0, "n": len(entries)}
+    misses = []
+    for e in entries:
+        outside = bool(e.get("outside_suite"))
+        counts["outside"] += outside
+        try:
+            d = decomposer.decompose(e["task"])
+        except (UnknownTask, DecompositionRejected) as exc:
+            d, why = None, str(exc)
+        if e["object"] is None:
+            counts["abstain_expected"] += 1
+            ok = d is None
+            counts["false_accepts"] += not ok
+            if not ok:
+                misses.append((e["task"], f"accepted as {d.object}"))
+        elif d is None:
+            ok = False
+            counts["abstained"] += 1
+            misses.append((e["task"], f"abstained: {why[:90]}"))
+        else:
+            known = d.known_type
+
+            def names(parts):
+                return {kb.canonical_part(known, p) or normalise(p) for p in parts}
+            ok = (normalise(d.object) in {normalise(o) for o in e["object"]}
+                  and bool(names(d.desirable) & names(e["desirable"]))
+                  and not names(d.desirable) & names(e.get("avoid") or []))
+            if d.analogy_of:
+                counts["analogy"] += 1
+                counts["analogy_correct"] += ok
+            if not ok:
+                via = f" (analogy of {d.analogy_of}, {d.similarity:.2f})" if d.analogy_of else ""
+                misses.append((e["task"], f"{d.object}{via}: {list(d.desirable)} / {list(d.undesirable)}"))
+        counts["correct"] += ok
+        counts["outside_correct"] += ok and outside
+    return {"accuracy": 100 * counts["correct"] / len(entries), **counts, "misses": misses}
 from sim.tasks import TASKS, VISUAL_TASKS
 
 
@@ -84,6 +139,15 @@ def main():
             print(f"  {name}: {acc:.1f}% of {len(tasks)}")
             if embeddings and name in ("paraphrases", "held-out"):
                 for text, got in misses:
+                    print(f"    miss: {text!r} → {got}")
+        for name, path in OPEN_WORLD.items():
+            r = open_world_accuracy(kb, load_open_world(path))
+            print(f"  {name}: {r['accuracy']:.1f}% of {r['n']} (outside the suite's 24: {r['outside_correct']}/"
+                  f"{r['outside']}); via analogy {r['analogy']} ({r['analogy_correct']} right), abstained wrongly "
+                  f"{r['abstained']}, right abstentions {r['abstain_expected'] - r['false_accepts']}/"
+                  f"{r['abstain_expected']}, false accepts {r['false_accepts']}")
+            if embeddings and "dev" in name:
+                for text, got in r["misses"]:
                     print(f"    miss: {text!r} → {got}")
         for name, tasks in (("named object", suite), ("embedding path", [t for t in HELD_OUT if t.object])):
             times = []

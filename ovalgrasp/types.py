@@ -22,12 +22,66 @@ class Decomposition:
     desirable: tuple[str, ...]
     undesirable: tuple[str, ...]
     attributes: tuple[str, ...] = ()  # colour words for the object ("red"), from the task
+    # The object word is not a known type: its parts and priors are those of the nearest known type, this close
+    # (cosine similarity of sentence embeddings, [0, 1]).
+    analogy_of: str = ""
+    similarity: float = 0.0
+
+    @property
+    def known_type(self) -> str:
+        """The knowledge-base type whose parts and priors apply."""
+        return self.analogy_of or self.object
 
     def as_dict(self) -> dict:
         out = {"object": self.object, "desirable": list(self.desirable), "undesirable": list(self.undesirable)}
         if self.attributes:
             out["attributes"] = list(self.attributes)
+        if self.analogy_of:
+            out["analogy_of"] = self.analogy_of
+            out["similarity"] = round(self.similarity, 4)
         return out
+
+    @staticmethod
+    def from_dict(d: dict) -> "Decomposition":
+        return Decomposition(d["object"], tuple(d["desirable"]), tuple(d["undesirable"]), tuple(d.get("attributes", ())),
+                             d.get("analogy_of", ""), float(d.get("similarity", 0.0)))
+
+
+@dataclass(frozen=True)
+class TargetHint:
+    """Which object is meant, from an operator's click or an upstream detector: a pixel point (u, v), a box
+    (x0, y0, x1, y1) in pixels, or a full-size object mask. With a hint only the parts are inferred."""
+    point: tuple[float, float] | None = None
+    box: tuple[float, float, float, float] | None = None
+    mask: np.ndarray | None = None  # (H,W) bool
+
+    def region(self, shape: tuple[int, int]) -> np.ndarray:
+        """(H,W) bool: the pixels the hint covers (one pixel for a point)."""
+        H, W = shape
+        out = np.zeros((H, W), bool)
+        if self.mask is not None:
+            out |= self.mask.astype(bool)
+        if self.box is not None:
+            x0, y0, x1, y1 = self.box
+            out[max(0, int(y0)):min(H, int(np.ceil(y1)) + 1), max(0, int(x0)):min(W, int(np.ceil(x1)) + 1)] = True
+        if self.point is not None:
+            u, v = self.point
+            out[min(H - 1, max(0, int(round(v)))), min(W - 1, max(0, int(round(u))))] = True
+        return out
+
+    def as_dict(self) -> dict:
+        if self.point is not None:
+            return {"point": [float(x) for x in self.point]}
+        if self.box is not None:
+            return {"box": [float(x) for x in self.box]}
+        return {"mask_pixels": int(self.mask.sum()) if self.mask is not None else 0}
+
+
+@dataclass(frozen=True)
+class Candidate:
+    """An object the request could mean: its image box (x0, y0, x1, y1) and how badly it fits (lower is better)."""
+    box: tuple[int, int, int, int]
+    cost: float
 
 
 @dataclass
@@ -43,6 +97,10 @@ class PartMask:
 class Segmentation:
     object: PartMask
     parts: list[PartMask] = field(default_factory=list)
+    # Several objects fit the request about equally and nothing in it tells them apart: `object` is the best of
+    # them, but no grasp should be chosen without a hint. candidates: best first.
+    ambiguous: bool = False
+    candidates: list[Candidate] = field(default_factory=list)
 
 
 @dataclass

@@ -5,7 +5,7 @@ import numpy as np
 
 from .camera import Intrinsics, InvalidInput
 from .codecs import decode_depth, decode_mask, decode_rgb, encode_mask_png, encode_png
-from .types import Decomposition, Frame, GraspSet, PartMask, Segmentation
+from .types import Candidate, Decomposition, Frame, GraspSet, PartMask, Segmentation, TargetHint
 from .v1 import common_pb2 as pb
 
 
@@ -116,13 +116,63 @@ def frame_from_pb(msg: pb.Frame, need_rgb: bool = True) -> Frame:
 
 def decomposition_to_pb(d: Decomposition) -> pb.Decomposition:
     return pb.Decomposition(object=d.object, desirable=list(d.desirable), undesirable=list(d.undesirable),
-                            attributes=list(d.attributes))
+                            attributes=list(d.attributes), analogy_of=d.analogy_of, similarity=d.similarity)
 
 
 def decomposition_from_pb(msg: pb.Decomposition) -> Decomposition:
     if not msg.object:
         raise InvalidInput("decomposition.object", "is empty")
-    return Decomposition(msg.object, tuple(msg.desirable), tuple(msg.undesirable), tuple(msg.attributes))
+    return Decomposition(msg.object, tuple(msg.desirable), tuple(msg.undesirable), tuple(msg.attributes),
+                         msg.analogy_of, float(msg.similarity))
+
+
+def check_target(hint: TargetHint, shape: tuple[int, int], field: str = "target") -> TargetHint:
+    """The hint, or InvalidInput when it lies outside the image or covers nothing."""
+    H, W = shape
+    if hint.point is not None:
+        u, v = hint.point
+        if not (np.isfinite(u) and np.isfinite(v) and 0 <= u < W and 0 <= v < H):
+            raise InvalidInput(field, f"point ({u}, {v}) is outside the {W}×{H} image")
+    if hint.box is not None:
+        x0, y0, x1, y1 = hint.box
+        if not all(np.isfinite(hint.box)) or not (0 <= x0 < x1 <= W and 0 <= y0 < y1 <= H):
+            raise InvalidInput(field, f"box {list(hint.box)} must have 0 ≤ x0 < x1 ≤ {W} and 0 ≤ y0 < y1 ≤ {H}")
+    if hint.mask is not None:
+        if hint.mask.shape != (H, W):
+            raise InvalidInput(field, f"mask is {hint.mask.shape[1]}×{hint.mask.shape[0]}, the image {W}×{H}")
+        if not hint.mask.any():
+            raise InvalidInput(field, "mask is empty")
+    return hint
+
+
+def target_to_pb(hint: TargetHint) -> pb.TargetHint:
+    if hint.point is not None:
+        return pb.TargetHint(point=pb.Point(u=hint.point[0], v=hint.point[1]))
+    if hint.box is not None:
+        return pb.TargetHint(box=pb.Box(x0=hint.box[0], y0=hint.box[1], x1=hint.box[2], y1=hint.box[3]))
+    return pb.TargetHint(mask_png=encode_mask_png(hint.mask))
+
+
+def target_from_pb(msg: pb.TargetHint, shape: tuple[int, int], field: str = "target") -> TargetHint:
+    which = msg.WhichOneof("hint")
+    if which == "point":
+        hint = TargetHint(point=(msg.point.u, msg.point.v))
+    elif which == "box":
+        hint = TargetHint(box=(msg.box.x0, msg.box.y0, msg.box.x1, msg.box.y1))
+    elif which == "mask_png":
+        hint = TargetHint(mask=decode_mask(msg.mask_png, shape, f"{field}.mask_png"))
+    else:
+        raise InvalidInput(field, "is set but holds no point, box or mask")
+    return check_target(hint, shape, field)
+
+
+def candidates_to_pb(candidates: list[Candidate]) -> list[pb.Candidate]:
+    return [pb.Candidate(box=pb.Box(x0=c.box[0], y0=c.box[1], x1=c.box[2], y1=c.box[3]), cost=c.cost)
+            for c in candidates]
+
+
+def candidates_from_pb(msgs) -> list[Candidate]:
+    return [Candidate((int(m.box.x0), int(m.box.y0), int(m.box.x1), int(m.box.y1)), float(m.cost)) for m in msgs]
 
 
 def part_to_pb(p: PartMask) -> pb.PartMask:
@@ -139,9 +189,10 @@ def part_from_pb(msg: pb.PartMask, shape: tuple[int, int], field: str = "part") 
     return PartMask(msg.name, msg.role, msg.found, float(msg.confidence), mask)
 
 
-def segmentation_from_pb(obj: pb.PartMask, parts, shape) -> Segmentation:
+def segmentation_from_pb(obj: pb.PartMask, parts, shape, ambiguous: bool = False, candidates=()) -> Segmentation:
     return Segmentation(part_from_pb(obj, shape, "object"),
-                        [part_from_pb(p, shape, f"parts[{k}]") for k, p in enumerate(parts)])
+                        [part_from_pb(p, shape, f"parts[{k}]") for k, p in enumerate(parts)],
+                        ambiguous, candidates_from_pb(candidates))
 
 
 def grasps_to_pb(g: GraspSet) -> list[pb.Grasp]:

@@ -58,7 +58,8 @@ class GroundTruthSegmenter:
         return float(np.clip(1.0 + rng.normal(0, self.noise.confidence_sigma), 0.05, 1.0)) if self.noise.confidence_sigma else 1.0
 
     def segment(self, frame: Frame, object_name: str, desirable: list[str], undesirable: list[str],
-                attributes: tuple[str, ...] = ()) -> Segmentation:  # the target is known: attributes unused
+                attributes: tuple[str, ...] = (), *, known_type: str = "", target=None) -> Segmentation:
+        # The target is known from the scene: attributes and hints are not needed.
         # Seeded per scene, so noise differs between trials yet repeats run to run.
         rng = np.random.default_rng([self.noise.seed, zlib.crc32(self.scene.meta["scene_id"].encode())])
         requested = [(p, "desirable") for p in desirable] + [(p, "undesirable") for p in undesirable]

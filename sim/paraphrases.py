@@ -10,7 +10,7 @@ PARAPHRASES: list[Task] = [
     _t("mug", "grab my cup of tea so I can drink", ["handle"], ["body"]),
     _t("mug", "put the cup on the rack hook", ["body"], ["handle"]),
     _t("mug", "pass me that mug", ["body"], ["handle"]),
-    _t("kettle", "serve some tea from the teapot", ["handle"], ["spout"]),
+    _t("teapot", "serve some tea from the teapot", ["handle"], ["spout"]),
     _t("kettle", "remove the kettle's lid", ["lid"], ["spout"]),
     _t("kettle", "carry the kettle over to the counter", ["handle"], ["spout"]),
     _t("pitcher", "fill my glass from the jug", ["handle"], ["spout"]),
@@ -28,7 +28,7 @@ PARAPHRASES: list[Task] = [
     _t("screwdriver", "pass the screwdriver over", ["shaft"], ["handle"]),
     _t("scissors", "snip this ribbon", ["finger loops"], ["blades"]),
     _t("scissors", "trim the paper with the shears", ["finger loops"], ["blades"]),
-    _t("bottle", "unscrew the cap of the water bottle", ["body"], ["cap"]),
+    _t("bottle", "unscrew the cap of the water bottle", ["cap"], []),
     _t("bottle", "pour me some water from the bottle", ["body"], ["cap"]),
     _t("soda can", "crack open a coke can", ["body"], ["pull tab"]),
     _t("soup can", "scan the soup tin at the checkout", ["body"], ["barcode"]),
@@ -36,7 +36,7 @@ PARAPHRASES: list[Task] = [
     _t("toothbrush", "clean my teeth", ["handle"], ["head"]),
     _t("wine glass", "sip wine from the goblet", ["stem"], ["bowl"]),
     _t("wine glass", "make a toast with the champagne glass", ["stem"], ["bowl"]),
-    _t("cooking pot", "move the saucepan onto the burner", ["side handles"], ["lid"]),
+    _t("saucepan", "move the saucepan onto the burner", ["handle"], []),
     _t("cooking pot", "lift the pot off the stove", ["side handles"], ["lid"]),
     _t("ladle", "scoop some stew with the ladle", ["handle"], ["bowl"]),
     _t("flashlight", "point the torch at the wall", ["barrel"], ["head"]),
@@ -56,7 +56,7 @@ PARAPHRASES: list[Task] = [
 
 def _by_intent(obj: str, text: str, intent: str) -> Task:
     from ovalgrasp.knowledge import load_knowledge_base
-    i = load_knowledge_base().objects[obj].intents[intent]
+    i = load_knowledge_base().resolve(obj, intent)
     return _t(obj, text, i.desirable, i.undesirable)
 
 

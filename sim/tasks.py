@@ -52,7 +52,7 @@ TASKS: dict[str, list[Task]] = {
     "scissors": [_t("scissors", "cut the paper with the scissors", ["finger loops"], ["blades"]),
                  _t("scissors", "hand the scissors to a child safely", ["blades"], ["finger loops"]),
                  _t("scissors", "open the package with the scissors", ["finger loops"], ["blades"])],
-    "bottle": [_t("bottle", "open the bottle", ["body"], ["cap"]),
+    "bottle": [_t("bottle", "open the bottle", ["cap"], []),
                _t("bottle", "pour a drink from the bottle", ["body"], ["cap"]),
                _t("bottle", "show me the label on the bottle", ["body"], ["label"])],
     "soda can": [_t("soda can", "open the soda can", ["body"], ["pull tab"]),

@@ -10,7 +10,7 @@ def D(obj, desirable, undesirable=()):
 
 
 def test_normalises_case_articles_plurals_and_synonyms():
-    d = validate(D("Teapot", ["The Grip"], ["its Spouts", "LID"]), "pour the tea from the teapot")
+    d = validate(D("Teakettle", ["The Grip"], ["its Spouts", "LID"]), "pour the tea from the teakettle")
     assert d == D("kettle", ["handle"], ["spout", "lid"])
 
 

@@ -128,10 +128,10 @@ def test_fragments_of_an_occluded_object_compete_as_one(gap, joined):
     world = np.concatenate([bowl, handle, distractor])
     labels = np.repeat([0, 1, 2], [len(bowl), len(handle), len(distractor)])
     pixels = np.stack(np.unravel_index(np.arange(len(world)), (480, 640))[::-1], axis=1)
-    members, margin = choose_target(load_knowledge_base().objects["ladle"], labels, world,
-                                    np.zeros((480, 640, 3), np.uint8), pixels)
-    assert sorted(members) == ([0, 1] if joined else [2])
-    assert margin > 0
+    choice = choose_target(load_knowledge_base().objects["ladle"], labels, world, np.zeros((480, 640, 3), np.uint8),
+                           pixels)
+    assert sorted(choice.members) == ([0, 1] if joined else [2])
+    assert choice.margin > 0
 
 
 def test_an_unknown_object_named_by_its_colour_is_the_cluster_of_that_colour():
@@ -147,6 +147,6 @@ def test_an_unknown_object_named_by_its_colour_is_the_cluster_of_that_colour():
     red = np.zeros((480, 640), bool)
     red[pixels[labels == 1, 1], pixels[labels == 1, 0]] = True
     rgb[red] = (200, 30, 30)
-    assert choose_target(None, labels, world, rgb, pixels)[0] == [0]
-    assert choose_target(None, labels, world, rgb, pixels, ("red",))[0] == [1]
+    assert choose_target(None, labels, world, rgb, pixels).members == [0]
+    assert choose_target(None, labels, world, rgb, pixels, ("red",)).members == [1]
     assert choose_target(None, labels, world, rgb, pixels, ("yellow",)) is None

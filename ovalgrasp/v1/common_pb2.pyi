@@ -63,16 +63,58 @@ class Frame(_message.Message):
     def __init__(self, rgb: _Optional[_Union[Image, _Mapping]] = ..., depth: _Optional[_Union[Image, _Mapping]] = ..., intrinsics: _Optional[_Union[Intrinsics, _Mapping]] = ..., T_world_cam: _Optional[_Union[Transform, _Mapping]] = ..., has_T_world_cam: _Optional[bool] = ...) -> None: ...
 
 class Decomposition(_message.Message):
-    __slots__ = ("object", "desirable", "undesirable", "attributes")
+    __slots__ = ("object", "desirable", "undesirable", "attributes", "analogy_of", "similarity")
     OBJECT_FIELD_NUMBER: _ClassVar[int]
     DESIRABLE_FIELD_NUMBER: _ClassVar[int]
     UNDESIRABLE_FIELD_NUMBER: _ClassVar[int]
     ATTRIBUTES_FIELD_NUMBER: _ClassVar[int]
+    ANALOGY_OF_FIELD_NUMBER: _ClassVar[int]
+    SIMILARITY_FIELD_NUMBER: _ClassVar[int]
     object: str
     desirable: _containers.RepeatedScalarFieldContainer[str]
     undesirable: _containers.RepeatedScalarFieldContainer[str]
     attributes: _containers.RepeatedScalarFieldContainer[str]
-    def __init__(self, object: _Optional[str] = ..., desirable: _Optional[_Iterable[str]] = ..., undesirable: _Optional[_Iterable[str]] = ..., attributes: _Optional[_Iterable[str]] = ...) -> None: ...
+    analogy_of: str
+    similarity: float
+    def __init__(self, object: _Optional[str] = ..., desirable: _Optional[_Iterable[str]] = ..., undesirable: _Optional[_Iterable[str]] = ..., attributes: _Optional[_Iterable[str]] = ..., analogy_of: _Optional[str] = ..., similarity: _Optional[float] = ...) -> None: ...
+
+class TargetHint(_message.Message):
+    __slots__ = ("point", "box", "mask_png")
+    POINT_FIELD_NUMBER: _ClassVar[int]
+    BOX_FIELD_NUMBER: _ClassVar[int]
+    MASK_PNG_FIELD_NUMBER: _ClassVar[int]
+    point: Point
+    box: Box
+    mask_png: bytes
+    def __init__(self, point: _Optional[_Union[Point, _Mapping]] = ..., box: _Optional[_Union[Box, _Mapping]] = ..., mask_png: _Optional[bytes] = ...) -> None: ...
+
+class Point(_message.Message):
+    __slots__ = ("u", "v")
+    U_FIELD_NUMBER: _ClassVar[int]
+    V_FIELD_NUMBER: _ClassVar[int]
+    u: float
+    v: float
+    def __init__(self, u: _Optional[float] = ..., v: _Optional[float] = ...) -> None: ...
+
+class Box(_message.Message):
+    __slots__ = ("x0", "y0", "x1", "y1")
+    X0_FIELD_NUMBER: _ClassVar[int]
+    Y0_FIELD_NUMBER: _ClassVar[int]
+    X1_FIELD_NUMBER: _ClassVar[int]
+    Y1_FIELD_NUMBER: _ClassVar[int]
+    x0: float
+    y0: float
+    x1: float
+    y1: float
+    def __init__(self, x0: _Optional[float] = ..., y0: _Optional[float] = ..., x1: _Optional[float] = ..., y1: _Optional[float] = ...) -> None: ...
+
+class Candidate(_message.Message):
+    __slots__ = ("box", "cost")
+    BOX_FIELD_NUMBER: _ClassVar[int]
+    COST_FIELD_NUMBER: _ClassVar[int]
+    box: Box
+    cost: float
+    def __init__(self, box: _Optional[_Union[Box, _Mapping]] = ..., cost: _Optional[float] = ...) -> None: ...
 
 class PartMask(_message.Message):
     __slots__ = ("name", "role", "found", "confidence", "mask_png")

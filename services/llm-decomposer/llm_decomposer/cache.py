@@ -36,9 +36,7 @@ class DecompositionCache:
         if raw is None:
             return None
         try:
-            d = json.loads(raw)
-            return Decomposition(d["object"], tuple(d["desirable"]), tuple(d["undesirable"]),
-                                 tuple(d.get("attributes", ())))
+            return Decomposition.from_dict(json.loads(raw))
         except (ValueError, KeyError, TypeError):
             log.warning("ignoring a malformed cache entry %s", key)
             return None

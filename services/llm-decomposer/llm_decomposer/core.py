@@ -1,31 +1,51 @@
 """Task → {object, desirable parts, undesirable parts}. The knowledge-base backend (embedded default).
 
-Lexical first: an object named in the task (its synonyms), the intent by keywords. When the task
-names no known object, all-MiniLM-L6-v2 compares the task with one prototype sentence per (object,
-intent) built from the knowledge base, so unseen phrasings and objects close to known ones still
-decompose; below the similarity threshold the answer is "unknown" (UnknownTask), never a guess.
+The object, in this order: a known type named in the task (its synonyms); a known type two of whose own task
+keywords occur ("sip my coffee" → mug); a type the whole task is close to (all-MiniLM-L6-v2 against one
+prototype sentence per type and intent); an object word of the task that is not a known type, mapped to the
+nearest known type by analogy (its name and description), never silently: the answer carries `analogy_of` and
+the similarity. Below the thresholds the answer is to abstain (UnknownTask, with the closest types), not a guess.
+The parts come from the task's intent (keywords; the object's own intents refine the shared ones) resolved onto
+the type's parts by part kind.
 """
 from __future__ import annotations
 
 import re
 import threading
 
-
-from ovalgrasp.knowledge import KnowledgeBase, load_knowledge_base, normalise
+from ovalgrasp.knowledge import KnowledgeBase, ObjectInfo, load_knowledge_base, normalise
 from ovalgrasp.types import Decomposition
 
 MAX_TASK_CHARS = 500
 
-# Task-to-prototype cosine needed to accept an object the task does not name (tuned on sim.paraphrases.DEV):
-# alone, or when one of the object's task keywords also occurs in the task.
-ACCEPT_SIMILARITY = 0.45
-ACCEPT_SIMILARITY_WITH_KEYWORD = 0.33
+# Cosine similarities (tuned on sim.paraphrases.DEV and bench/data/decomposer_dev_v2.yaml, never on the test set):
+ACCEPT_SIMILARITY = 0.55  # task ↔ a type's prototype sentence, to accept a type the task does not name …
+ACCEPT_SIMILARITY_WITH_KEYWORD = 0.33  # … or when one of the type's own task keywords also occurs
+ANALOGY_SIMILARITY = 0.45  # object word ↔ a known type's names and description, to map one to the other
+ANALOGY_MARGIN = 0.05  # an object word close to a type is named as an analogy unless the whole task is clearly closer
 INTENT_MARGIN = 0.05  # over the default intent, when no intent keyword occurs
 KEYWORD_BONUS = 0.1  # ranking tie-break in favour of objects whose keywords occur
+CANDIDATES_LISTED = 3
+
+# Words that are never the object of a task (for finding the object word of an unknown type).
+FUNCTION_WORDS = set("""
+a an the this that these those my your his her its our their some any one me us him them it i you we they he she
+to of in on at by for with from into onto off out up down over under near next behind above below around through
+and or but so then please could would can will should may might must shall do does did is are was were be been
+being have has had let lets let's now just also too very really quite here there where what which who how when why
+some something anything thing stuff bit piece kind sort want need like get got go going make give take hand pass
+hold grab pick put use using used bring fetch carry move lift set place help while without safely carefully gently
+quickly little big small large new old other another same right left front back top bottom side end first last
+""".split())
 
 
 class UnknownTask(ValueError):
-    """The task names no object the backend knows: answer 'unknown' rather than guess."""
+    """No graspable object the backend knows or can liken to a known type: abstain rather than guess.
+    candidates: the closest known types, (name, similarity), best first."""
+
+    def __init__(self, message: str, candidates: list[tuple[str, float]] | None = None):
+        super().__init__(message)
+        self.candidates = candidates or []
 
 
 def validate_task(task: str) -> str:
@@ -44,9 +64,36 @@ def _phrase_hits(text: str, phrase: str) -> list[int]:
     return [i for i in range(len(words) - len(target) + 1) if words[i:i + len(target)] == target]
 
 
+def object_words(task: str, kb: KnowledgeBase) -> list[str]:
+    """Candidate object phrases of a task: runs of up to three words that are not function words, intent
+    keywords or part names, each run and its endings (English puts the head noun last: "watering can", "can")."""
+    stop = set(FUNCTION_WORDS)
+    for intent in kb.intents.values():
+        stop |= {normalise(k) for k in intent.keywords if " " not in k}
+    for kind in kb.kinds.values():
+        stop |= {normalise(s) for s in (kind.name, *kind.synonyms)}
+    from ovalgrasp.colours import colour_words
+    words = re.findall(r"[a-z][a-z'-]*", task.lower())
+    runs, run = [], []
+    for w in words:
+        if normalise(w) in stop or colour_words(w):
+            if run:
+                runs.append(run)
+            run = []
+        else:
+            run.append(w.strip("'"))
+    if run:
+        runs.append(run)
+    out = []
+    for r in runs:
+        r = r[-3:]
+        out += [" ".join(r[i:]) for i in range(len(r))]
+    return list(dict.fromkeys(out))
+
+
 class KnowledgeBaseDecomposer:
-    """Matches the object by its names and the task to an intent by keywords (verbs weigh most early),
-    falling back to sentence embeddings when no object is named."""
+    """Matches the object by its names, the task to an intent by keywords (verbs weigh most early), and
+    falls back to sentence embeddings (all-MiniLM-L6-v2) for unnamed objects and unknown object words."""
 
     name = "knowledge-base"
 
@@ -54,45 +101,69 @@ class KnowledgeBaseDecomposer:
         self.kb = kb or load_knowledge_base()
         self.embeddings = embeddings
         self.model = f"kb-v{self.kb.version}" + ("+all-minilm-l6-v2" if embeddings else "")
-        self._prototypes = None
+        self._tables = None
         self._lock = threading.Lock()
+        self._verbs = {normalise(k) for i in self.kb.intents.values() for k in i.keywords if " " not in k}
 
     def warm(self) -> None:
         """Load the encoder and embed the prototypes now rather than on the first unnamed object."""
         if self.embeddings:
-            self._prototype_table()
+            self._embedding_tables()
 
-    def _prototype_table(self):
+    def _embedding_tables(self):
+        """(encoder, prototype keys, prototype vectors, type names, name vectors, description vectors)."""
         with self._lock:
-            if self._prototypes is None:
+            if self._tables is None:
                 from .embedding import shared_encoder
                 encoder = shared_encoder()
                 keys, sentences = [], []
                 for obj in self.kb.objects.values():
                     for intent in obj.intents.values():
-                        words = intent.keywords or self.kb.handover_keywords
+                        words = intent.keywords or self.kb.intents["handover"].keywords
                         keys.append((obj.name, intent.name))
                         sentences.append(f"{' '.join(words[:4])} the {obj.name}")
-                self._prototypes = (encoder, keys, encoder.encode(sentences))
-            return self._prototypes
+                    keys.append((obj.name, ""))
+                    sentences.append(f"the {obj.name}, {obj.description}")
+                names = list(self.kb.objects)
+                name_vectors = encoder.encode([", ".join(self.kb.objects[n].synonyms[:3]) for n in names])
+                description_vectors = encoder.encode([f"{n}: {self.kb.objects[n].description}" for n in names])
+                self._tables = (encoder, keys, encoder.encode(sentences), names, name_vectors, description_vectors)
+            return self._tables
 
     def _similarities(self, task: str) -> dict[tuple[str, str], float]:
-        encoder, keys, table = self._prototype_table()
+        encoder, keys, table, *_ = self._embedding_tables()
         return dict(zip(keys, (table @ encoder.encode([task])[0]).tolist()))
 
-    def _object_by_embedding(self, task: str, keyword_scores: dict[str, float]) -> tuple[str, dict]:
+    def _implied_object(self, task: str, keyword_scores: dict[str, float]) -> tuple[str | None, float, dict]:
+        """The type the whole task is closest to, if close enough (else None), its similarity and all of them."""
         sims = self._similarities(task)
         per_object: dict[str, float] = {}
         for (obj, _), s in sims.items():
             per_object[obj] = max(per_object.get(obj, -1.0), s)
         best = max(per_object, key=lambda o: per_object[o] + KEYWORD_BONUS * (o in keyword_scores))
         s = per_object[best]
-        if s < ACCEPT_SIMILARITY and not (best in keyword_scores and s >= ACCEPT_SIMILARITY_WITH_KEYWORD):
-            raise UnknownTask(f"no known object in task {task!r} (closest: {best}, similarity {s:.2f})")
-        return best, sims
+        ok = s >= ACCEPT_SIMILARITY or (best in keyword_scores and s >= ACCEPT_SIMILARITY_WITH_KEYWORD)
+        return (best if ok else None), s, sims
+
+    def nearest_types(self, phrase: str, k: int = CANDIDATES_LISTED) -> list[tuple[str, float]]:
+        """Known types closest to an object phrase: mean of the similarity to its names and to its description."""
+        encoder, _, _, names, name_vectors, description_vectors = self._embedding_tables()
+        v = encoder.encode([phrase])[0]
+        s = 0.5 * (name_vectors @ v) + 0.5 * (description_vectors @ v)
+        order = s.argsort()[::-1][:k]
+        return [(names[i], float(s[i])) for i in order]
+
+    def _analogy(self, task: str) -> tuple[str, str, float, list[tuple[str, float]]]:
+        """(object word, nearest type, similarity, closest types) over the task's candidate object words."""
+        best = ("", "", -1.0, [])
+        for phrase in object_words(task, self.kb):
+            near = self.nearest_types(phrase)
+            if near and near[0][1] > best[2]:
+                best = (phrase, near[0][0], near[0][1], near)
+        return best
 
     def _object_scores(self, text: str) -> dict[str, float]:
-        """Name hits score 2 per word (+1 after 'with'/'using'); each task keyword 0.4."""
+        """Name hits score 2 per word (+1 after 'with'/'using'); each of the type's own task keywords 0.4."""
         scores: dict[str, float] = {}
         names = [normalise(s) for o in self.kb.objects.values() for s in o.synonyms]
         words = text.split()
@@ -103,10 +174,14 @@ class KnowledgeBaseDecomposer:
                     following = " ".join(words[pos + len(syn.split()):])
                     if any(following == n or following.startswith(n + " ") for n in names):
                         continue  # a modifier of the next name ("hammer drill"): the head noun is the object
+                    if pos == 0 and len(syn.split()) == 1 and normalise(syn) in self._verbs:
+                        continue  # the imperative verb ("brush my teeth"), not the brush
                     s = 2.0 * len(syn.split())
-                    before = " ".join(text.split()[max(0, pos - 2):pos])
+                    before = " ".join(words[max(0, pos - 2):pos])
                     if re.search(r"\b(with|using)\b", before):
-                        s += 1.0  # the instrument of the task is what gets grasped
+                        s += 2.5  # the instrument of the task is what gets grasped, however short its name
+                    elif re.search(r"\bfrom\b", before):
+                        s += 1.0  # … and the source of what is poured or taken
                     score = max(score, s)
             for intent in obj.intents.values():
                 score += 0.4 * sum(1 for k in intent.keywords if _phrase_hits(text, normalise(k)))
@@ -122,32 +197,49 @@ class KnowledgeBaseDecomposer:
                 score += (1.0 + 0.5 * (len(phrase.split()) - 1)) * (1.5 if pos < 2 else 1.0)
         return score
 
+    def _choose_intent(self, obj: ObjectInfo, text: str, task: str, sims: dict | None) -> str:
+        """The intent whose keywords the task uses most (the object's own win ties); 'use' when none occurs."""
+        own = set(obj.intents)
+        best, best_score = "use", 0.0
+        for name in self.kb.intent_names(obj.name):
+            s = self._intent_score(text, self.kb.keywords(obj.name, name))
+            s += 0.01 * (s > 0 and name in own)
+            if s > best_score:
+                best, best_score = name, s
+        if best_score == 0 and self.embeddings and own:  # no keyword: another own intent only if clearly closer
+            sims = sims or self._similarities(task)
+            default = "use" if "use" in own else next(iter(own))
+            closest = max(own, key=lambda i: sims.get((obj.name, i), -1.0))
+            if sims.get((obj.name, closest), -1.0) - sims.get((obj.name, default), -1.0) >= INTENT_MARGIN:
+                best = closest
+        return best
+
     def decompose(self, task: str, image_png: bytes | None = None) -> Decomposition:
         """`image_png` is accepted for interface parity with vision LLMs; the knowledge base does not look."""
         task = validate_task(task)
         text = normalise(task)
         scores = self._object_scores(text)
         named = {o: s for o, s in scores.items() if s >= 2.0}
-        sims = None
+        sims, word, similarity = None, "", 0.0
         if named:
             obj = self.kb.objects[max(named, key=named.get)]
         elif scores and max(scores.values()) >= 0.75:  # two task words of one object
             obj = self.kb.objects[max(scores, key=scores.get)]
         elif self.embeddings:
-            name, sims = self._object_by_embedding(task, scores)
-            obj = self.kb.objects[name]
+            implied, implied_s, sims = self._implied_object(task, scores)
+            word, analogy, similarity, near = self._analogy(task)
+            if implied is not None and (implied_s >= similarity + ANALOGY_MARGIN or similarity < ANALOGY_SIMILARITY):
+                obj, word = self.kb.objects[implied], ""
+            elif similarity >= ANALOGY_SIMILARITY:
+                obj = self.kb.objects[analogy]
+            else:
+                closest = near or [(implied, implied_s)]
+                listed = ", ".join(f"{n} ({s:.2f})" for n, s in closest)
+                raise UnknownTask(f"no known object in task {task!r}; closest known types: {listed}", closest)
         else:
             raise UnknownTask(f"no known object in task {task!r}")
-        best, best_score = obj.intents.get("use") or next(iter(obj.intents.values())), 0.0
-        for intent in obj.intents.values():
-            keywords = intent.keywords + (self.kb.handover_keywords if intent.name == "handover" else ())
-            s = self._intent_score(text, keywords)
-            if s > best_score:
-                best, best_score = intent, s
-        if best_score == 0 and self.embeddings:  # no keyword: another intent only if clearly closer
-            sims = sims or self._similarities(task)
-            closest = max(obj.intents, key=lambda i: sims[(obj.name, i)])
-            if sims[(obj.name, closest)] - sims[(obj.name, best.name)] >= INTENT_MARGIN:
-                best = obj.intents[closest]
+        intent = self.kb.resolve(obj.name, self._choose_intent(obj, text, task, sims))
         from .validation import validate  # the same checks every backend's answer passes
-        return validate(Decomposition(obj.name, best.desirable, best.undesirable), task, self.kb)
+        answer = Decomposition(word or obj.name, intent.desirable, intent.undesirable,
+                               analogy_of=obj.name if word else "", similarity=similarity if word else 0.0)
+        return validate(answer, task, self.kb)

@@ -45,9 +45,14 @@ def canonical_object(kb: KnowledgeBase, name: str) -> str:
 def validate(answer: Decomposition, task: str, kb: KnowledgeBase | None = None) -> Decomposition:
     """The normalised decomposition, or DecompositionRejected naming what is wrong."""
     kb = kb or load_knowledge_base()
-    obj = canonical_object(kb, answer.object)
+    analogy = canonical_object(kb, answer.analogy_of) if answer.analogy_of else ""
+    if analogy and analogy not in kb.objects:
+        raise DecompositionRejected(f"analogy_of {answer.analogy_of!r} is not a known type")
+    # An unknown object word is kept as the task said it (singular or not): open-vocabulary segmenters read it.
+    obj = ARTICLES.sub("", " ".join(answer.object.lower().split())) if analogy else canonical_object(kb, answer.object)
     if not obj:
         raise DecompositionRejected("the object is empty")
+    known = analogy or obj  # whose parts the names refer to
 
     def parts(names):
         out = []
@@ -55,7 +60,7 @@ def validate(answer: Decomposition, task: str, kb: KnowledgeBase | None = None) 
             p = _clean(n)
             if not p:
                 continue
-            p = kb.canonical_part(obj, p) or p
+            p = kb.canonical_part(known, p) or p
             if p not in out:
                 out.append(p)
         return out
@@ -65,14 +70,14 @@ def validate(answer: Decomposition, task: str, kb: KnowledgeBase | None = None) 
     both = sorted(set(desirable) & set(undesirable))
     if both:
         raise DecompositionRejected(f"{', '.join(both)} listed as both desirable and undesirable")
-    names = _object_names(kb, obj)
-    own_parts = set(kb.objects[obj].parts) if obj in kb.objects else set()
+    names = _object_names(kb, obj) | {normalise(obj)}
+    own_parts = set(kb.objects[known].parts) if known in kb.objects else set()
     whole = [p for p in desirable + undesirable if p in names and p not in own_parts]  # a part name wins
     if whole:
         raise DecompositionRejected(f"{whole[0]!r} is the whole object, not a part of it: name parts such as "
-                                    f"{', '.join(kb.objects[obj].parts) if obj in kb.objects else 'handle, body'}")
+                                    f"{', '.join(kb.objects[known].parts) if known in kb.objects else 'handle, body'}")
     text = normalise(task)
-    if obj not in kb.objects:
+    if known not in kb.objects:
         holders = sorted(o.name for o in kb.objects.values()
                          if any(normalise(k) == obj for i in o.intents.values() for k in i.keywords))
         if holders:  # "tea", "coffee", "paint": what the task is about, not what the robot holds
@@ -83,7 +88,8 @@ def validate(answer: Decomposition, task: str, kb: KnowledgeBase | None = None) 
         named_other = [o for o in kb.objects if o != obj and any(_mentions(text, n) for n in _object_names(kb, o))]
         if named_other and not tied:
             raise DecompositionRejected(f"the task is about the {named_other[0]}, not the {obj}")
-    return Decomposition(obj, tuple(desirable), tuple(undesirable), _object_colours(text, names | {obj}))
+    return Decomposition(obj, tuple(desirable), tuple(undesirable), _object_colours(text, names),
+                         analogy, answer.similarity if analogy else 0.0)
 
 
 def _object_colours(text: str, names: set[str]) -> tuple[str, ...]:

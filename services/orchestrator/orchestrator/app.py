@@ -18,23 +18,42 @@ from ovalgrasp.camera import Intrinsics, InvalidInput
 from ovalgrasp.codecs import decode_depth, decode_rgb, encode_png
 from ovalgrasp.geometry import NoSupportPlane
 from ovalgrasp.service import STAGE_SECONDS, request_id_var
-from ovalgrasp.types import Frame
-from ovalgrasp.wire import check_frame, validate_camera_pose
+from ovalgrasp.types import Frame, TargetHint
+from ovalgrasp.wire import check_frame, check_target, validate_camera_pose
 
 from .pipeline import GraspResult, run_pipeline
-from .stages import STAGES, GrpcStages, LocalStages, StageUnavailable
+from .stages import STAGES, GrpcStages, LocalStages, StageUnavailable, UnknownObject
 
 MAX_PAYLOAD_BYTES = 32 * 1024 * 1024
-OPTIONS = {"top_k": (int, 1, 100), "depth_scale": (float, 1e-6, 1.0), "return_masks": (bool, None, None)}
+OPTIONS = {"top_k": (int, 1, 100), "depth_scale": (float, 1e-6, 1.0), "return_masks": (bool, None, None),
+           "target": (list, None, None)}
+FIELDS = ("rgb", "depth", "intrinsics", "T_world_cam", "task", "options", "target_mask")
 KEEP_RESULTS = 64
 
 REQUESTS = Counter("ovalgrasp_requests_total", "Grasp requests by outcome", ["status"])
 log = logging.getLogger("ovalgrasp.orchestrator")
 
 
-def _unprocessable(field: str, problem: str) -> JSONResponse:
+def _unprocessable(field: str, problem: str, **extra) -> JSONResponse:
     REQUESTS.labels("422").inc()
-    return JSONResponse(status_code=422, content={"detail": [{"loc": field.split("."), "field": field, "msg": problem}]})
+    return JSONResponse(status_code=422, content={"detail": [{"loc": field.split("."), "field": field, "msg": problem,
+                                                              **extra}]})
+
+
+def parse_target(value, mask_png: bytes | None, shape: tuple[int, int]) -> TargetHint | None:
+    """options.target ([u, v] point or [x0, y0, x1, y1] box, pixels) or the target_mask PNG → a checked hint."""
+    from ovalgrasp.codecs import decode_mask
+    if value is not None and mask_png:
+        raise InvalidInput("options.target", "give a point, a box or target_mask, not several")
+    if mask_png:
+        return check_target(TargetHint(mask=decode_mask(mask_png, shape, "target_mask")), shape, "target_mask")
+    if value is None:
+        return None
+    if (not isinstance(value, list) or len(value) not in (2, 4)
+            or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value)):
+        raise InvalidInput("options.target", "must be [u, v] (a pixel) or [x0, y0, x1, y1] (a box), in pixels")
+    hint = TargetHint(point=tuple(map(float, value))) if len(value) == 2 else TargetHint(box=tuple(map(float, value)))
+    return check_target(hint, shape, "options.target")
 
 
 def _parse_options(raw) -> dict:
@@ -52,6 +71,9 @@ def _parse_options(raw) -> dict:
         if key not in OPTIONS:
             raise InvalidInput(f"options.{key}", f"unknown option; valid: {', '.join(OPTIONS)}")
         kind, lo, hi = OPTIONS[key]
+        if kind is list:
+            out[key] = value
+            continue
         if kind is bool:
             if not isinstance(value, bool):
                 raise InvalidInput(f"options.{key}", "must be true or false")
@@ -134,16 +156,21 @@ def create_app(stages=None) -> FastAPI:
     @app.post("/v1/grasp", summary="Task-oriented grasp for one RGB-D frame",
               description="multipart/form-data: rgb (PNG/JPEG file), depth (16-bit PNG mm or float32 .npy m), "
                           "intrinsics (JSON), task (text), optional T_world_cam (JSON 4×4), options (JSON: "
-                          "top_k, depth_scale, return_masks). Or application/json with rgb_b64 and depth_b64 instead of files.")
+                          "top_k, depth_scale, return_masks, target: [u, v] pixel or [x0, y0, x1, y1] box of the object "
+                          "meant), optional target_mask (PNG, the object's mask). Or application/json with rgb_b64, "
+                          "depth_b64 and target_mask_b64 instead of files. When look-alikes fit the task equally and "
+                          "nothing tells them apart, the answer is 200 with ambiguous: true, ambiguous_objects (box, "
+                          "cost) and no selected grasp: send a target to choose. A task naming no object the "
+                          "decomposer knows or can liken to one is 422 on `task` with the closest known types.")
     async def grasp(request: Request):
         try:
             body = await request.body()
             if len(body) > MAX_PAYLOAD_BYTES:
                 raise InvalidInput("body", f"payload exceeds the {MAX_PAYLOAD_BYTES}-byte limit")
             fields = await _read_fields(request)
-            unknown = set(fields) - {"rgb", "depth", "intrinsics", "T_world_cam", "task", "options"}
+            unknown = set(fields) - set(FIELDS)
             if unknown:
-                raise InvalidInput(sorted(unknown)[0], "unknown field; valid: rgb, depth, intrinsics, T_world_cam, task, options")
+                raise InvalidInput(sorted(unknown)[0], f"unknown field; valid: {', '.join(FIELDS)}")
             options = _parse_options(fields.get("options"))
             for name in ("rgb", "depth"):
                 if not fields.get(name):
@@ -156,7 +183,11 @@ def create_app(stages=None) -> FastAPI:
                                 options.get("depth_scale"))
             request_id = uuid.uuid4().hex[:16]
             request_id_var.set(request_id)  # every log line from here on carries it
-            result = await run_pipeline(request.app.state.stages, frame, task, request_id)
+            target = parse_target(options.get("target"), fields.get("target_mask"), frame.depth.shape)
+            result = await run_pipeline(request.app.state.stages, frame, task, request_id, target=target)
+        except UnknownObject as exc:
+            return _unprocessable(exc.field, exc.problem, closest_known_types=[
+                {"object": n, "similarity": round(s, 4)} for n, s in exc.candidates])
         except (InvalidInput, NoSupportPlane) as exc:
             field = exc.field if isinstance(exc, InvalidInput) else "depth"
             return _unprocessable(field, exc.problem if isinstance(exc, InvalidInput) else str(exc))
@@ -215,7 +246,7 @@ async def _read_fields(request: Request) -> dict:
             raise InvalidInput("body", "must be a JSON object")
         fields = {}
         for key, value in data.items():
-            if key in ("rgb_b64", "depth_b64"):
+            if key in ("rgb_b64", "depth_b64", "target_mask_b64"):
                 try:
                     fields[key[:-4]] = base64.b64decode(value or "", validate=True)
                 except (binascii.Error, TypeError):

@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ovalgrasp.types import Decomposition, Frame, GraspSet, Segmentation
+from ovalgrasp.types import Decomposition, Frame, GraspSet, Segmentation, TargetHint
 
 from .stages import Ranked
 
@@ -25,10 +25,16 @@ class GraspResult:
     timings: dict[str, float]
     backends: dict[str, str]
     frame: Frame = field(repr=False)
+    target: TargetHint | None = None
+
+    @property
+    def ambiguous(self) -> bool:
+        """Several objects fit and nothing told them apart: no grasp is selected (send a target hint)."""
+        return self.segmentation.ambiguous
 
     @property
     def selected(self) -> int | None:
-        return int(self.ranked.order[0]) if len(self.ranked.order) else None
+        return int(self.ranked.order[0]) if len(self.ranked.order) and not self.ambiguous else None
 
     def grasp_json(self, i: int) -> dict:
         from scipy.spatial.transform import Rotation
@@ -55,15 +61,20 @@ class GraspResult:
             if masks and p.found:
                 entry["mask_png_b64"] = base64.b64encode(encode_mask_png(p.mask)).decode()
             parts.append(entry)
-        top = [self.grasp_json(int(i)) for i in self.ranked.order[:top_k]]
+        top = [] if self.ambiguous else [self.grasp_json(int(i)) for i in self.ranked.order[:top_k]]
         return {"request_id": self.request_id, "task": self.task, "decomposition": self.decomposition.as_dict(),
                 "parts": parts, "grasps": top, "selected_grasp": top[0] if top else None,
+                "ambiguous": self.ambiguous,
+                "ambiguous_objects": [{"box": list(c.box), "cost": c.cost} for c in self.segmentation.candidates],
+                "target": self.target.as_dict() if self.target is not None else None,
                 "candidates": len(self.grasps), "timings_s": {k: round(v, 4) for k, v in self.timings.items()},
                 "backends": self.backends}
 
 
 async def run_pipeline(stages, frame: Frame, task: str, request_id: str | None = None,
-                       parallel: bool = True) -> GraspResult:
+                       parallel: bool = True, target: TargetHint | None = None) -> GraspResult:
+    """target: which object is meant (an operator's click, a detector's box or mask); without one, look-alikes
+    that nothing in the task tells apart make the answer ambiguous (no grasp selected)."""
     rid = request_id or uuid.uuid4().hex[:16]
     timings: dict[str, float] = {}
     t0 = time.perf_counter()
@@ -76,7 +87,7 @@ async def run_pipeline(stages, frame: Frame, task: str, request_id: str | None =
 
     async def decompose_then_segment():
         d = await timed("decompose", stages.decompose(rid, task, frame))
-        s = await timed("segment", stages.segment(rid, frame, d))
+        s = await timed("segment", stages.segment(rid, frame, d, target))
         return d, s
 
     if parallel:
@@ -93,4 +104,5 @@ async def run_pipeline(stages, frame: Frame, task: str, request_id: str | None =
         grasps = await timed("propose", stages.propose(rid, frame))
     ranked, heatmap = await timed("score", stages.score(rid, frame, seg, grasps))
     timings["total"] = time.perf_counter() - t0
-    return GraspResult(rid, task, decomposition, seg, grasps, ranked, heatmap, timings, dict(stages.backends), frame)
+    return GraspResult(rid, task, decomposition, seg, grasps, ranked, heatmap, timings, dict(stages.backends), frame,
+                       target)

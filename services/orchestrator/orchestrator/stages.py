@@ -11,11 +11,11 @@ import numpy as np
 from ovalgrasp.camera import InvalidInput
 from ovalgrasp.codecs import decode_png_gray
 from ovalgrasp.service import GRPC_OPTIONS
-from ovalgrasp.types import Decomposition, Frame, GraspSet, Segmentation
+from ovalgrasp.types import Decomposition, Frame, GraspSet, Segmentation, TargetHint
 from ovalgrasp.v1 import (decomposer_pb2, decomposer_pb2_grpc, proposer_pb2, proposer_pb2_grpc, scorer_pb2,
                           scorer_pb2_grpc, segmenter_pb2, segmenter_pb2_grpc)
 from ovalgrasp.wire import (decomposition_from_pb, decomposition_to_pb, depth_to_pb, frame_to_pb, grasps_from_pb,
-                            grasps_to_pb, intrinsics_to_pb, part_to_pb, rgb_to_pb, segmentation_from_pb)
+                            grasps_to_pb, intrinsics_to_pb, part_to_pb, rgb_to_pb, segmentation_from_pb, target_to_pb)
 
 STAGES = ("decompose", "segment", "propose", "score")
 
@@ -27,7 +27,11 @@ class StageUnavailable(Exception):
 
 
 class UnknownObject(InvalidInput):
-    pass
+    """The task names no object the decomposer knows or can liken to one. candidates: closest known types."""
+
+    def __init__(self, field: str, problem: str, candidates: list[tuple[str, float]] | None = None):
+        super().__init__(field, problem)
+        self.candidates = candidates or []
 
 
 @dataclass
@@ -76,13 +80,14 @@ class LocalStages:
         try:
             return await asyncio.to_thread(self.decomposer.decompose, task, image)
         except (UnknownTask, DecompositionRejected) as exc:
-            raise UnknownObject("task", str(exc)) from None
+            raise UnknownObject("task", str(exc), getattr(exc, "candidates", None)) from None
         except LLMUnavailable as exc:
             raise StageUnavailable("decompose", str(exc)) from None
 
-    async def segment(self, rid: str, frame: Frame, d: Decomposition) -> Segmentation:
+    async def segment(self, rid: str, frame: Frame, d: Decomposition, target: TargetHint | None = None
+                      ) -> Segmentation:
         return await asyncio.to_thread(self.segmenter.segment, frame, d.object, list(d.desirable), list(d.undesirable),
-                                       d.attributes)
+                                       d.attributes, known_type=d.analogy_of, target=target)
 
     async def propose(self, rid: str, frame: Frame) -> GraspSet:
         return await asyncio.to_thread(self.proposer.propose, frame.depth, frame.intrinsics, frame.T_world_cam)
@@ -145,11 +150,15 @@ class GrpcStages:
         self.backends["decompose"] = r.backend
         return decomposition_from_pb(r.decomposition)
 
-    async def segment(self, rid: str, frame: Frame, d: Decomposition) -> Segmentation:
-        r = await self._call("segment", self._segmenter.Segment, segmenter_pb2.SegmentRequest(
-            request_id=rid, frame=frame_to_pb(frame), decomposition=decomposition_to_pb(d)))
+    async def segment(self, rid: str, frame: Frame, d: Decomposition, target: TargetHint | None = None
+                      ) -> Segmentation:
+        request = segmenter_pb2.SegmentRequest(request_id=rid, frame=frame_to_pb(frame),
+                                               decomposition=decomposition_to_pb(d), has_target=target is not None)
+        if target is not None:
+            request.target.CopyFrom(target_to_pb(target))
+        r = await self._call("segment", self._segmenter.Segment, request)
         self.backends["segment"] = r.backend
-        return segmentation_from_pb(r.object, r.parts, frame.depth.shape)
+        return segmentation_from_pb(r.object, r.parts, frame.depth.shape, r.ambiguous, r.candidates)
 
     async def propose(self, rid: str, frame: Frame) -> GraspSet:
         msg = frame_to_pb(frame)

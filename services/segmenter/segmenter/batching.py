@@ -34,8 +34,8 @@ class QueueFull(Exception):
 def run_batch(backend, requests: list[SegmentRequest]) -> list[Segmentation]:
     if hasattr(backend, "segment_batch"):
         return backend.segment_batch(requests)
-    return [backend.segment(r.frame, r.object_name, list(r.desirable), list(r.undesirable), r.attributes)
-            for r in requests]
+    return [backend.segment(r.frame, r.object_name, list(r.desirable), list(r.undesirable), r.attributes,
+                            known_type=r.known_type, target=r.target) for r in requests]
 
 
 class Batcher:

@@ -2,12 +2,14 @@
 base's part priors for its parts, image texture for visual parts (barcodes, labels)."""
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import cv2
 import numpy as np
 
 from ovalgrasp.geometry import CLUSTER_MIN_HEIGHT, cluster_objects, flat_floor, lift_tabletop
 from ovalgrasp.knowledge import KnowledgeBase, ObjectInfo, load_knowledge_base
-from ovalgrasp.types import Frame, PartMask, Segmentation
+from ovalgrasp.types import Candidate, Frame, PartMask, Segmentation, TargetHint
 
 from .calibration import load_calibration
 
@@ -27,6 +29,8 @@ MIN_COLOUR_SHARE = 0.1  # below this share of pixels no cluster is "the red one"
 COLOUR_PART_CONTRAST = 25.0  # Lab distance between a protrusion's and the body's colours that tells them apart
 COLOUR_GROW_STEPS = 6  # pixels a protrusion may grow into the body along its own colour
 BAR_EDGE = 90.0  # horizontal Sobel response of a bar's edge (black on white steps reach ~1000)
+AMBIGUITY_MARGIN = 0.12  # runner-ups within this cost of the choice fit the request as well (tuned on seed-1 suites)
+AMBIGUITY_MAX_COST = 1.0  # … when the choice itself fits the priors this well (a poor fit is not a look-alike)
 BAR_DENSITY = 0.18  # share of an 11×5 window that is rising edge, and falling edge: many bars side by side
 
 
@@ -125,10 +129,22 @@ def _colour_cost(share: float) -> float:
     return COLOUR_WEIGHT * (1.0 - min(1.0, share / 0.5))  # half the pixels that colour is a full match
 
 
+@dataclass
+class TargetChoice:
+    members: list[int]  # cluster ids of the chosen object
+    margin: float  # cost gap to the best disjoint runner-up (3.0 when there is none): a confidence cue
+    rivals: list[tuple[float, list[int]]]  # (cost, members) of disjoint candidates, best first, the choice first
+
+
 def choose_target(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray, rgb: np.ndarray,
-                  pixels: np.ndarray, colours: tuple[str, ...] = ()) -> tuple[list[int], float] | None:
-    """The clusters that make up the requested object, and the cost gap to the runner-up (a confidence cue);
-    None when the task names a colour no cluster has (that object is not here).
+                  pixels: np.ndarray, colours: tuple[str, ...] = (), hint: np.ndarray | None = None
+                  ) -> TargetChoice | None:
+    """The clusters that make up the requested object, the cost gap to the runner-up and the disjoint
+    candidates; None when the task names a colour no cluster has (that object is not here), or when a hint
+    covers no cluster.
+
+    hint: (N,) float, per point, how much of the hint's region the point's pixel covers (0 outside): with a hint
+    the object is the cluster the hint covers most, grown by its fragments like any other candidate.
 
     Cost: how badly a cluster misses the object's footprint and height priors, plus the colour the task
     names. An object cut in pieces by an occluder comes out as nearby clusters (within REJOIN_GAP_M): each
@@ -164,10 +180,18 @@ def choose_target(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray
             c += _colour_cost(float(share.min()))
         return c
 
+    if hint is not None:
+        cover = {i: float(hint[members_of[i]].sum()) for i in ids}
+        if max(cover.values()) <= 0:
+            return None
+        seeds = [max(ids, key=cover.get)]
+    else:
+        seeds = ids
     alone = {i: cost([i]) for i in ids}
     if info is None:  # no priors to join fragments by
-        ranked = sorted(ids, key=alone.get)
-        return [ranked[0]], (alone[ranked[1]] - alone[ranked[0]]) if len(ranked) > 1 else 3.0
+        ranked = sorted(seeds, key=alone.get) + sorted(set(ids) - set(seeds), key=alone.get)
+        rivals = [(alone[i], [i]) for i in ranked]
+        return TargetChoice([ranked[0]], (alone[ranked[1]] - alone[ranked[0]]) if len(ranked) > 1 else 3.0, rivals)
     trees = {i: cKDTree(points[i][::4, :2]) for i in ids}
     near = {i: set() for i in ids}
     for k, i in enumerate(ids):
@@ -176,7 +200,7 @@ def choose_target(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray
                 near[i].add(j)
                 near[j].add(i)
     candidates = []
-    for seed in ids:
+    for seed in (seeds if hint is not None else ids):
         members, best = [seed], alone[seed]
         grown = True
         while grown:
@@ -189,8 +213,13 @@ def choose_target(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray
         candidates.append((best, members))
     candidates.sort(key=lambda c: c[0])
     best_cost, chosen = candidates[0]
-    rivals = [c for c, m in candidates[1:] if not set(m) & set(chosen)]
-    return chosen, (rivals[0] - best_cost) if rivals else 3.0
+    if hint is not None:  # the hint decides; nothing competes
+        return TargetChoice(chosen, 3.0, [(best_cost, chosen)])
+    disjoint = [(best_cost, chosen)]
+    for c, m in candidates[1:]:
+        if not any(set(m) & set(k) for _, k in disjoint):
+            disjoint.append((c, m))
+    return TargetChoice(chosen, (disjoint[1][0] - best_cost) if len(disjoint) > 1 else 3.0, disjoint)
 
 
 def _local_contrast(gray: np.ndarray) -> np.ndarray:
@@ -292,27 +321,38 @@ class GeometricSegmenter:
         self.kb = kb or load_knowledge_base()
 
     def segment(self, frame: Frame, object_name: str, desirable: list[str], undesirable: list[str],
-                attributes: tuple[str, ...] = ()) -> Segmentation:
-        return self.segment_with_evidence(frame, object_name, desirable, undesirable, attributes)[0]
+                attributes: tuple[str, ...] = (), *, known_type: str = "", target: TargetHint | None = None
+                ) -> Segmentation:
+        return self.segment_with_evidence(frame, object_name, desirable, undesirable, attributes,
+                                          known_type=known_type, target=target)[0]
 
     def segment_with_evidence(self, frame: Frame, object_name: str, desirable: list[str], undesirable: list[str],
-                              attributes: tuple[str, ...] = ()) -> tuple[Segmentation, dict]:
+                              attributes: tuple[str, ...] = (), *, known_type: str = "",
+                              target: TargetHint | None = None) -> tuple[Segmentation, dict]:
         """The segmentation and the raw evidence its confidences come from (for fitting the calibration):
-        {"object_margin": cost gap to the runner-up cluster, "parts": {name: (rule kind, pixels)}}."""
+        {"object_margin": cost gap to the runner-up cluster, "parts": {name: (rule kind, pixels)}}.
+        known_type: the knowledge-base type whose priors apply when `object_name` is not one (an analogy);
+        target: which object is meant (its parts are still inferred)."""
         H, W = frame.depth.shape
-        info = self.kb.objects.get(object_name)
+        info = self.kb.objects.get(known_type or object_name)
         calibration = load_calibration()
         evidence: dict = {"object_margin": None, "parts": {}}
         top = lift_tabletop(frame.depth, frame.intrinsics, frame.T_world_cam)
         # Down to the plane's noise floor: flat objects and flat parts (a spatula's blade) are clusters too.
         labels = cluster_objects(top.points_world, top.height, min_height=flat_floor(top.height))
         requested = [(p, "desirable") for p in desirable] + [(p, "undesirable") for p in undesirable]
-        target = None if (labels < 0).all() else choose_target(info, labels, top.points_world, frame.rgb,
-                                                                  top.pixels, tuple(attributes))
-        if target is None:  # nothing on the table, or nothing of the colour the task names
+        hint = None
+        if target is not None:
+            region = target.region((H, W)).astype(np.float32)
+            if target.point is not None:  # a click lands near the object, not always on a depth reading
+                region = cv2.GaussianBlur(region, (0, 0), 6.0)
+            hint = region[top.pixels[:, 1], top.pixels[:, 0]]
+        choice = None if (labels < 0).all() else choose_target(info, labels, top.points_world, frame.rgb,
+                                                                  top.pixels, tuple(attributes), hint)
+        if choice is None:  # nothing on the table, nothing of the colour the task names, nothing at the hint
             missing = PartMask(object_name, "object", False, 0.0, None)
             return Segmentation(missing, [PartMask(p, r, False, 0.0, None) for p, r in requested]), evidence
-        members, margin = target
+        members, margin = choice.members, choice.margin
         evidence["object_margin"] = margin
         sel = np.isin(labels, members)
         pix = top.pixels[sel]
@@ -330,6 +370,13 @@ class GeometricSegmenter:
         obj_mask = complete_silhouette(obj_mask, lab, table, others & ~clustered)
         obj_conf = calibration.object(margin) if info is not None else 0.3  # unknown object: the best-seen cluster
         segmentation = Segmentation(PartMask(object_name, "object", True, round(obj_conf, 4), obj_mask))
+        alike = [(c, m) for c, m in choice.rivals if c - choice.rivals[0][0] <= AMBIGUITY_MARGIN]
+        if info is not None and target is None and len(alike) > 1 and choice.rivals[0][0] <= AMBIGUITY_MAX_COST:
+            segmentation.ambiguous = True  # look-alikes and no word or hint to tell them apart
+            for c, m in alike:
+                p = top.pixels[np.isin(labels, m)]
+                box = (int(p[:, 0].min()), int(p[:, 1].min()), int(p[:, 0].max()), int(p[:, 1].max()))
+                segmentation.candidates.append(Candidate(box, round(float(c), 4)))
         if info is None:
             segmentation.parts = [PartMask(p, r, False, 0.0, None) for p, r in requested]
             return segmentation, evidence

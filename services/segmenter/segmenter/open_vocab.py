@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from ovalgrasp.types import Frame, PartMask, Segmentation
+from ovalgrasp.types import Frame, PartMask, Segmentation, TargetHint
 
 log = logging.getLogger(__name__)
 MIN_PART_PIXELS = 12
@@ -28,6 +28,21 @@ class SegmentRequest:
     desirable: tuple[str, ...]
     undesirable: tuple[str, ...]
     attributes: tuple[str, ...] = ()
+    known_type: str = ""  # the knowledge-base type whose priors apply (geometric backend)
+    target: TargetHint | None = None  # which object is meant
+
+    def hint_box(self) -> np.ndarray | None:
+        """(4,) x0, y0, x1, y1 pixels: the hint as a SAM box prompt (a click as a 64-px box around it)."""
+        t = self.target
+        if t is None:
+            return None
+        if t.box is not None:
+            return np.array(t.box, float)
+        if t.mask is not None:
+            ys, xs = np.nonzero(t.mask)
+            return np.array([xs.min(), ys.min(), xs.max(), ys.max()], float)
+        u, v = t.point
+        return np.array([u - 32, v - 32, u + 32, v + 32], float)
 
     def phrases(self) -> list[str]:
         """The object ("red mug"), then each part qualified by its object (detectors ground 'mug handle' better)."""
@@ -62,6 +77,11 @@ def _load(cls, path: str, allow_download: bool, **kwargs):
 def assemble(request: SegmentRequest, results: list[PhraseResult], threshold: float) -> Segmentation:
     """Per-phrase results → the Segmentation contract (object first, then parts in request order)."""
     obj = results[0]
+    hint = request.target
+    if hint is not None and (hint.mask is not None or hint.box is not None):  # the hint's region is the object
+        region = hint.region(request.frame.rgb.shape[:2])
+        mask = region if hint.mask is not None or obj.mask is None or not (obj.mask & region).any() else obj.mask & region
+        obj = PhraseResult(mask, 1.0)
     found_object = obj.mask is not None and obj.score >= threshold and obj.mask.any()
     object_part = PartMask(request.object_name, "object", bool(found_object), round(obj.score, 4) if found_object else 0.0,
                            obj.mask if found_object else None)
@@ -123,9 +143,10 @@ class _BatchedSegmenter:
     name = ""
 
     def segment(self, frame: Frame, object_name: str, desirable: list[str], undesirable: list[str],
-                attributes: tuple[str, ...] = ()) -> Segmentation:
+                attributes: tuple[str, ...] = (), *, known_type: str = "", target: TargetHint | None = None
+                ) -> Segmentation:
         return self.segment_batch([SegmentRequest(frame, object_name, tuple(desirable), tuple(undesirable),
-                                                  tuple(attributes))])[0]
+                                                  tuple(attributes), known_type, target)])[0]
 
     def warm(self) -> None:
         from ovalgrasp.camera import Intrinsics
@@ -149,6 +170,9 @@ class _DetectorThenSam(_BatchedSegmenter):
         images = [r.frame.rgb for r in requests]
         phrases = [r.phrases() for r in requests]
         boxes, scores = self._best_boxes(images, phrases)  # per request: (P,4), (P,)
+        for r, b, s in zip(requests, boxes, scores):
+            if r.target is not None:  # the hint is the object: SAM prompted with its box
+                b[0], s[0] = r.hint_box(), 1.0
         masks = self.sam.masks(images, boxes)
         out = []
         for r, (m, _), s in zip(requests, masks, scores):

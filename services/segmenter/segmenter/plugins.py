@@ -2,7 +2,8 @@
 
 A plugin is a package exposing an entry point in the group `ovalgrasp.segmenters`
 (`partglee = my_adapter:make`), whose factory takes the backend settings and returns an object
-with `segment(frame, object_name, desirable, undesirable) -> Segmentation`. Both projects build on
+with `segment(frame, object_name, desirable, undesirable, attributes, *, known_type, target) -> Segmentation`
+(the signature of every backend: see segmenter.geometric.GeometricSegmenter.segment). Both projects build on
 detectron2, which needs torchvision, so neither can be installed beside this repository's torch pin.
 """
 from __future__ import annotations

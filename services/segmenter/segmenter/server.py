@@ -5,7 +5,7 @@ import grpc
 
 from ovalgrasp.service import rpc, serve_main
 from ovalgrasp.v1 import segmenter_pb2, segmenter_pb2_grpc
-from ovalgrasp.wire import decomposition_from_pb, frame_from_pb, part_to_pb
+from ovalgrasp.wire import candidates_to_pb, decomposition_from_pb, frame_from_pb, part_to_pb, target_from_pb
 
 from .batching import Batcher, QueueFull
 from .open_vocab import SegmentRequest
@@ -23,9 +23,12 @@ class SegmenterServicer(segmenter_pb2_grpc.SegmenterServicer):
     async def Segment(self, request, context):
         frame = frame_from_pb(request.frame)
         d = decomposition_from_pb(request.decomposition)
-        seg = await self.batcher.submit(SegmentRequest(frame, d.object, d.desirable, d.undesirable, d.attributes))
+        target = target_from_pb(request.target, frame.depth.shape) if request.has_target else None
+        seg = await self.batcher.submit(SegmentRequest(frame, d.object, d.desirable, d.undesirable, d.attributes,
+                                                       d.known_type if d.analogy_of else "", target))
         return segmenter_pb2.SegmentResponse(object=part_to_pb(seg.object), parts=[part_to_pb(p) for p in seg.parts],
-                                             backend=self.backend.name)
+                                             backend=self.backend.name, ambiguous=seg.ambiguous,
+                                             candidates=candidates_to_pb(seg.candidates))
 
 
 def make_servicers(settings):

@@ -1,0 +1,2968 @@
+# OVAL-Grasp knowledge base: household object types beyond the core 24 (schema: knowledge_base.yaml header)
+objects:
+  # ---------------------------------------------------------------- kitchen: vessels and cookware
+  teapot:
+    synonyms: [teapot, tea pot]
+    description: a ceramic pot for brewing and serving tea with a loop handle on one side, a spout on the other and a lid
+    shape: upright
+    footprint_m: [0.16, 0.3]
+    height_m: [0.1, 0.22]
+    parts:
+      spout: {kind: spout, synonyms: [spout, snout]}
+      lid: {kind: lid, synonyms: [lid, cover, top]}
+      handle: {kind: handle, synonyms: [handle, loop]}
+      body: {kind: body, synonyms: [body, pot, belly]}
+    tasks:
+      use: {desirable: [handle], undesirable: [spout, lid], keywords: [pour, tea, serve, brew, steep]}
+  saucepan:
+    synonyms: [saucepan, sauce pan, milk pan, sauce pot]
+    description: a deep round metal cooking pan with one long straight handle and a lid, for sauces, milk and boiling
+    shape: upright
+    footprint_m: [0.25, 0.45]
+    height_m: [0.07, 0.16]
+    parts:
+      lid: {kind: lid, synonyms: [lid, cover]}
+      handle: {kind: handle, synonyms: [handle, long handle, grip]}
+      body: {kind: body, synonyms: [body, pan, side]}
+    tasks:
+      use: {desirable: [handle], undesirable: [lid, body], keywords: [cook, heat, boil, stir, sauce, stove, milk]}
+  wok:
+    synonyms: [wok, stir-fry pan, chinese wok]
+    description: a wide round-bottomed steel pan for stir-frying, with a long handle and sometimes a small helper handle
+    shape: upright
+    footprint_m: [0.4, 0.65]
+    height_m: [0.08, 0.15]
+    parts:
+      helper handle: {kind: handle, synonyms: [helper handle, side handle, loop]}
+      handle: {kind: handle, synonyms: [handle, long handle, grip]}
+      pan: {kind: body, synonyms: [pan, bowl, body, cooking surface]}
+    tasks:
+      use: {desirable: [handle], undesirable: [pan], keywords: [stir-fry, stir fry, toss, fry, cook, saute, noodles]}
+  watering can:
+    synonyms: [watering can, watering pot, sprinkling can]
+    description: a garden can for watering plants with a long spout ending in a rose, a top handle and a water tank
+    shape: upright
+    footprint_m: [0.3, 0.6]
+    height_m: [0.2, 0.4]
+    parts:
+      spout: {kind: spout, synonyms: [spout, rose, sprinkler head, nozzle]}
+      handle: {kind: handle, synonyms: [handle, top handle, grip]}
+      body: {kind: body, synonyms: [body, tank, reservoir]}
+    tasks:
+      use: {desirable: [handle], undesirable: [spout], keywords: [water, plants, flowers, garden, sprinkle, pour]}
+  thermos:
+    synonyms: [thermos, vacuum flask, flask, thermos flask, insulated bottle]
+    description: a tall insulated vacuum flask that keeps drinks hot or cold, with a screw cap that doubles as a cup
+    shape: upright
+    footprint_m: [0.07, 0.13]
+    height_m: [0.2, 0.35]
+    parts:
+      cap: {kind: cap, synonyms: [cap, cup, lid, stopper, top]}
+      body: {kind: body, synonyms: [body, flask, side]}
+      base: {kind: base, synonyms: [base, bottom]}
+  travel mug:
+    synonyms: [travel mug, travel cup, commuter mug, coffee tumbler]
+    description: an insulated cylindrical mug for coffee on the go, with a sip lid on top and sometimes a side handle
+    shape: upright
+    footprint_m: [0.07, 0.14]
+    height_m: [0.14, 0.22]
+    parts:
+      lid: {kind: lid, synonyms: [lid, sip lid, top, mouthpiece]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+      body: {kind: body, synonyms: [body, cup, sleeve]}
+  drinking glass:
+    synonyms: [drinking glass, tumbler, water glass, highball glass, juice glass, beer glass, pint glass]
+    description: a plain cylindrical glass without a stem for drinking water, juice or beer
+    shape: upright
+    footprint_m: [0.06, 0.1]
+    height_m: [0.08, 0.17]
+    parts:
+      rim: {kind: rim, synonyms: [rim, lip, edge, top]}
+      body: {kind: body, synonyms: [body, side, glass]}
+      base: {kind: base, synonyms: [base, bottom]}
+    tasks:
+      use: {desirable: [body], undesirable: [rim], keywords: [drink, sip, water, juice, fill, toast]}
+  paper cup:
+    synonyms: [paper cup, disposable cup, takeaway cup, plastic cup]
+    description: a disposable paper or plastic cup for a takeaway drink, often with a snap-on plastic lid and a sleeve
+    shape: upright
+    footprint_m: [0.06, 0.11]
+    height_m: [0.08, 0.17]
+    parts:
+      lid: {kind: lid, synonyms: [lid, plastic lid, top]}
+      rim: {kind: rim, synonyms: [rim, lip, edge]}
+      body: {kind: body, synonyms: [body, side, sleeve]}
+    tasks:
+      use: {desirable: [body], undesirable: [lid, rim], keywords: [drink, sip, coffee, hold, carry]}
+  sippy cup:
+    synonyms: [sippy cup, toddler cup, trainer cup, spill-proof cup]
+    description: a spill-proof plastic cup for toddlers with a spouted lid and two side handles
+    shape: upright
+    footprint_m: [0.08, 0.15]
+    height_m: [0.1, 0.17]
+    parts:
+      spout: {kind: spout, synonyms: [spout, mouthpiece, straw]}
+      lid: {kind: lid, synonyms: [lid, top]}
+      handles: {kind: handle, synonyms: [handles, side handles, grips]}
+      body: {kind: body, synonyms: [body, cup]}
+  baby bottle:
+    synonyms: [baby bottle, feeding bottle, nursing bottle]
+    description: a small plastic bottle for feeding a baby milk, with a rubber teat held by a screw ring and a clear body
+    shape: upright
+    footprint_m: [0.05, 0.1]
+    height_m: [0.12, 0.22]
+    parts:
+      teat: {kind: nozzle, synonyms: [teat, nipple, tip]}
+      cap: {kind: cap, synonyms: [cap, cover, screw ring, collar]}
+      body: {kind: body, synonyms: [body, bottle]}
+    tasks:
+      use: {desirable: [body], undesirable: [teat], keywords: [feed, baby, milk, formula, shake]}
+  measuring cup:
+    synonyms: [measuring cup, measuring jug, jug with markings]
+    description: a clear cup or jug with volume markings, a pouring spout and a side handle, for measuring liquids
+    shape: upright
+    footprint_m: [0.1, 0.22]
+    height_m: [0.07, 0.17]
+    parts:
+      spout: {kind: spout, synonyms: [spout, lip]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+      body: {kind: body, synonyms: [body, cup, markings]}
+    tasks:
+      use: {desirable: [handle], undesirable: [spout], keywords: [measure, pour, water, milk, flour, millilitres, fill]}
+  water jug:
+    synonyms: [water jug, plastic jug, gallon jug, milk jug, water container, jerrycan, jerry can]
+    description: a large plastic jug or container for water or milk with a carrying handle at the top and a screw cap
+    shape: upright
+    footprint_m: [0.15, 0.35]
+    height_m: [0.2, 0.4]
+    parts:
+      cap: {kind: cap, synonyms: [cap, lid, spout cap]}
+      handle: {kind: handle, synonyms: [handle, grip, carry handle]}
+      body: {kind: body, synonyms: [body, side]}
+    tasks:
+      use: {desirable: [handle], undesirable: [cap], keywords: [pour, water, carry, fill, refill]}
+  filter jug:
+    synonyms: [filter jug, water filter pitcher, brita jug, filter pitcher]
+    description: a water-filtering jug with a hinged lid holding a filter cartridge, a side handle and a spout
+    shape: upright
+    footprint_m: [0.2, 0.3]
+    height_m: [0.22, 0.3]
+    parts:
+      spout: {kind: spout, synonyms: [spout, lip]}
+      lid: {kind: lid, synonyms: [lid, flap, cover]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+      body: {kind: body, synonyms: [body, reservoir]}
+  creamer:
+    synonyms: [creamer, cream jug, cream pitcher, milk creamer]
+    description: a small jug with a lip and a little handle for serving milk or cream with coffee and tea
+    shape: upright
+    footprint_m: [0.07, 0.14]
+    height_m: [0.06, 0.12]
+    parts:
+      spout: {kind: spout, synonyms: [spout, lip]}
+      handle: {kind: handle, synonyms: [handle, loop]}
+      body: {kind: body, synonyms: [body, belly]}
+  gravy boat:
+    synonyms: [gravy boat, sauce boat]
+    description: a low boat-shaped serving jug for gravy or sauce with a long lip at one end and a handle at the other
+    shape: upright
+    footprint_m: [0.15, 0.25]
+    height_m: [0.06, 0.12]
+    parts:
+      spout: {kind: spout, synonyms: [spout, lip]}
+      handle: {kind: handle, synonyms: [handle, loop]}
+      body: {kind: body, synonyms: [body, boat]}
+  coffee pot:
+    synonyms: [coffee pot, coffee carafe, percolator, coffee server]
+    description: a tall pot or glass carafe for serving brewed coffee with a side handle, a pouring spout and a lid
+    shape: upright
+    footprint_m: [0.15, 0.25]
+    height_m: [0.15, 0.28]
+    parts:
+      spout: {kind: spout, synonyms: [spout, lip]}
+      lid: {kind: lid, synonyms: [lid, top]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+      body: {kind: body, synonyms: [body, carafe]}
+    tasks:
+      use: {desirable: [handle], undesirable: [spout, lid], keywords: [pour, coffee, serve, refill]}
+  french press:
+    synonyms: [french press, cafetiere, coffee press, press pot]
+    description: a glass coffee maker with a plunger rod through the lid, a mesh filter, a side handle and a spout
+    shape: upright
+    footprint_m: [0.12, 0.2]
+    height_m: [0.18, 0.28]
+    parts:
+      plunger: {kind: knob, synonyms: [plunger, plunger knob, rod, knob]}
+      spout: {kind: spout, synonyms: [spout, lip]}
+      lid: {kind: lid, synonyms: [lid, top]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+      body: {kind: body, synonyms: [body, beaker, glass]}
+    tasks:
+      plunge: {desirable: [plunger], undesirable: [spout], keywords: [plunge, push down, press down, brew]}
+      use: {desirable: [handle], undesirable: [plunger], keywords: [pour, coffee, serve]}
+  moka pot:
+    synonyms: [moka pot, stovetop espresso maker, espresso pot, bialetti]
+    description: an octagonal aluminium stovetop espresso maker with a bottom water chamber, a top pot with spout and a side handle
+    shape: upright
+    footprint_m: [0.12, 0.2]
+    height_m: [0.14, 0.25]
+    parts:
+      spout: {kind: spout, synonyms: [spout]}
+      lid: {kind: lid, synonyms: [lid, top]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+      base: {kind: base, synonyms: [base, boiler, bottom chamber]}
+      body: {kind: body, synonyms: [body, collector, top chamber]}
+  decanter:
+    synonyms: [decanter, wine decanter, whisky decanter]
+    description: a glass vessel with a wide body and a narrow neck, closed by a glass stopper, for serving wine or spirits
+    shape: upright
+    footprint_m: [0.1, 0.25]
+    height_m: [0.2, 0.35]
+    parts:
+      stopper: {kind: cap, synonyms: [stopper, cork, cap]}
+      neck: {kind: shaft, synonyms: [neck]}
+      body: {kind: body, synonyms: [body, bowl, base]}
+    tasks:
+      use: {desirable: [neck, body], undesirable: [stopper], keywords: [pour, wine, serve, decant]}
+  cocktail shaker:
+    synonyms: [cocktail shaker, boston shaker, drink shaker]
+    description: a metal tumbler with a strainer top and a small cap for shaking cocktails with ice
+    shape: upright
+    footprint_m: [0.08, 0.12]
+    height_m: [0.18, 0.28]
+    parts:
+      cap: {kind: cap, synonyms: [cap, top cap]}
+      strainer: {kind: lid, synonyms: [strainer, strainer top, lid]}
+      body: {kind: body, synonyms: [body, tin, cup]}
+    tasks:
+      use: {desirable: [body, strainer], undesirable: [cap], keywords: [shake, cocktail, mix, ice, strain]}
+  bowl:
+    synonyms: [bowl, soup bowl, cereal bowl, mixing bowl, salad bowl, rice bowl]
+    description: a round open dish, deeper than a plate, for soup, cereal, salad or mixing, with a rim and a foot
+    shape: upright
+    footprint_m: [0.1, 0.32]
+    height_m: [0.04, 0.14]
+    parts:
+      rim: {kind: rim, synonyms: [rim, edge, lip]}
+      body: {kind: body, synonyms: [body, side, outside]}
+      base: {kind: base, synonyms: [base, foot, bottom]}
+    tasks:
+      use: {desirable: [body], undesirable: [rim], keywords: [eat, serve, mix, soup, cereal, salad, fill]}
+  plate:
+    synonyms: [plate, dinner plate, side plate, dish, serving plate]
+    description: a flat round dish for serving and eating food, with a raised rim around a flat centre
+    shape: upright
+    footprint_m: [0.15, 0.32]
+    height_m: [0.01, 0.04]
+    parts:
+      rim: {kind: rim, synonyms: [rim, edge, border]}
+      centre: {kind: body, synonyms: [centre, center, surface, middle, food area]}
+      base: {kind: base, synonyms: [base, foot, bottom, underside]}
+    tasks:
+      use: {desirable: [rim], undesirable: [centre], keywords: [serve, eat, carry, food, dinner, dishes, table]}
+      move: {desirable: [rim], undesirable: [centre], keywords: [clear, stack, put away, dishwasher]}
+      handover: {desirable: [rim], undesirable: [centre]}
+  saucer:
+    synonyms: [saucer, tea saucer, coffee saucer]
+    description: a small shallow plate that sits under a teacup with a ring in the middle
+    shape: upright
+    footprint_m: [0.12, 0.17]
+    height_m: [0.01, 0.03]
+    parts:
+      rim: {kind: rim, synonyms: [rim, edge]}
+      well: {kind: body, synonyms: [well, centre, middle, surface]}
+    tasks:
+      use: {desirable: [rim], undesirable: [well], keywords: [serve, tea, coffee, set, carry]}
+  tray:
+    synonyms: [tray, serving tray, tea tray, breakfast tray]
+    description: a flat rectangular board with raised edges and handle cutouts at the ends for carrying dishes and drinks
+    shape: box
+    footprint_m: [0.35, 0.7]
+    height_m: [0.02, 0.07]
+    parts:
+      handles: {kind: handle, synonyms: [handles, handle cutouts, handholds, ends]}
+      edge: {kind: rim, synonyms: [edge, rim, lip, border]}
+      surface: {kind: body, synonyms: [surface, bed, bottom, centre]}
+    tasks:
+      use: {desirable: [handles], undesirable: [surface], keywords: [carry, serve, breakfast, drinks, dishes]}
+  baking tray:
+    synonyms: [baking tray, baking sheet, cookie sheet, sheet pan, oven tray]
+    description: a flat rectangular metal sheet with a low rim for baking cookies or roasting in the oven
+    shape: box
+    footprint_m: [0.35, 0.6]
+    height_m: [0.01, 0.04]
+    parts:
+      rim: {kind: rim, synonyms: [rim, edge, lip]}
+      surface: {kind: body, synonyms: [surface, sheet, bottom]}
+    tasks:
+      use: {desirable: [rim], undesirable: [surface], keywords: [bake, oven, cookies, roast, slide, biscuits]}
+  baking dish:
+    synonyms: [baking dish, casserole dish, lasagna dish, roasting dish, gratin dish]
+    description: a deep rectangular ceramic or glass oven dish with two side handles for lasagne, gratins and roasts
+    shape: box
+    footprint_m: [0.3, 0.5]
+    height_m: [0.05, 0.1]
+    parts:
+      handles: {kind: handle, synonyms: [handles, side handles, ears, grips]}
+      rim: {kind: rim, synonyms: [rim, edge]}
+      body: {kind: body, synonyms: [body, dish, side]}
+  pot lid:
+    synonyms: [pot lid, pan lid, saucepan lid, glass lid]
+    description: a round cover for a cooking pot or pan with a small knob handle at its centre
+    shape: upright
+    footprint_m: [0.16, 0.32]
+    height_m: [0.02, 0.08]
+    parts:
+      knob: {kind: handle, synonyms: [knob, handle, grip]}
+      rim: {kind: rim, synonyms: [rim, edge]}
+      body: {kind: body, synonyms: [body, surface, dome]}
+  jar:
+    synonyms: [jar, glass jar, mason jar, storage jar, cookie jar, pickle jar]
+    description: a wide-mouthed glass or plastic container with a screw lid for storing food
+    shape: upright
+    footprint_m: [0.06, 0.16]
+    height_m: [0.07, 0.22]
+    parts:
+      lid: {kind: lid, synonyms: [lid, cap, top]}
+      body: {kind: body, synonyms: [body, side, glass]}
+      label: {kind: label, synonyms: [label, sticker]}
+  food container:
+    synonyms: [food container, tupperware, storage container, plastic container, lunch container]
+    description: a plastic or glass box with a snap-on lid for storing leftovers or packed food
+    shape: box
+    footprint_m: [0.12, 0.3]
+    height_m: [0.04, 0.12]
+    parts:
+      lid: {kind: lid, synonyms: [lid, cover, top, clips]}
+      body: {kind: body, synonyms: [body, box, tub]}
+  lunch box:
+    synonyms: [lunch box, lunchbox, bento box, lunch pail]
+    description: a small box with a hinged lid and a carrying handle on top for taking a packed lunch to school or work
+    shape: box
+    footprint_m: [0.2, 0.32]
+    height_m: [0.07, 0.16]
+    parts:
+      handle: {kind: handle, synonyms: [handle, carry handle]}
+      lid: {kind: lid, synonyms: [lid, cover, latch]}
+      body: {kind: body, synonyms: [body, box]}
+  colander:
+    synonyms: [colander, strainer, pasta strainer, pasta drainer]
+    description: a perforated metal or plastic bowl with two side handles and a foot ring for draining pasta and rinsing food
+    shape: upright
+    footprint_m: [0.22, 0.38]
+    height_m: [0.08, 0.16]
+    parts:
+      handles: {kind: handle, synonyms: [handles, side handles, grips, ears]}
+      bowl: {kind: body, synonyms: [bowl, basket, holes, body]}
+      base: {kind: base, synonyms: [base, foot, ring]}
+    tasks:
+      use: {desirable: [handles], undesirable: [bowl], keywords: [drain, rinse, pasta, strain, wash, vegetables]}
+  sieve:
+    synonyms: [sieve, mesh strainer, tea strainer, sifter, flour sieve]
+    description: a round fine wire mesh basket on a long handle for sifting flour or straining tea and sauces
+    shape: elongated
+    footprint_m: [0.12, 0.4]
+    height_m: [0.03, 0.1]
+    parts:
+      mesh: {kind: bowl, synonyms: [mesh, basket, screen, bowl]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+    tasks:
+      use: {desirable: [handle], undesirable: [mesh], keywords: [sift, strain, flour, tea, sieve, dust]}
+  funnel:
+    synonyms: [funnel, kitchen funnel, oil funnel]
+    description: a cone with a wide mouth narrowing to a thin tube for pouring liquids or powders into a small opening
+    shape: upright
+    footprint_m: [0.08, 0.2]
+    height_m: [0.08, 0.2]
+    parts:
+      stem: {kind: nozzle, synonyms: [stem, tube, outlet, spout]}
+      rim: {kind: rim, synonyms: [rim, mouth, wide end]}
+      body: {kind: body, synonyms: [body, cone]}
+  mortar:
+    synonyms: [mortar, mortar and pestle, mortar bowl]
+    description: a heavy stone or ceramic bowl in which spices and herbs are crushed with a pestle
+    shape: upright
+    footprint_m: [0.1, 0.2]
+    height_m: [0.06, 0.14]
+    parts:
+      rim: {kind: rim, synonyms: [rim, lip, edge]}
+      body: {kind: body, synonyms: [body, bowl, side]}
+      base: {kind: base, synonyms: [base, foot]}
+  pestle:
+    synonyms: [pestle, grinding stick, muddler]
+    description: a short heavy club-shaped stick with a rounded end for grinding spices in a mortar
+    shape: elongated
+    footprint_m: [0.1, 0.22]
+    height_m: [0.03, 0.06]
+    parts:
+      head: {kind: head, synonyms: [head, grinding end, rounded end]}
+      handle: {kind: handle, synonyms: [handle, grip, shaft]}
+    tasks:
+      use: {desirable: [handle], undesirable: [head], keywords: [grind, crush, pound, spices, muddle, mash]}
+  salt shaker:
+    synonyms: [salt shaker, pepper shaker, salt cellar, cruet]
+    description: a small container with a perforated cap for sprinkling salt or pepper on food
+    shape: upright
+    footprint_m: [0.03, 0.07]
+    height_m: [0.06, 0.12]
+    parts:
+      cap: {kind: cap, synonyms: [cap, top, holes, lid]}
+      body: {kind: body, synonyms: [body, side]}
+    tasks:
+      use: {desirable: [body], undesirable: [cap], keywords: [sprinkle, season, salt, pepper, shake, food]}
+  pepper mill:
+    synonyms: [pepper mill, pepper grinder, salt mill, salt grinder, spice grinder]
+    description: a tall cylindrical mill that grinds peppercorns or salt when its top knob is twisted against the body
+    shape: upright
+    footprint_m: [0.04, 0.08]
+    height_m: [0.12, 0.3]
+    parts:
+      knob: {kind: knob, synonyms: [knob, top, finial, crown]}
+      body: {kind: body, synonyms: [body, barrel, side]}
+      outlet: {kind: nozzle, synonyms: [outlet, bottom, grinder]}
+    tasks:
+      use: {desirable: [body, knob], undesirable: [outlet], keywords: [grind, pepper, salt, season, twist, crack]}
+  spice jar:
+    synonyms: [spice jar, spice bottle, seasoning jar, herb jar]
+    description: a small glass or plastic jar of dried spice or herbs with a shaker insert and a screw cap
+    shape: upright
+    footprint_m: [0.04, 0.07]
+    height_m: [0.07, 0.13]
+    parts:
+      cap: {kind: cap, synonyms: [cap, lid, top]}
+      body: {kind: body, synonyms: [body, side]}
+      label: {kind: label, synonyms: [label, sticker]}
+  oil bottle:
+    synonyms: [oil bottle, olive oil bottle, oil cruet, vinegar bottle, cooking oil]
+    description: a glass or plastic bottle of cooking oil or vinegar with a pour spout or screw cap and a label
+    shape: upright
+    footprint_m: [0.06, 0.12]
+    height_m: [0.2, 0.35]
+    parts:
+      cap: {kind: cap, synonyms: [cap, pourer, stopper, top]}
+      neck: {kind: shaft, synonyms: [neck]}
+      body: {kind: body, synonyms: [body, side]}
+      label: {kind: label, synonyms: [label]}
+  toaster:
+    synonyms: [toaster, pop-up toaster, bread toaster]
+    description: an electric box appliance with slots on top for bread slices, a push-down lever and a browning dial
+    shape: box
+    footprint_m: [0.25, 0.42]
+    height_m: [0.16, 0.24]
+    parts:
+      slots: {kind: rim, synonyms: [slots, slot, opening, top]}
+      lever: {kind: trigger, synonyms: [lever, handle, push-down lever]}
+      dial: {kind: knob, synonyms: [dial, knob, browning control]}
+      body: {kind: body, synonyms: [body, housing, side]}
+    tasks:
+      use: {desirable: [lever], undesirable: [slots], keywords: [toast, bread, push down, brown, breakfast]}
+      move: {desirable: [body], undesirable: [slots], keywords: [move, carry, lift, unplug]}
+  kitchen scale:
+    synonyms: [kitchen scale, weighing scale, digital scale, food scale]
+    description: a flat electronic scale with a weighing platform, a small digital display and buttons for weighing ingredients
+    shape: box
+    footprint_m: [0.2, 0.32]
+    height_m: [0.02, 0.05]
+    parts:
+      display: {kind: screen, synonyms: [display, screen, readout]}
+      buttons: {kind: trigger, synonyms: [buttons, tare button, power button]}
+      platform: {kind: body, synonyms: [platform, top, weighing plate, body]}
+    tasks:
+      use: {desirable: [platform], undesirable: [display], keywords: [weigh, grams, ingredients, tare, flour]}
+  kitchen timer:
+    synonyms: [kitchen timer, egg timer, cooking timer]
+    description: a small wind-up or digital timer with a turning dial or buttons that rings when cooking time is up
+    shape: upright
+    footprint_m: [0.05, 0.1]
+    height_m: [0.04, 0.09]
+    parts:
+      dial: {kind: knob, synonyms: [dial, top, knob]}
+      body: {kind: body, synonyms: [body, base]}
+    tasks:
+      use: {desirable: [dial], undesirable: [], keywords: [set, wind, timer, minutes, countdown]}
+  oven mitt:
+    synonyms: [oven mitt, oven glove, pot holder, potholder]
+    description: a thick padded fabric glove or pad for holding hot pans and trays, with a hanging loop at the cuff
+    shape: elongated
+    footprint_m: [0.2, 0.35]
+    height_m: [0.02, 0.05]
+    parts:
+      loop: {kind: strap, synonyms: [loop, hanging loop, tag]}
+      cuff: {kind: rim, synonyms: [cuff, opening, wrist]}
+      body: {kind: body, synonyms: [body, mitt, pad]}
+  egg carton:
+    synonyms: [egg carton, egg box, carton of eggs, box of eggs]
+    description: a moulded cardboard or plastic box with a hinged lid and cups holding a dozen or half dozen eggs
+    shape: box
+    footprint_m: [0.2, 0.35]
+    height_m: [0.06, 0.08]
+    parts:
+      lid: {kind: lid, synonyms: [lid, top, flap]}
+      body: {kind: body, synonyms: [body, tray, cups]}
+      label: {kind: label, synonyms: [label, print]}
+  # ---------------------------------------------------------------- kitchen: utensils and tools
+  whisk:
+    synonyms: [whisk, balloon whisk, egg whisk, wire whisk]
+    description: a kitchen tool with a straight handle and a bulb of wire loops for beating eggs or whipping cream
+    shape: elongated
+    footprint_m: [0.2, 0.32]
+    height_m: [0.04, 0.08]
+    parts:
+      wires: {kind: head, synonyms: [wires, wire loops, balloon, loops]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+    tasks:
+      use: {desirable: [handle], undesirable: [wires], keywords: [whisk, beat, whip, eggs, cream, batter]}
+  cleaver:
+    synonyms: [cleaver, meat cleaver, chopper, butcher knife]
+    description: a heavy knife with a broad rectangular blade and a short handle for chopping meat and bones
+    shape: elongated
+    footprint_m: [0.25, 0.35]
+    height_m: [0.01, 0.03]
+    parts:
+      blade: {kind: blade, synonyms: [blade, edge, cutting edge, spine]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+  bread knife:
+    synonyms: [bread knife, serrated knife, carving knife, slicing knife]
+    description: a long knife with a serrated blade for slicing bread, cakes and roasts
+    shape: elongated
+    footprint_m: [0.3, 0.42]
+    height_m: [0.01, 0.03]
+    parts:
+      blade: {kind: blade, synonyms: [blade, edge, serrations, teeth]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+  paring knife:
+    synonyms: [paring knife, vegetable knife, peeling knife, small knife, steak knife]
+    description: a small knife with a short pointed blade for peeling, trimming and cutting fruit, vegetables or steak
+    shape: elongated
+    footprint_m: [0.15, 0.24]
+    height_m: [0.01, 0.025]
+    parts:
+      blade: {kind: blade, synonyms: [blade, edge, point]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+  pocket knife:
+    synonyms: [pocket knife, penknife, swiss army knife, folding knife, jackknife, multitool]
+    description: a small folding knife whose blades and tools fold into a handle that fits in a pocket
+    shape: elongated
+    footprint_m: [0.08, 0.22]
+    height_m: [0.01, 0.03]
+    parts:
+      blade: {kind: blade, synonyms: [blade, edge, tools]}
+      handle: {kind: handle, synonyms: [handle, body, scales, grip]}
+  mallet:
+    synonyms: [mallet, rubber mallet, wooden mallet, meat tenderizer, meat mallet]
+    description: a hammer with a large rubber, wooden or textured head for striking without damage or for tenderising meat
+    shape: elongated
+    footprint_m: [0.2, 0.38]
+    height_m: [0.04, 0.09]
+    parts:
+      head: {kind: head, synonyms: [head, face, striking face]}
+      handle: {kind: handle, synonyms: [handle, grip, shaft]}
+    tasks:
+      use: {desirable: [handle], undesirable: [head], keywords: [hit, strike, pound, tap, tenderise, tenderize, knock]}
+  ice cream scoop:
+    synonyms: [ice cream scoop, scooper, ice cream spoon, cookie scoop, disher]
+    description: a kitchen utensil with a round metal scoop head, sometimes with a thumb release lever, on a short handle
+    shape: elongated
+    footprint_m: [0.17, 0.25]
+    height_m: [0.03, 0.07]
+    parts:
+      scoop: {kind: bowl, synonyms: [scoop, bowl, head, cup]}
+      lever: {kind: trigger, synonyms: [lever, thumb lever, release]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+    tasks:
+      use: {desirable: [handle], undesirable: [scoop], keywords: [scoop, ice cream, serve, dessert, portion, balls]}
+  tongs:
+    synonyms: [tongs, kitchen tongs, salad tongs, serving tongs, bbq tongs, grill tongs]
+    description: a hinged utensil with two long arms ending in pincers for gripping and turning food
+    shape: elongated
+    footprint_m: [0.2, 0.42]
+    height_m: [0.02, 0.06]
+    parts:
+      pincers: {kind: head, synonyms: [pincers, tips, ends, grippers, scallops]}
+      handle: {kind: handle, synonyms: [handle, arms, hinge end, grip]}
+    tasks:
+      use: {desirable: [handle], undesirable: [pincers], keywords: [grab, grip, turn, serve, salad, grill, pick up food]}
+  rolling pin:
+    synonyms: [rolling pin, pastry roller, dough roller]
+    description: a long wooden or marble cylinder, often with a handle at each end, for rolling out dough
+    shape: elongated
+    footprint_m: [0.3, 0.5]
+    height_m: [0.04, 0.07]
+    parts:
+      roller: {kind: head, synonyms: [roller, barrel, cylinder, middle]}
+      handles: {kind: handle, synonyms: [handles, ends, grips]}
+    tasks:
+      use: {desirable: [handles], undesirable: [roller], keywords: [roll, dough, pastry, flatten, pizza, cookies]}
+  grater:
+    synonyms: [grater, box grater, cheese grater, vegetable grater]
+    description: a metal tool with sharp perforated grating surfaces and a handle for shredding cheese and vegetables
+    shape: upright
+    footprint_m: [0.12, 0.3]
+    height_m: [0.15, 0.26]
+    parts:
+      grating surface: {kind: blade, synonyms: [grating surface, blades, holes, surface, teeth]}
+      handle: {kind: handle, synonyms: [handle, top handle, grip]}
+      base: {kind: base, synonyms: [base, bottom, rim]}
+    tasks:
+      use: {desirable: [handle], undesirable: [grating surface], keywords: [grate, shred, cheese, zest, carrot]}
+  peeler:
+    synonyms: [peeler, vegetable peeler, potato peeler, y-peeler]
+    description: a small hand tool with a slotted swivelling blade and a handle for peeling fruit and vegetables
+    shape: elongated
+    footprint_m: [0.14, 0.22]
+    height_m: [0.01, 0.03]
+    parts:
+      blade: {kind: blade, synonyms: [blade, edge, slot]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+  corkscrew:
+    synonyms: [corkscrew, cork screw, wine opener, waiter's friend, wine key]
+    description: a tool with a metal spiral worm and a handle or lever arms for pulling corks out of wine bottles
+    shape: elongated
+    footprint_m: [0.1, 0.2]
+    height_m: [0.02, 0.07]
+    parts:
+      worm: {kind: tip, synonyms: [worm, spiral, screw, helix, point]}
+      handle: {kind: handle, synonyms: [handle, lever, arms, grip]}
+    tasks:
+      open: {desirable: [handle], undesirable: [worm], keywords: [open, uncork, wine, cork, bottle]}
+  bottle opener:
+    synonyms: [bottle opener, beer opener, church key, cap lifter]
+    description: a small flat metal tool with a hooked opening at one end for prying crown caps off bottles
+    shape: elongated
+    footprint_m: [0.08, 0.2]
+    height_m: [0.003, 0.02]
+    parts:
+      opener: {kind: head, synonyms: [opener, hook, lip, opening, head]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+    tasks:
+      open: {desirable: [handle], undesirable: [opener], keywords: [open, beer, bottle, cap, pop]}
+  can opener:
+    synonyms: [can opener, tin opener, manual can opener]
+    description: a hand tool with two plier-like handles, a cutting wheel and a turning key for opening food tins
+    shape: elongated
+    footprint_m: [0.15, 0.24]
+    height_m: [0.02, 0.05]
+    parts:
+      cutting wheel: {kind: blade, synonyms: [cutting wheel, wheel, cutter, blade]}
+      key: {kind: knob, synonyms: [key, turning key, crank, butterfly, knob]}
+      handles: {kind: handle, synonyms: [handles, arms, grips]}
+    tasks:
+      use: {desirable: [handles], undesirable: [cutting wheel], keywords: [open a can, tin, can, cut, lid]}
+      open: {desirable: [handles], undesirable: [cutting wheel], keywords: [open, can, tin, beans]}
+  pizza cutter:
+    synonyms: [pizza cutter, pizza wheel, rotary cutter, pastry wheel]
+    description: a sharp rotating circular blade on a handle for slicing pizza or pastry
+    shape: elongated
+    footprint_m: [0.16, 0.25]
+    height_m: [0.02, 0.1]
+    parts:
+      wheel: {kind: blade, synonyms: [wheel, blade, cutting wheel, disc]}
+      guard: {kind: trigger, synonyms: [guard, thumb guard]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+  fork:
+    synonyms: [fork, dinner fork, table fork, dessert fork, salad fork]
+    description: an eating utensil with a handle and three or four pointed tines for spearing food
+    shape: elongated
+    footprint_m: [0.14, 0.22]
+    height_m: [0.005, 0.03]
+    parts:
+      tines: {kind: tip, synonyms: [tines, prongs, points, head]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+    tasks:
+      use: {desirable: [handle], undesirable: [tines], keywords: [eat, spear, stab, pasta, salad, meal]}
+  carving fork:
+    synonyms: [carving fork, meat fork, bbq fork, serving fork]
+    description: a large two-pronged fork with a long handle for holding meat while carving or serving
+    shape: elongated
+    footprint_m: [0.25, 0.38]
+    height_m: [0.01, 0.03]
+    parts:
+      prongs: {kind: tip, synonyms: [prongs, tines, points]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+  chopsticks:
+    synonyms: [chopsticks, pair of chopsticks, eating sticks]
+    description: a pair of thin tapered sticks, held in one hand, for picking up food in East Asian cuisine
+    shape: elongated
+    footprint_m: [0.2, 0.28]
+    height_m: [0.005, 0.02]
+    parts:
+      tips: {kind: tip, synonyms: [tips, points, thin ends, ends]}
+      handle: {kind: handle, synonyms: [handle, thick ends, top, upper part]}
+    tasks:
+      use: {desirable: [handle], undesirable: [tips], keywords: [eat, pick up food, noodles, sushi, rice]}
+  cutting board:
+    synonyms: [cutting board, chopping board, breadboard, carving board]
+    description: a flat rectangular wooden or plastic board, often with a handle hole, on which food is cut
+    shape: box
+    footprint_m: [0.3, 0.6]
+    height_m: [0.01, 0.04]
+    parts:
+      handle: {kind: handle, synonyms: [handle, hole, handle hole, grip]}
+      board: {kind: body, synonyms: [board, surface, edge, body]}
+    tasks:
+      use: {desirable: [board], undesirable: [], keywords: [cut, chop, slice, prepare, dice, hold steady]}
+  potato masher:
+    synonyms: [potato masher, masher, vegetable masher]
+    description: a kitchen tool with a flat perforated plate or wire zigzag at the end of a handle for mashing potatoes
+    shape: elongated
+    footprint_m: [0.22, 0.32]
+    height_m: [0.04, 0.1]
+    parts:
+      plate: {kind: head, synonyms: [plate, masher plate, head, wire, grid]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+    tasks:
+      use: {desirable: [handle], undesirable: [plate], keywords: [mash, potatoes, crush, puree, smash]}
+  slotted spoon:
+    synonyms: [slotted spoon, serving spoon, draining spoon, basting spoon, wooden spoon, mixing spoon]
+    description: a large long-handled spoon, metal or wooden, sometimes with slots to drain liquid, for stirring and serving
+    shape: elongated
+    footprint_m: [0.25, 0.38]
+    height_m: [0.01, 0.05]
+    parts:
+      bowl: {kind: bowl, synonyms: [bowl, head, slots, scoop]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+    tasks:
+      use: {desirable: [handle], undesirable: [bowl], keywords: [stir, serve, drain, scoop, mix, cook]}
+  fish slice:
+    synonyms: [fish slice, slotted turner, slotted spatula, fish spatula]
+    description: a wide thin slotted turner with an angled head on a long handle for lifting and flipping delicate fish
+    shape: elongated
+    footprint_m: [0.25, 0.36]
+    height_m: [0.01, 0.04]
+    parts:
+      head: {kind: head, synonyms: [head, blade, slots]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+    tasks:
+      use: {desirable: [handle], undesirable: [head], keywords: [flip, lift, turn, fish, fry, serve]}
+  pie server:
+    synonyms: [pie server, cake server, cake slice, cake lifter, pie lifter]
+    description: a flat triangular wedge-shaped blade on a handle for cutting and serving slices of cake or pie
+    shape: elongated
+    footprint_m: [0.22, 0.3]
+    height_m: [0.01, 0.03]
+    parts:
+      head: {kind: head, synonyms: [head, wedge, blade, edge]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+  skimmer:
+    synonyms: [skimmer, spider strainer, wire skimmer, mesh skimmer, frying skimmer]
+    description: a long-handled utensil with a flat wire mesh basket for lifting food out of hot oil or boiling water
+    shape: elongated
+    footprint_m: [0.3, 0.45]
+    height_m: [0.02, 0.06]
+    parts:
+      basket: {kind: bowl, synonyms: [basket, mesh, head, web, bowl]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+    tasks:
+      use: {desirable: [handle], undesirable: [basket], keywords: [skim, lift, fry, drain, dumplings, oil]}
+  baster:
+    synonyms: [baster, turkey baster, bulb baster]
+    description: a long tube with a rubber squeeze bulb at one end for sucking up and squirting juices over roasting meat
+    shape: elongated
+    footprint_m: [0.25, 0.35]
+    height_m: [0.03, 0.06]
+    parts:
+      nozzle: {kind: nozzle, synonyms: [nozzle, tip, tube end]}
+      bulb: {kind: trigger, synonyms: [bulb, squeeze bulb, rubber bulb]}
+      tube: {kind: body, synonyms: [tube, barrel, body]}
+    tasks:
+      use: {desirable: [tube, bulb], undesirable: [nozzle], keywords: [baste, suck, squeeze, juice, turkey, roast]}
+  garlic press:
+    synonyms: [garlic press, garlic crusher, garlic squeezer]
+    description: a hinged tool with a perforated chamber and plunger between two handles that squeezes garlic cloves through holes
+    shape: elongated
+    footprint_m: [0.15, 0.22]
+    height_m: [0.02, 0.05]
+    parts:
+      chamber: {kind: head, synonyms: [chamber, basket, holes, head, plunger]}
+      handles: {kind: handle, synonyms: [handles, arms, grips, levers]}
+    tasks:
+      use: {desirable: [handles], undesirable: [chamber], keywords: [crush, garlic, mince, squeeze, cloves]}
+      press: {desirable: [handles], undesirable: [chamber], keywords: [press, press the garlic, squeeze the handles]}
+  citrus juicer:
+    synonyms: [citrus juicer, lemon squeezer, citrus press, reamer, juicer]
+    description: a dish with a ribbed cone in the middle, a pouring lip and a handle for squeezing juice from citrus fruit
+    shape: upright
+    footprint_m: [0.12, 0.22]
+    height_m: [0.06, 0.14]
+    parts:
+      cone: {kind: head, synonyms: [cone, reamer cone, ridges, dome]}
+      spout: {kind: spout, synonyms: [spout, lip]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+      body: {kind: body, synonyms: [body, dish, bowl, base]}
+    tasks:
+      use: {desirable: [handle, body], undesirable: [cone], keywords: [squeeze, juice, lemon, orange, press]}
+  measuring spoon:
+    synonyms: [measuring spoon, measuring scoop]
+    description: a small spoon with a round bowl of an exact volume and a flat handle, often ringed in a set
+    shape: elongated
+    footprint_m: [0.08, 0.16]
+    height_m: [0.01, 0.03]
+    parts:
+      bowl: {kind: bowl, synonyms: [bowl, scoop, head]}
+      handle: {kind: handle, synonyms: [handle, ring]}
+  # ---------------------------------------------------------------- food packages and food
+  milk carton:
+    synonyms: [milk carton, carton of milk, juice carton, gable top carton, cream carton]
+    description: a tall gable-topped cardboard carton of milk or juice with a plastic screw cap near the top
+    shape: box
+    footprint_m: [0.09, 0.14]
+    height_m: [0.18, 0.28]
+    parts:
+      cap: {kind: cap, synonyms: [cap, spout, top, screw cap]}
+      body: {kind: body, synonyms: [body, side, carton]}
+      label: {kind: label, synonyms: [label, print, brand]}
+      barcode: {kind: barcode, synonyms: [barcode, bar code]}
+  juice box:
+    synonyms: [juice box, drink box, juice pack, drink pouch, capri sun]
+    description: a small rectangular drink carton or pouch with a plastic straw stuck through a foil hole on top
+    shape: box
+    footprint_m: [0.06, 0.12]
+    height_m: [0.08, 0.14]
+    parts:
+      straw: {kind: nozzle, synonyms: [straw, straw hole, hole]}
+      body: {kind: body, synonyms: [body, side, box]}
+      label: {kind: label, synonyms: [label, print]}
+    tasks:
+      use: {desirable: [body], undesirable: [straw], keywords: [drink, sip, straw, juice, poke]}
+  ketchup bottle:
+    synonyms: [ketchup bottle, ketchup, sauce bottle, squeeze bottle, mayonnaise bottle, mayo]
+    description: a plastic squeeze bottle of ketchup or sauce standing on its flip-top cap, with a label
+    shape: upright
+    footprint_m: [0.06, 0.11]
+    height_m: [0.15, 0.25]
+    parts:
+      cap: {kind: cap, synonyms: [cap, flip top, lid, nozzle]}
+      body: {kind: body, synonyms: [body, side, bottle]}
+      label: {kind: label, synonyms: [label, sticker]}
+    tasks:
+      use: {desirable: [body], undesirable: [cap], keywords: [squeeze, squirt, ketchup, sauce, fries, burger]}
+  mustard bottle:
+    synonyms: [mustard bottle, mustard, yellow mustard]
+    description: a plastic squeeze bottle of yellow mustard with a pointed dispensing nozzle cap and a label
+    shape: upright
+    footprint_m: [0.06, 0.12]
+    height_m: [0.15, 0.22]
+    parts:
+      nozzle: {kind: nozzle, synonyms: [nozzle, tip, spout, cap]}
+      body: {kind: body, synonyms: [body, side, bottle]}
+      label: {kind: label, synonyms: [label, sticker]}
+    tasks:
+      use: {desirable: [body], undesirable: [nozzle], keywords: [squeeze, squirt, mustard, hot dog, sandwich]}
+  jam jar:
+    synonyms: [jam jar, jelly jar, jar of jam, honey jar, peanut butter jar, jar of honey]
+    description: a glass or plastic jar of jam, honey or peanut butter with a screw-top metal lid and a label
+    shape: upright
+    footprint_m: [0.06, 0.12]
+    height_m: [0.07, 0.15]
+    parts:
+      lid: {kind: lid, synonyms: [lid, cap, top]}
+      body: {kind: body, synonyms: [body, side, glass]}
+      label: {kind: label, synonyms: [label, sticker]}
+  ring pull can:
+    synonyms: [ring pull can, pull tab can, tuna can, can of tuna, sardine tin, cat food can, easy open can]
+    description: a short food tin of tuna, fish or pet food with a ring-pull easy-open lid on top
+    shape: upright
+    footprint_m: [0.07, 0.12]
+    height_m: [0.03, 0.08]
+    parts:
+      ring pull: {kind: tab, synonyms: [ring pull, pull ring, tab, ring]}
+      lid: {kind: lid, synonyms: [lid, top]}
+      body: {kind: body, synonyms: [body, side]}
+      label: {kind: label, synonyms: [label, wrapper]}
+    tasks:
+      open: {desirable: [ring pull], undesirable: [], keywords: [open, pull the ring, peel, pull tab]}
+  coffee can:
+    synonyms: [coffee can, coffee tin, can of coffee, formula tin, master chef can]
+    description: a large cylindrical can of ground coffee or milk powder with a plastic snap-on lid and a printed label
+    shape: upright
+    footprint_m: [0.1, 0.17]
+    height_m: [0.12, 0.2]
+    parts:
+      lid: {kind: lid, synonyms: [lid, top, plastic lid]}
+      body: {kind: body, synonyms: [body, side]}
+      label: {kind: label, synonyms: [label, wrapper]}
+  potted meat can:
+    synonyms: [potted meat can, spam can, spam, luncheon meat tin, corned beef tin]
+    description: a small rectangular rounded-corner tin of spam or potted meat with a ring pull or key on top
+    shape: box
+    footprint_m: [0.1, 0.14]
+    height_m: [0.05, 0.09]
+    parts:
+      ring pull: {kind: tab, synonyms: [ring pull, key, tab]}
+      body: {kind: body, synonyms: [body, side, tin]}
+      label: {kind: label, synonyms: [label, wrapper]}
+  cracker box:
+    synonyms: [cracker box, box of crackers, cheez-it box, biscuit box, cookie box]
+    description: a rectangular cardboard box of crackers or biscuits with a tuck-in top flap, a printed label and a barcode
+    shape: box
+    footprint_m: [0.16, 0.28]
+    height_m: [0.15, 0.25]
+    parts:
+      flap: {kind: lid, synonyms: [flap, top flap, top, lid]}
+      body: {kind: body, synonyms: [body, side, box]}
+      label: {kind: label, synonyms: [label, print, brand]}
+      barcode: {kind: barcode, synonyms: [barcode, bar code]}
+  sugar box:
+    synonyms: [sugar box, box of sugar, sugar packet, sugar cubes, flour bag]
+    description: a small rectangular cardboard box or paper packet of sugar or flour with a printed label and barcode
+    shape: box
+    footprint_m: [0.1, 0.2]
+    height_m: [0.12, 0.2]
+    parts:
+      top: {kind: lid, synonyms: [top, flap, spout]}
+      body: {kind: body, synonyms: [body, side, box]}
+      label: {kind: label, synonyms: [label, print]}
+      barcode: {kind: barcode, synonyms: [barcode, bar code]}
+  gelatin box:
+    synonyms: [gelatin box, jello box, jell-o, pudding box, pudding mix]
+    description: a small flat cardboard box of jelly or pudding mix with a printed label and a barcode
+    shape: box
+    footprint_m: [0.08, 0.13]
+    height_m: [0.02, 0.1]
+    parts:
+      body: {kind: body, synonyms: [body, side, box]}
+      label: {kind: label, synonyms: [label, print]}
+      barcode: {kind: barcode, synonyms: [barcode, bar code]}
+  chips tube:
+    synonyms: [chips tube, chips can, pringles, pringles can, crisps tube, potato crisps tube]
+    description: a tall cardboard tube of stacked potato crisps with a peelable foil seal under a plastic lid
+    shape: upright
+    footprint_m: [0.07, 0.1]
+    height_m: [0.1, 0.26]
+    parts:
+      lid: {kind: lid, synonyms: [lid, plastic lid, top, foil seal]}
+      body: {kind: body, synonyms: [body, side, tube]}
+      label: {kind: label, synonyms: [label, print]}
+  chips bag:
+    synonyms: [chips bag, bag of chips, crisp packet, snack bag, bag of crisps]
+    description: a sealed pillow-shaped foil plastic bag of potato chips or snacks with crimped ends and a printed label
+    shape: box
+    footprint_m: [0.2, 0.4]
+    height_m: [0.04, 0.12]
+    parts:
+      seal: {kind: tab, synonyms: [seal, crimped end, top, tear notch]}
+      body: {kind: body, synonyms: [body, bag, side]}
+      label: {kind: label, synonyms: [label, print, brand]}
+    tasks:
+      use: {desirable: [body], undesirable: [], keywords: [snack, eat, share, squeeze, shake]}
+      open: {desirable: [seal], undesirable: [], keywords: [open, tear, rip, pull apart]}
+  yogurt cup:
+    synonyms: [yogurt cup, yoghurt cup, yogurt, yoghurt pot, pudding cup, dessert cup]
+    description: a small plastic cup of yogurt or pudding sealed with a peel-off foil lid that has a tab
+    shape: upright
+    footprint_m: [0.06, 0.1]
+    height_m: [0.05, 0.1]
+    parts:
+      lid: {kind: tab, synonyms: [lid, foil lid, foil, seal, tab]}
+      body: {kind: body, synonyms: [body, cup, side]}
+      label: {kind: label, synonyms: [label, print]}
+    tasks:
+      open: {desirable: [lid], undesirable: [], keywords: [open, peel, peel the lid, foil]}
+  apple:
+    synonyms: [apple, red apple, green apple]
+    description: a round crisp fruit with red or green skin and a short woody stem on top
+    shape: upright
+    footprint_m: [0.06, 0.1]
+    height_m: [0.05, 0.09]
+    parts:
+      stem: {kind: tip, synonyms: [stem, stalk, top]}
+      body: {kind: body, synonyms: [body, skin, side, fruit]}
+    tasks:
+      use: {desirable: [body], undesirable: [], keywords: [eat, bite, wash, cut, slice, fruit]}
+      handover: {desirable: [body], undesirable: []}
+  banana:
+    synonyms: [banana, plantain]
+    description: a long curved fruit with yellow skin and a stalk at one end that is pulled to peel it
+    shape: elongated
+    footprint_m: [0.15, 0.24]
+    height_m: [0.03, 0.05]
+    parts:
+      stalk: {kind: tab, synonyms: [stalk, stem, top, end]}
+      body: {kind: body, synonyms: [body, peel, skin, middle]}
+    tasks:
+      peel: {desirable: [stalk], undesirable: [], keywords: [peel, unpeel, open, skin]}
+      use: {desirable: [body], undesirable: [], keywords: [eat, bite, snack, fruit, slice]}
+  orange:
+    synonyms: [orange, tangerine, mandarin, clementine, grapefruit]
+    description: a round citrus fruit with thick peelable orange skin and a small stem end at the top
+    shape: upright
+    footprint_m: [0.04, 0.12]
+    height_m: [0.04, 0.11]
+    parts:
+      stem end: {kind: tip, synonyms: [stem end, stem, navel, top]}
+      body: {kind: body, synonyms: [body, skin, peel, fruit]}
+    tasks:
+      use: {desirable: [body], undesirable: [], keywords: [peel, eat, squeeze, juice, cut, fruit]}
+      handover: {desirable: [body], undesirable: []}
+  peach:
+    synonyms: [peach, nectarine, plum, apricot]
+    description: a round soft stone fruit with fuzzy or smooth red-yellow skin, a groove down one side and a stem end
+    shape: upright
+    footprint_m: [0.04, 0.09]
+    height_m: [0.04, 0.08]
+    parts:
+      stem end: {kind: tip, synonyms: [stem end, stem, top]}
+      body: {kind: body, synonyms: [body, skin, fruit, flesh]}
+    tasks:
+      use: {desirable: [body], undesirable: [], keywords: [eat, bite, wash, cut, slice, fruit]}
+      handover: {desirable: [body], undesirable: []}
+  lemon:
+    synonyms: [lemon, lime]
+    description: an oval yellow or green citrus fruit with pointed ends and a sour juice
+    shape: upright
+    footprint_m: [0.05, 0.09]
+    height_m: [0.04, 0.07]
+    parts:
+      ends: {kind: tip, synonyms: [ends, tip, stem]}
+      body: {kind: body, synonyms: [body, skin, rind, peel]}
+    tasks:
+      use: {desirable: [body], undesirable: [], keywords: [squeeze, juice, slice, zest, cut]}
+      handover: {desirable: [body], undesirable: []}
+  pear:
+    synonyms: [pear, asian pear]
+    description: a sweet fruit that is wide at the bottom and narrow at the top with a stem
+    shape: upright
+    footprint_m: [0.06, 0.1]
+    height_m: [0.08, 0.13]
+    parts:
+      stem: {kind: tip, synonyms: [stem, stalk]}
+      neck: {kind: shaft, synonyms: [neck, top, narrow end]}
+      body: {kind: body, synonyms: [body, bottom, skin]}
+    tasks:
+      use: {desirable: [body], undesirable: [], keywords: [eat, bite, wash, cut, fruit]}
+      handover: {desirable: [body], undesirable: []}
+  # ---------------------------------------------------------------- cleaning
+  brush:
+    synonyms: [brush, cleaning brush, dish brush, bottle brush, washing-up brush]
+    description: a cleaning brush with stiff bristles at the end of a long handle for scrubbing dishes or bottles
+    shape: elongated
+    footprint_m: [0.2, 0.35]
+    height_m: [0.03, 0.07]
+    parts:
+      bristles: {kind: bristles, synonyms: [bristles, brush head, head]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+  scrub brush:
+    synonyms: [scrub brush, scrubbing brush, nail brush, floor brush, hand brush]
+    description: a handleless block brush with stiff bristles underneath and a wooden or plastic back held in the palm
+    shape: box
+    footprint_m: [0.1, 0.25]
+    height_m: [0.04, 0.09]
+    parts:
+      bristles: {kind: bristles, synonyms: [bristles, underside, brush]}
+      back: {kind: handle, synonyms: [back, block, top, grip, handle]}
+    tasks:
+      use: {desirable: [back], undesirable: [bristles], keywords: [scrub, clean, floor, grout, nails, stain]}
+  wire brush:
+    synonyms: [wire brush, steel brush, grill brush]
+    description: a brush with stiff steel wire bristles on a wooden handle for removing rust, paint or grill residue
+    shape: elongated
+    footprint_m: [0.2, 0.4]
+    height_m: [0.03, 0.06]
+    parts:
+      bristles: {kind: bristles, synonyms: [bristles, wires, head]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+  dustpan:
+    synonyms: [dustpan, dust pan, dustpan and brush]
+    description: a flat scoop-shaped pan with a thin front lip and a short handle for collecting swept dirt
+    shape: elongated
+    footprint_m: [0.25, 0.4]
+    height_m: [0.04, 0.1]
+    parts:
+      lip: {kind: rim, synonyms: [lip, edge, front edge, mouth]}
+      pan: {kind: body, synonyms: [pan, scoop, tray, body]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+    tasks:
+      use: {desirable: [handle], undesirable: [lip], keywords: [sweep, collect, dust, crumbs, dirt, empty]}
+  hand broom:
+    synonyms: [hand broom, whisk broom, sweeping brush, short broom]
+    description: a short broom with a row of long bristles and a small handle used with a dustpan
+    shape: elongated
+    footprint_m: [0.25, 0.4]
+    height_m: [0.03, 0.08]
+    parts:
+      bristles: {kind: bristles, synonyms: [bristles, brush, head]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+  broom:
+    synonyms: [broom, push broom, floor broom, besom]
+    description: a long pole with a wide head of bristles at one end for sweeping floors
+    shape: elongated
+    footprint_m: [1.0, 1.6]
+    height_m: [0.04, 0.15]
+    parts:
+      bristles: {kind: bristles, synonyms: [bristles, head, brush]}
+      handle: {kind: handle, synonyms: [handle, pole, stick, broomstick]}
+  mop:
+    synonyms: [mop, floor mop, swiffer, spin mop, flat mop]
+    description: a long pole with a head of absorbent strings, sponge or microfibre pad for washing floors
+    shape: elongated
+    footprint_m: [1.0, 1.5]
+    height_m: [0.04, 0.15]
+    parts:
+      head: {kind: head, synonyms: [head, mop head, strings, pad, sponge]}
+      handle: {kind: handle, synonyms: [handle, pole, stick]}
+    tasks:
+      use: {desirable: [handle], undesirable: [head], keywords: [mop, wash, floor, spill, wipe, wet]}
+  squeegee:
+    synonyms: [squeegee, window squeegee, window wiper, shower squeegee]
+    description: a tool with a flat rubber blade across a T-shaped head on a handle for wiping water off windows
+    shape: elongated
+    footprint_m: [0.25, 0.45]
+    height_m: [0.02, 0.06]
+    parts:
+      rubber blade: {kind: head, synonyms: [rubber blade, blade, wiper, head, rubber]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+    tasks:
+      use: {desirable: [handle], undesirable: [rubber blade], keywords: [wipe, squeegee, window, shower, glass, water]}
+  feather duster:
+    synonyms: [feather duster, duster, dusting wand, microfibre duster]
+    description: a handle topped with a fluffy head of feathers or microfibre for dusting shelves
+    shape: elongated
+    footprint_m: [0.3, 0.7]
+    height_m: [0.04, 0.12]
+    parts:
+      feathers: {kind: bristles, synonyms: [feathers, head, fluff, microfibre]}
+      handle: {kind: handle, synonyms: [handle, grip, stick]}
+  lint roller:
+    synonyms: [lint roller, sticky roller, clothes roller, fluff roller]
+    description: a roll of sticky paper on a rotating holder with a handle for removing lint and pet hair from clothes
+    shape: elongated
+    footprint_m: [0.2, 0.3]
+    height_m: [0.04, 0.07]
+    parts:
+      roller: {kind: head, synonyms: [roller, sticky roll, tape, head]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+  sponge:
+    synonyms: [sponge, kitchen sponge, scouring pad, dish sponge, bath sponge, loofah]
+    description: a soft porous rectangular cleaning block, often with a rough green scouring layer on one side
+    shape: box
+    footprint_m: [0.08, 0.16]
+    height_m: [0.02, 0.05]
+    parts:
+      scourer: {kind: head, synonyms: [scourer, scouring side, rough side, green side, pad]}
+      body: {kind: body, synonyms: [body, sponge, soft side, sides]}
+    tasks:
+      use: {desirable: [body], undesirable: [scourer], keywords: [wipe, scrub, wash, dishes, clean, soak, squeeze]}
+  toilet brush:
+    synonyms: [toilet brush, toilet bowl brush, loo brush, bog brush]
+    description: a long-handled brush with a round head of stiff bristles for cleaning a toilet bowl
+    shape: elongated
+    footprint_m: [0.35, 0.5]
+    height_m: [0.06, 0.11]
+    parts:
+      bristles: {kind: bristles, synonyms: [bristles, brush head, head]}
+      handle: {kind: handle, synonyms: [handle, grip, stick]}
+  plunger:
+    synonyms: [plunger, toilet plunger, sink plunger, drain plunger]
+    description: a rubber suction cup on the end of a wooden stick for unclogging toilets and drains
+    shape: elongated
+    footprint_m: [0.35, 0.6]
+    height_m: [0.1, 0.16]
+    parts:
+      cup: {kind: head, synonyms: [cup, rubber cup, suction cup, head, bell]}
+      handle: {kind: handle, synonyms: [handle, stick, shaft, pole]}
+    tasks:
+      use: {desirable: [handle], undesirable: [cup], keywords: [plunge, unclog, toilet, drain, sink, blockage]}
+  bucket:
+    synonyms: [bucket, pail, mop bucket, cleaning bucket, sand bucket]
+    description: a round open container with a wire or plastic bail handle for carrying water, mop water or sand
+    shape: upright
+    footprint_m: [0.2, 0.4]
+    height_m: [0.15, 0.35]
+    parts:
+      handle: {kind: handle, synonyms: [handle, bail, bail handle, wire handle]}
+      rim: {kind: rim, synonyms: [rim, edge, top]}
+      body: {kind: body, synonyms: [body, side, pail]}
+    tasks:
+      use: {desirable: [handle], undesirable: [], keywords: [carry, fill, water, mop, empty, sand]}
+  trash can:
+    synonyms: [trash can, waste bin, wastebasket, garbage can, rubbish bin, dustbin, pedal bin]
+    description: a small bin with a lid, sometimes a pedal, for throwing away rubbish in a kitchen, office or bathroom
+    shape: upright
+    footprint_m: [0.2, 0.45]
+    height_m: [0.25, 0.6]
+    parts:
+      lid: {kind: lid, synonyms: [lid, cover, top, flap]}
+      rim: {kind: rim, synonyms: [rim, edge, opening]}
+      body: {kind: body, synonyms: [body, side, bin]}
+  bleach bottle:
+    synonyms: [bleach bottle, bleach, bleach cleanser, detergent bottle, laundry detergent, cleaning bottle]
+    description: a plastic bottle of bleach, cleanser or detergent with a child-proof screw cap, a grip and a warning label
+    shape: upright
+    footprint_m: [0.08, 0.18]
+    height_m: [0.2, 0.32]
+    parts:
+      cap: {kind: cap, synonyms: [cap, lid, top, nozzle]}
+      grip: {kind: handle, synonyms: [grip, handle, waist]}
+      body: {kind: body, synonyms: [body, side, bottle]}
+      label: {kind: label, synonyms: [label, warning label]}
+    tasks:
+      use: {desirable: [grip, body], undesirable: [cap], keywords: [pour, clean, bleach, disinfect, laundry, squirt]}
+  dish soap:
+    synonyms: [dish soap, dish soap bottle, dishwashing liquid, washing-up liquid, liquid soap bottle]
+    description: a plastic bottle of washing-up liquid with a squeezable body and a push-pull or flip dispensing cap
+    shape: upright
+    footprint_m: [0.06, 0.12]
+    height_m: [0.18, 0.3]
+    parts:
+      cap: {kind: cap, synonyms: [cap, flip cap, nozzle, top]}
+      body: {kind: body, synonyms: [body, side, bottle]}
+      label: {kind: label, synonyms: [label]}
+    tasks:
+      use: {desirable: [body], undesirable: [cap], keywords: [squeeze, squirt, wash, dishes, sponge, soap]}
+  # ---------------------------------------------------------------- bathroom and personal care
+  soap dispenser:
+    synonyms: [soap dispenser, pump bottle, hand soap, soap pump, lotion pump]
+    description: a bottle of liquid hand soap or lotion topped by a push-down pump head with a short spout
+    shape: upright
+    footprint_m: [0.06, 0.12]
+    height_m: [0.15, 0.25]
+    parts:
+      nozzle: {kind: nozzle, synonyms: [nozzle, spout, outlet]}
+      pump: {kind: trigger, synonyms: [pump, pump head, top, plunger]}
+      body: {kind: body, synonyms: [body, bottle, side]}
+    tasks:
+      use: {desirable: [pump], undesirable: [nozzle], keywords: [pump, dispense, soap, wash hands, push down, squirt]}
+      move: {desirable: [body], undesirable: [pump], keywords: [move, refill, carry, place]}
+  lotion bottle:
+    synonyms: [lotion bottle, lotion, shampoo bottle, shampoo, conditioner, body wash, sunscreen]
+    description: a plastic bottle of lotion, shampoo or sunscreen with a flip-top or screw cap and a printed label
+    shape: upright
+    footprint_m: [0.05, 0.11]
+    height_m: [0.12, 0.25]
+    parts:
+      cap: {kind: cap, synonyms: [cap, flip top, lid, top]}
+      body: {kind: body, synonyms: [body, side, bottle]}
+      label: {kind: label, synonyms: [label]}
+    tasks:
+      use: {desirable: [body], undesirable: [cap], keywords: [squeeze, apply, lotion, shampoo, rub, squirt]}
+  toothpaste tube:
+    synonyms: [toothpaste tube, toothpaste, tube of toothpaste, tube, ointment tube, cream tube]
+    description: a soft squeezable plastic tube of toothpaste or cream with a screw or flip cap and a flat crimped end
+    shape: elongated
+    footprint_m: [0.1, 0.22]
+    height_m: [0.02, 0.05]
+    parts:
+      cap: {kind: cap, synonyms: [cap, lid, top, nozzle]}
+      crimp: {kind: base, synonyms: [crimp, crimped end, flat end, bottom, seal]}
+      body: {kind: body, synonyms: [body, tube, middle]}
+    tasks:
+      use: {desirable: [body, crimp], undesirable: [cap], keywords: [squeeze, toothpaste, brush, teeth, apply]}
+  soap bar:
+    synonyms: [soap bar, bar of soap, soap, hand soap bar]
+    description: a smooth rectangular or oval bar of solid soap for washing hands
+    shape: box
+    footprint_m: [0.07, 0.12]
+    height_m: [0.02, 0.04]
+    parts:
+      body: {kind: body, synonyms: [body, bar, side]}
+      label: {kind: label, synonyms: [label, wrapper, logo]}
+  razor:
+    synonyms: [razor, safety razor, shaving razor, disposable razor, cartridge razor]
+    description: a shaving tool with a head holding thin sharp blades across the end of a long handle
+    shape: elongated
+    footprint_m: [0.1, 0.16]
+    height_m: [0.02, 0.04]
+    parts:
+      head: {kind: blade, synonyms: [head, blades, blade, cartridge, edge]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+  electric shaver:
+    synonyms: [electric shaver, shaver, electric razor, beard trimmer, hair clippers]
+    description: a handheld battery shaver or trimmer with a foil or rotary cutting head on top and an on switch
+    shape: elongated
+    footprint_m: [0.12, 0.2]
+    height_m: [0.03, 0.06]
+    parts:
+      head: {kind: blade, synonyms: [head, foil, cutters, trimmer, blades]}
+      switch: {kind: trigger, synonyms: [switch, button, power button]}
+      body: {kind: handle, synonyms: [body, handle, grip, housing]}
+  hairbrush:
+    synonyms: [hairbrush, hair brush, paddle brush, round brush]
+    description: a brush with rows of bristles or pins on a paddle or round head and a handle for brushing hair
+    shape: elongated
+    footprint_m: [0.18, 0.28]
+    height_m: [0.03, 0.07]
+    parts:
+      bristles: {kind: bristles, synonyms: [bristles, pins, pad, head]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+  comb:
+    synonyms: [comb, hair comb, pocket comb, wide-tooth comb]
+    description: a thin flat strip of plastic with a row of narrow teeth along a solid spine for combing hair
+    shape: elongated
+    footprint_m: [0.1, 0.22]
+    height_m: [0.003, 0.01]
+    parts:
+      teeth: {kind: tip, synonyms: [teeth, tines, prongs]}
+      spine: {kind: handle, synonyms: [spine, back, handle, grip]}
+    tasks:
+      use: {desirable: [spine], undesirable: [teeth], keywords: [comb, hair, style, part, detangle]}
+  hair dryer:
+    synonyms: [hair dryer, hairdryer, blow dryer, hair drier]
+    description: an electric pistol-shaped appliance that blows hot air from a nozzle, with a handle, switch and cord
+    shape: elongated
+    footprint_m: [0.22, 0.32]
+    height_m: [0.08, 0.12]
+    parts:
+      nozzle: {kind: nozzle, synonyms: [nozzle, concentrator, barrel end, front]}
+      switch: {kind: trigger, synonyms: [switch, button, control]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+      cord: {kind: strap, synonyms: [cord, cable, plug]}
+      body: {kind: body, synonyms: [body, housing, back, motor]}
+    tasks:
+      use: {desirable: [handle], undesirable: [nozzle], keywords: [dry, blow, hair, style, warm air]}
+  nail clippers:
+    synonyms: [nail clippers, toenail clippers, clippers, nail cutter]
+    description: a small lever tool with curved cutting jaws at one end for trimming fingernails and toenails
+    shape: elongated
+    footprint_m: [0.05, 0.1]
+    height_m: [0.01, 0.025]
+    parts:
+      jaws: {kind: blade, synonyms: [jaws, cutting edge, blades, edge]}
+      lever: {kind: trigger, synonyms: [lever, arm, top]}
+      body: {kind: body, synonyms: [body, base, bottom]}
+    tasks:
+      use: {desirable: [lever, body], undesirable: [jaws], keywords: [clip, trim, nails, cut, toenails]}
+  tweezers:
+    synonyms: [tweezers, pair of tweezers, forceps]
+    description: a small tool of two thin metal arms joined at one end, squeezed to pinch tiny objects or pluck hairs
+    shape: elongated
+    footprint_m: [0.08, 0.15]
+    height_m: [0.005, 0.015]
+    parts:
+      tips: {kind: tip, synonyms: [tips, points, ends, jaws]}
+      arms: {kind: handle, synonyms: [arms, handle, grip, body]}
+    tasks:
+      use: {desirable: [arms], undesirable: [tips], keywords: [pluck, pinch, pick, splinter, eyebrows, tweeze]}
+  hand mirror:
+    synonyms: [hand mirror, mirror, compact mirror, makeup mirror, vanity mirror]
+    description: a small round or oval mirror in a frame with a handle or stand for checking one's face
+    shape: elongated
+    footprint_m: [0.1, 0.3]
+    height_m: [0.01, 0.04]
+    parts:
+      glass: {kind: screen, synonyms: [glass, mirror glass, reflective side, face]}
+      frame: {kind: body, synonyms: [frame, back, edge]}
+      handle: {kind: handle, synonyms: [handle, grip, stand]}
+    tasks:
+      use: {desirable: [handle, frame], undesirable: [glass], keywords: [look, reflect, makeup, check, face]}
+  tissue box:
+    synonyms: [tissue box, box of tissues, kleenex, facial tissues, tissues]
+    description: a cardboard box of facial tissues with an oval opening in the top from which a tissue sticks out
+    shape: box
+    footprint_m: [0.12, 0.3]
+    height_m: [0.08, 0.14]
+    parts:
+      tissue: {kind: tab, synonyms: [tissue, tissues, top tissue]}
+      opening: {kind: rim, synonyms: [opening, slot, hole, top]}
+      body: {kind: body, synonyms: [body, box, side]}
+    tasks:
+      use: {desirable: [tissue], undesirable: [], keywords: [pull a tissue, take a tissue, blow nose, wipe, tissue]}
+      move: {desirable: [body], undesirable: [tissue], keywords: [move, carry, put, place, pass]}
+  toilet paper:
+    synonyms: [toilet paper, toilet roll, loo roll, paper towel roll, kitchen roll]
+    description: a soft cylindrical roll of toilet paper or paper towel wound on a cardboard tube
+    shape: upright
+    footprint_m: [0.1, 0.17]
+    height_m: [0.09, 0.28]
+    parts:
+      loose end: {kind: tab, synonyms: [loose end, end, sheet, flap]}
+      tube: {kind: rim, synonyms: [tube, core, hole, cardboard tube]}
+      roll: {kind: body, synonyms: [roll, body, side, paper]}
+    tasks:
+      use: {desirable: [loose end], undesirable: [], keywords: [tear, tear off, sheet, unroll, wipe]}
+  pill bottle:
+    synonyms: [pill bottle, medicine bottle, prescription bottle, vitamin bottle, pill container]
+    description: a small plastic medicine bottle with a child-proof push-and-turn cap and a prescription label
+    shape: upright
+    footprint_m: [0.03, 0.07]
+    height_m: [0.05, 0.12]
+    parts:
+      cap: {kind: cap, synonyms: [cap, lid, child-proof cap, top]}
+      body: {kind: body, synonyms: [body, side, bottle]}
+      label: {kind: label, synonyms: [label, prescription]}
+  nail polish:
+    synonyms: [nail polish, nail varnish, polish bottle]
+    description: a small glass bottle of nail varnish closed by a tall cap with a brush attached underneath
+    shape: upright
+    footprint_m: [0.03, 0.06]
+    height_m: [0.06, 0.11]
+    parts:
+      cap: {kind: cap, synonyms: [cap, lid, brush, top]}
+      body: {kind: body, synonyms: [body, bottle, glass]}
+    tasks:
+      use: {desirable: [cap], undesirable: [body], keywords: [paint nails, apply, polish, manicure, brush]}
+  lipstick:
+    synonyms: [lipstick, lip balm, chapstick, lip gloss]
+    description: a small cylindrical tube of lipstick or lip balm with a pull-off cap and a twist-up base
+    shape: elongated
+    footprint_m: [0.06, 0.09]
+    height_m: [0.015, 0.025]
+    parts:
+      cap: {kind: cap, synonyms: [cap, lid, top]}
+      twist base: {kind: knob, synonyms: [twist base, base, bottom, dial]}
+      body: {kind: body, synonyms: [body, tube, case]}
+    tasks:
+      open: {desirable: [cap], undesirable: [], keywords: [open, uncap, take the cap off, remove the cap]}
+  deodorant:
+    synonyms: [deodorant, deodorant stick, antiperspirant, roll-on]
+    description: an oval plastic stick of solid deodorant with a pull-off cap and a twist wheel at the bottom
+    shape: upright
+    footprint_m: [0.04, 0.08]
+    height_m: [0.1, 0.16]
+    parts:
+      cap: {kind: cap, synonyms: [cap, lid, top]}
+      wheel: {kind: knob, synonyms: [wheel, twist wheel, dial, bottom]}
+      body: {kind: body, synonyms: [body, side, stick]}
+    tasks:
+      open: {desirable: [cap], undesirable: [], keywords: [open, uncap, take the cap off, remove the cap]}
+  perfume bottle:
+    synonyms: [perfume bottle, perfume, cologne, fragrance, eau de toilette]
+    description: a small decorative glass bottle of perfume with a spray pump under a cap
+    shape: upright
+    footprint_m: [0.04, 0.1]
+    height_m: [0.07, 0.15]
+    parts:
+      cap: {kind: cap, synonyms: [cap, lid, top]}
+      nozzle: {kind: nozzle, synonyms: [nozzle, atomiser, atomizer, sprayer, pump]}
+      body: {kind: body, synonyms: [body, bottle, glass]}
+  aerosol can:
+    synonyms: [aerosol can, spray can, aerosol, spray paint, hairspray, air freshener, shaving foam, deodorant spray, whipped cream can]
+    description: a cylindrical pressurised metal can that sprays paint, foam or scent from a press-down nozzle under a cap
+    shape: upright
+    footprint_m: [0.05, 0.09]
+    height_m: [0.12, 0.3]
+    parts:
+      cap: {kind: cap, synonyms: [cap, lid, top]}
+      nozzle: {kind: nozzle, synonyms: [nozzle, actuator, button, sprayer, valve]}
+      body: {kind: body, synonyms: [body, can, side]}
+      label: {kind: label, synonyms: [label, print]}
+    tasks:
+      use: {desirable: [body], undesirable: [nozzle], keywords: [spray, shake, paint, foam, freshen]}
+  # ---------------------------------------------------------------- workshop tools
+  pliers:
+    synonyms: [pliers, needle-nose pliers, combination pliers, long-nose pliers, slip-joint pliers, locking pliers]
+    description: a hand tool with two hinged handles that close a pair of gripping jaws for holding and bending wire
+    shape: elongated
+    footprint_m: [0.12, 0.28]
+    height_m: [0.01, 0.03]
+    parts:
+      jaws: {kind: head, synonyms: [jaws, nose, tips, gripping jaws]}
+      handles: {kind: handle, synonyms: [handles, grips, arms]}
+    tasks:
+      use: {desirable: [handles], undesirable: [jaws], keywords: [grip, bend, pull, twist, wire, pinch, hold]}
+  wire cutters:
+    synonyms: [wire cutters, side cutters, diagonal cutters, cable cutter, flush cutters]
+    description: a plier-like hand tool with short sharp cutting jaws for snipping wire and cable
+    shape: elongated
+    footprint_m: [0.1, 0.22]
+    height_m: [0.01, 0.025]
+    parts:
+      jaws: {kind: blade, synonyms: [jaws, cutting edges, blades, cutters]}
+      handles: {kind: handle, synonyms: [handles, grips, arms]}
+    tasks:
+      use: {desirable: [handles], undesirable: [jaws], keywords: [cut, snip, wire, cable, strip, trim]}
+  saw:
+    synonyms: [saw, hacksaw, coping saw, fret saw, bow saw]
+    description: a cutting tool with a thin toothed blade held taut in a metal frame with a pistol handle
+    shape: elongated
+    footprint_m: [0.3, 0.65]
+    height_m: [0.02, 0.12]
+    parts:
+      blade: {kind: blade, synonyms: [blade, teeth, cutting edge]}
+      frame: {kind: body, synonyms: [frame, bow, back]}
+      handle: {kind: handle, synonyms: [handle, grip, pistol grip]}
+    tasks:
+      use: {desirable: [handle], undesirable: [blade], keywords: [saw, cut, metal, pipe, wood, trim]}
+  handsaw:
+    synonyms: [handsaw, hand saw, wood saw, panel saw, pruning saw]
+    description: a saw with a wide flat toothed steel blade and a closed wooden or plastic handle for cutting wood
+    shape: elongated
+    footprint_m: [0.4, 0.7]
+    height_m: [0.02, 0.06]
+    parts:
+      blade: {kind: blade, synonyms: [blade, teeth, cutting edge]}
+      handle: {kind: handle, synonyms: [handle, grip, tote]}
+    tasks:
+      use: {desirable: [handle], undesirable: [blade], keywords: [saw, cut, wood, plank, branch, timber]}
+  chisel:
+    synonyms: [chisel, wood chisel, cold chisel, carving chisel]
+    description: a tool with a flat sharpened steel blade on the end of a handle, struck with a mallet to carve wood
+    shape: elongated
+    footprint_m: [0.15, 0.35]
+    height_m: [0.015, 0.04]
+    parts:
+      blade: {kind: blade, synonyms: [blade, edge, cutting edge, bevel]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+    tasks:
+      use: {desirable: [handle], undesirable: [blade], keywords: [carve, chisel, chip, wood, mortise, shape]}
+  file:
+    synonyms: [file, metal file, rasp, flat file, needle file]
+    description: a hardened steel bar covered in rough cutting ridges with a handle, for smoothing metal or wood
+    shape: elongated
+    footprint_m: [0.15, 0.4]
+    height_m: [0.01, 0.03]
+    parts:
+      file face: {kind: blade, synonyms: [file face, teeth, ridges, surface, blade]}
+      handle: {kind: handle, synonyms: [handle, tang, grip]}
+    tasks:
+      use: {desirable: [handle], undesirable: [file face], keywords: [file, smooth, shape, deburr, rasp, sand]}
+  nail file:
+    synonyms: [nail file, emery board, nail buffer]
+    description: a thin flat stick with a rough abrasive surface for shaping and smoothing fingernails
+    shape: elongated
+    footprint_m: [0.1, 0.2]
+    height_m: [0.002, 0.01]
+    parts:
+      abrasive surface: {kind: blade, synonyms: [abrasive surface, surface, rough side, file]}
+      handle: {kind: handle, synonyms: [handle, end, grip]}
+    tasks:
+      use: {desirable: [handle], undesirable: [abrasive surface], keywords: [file, nails, shape, smooth, manicure]}
+  awl:
+    synonyms: [awl, scratch awl, bradawl, ice pick, scriber]
+    description: a pointed steel spike on a rounded handle for piercing holes in leather or wood and marking lines
+    shape: elongated
+    footprint_m: [0.12, 0.22]
+    height_m: [0.02, 0.04]
+    parts:
+      point: {kind: tip, synonyms: [point, spike, tip, needle, shaft]}
+      handle: {kind: handle, synonyms: [handle, grip, knob]}
+    tasks:
+      use: {desirable: [handle], undesirable: [point], keywords: [pierce, punch, poke, mark, hole, leather, scribe]}
+  utility knife:
+    synonyms: [utility knife, stanley knife, craft knife, x-acto knife, hobby knife, retractable knife]
+    description: a knife with a small replaceable sharp blade that retracts into a metal or plastic handle via a slider
+    shape: elongated
+    footprint_m: [0.12, 0.2]
+    height_m: [0.01, 0.03]
+    parts:
+      blade: {kind: blade, synonyms: [blade, edge, tip]}
+      slider: {kind: trigger, synonyms: [slider, button, thumb slide, lock]}
+      handle: {kind: handle, synonyms: [handle, body, grip, housing]}
+  box cutter:
+    synonyms: [box cutter, snap-off knife, carton cutter, boxcutter, safety cutter]
+    description: a slim plastic knife with a long snap-off segmented blade extended by a slider, for opening cardboard boxes
+    shape: elongated
+    footprint_m: [0.12, 0.2]
+    height_m: [0.01, 0.03]
+    parts:
+      blade: {kind: blade, synonyms: [blade, edge, segment]}
+      slider: {kind: trigger, synonyms: [slider, button, thumb slide]}
+      handle: {kind: handle, synonyms: [handle, body, grip]}
+    tasks:
+      use: {desirable: [handle], undesirable: [blade], keywords: [cut, open the box, slice, tape, cardboard, package]}
+  crowbar:
+    synonyms: [crowbar, pry bar, wrecking bar, prybar, nail puller, flat bar]
+    description: a steel bar with a flattened claw at one end and a curved hooked end for prying and pulling nails
+    shape: elongated
+    footprint_m: [0.3, 0.9]
+    height_m: [0.02, 0.08]
+    parts:
+      claw: {kind: tip, synonyms: [claw, flat end, blade, chisel end]}
+      hook: {kind: head, synonyms: [hook, curved end, gooseneck]}
+      bar: {kind: handle, synonyms: [bar, handle, shaft, middle]}
+    tasks:
+      use: {desirable: [bar], undesirable: [claw, hook], keywords: [pry, lever, pull nails, open crate, force, crowbar]}
+  level:
+    synonyms: [level, spirit level, bubble level, torpedo level]
+    description: a long straight bar with glass bubble vials used to check that a surface is level or plumb
+    shape: elongated
+    footprint_m: [0.2, 1.2]
+    height_m: [0.02, 0.07]
+    parts:
+      vial: {kind: screen, synonyms: [vial, bubble, window, glass]}
+      body: {kind: body, synonyms: [body, bar, frame, edge]}
+    tasks:
+      use: {desirable: [body], undesirable: [vial], keywords: [level, check, straight, plumb, shelf, flat]}
+  tape measure:
+    synonyms: [tape measure, measuring tape, tape rule, retractable tape]
+    description: a compact case holding a retractable steel measuring tape with a hook on its end and a lock button
+    shape: box
+    footprint_m: [0.06, 0.12]
+    height_m: [0.03, 0.09]
+    parts:
+      hook: {kind: tip, synonyms: [hook, tab, end, tape end, blade]}
+      lock: {kind: trigger, synonyms: [lock, lock button, brake, button]}
+      case: {kind: body, synonyms: [case, housing, body, clip]}
+    tasks:
+      use: {desirable: [case], undesirable: [hook], keywords: [measure, length, distance, width, extend]}
+      handover: {desirable: [case], undesirable: [hook]}
+  ruler:
+    synonyms: [ruler, straightedge, scale ruler, meter stick, yardstick]
+    description: a flat strip of plastic, wood or metal marked with length graduations for measuring and drawing straight lines
+    shape: elongated
+    footprint_m: [0.15, 1.0]
+    height_m: [0.002, 0.01]
+    parts:
+      markings: {kind: label, synonyms: [markings, scale, numbers, graduations]}
+      body: {kind: body, synonyms: [body, strip, edge, end]}
+    tasks:
+      use: {desirable: [body], undesirable: [markings], keywords: [measure, draw, line, length, straight, underline]}
+  caulking gun:
+    synonyms: [caulking gun, caulk gun, sealant gun, silicone gun]
+    description: a frame that holds a tube of sealant and pushes it out of the nozzle with a rod when the trigger is squeezed
+    shape: elongated
+    footprint_m: [0.3, 0.45]
+    height_m: [0.06, 0.15]
+    parts:
+      nozzle: {kind: nozzle, synonyms: [nozzle, tip, tube tip, spout]}
+      trigger: {kind: trigger, synonyms: [trigger, lever]}
+      handle: {kind: handle, synonyms: [handle, grip, pistol grip]}
+      frame: {kind: body, synonyms: [frame, cradle, barrel, tube, body]}
+      rod: {kind: shaft, synonyms: [rod, plunger, pusher]}
+    tasks:
+      use: {desirable: [handle], undesirable: [nozzle], keywords: [caulk, seal, silicone, bead, gap, squeeze]}
+  glue gun:
+    synonyms: [glue gun, hot glue gun, hot melt gun]
+    description: an electric pistol-shaped tool that melts glue sticks and pushes hot glue out of a metal nozzle by a trigger
+    shape: elongated
+    footprint_m: [0.15, 0.28]
+    height_m: [0.03, 0.16]
+    parts:
+      nozzle: {kind: nozzle, synonyms: [nozzle, tip, metal tip]}
+      trigger: {kind: trigger, synonyms: [trigger, feed trigger]}
+      handle: {kind: handle, synonyms: [handle, grip, pistol grip]}
+      body: {kind: body, synonyms: [body, barrel, housing]}
+    tasks:
+      use: {desirable: [handle], undesirable: [nozzle], keywords: [glue, stick, craft, bond, attach, hot glue]}
+  soldering iron:
+    synonyms: [soldering iron, solder iron, soldering pen]
+    description: an electric pen-like tool with a long heated metal tip on an insulated handle for melting solder
+    shape: elongated
+    footprint_m: [0.18, 0.3]
+    height_m: [0.02, 0.04]
+    parts:
+      tip: {kind: tip, synonyms: [tip, bit, hot tip, point]}
+      barrel: {kind: shaft, synonyms: [barrel, heating element, shaft]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+      cord: {kind: strap, synonyms: [cord, cable, wire]}
+    tasks:
+      use: {desirable: [handle], undesirable: [tip, barrel], keywords: [solder, wire, circuit, melt, join, electronics]}
+      handover: {desirable: [handle], undesirable: [tip, barrel]}
+  multimeter:
+    synonyms: [multimeter, voltmeter, voltage tester, meter]
+    description: a handheld electronic meter with a display, a rotary selector dial and test probes for measuring voltage and current
+    shape: box
+    footprint_m: [0.14, 0.22]
+    height_m: [0.03, 0.06]
+    parts:
+      probes: {kind: tip, synonyms: [probes, leads, test leads, tips]}
+      display: {kind: screen, synonyms: [display, screen, readout]}
+      dial: {kind: knob, synonyms: [dial, selector, knob, switch]}
+      body: {kind: body, synonyms: [body, case, housing]}
+    tasks:
+      use: {desirable: [body], undesirable: [probes, display], keywords: [measure, voltage, current, test, circuit, battery]}
+      handover: {desirable: [body], undesirable: [probes]}
+  paint roller:
+    synonyms: [paint roller, roller brush, paint roller frame, foam roller]
+    description: a cylindrical paint-absorbing roller cover on a bent wire frame with a handle, for painting walls
+    shape: elongated
+    footprint_m: [0.25, 0.45]
+    height_m: [0.04, 0.12]
+    parts:
+      roller: {kind: head, synonyms: [roller, roller cover, sleeve, nap]}
+      frame: {kind: shaft, synonyms: [frame, wire frame, arm, cage]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+    tasks:
+      use: {desirable: [handle], undesirable: [roller], keywords: [paint, roll, wall, ceiling, coat, tray]}
+  paint can:
+    synonyms: [paint can, paint tin, can of paint, paint bucket, paint pot]
+    description: a round metal or plastic can of paint with a pry-off lid, a wire bail handle and a label
+    shape: upright
+    footprint_m: [0.12, 0.3]
+    height_m: [0.1, 0.3]
+    parts:
+      lid: {kind: lid, synonyms: [lid, top, cover]}
+      handle: {kind: handle, synonyms: [handle, bail, wire handle]}
+      body: {kind: body, synonyms: [body, side]}
+      label: {kind: label, synonyms: [label, colour swatch]}
+    tasks:
+      use: {desirable: [handle], undesirable: [lid], keywords: [carry, paint, pour, stir, dip]}
+  putty knife:
+    synonyms: [putty knife, scraper, paint scraper, filling knife, spackle knife, joint knife]
+    description: a tool with a flat flexible steel blade with a blunt square edge on a handle for spreading filler or scraping paint
+    shape: elongated
+    footprint_m: [0.18, 0.3]
+    height_m: [0.01, 0.03]
+    parts:
+      blade: {kind: blade, synonyms: [blade, edge, spreader]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+    tasks:
+      use: {desirable: [handle], undesirable: [blade], keywords: [scrape, spread, filler, putty, spackle, remove paint]}
+  trowel:
+    synonyms: [trowel, masonry trowel, plastering trowel, brick trowel, pointing trowel]
+    description: a flat pointed or rectangular steel blade joined by a raised shank to a handle, for spreading mortar or plaster
+    shape: elongated
+    footprint_m: [0.2, 0.4]
+    height_m: [0.05, 0.1]
+    parts:
+      blade: {kind: head, synonyms: [blade, plate, face, point]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+    tasks:
+      use: {desirable: [handle], undesirable: [blade], keywords: [spread, mortar, plaster, smooth, brick, cement]}
+  allen key:
+    synonyms: [allen key, hex key, allen wrench, hex wrench]
+    description: an L-shaped bar of hexagonal steel whose short arm is inserted into a hex socket screw and turned by the long arm
+    shape: elongated
+    footprint_m: [0.05, 0.2]
+    height_m: [0.005, 0.05]
+    parts:
+      short arm: {kind: tip, synonyms: [short arm, tip, end, hex end]}
+      long arm: {kind: handle, synonyms: [long arm, handle, grip]}
+    tasks:
+      use: {desirable: [long arm], undesirable: [short arm], keywords: [tighten, loosen, hex, bolt, furniture, assemble]}
+  ratchet:
+    synonyms: [ratchet, socket wrench, ratchet wrench, socket set]
+    description: a wrench with a ratcheting head that holds a socket, a small direction lever and a long handle
+    shape: elongated
+    footprint_m: [0.15, 0.35]
+    height_m: [0.02, 0.06]
+    parts:
+      head: {kind: head, synonyms: [head, socket, drive]}
+      lever: {kind: trigger, synonyms: [lever, switch, direction lever]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+  clamp:
+    synonyms: [clamp, c-clamp, g-clamp, bar clamp, quick clamp, spring clamp]
+    description: a tool with two jaws closed by a screw or squeeze handle for holding workpieces together
+    shape: elongated
+    footprint_m: [0.1, 0.45]
+    height_m: [0.02, 0.1]
+    parts:
+      jaws: {kind: head, synonyms: [jaws, pads, jaw]}
+      screw: {kind: knob, synonyms: [screw, spindle, tommy bar, knob]}
+      handle: {kind: handle, synonyms: [handle, grip, trigger handle]}
+      frame: {kind: body, synonyms: [frame, bar, body]}
+    tasks:
+      use: {desirable: [handle, frame], undesirable: [jaws], keywords: [clamp, hold, glue, tighten, secure, fix]}
+  staple gun:
+    synonyms: [staple gun, tacker, stapling gun, upholstery stapler]
+    description: a heavy-duty hand stapler with a long squeeze lever on top for driving staples into wood
+    shape: elongated
+    footprint_m: [0.15, 0.3]
+    height_m: [0.04, 0.12]
+    parts:
+      nose: {kind: tip, synonyms: [nose, head, front, staple outlet]}
+      lever: {kind: trigger, synonyms: [lever, handle lever, trigger]}
+      body: {kind: body, synonyms: [body, magazine, base, grip]}
+    tasks:
+      use: {desirable: [lever, body], undesirable: [nose], keywords: [staple, fasten, upholstery, tack, attach]}
+  axe:
+    synonyms: [axe, ax, hatchet, splitting axe, tomahawk]
+    description: a chopping tool with a heavy wedge-shaped steel head and sharp edge on a long wooden handle
+    shape: elongated
+    footprint_m: [0.3, 0.9]
+    height_m: [0.03, 0.18]
+    parts:
+      head: {kind: blade, synonyms: [head, blade, bit, edge]}
+      handle: {kind: handle, synonyms: [handle, haft, helve, grip]}
+    tasks:
+      use: {desirable: [handle], undesirable: [head], keywords: [chop, split, wood, log, kindling, cut]}
+  sledgehammer:
+    synonyms: [sledgehammer, sledge hammer, sledge, club hammer, lump hammer]
+    description: a heavy hammer with a large flat steel head on a long handle for demolition or driving stakes
+    shape: elongated
+    footprint_m: [0.25, 0.9]
+    height_m: [0.06, 0.14]
+    parts:
+      head: {kind: head, synonyms: [head, face, striking face]}
+      handle: {kind: handle, synonyms: [handle, haft, grip]}
+  toolbox:
+    synonyms: [toolbox, tool box, tool case, tool chest]
+    description: a metal or plastic box with a hinged lid, latches and a carrying handle on top for storing tools
+    shape: box
+    footprint_m: [0.35, 0.6]
+    height_m: [0.15, 0.3]
+    parts:
+      handle: {kind: handle, synonyms: [handle, carry handle, grip]}
+      latch: {kind: tab, synonyms: [latch, latches, clasp, catch]}
+      lid: {kind: lid, synonyms: [lid, cover, top]}
+      body: {kind: body, synonyms: [body, box, side]}
+    tasks:
+      open: {desirable: [latch], undesirable: [handle], keywords: [open, unlatch, latch, lid]}
+  duct tape:
+    synonyms: [duct tape, roll of tape, tape roll, masking tape, packing tape, electrical tape]
+    description: a flat ring-shaped roll of adhesive tape wound on a cardboard core, lying on the table
+    shape: upright
+    footprint_m: [0.05, 0.14]
+    height_m: [0.015, 0.06]
+    parts:
+      loose end: {kind: tab, synonyms: [loose end, end, tape end, edge]}
+      core: {kind: rim, synonyms: [core, hole, centre, cardboard core]}
+      roll: {kind: body, synonyms: [roll, body, side, outside]}
+    tasks:
+      use: {desirable: [roll], undesirable: [], keywords: [tape, stick, wrap, seal, tear, fix]}
+      peel: {desirable: [loose end], undesirable: [], keywords: [peel, pull the end, find the end, unroll, pull off]}
+  # ---------------------------------------------------------------- garden
+  hand rake:
+    synonyms: [hand rake, hand cultivator, cultivator, garden claw, hand fork]
+    description: a short-handled garden tool with three to five curved metal tines for loosening soil and weeding
+    shape: elongated
+    footprint_m: [0.25, 0.4]
+    height_m: [0.03, 0.08]
+    parts:
+      tines: {kind: tip, synonyms: [tines, prongs, claws, teeth, head]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+    tasks:
+      use: {desirable: [handle], undesirable: [tines], keywords: [rake, loosen, soil, weed, cultivate, garden]}
+  rake:
+    synonyms: [rake, leaf rake, lawn rake, garden rake]
+    description: a long-handled garden tool with a wide fan or bar of tines for gathering leaves or levelling soil
+    shape: elongated
+    footprint_m: [1.0, 1.8]
+    height_m: [0.03, 0.15]
+    parts:
+      tines: {kind: tip, synonyms: [tines, teeth, head, fan]}
+      handle: {kind: handle, synonyms: [handle, pole, shaft]}
+    tasks:
+      use: {desirable: [handle], undesirable: [tines], keywords: [rake, leaves, lawn, gather, level, soil]}
+  hand trowel:
+    synonyms: [hand trowel, garden trowel, planting trowel, transplanter, garden scoop]
+    description: a small garden tool with a pointed scoop-shaped metal blade on a short handle for digging planting holes
+    shape: elongated
+    footprint_m: [0.25, 0.35]
+    height_m: [0.03, 0.07]
+    parts:
+      blade: {kind: head, synonyms: [blade, scoop, head, point]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+    tasks:
+      use: {desirable: [handle], undesirable: [blade], keywords: [dig, plant, soil, scoop, bulbs, pot]}
+  hoe:
+    synonyms: [hoe, garden hoe, dutch hoe, draw hoe]
+    description: a long-handled garden tool with a flat blade set at an angle at the end for weeding and breaking soil
+    shape: elongated
+    footprint_m: [0.3, 1.6]
+    height_m: [0.03, 0.15]
+    parts:
+      blade: {kind: blade, synonyms: [blade, head, edge]}
+      handle: {kind: handle, synonyms: [handle, pole, shaft]}
+    tasks:
+      use: {desirable: [handle], undesirable: [blade], keywords: [hoe, weed, chop, soil, garden, till]}
+  pruning shears:
+    synonyms: [pruning shears, secateurs, pruners, garden shears, hedge shears, loppers]
+    description: spring-loaded garden cutters with short curved bypass blades and a safety catch between two handles, for cutting stems
+    shape: elongated
+    footprint_m: [0.18, 0.7]
+    height_m: [0.02, 0.05]
+    parts:
+      blades: {kind: blade, synonyms: [blades, blade, jaws, cutting edge, hook]}
+      catch: {kind: trigger, synonyms: [catch, lock, safety catch, latch]}
+      handles: {kind: handle, synonyms: [handles, grips, arms]}
+    tasks:
+      use: {desirable: [handles], undesirable: [blades], keywords: [prune, cut, trim, branch, stem, roses, hedge]}
+  hose nozzle:
+    synonyms: [hose nozzle, spray nozzle, garden hose nozzle, hose gun, spray wand]
+    description: a pistol-shaped garden hose attachment with a squeeze trigger and an adjustable spray head
+    shape: elongated
+    footprint_m: [0.15, 0.4]
+    height_m: [0.04, 0.15]
+    parts:
+      nozzle: {kind: nozzle, synonyms: [nozzle, spray head, head, dial]}
+      trigger: {kind: trigger, synonyms: [trigger, lever]}
+      handle: {kind: handle, synonyms: [handle, grip, pistol grip]}
+      connector: {kind: base, synonyms: [connector, hose connector, coupling, end]}
+    tasks:
+      use: {desirable: [handle], undesirable: [nozzle], keywords: [water, spray, garden, plants, wash, car, hose]}
+      handover: {desirable: [nozzle], undesirable: [handle]}
+  garden sprayer:
+    synonyms: [garden sprayer, pump sprayer, pressure sprayer, weed sprayer]
+    description: a plastic tank with a pump handle on top and a hose to a spray wand for spraying plants or weedkiller
+    shape: upright
+    footprint_m: [0.2, 0.4]
+    height_m: [0.3, 0.55]
+    parts:
+      wand: {kind: nozzle, synonyms: [wand, nozzle, lance, hose]}
+      pump handle: {kind: handle, synonyms: [pump handle, handle, pump, plunger]}
+      tank: {kind: body, synonyms: [tank, body, reservoir]}
+  shovel:
+    synonyms: [shovel, spade, snow shovel, garden spade]
+    description: a long-handled digging tool with a broad metal blade at one end and a D-shaped grip at the other
+    shape: elongated
+    footprint_m: [0.8, 1.6]
+    height_m: [0.05, 0.2]
+    parts:
+      blade: {kind: head, synonyms: [blade, scoop, head, tip, edge]}
+      shaft: {kind: shaft, synonyms: [shaft, pole, stick]}
+      handle: {kind: handle, synonyms: [handle, d-grip, grip, top]}
+    tasks:
+      use: {desirable: [handle, shaft], undesirable: [blade], keywords: [dig, shovel, soil, snow, hole, scoop]}
+      handover: {desirable: [shaft], undesirable: [blade]}
+  flower pot:
+    synonyms: [flower pot, plant pot, planter, flowerpot, terracotta pot, plant]
+    description: a tapered terracotta or plastic pot, often holding a plant, with a rim, a drainage hole and a saucer
+    shape: upright
+    footprint_m: [0.1, 0.35]
+    height_m: [0.08, 0.35]
+    parts:
+      plant: {kind: cover, synonyms: [plant, leaves, flowers, stems, soil]}
+      rim: {kind: rim, synonyms: [rim, lip, edge]}
+      body: {kind: body, synonyms: [body, side, pot]}
+      saucer: {kind: base, synonyms: [saucer, base, tray, bottom]}
+    tasks:
+      use: {desirable: [body], undesirable: [plant], keywords: [water, plant, repot, move, carry, sunlight]}
+  # ---------------------------------------------------------------- office and stationery
+  pen:
+    synonyms: [pen, ballpoint pen, ballpoint, biro, gel pen, rollerball, click pen]
+    description: a slim writing instrument with an ink tip at one end, a barrel to hold and a cap or click button
+    shape: elongated
+    footprint_m: [0.12, 0.16]
+    height_m: [0.008, 0.016]
+    parts:
+      tip: {kind: tip, synonyms: [tip, point, nib, ballpoint]}
+      cap: {kind: cap, synonyms: [cap, lid, top, clicker, button]}
+      barrel: {kind: handle, synonyms: [barrel, body, grip, shaft]}
+  fountain pen:
+    synonyms: [fountain pen, ink pen, calligraphy pen, dip pen]
+    description: a pen with a metal nib fed with liquid ink from a cartridge inside its barrel, closed by a cap
+    shape: elongated
+    footprint_m: [0.12, 0.16]
+    height_m: [0.01, 0.02]
+    parts:
+      nib: {kind: tip, synonyms: [nib, tip, point]}
+      cap: {kind: cap, synonyms: [cap, lid, top]}
+      barrel: {kind: handle, synonyms: [barrel, body, grip, section]}
+  pencil:
+    synonyms: [pencil, colored pencil, coloured pencil, mechanical pencil, graphite pencil]
+    description: a slim wooden writing stick with a sharpened graphite point at one end and often an eraser at the other
+    shape: elongated
+    footprint_m: [0.1, 0.2]
+    height_m: [0.006, 0.01]
+    parts:
+      point: {kind: tip, synonyms: [point, tip, lead, graphite]}
+      eraser: {kind: head, synonyms: [eraser, rubber, end, top]}
+      body: {kind: handle, synonyms: [body, barrel, shaft, grip]}
+  marker:
+    synonyms: [marker, felt-tip pen, highlighter, sharpie, whiteboard marker, permanent marker, marker pen]
+    description: a thick pen with a felt tip of coloured ink protected by a pull-off cap, for marking or highlighting
+    shape: elongated
+    footprint_m: [0.11, 0.16]
+    height_m: [0.01, 0.025]
+    parts:
+      tip: {kind: tip, synonyms: [tip, felt tip, nib, point]}
+      cap: {kind: cap, synonyms: [cap, lid, top]}
+      barrel: {kind: handle, synonyms: [barrel, body, grip]}
+  crayon:
+    synonyms: [crayon, wax crayon, oil pastel, chalk stick]
+    description: a short stick of coloured wax or chalk wrapped in a paper sleeve, for children's drawing
+    shape: elongated
+    footprint_m: [0.06, 0.1]
+    height_m: [0.006, 0.012]
+    parts:
+      tip: {kind: tip, synonyms: [tip, point]}
+      wrapper: {kind: label, synonyms: [wrapper, paper, sleeve]}
+      body: {kind: handle, synonyms: [body, stick]}
+  eraser:
+    synonyms: [eraser, rubber eraser, pencil eraser, whiteboard eraser, blackboard eraser]
+    description: a small block of soft rubber in a paper sleeve, or a felt pad on a handle, for rubbing out marks
+    shape: box
+    footprint_m: [0.04, 0.16]
+    height_m: [0.01, 0.05]
+    parts:
+      rubbing face: {kind: head, synonyms: [rubbing face, pad, felt, bottom, end]}
+      body: {kind: body, synonyms: [body, block, sleeve, back]}
+    tasks:
+      use: {desirable: [body], undesirable: [rubbing face], keywords: [erase, rub out, wipe, board, mistake]}
+  pencil sharpener:
+    synonyms: [pencil sharpener, sharpener, crayon sharpener]
+    description: a small block with a conical hole and an angled blade that shaves a pencil to a point when twisted
+    shape: box
+    footprint_m: [0.02, 0.08]
+    height_m: [0.01, 0.04]
+    parts:
+      blade: {kind: blade, synonyms: [blade, edge]}
+      hole: {kind: rim, synonyms: [hole, opening, cone]}
+      body: {kind: body, synonyms: [body, block, case]}
+    tasks:
+      handover: {desirable: [body], undesirable: [blade]}
+  glue stick:
+    synonyms: [glue stick, glue, pritt stick, paste stick]
+    description: a twist-up tube of solid paper glue with a pull-off cap and a turning base
+    shape: elongated
+    footprint_m: [0.07, 0.12]
+    height_m: [0.02, 0.035]
+    parts:
+      cap: {kind: cap, synonyms: [cap, lid, top]}
+      twist base: {kind: knob, synonyms: [twist base, base, dial, bottom]}
+      body: {kind: body, synonyms: [body, tube, barrel]}
+    tasks:
+      open: {desirable: [cap], undesirable: [], keywords: [open, uncap, take the cap off, remove the cap]}
+  kitchen scissors:
+    synonyms: [kitchen scissors, kitchen shears, poultry shears, herb scissors]
+    description: strong scissors with thick serrated blades and large plastic finger loops for cutting food and packaging
+    shape: elongated
+    footprint_m: [0.18, 0.26]
+    height_m: [0.008, 0.025]
+    parts:
+      blades: {kind: blade, synonyms: [blades, blade, edges, tips]}
+      finger loops: {kind: handle, synonyms: [finger loops, loops, handles, handle, grips]}
+  kids scissors:
+    synonyms: [kids scissors, safety scissors, children's scissors, blunt scissors, school scissors]
+    description: small children's scissors with short blunt-tipped blades and colourful plastic finger loops for cutting paper
+    shape: elongated
+    footprint_m: [0.1, 0.15]
+    height_m: [0.005, 0.02]
+    parts:
+      blades: {kind: blade, synonyms: [blades, blade, edges, tips]}
+      finger loops: {kind: handle, synonyms: [finger loops, loops, handles, handle]}
+  hair scissors:
+    synonyms: [hair scissors, hairdressing scissors, barber scissors, nail scissors, thinning scissors]
+    description: slim sharp scissors with long or tiny fine blades and a finger rest for cutting hair or nails
+    shape: elongated
+    footprint_m: [0.08, 0.2]
+    height_m: [0.005, 0.015]
+    parts:
+      blades: {kind: blade, synonyms: [blades, blade, edges, tips, points]}
+      finger loops: {kind: handle, synonyms: [finger loops, loops, handles, handle, finger rest]}
+  tape dispenser:
+    synonyms: [tape dispenser, scotch tape dispenser, sellotape dispenser, desk tape dispenser]
+    description: a weighted desk holder for a roll of clear sticky tape with a serrated cutting edge at the front
+    shape: box
+    footprint_m: [0.1, 0.2]
+    height_m: [0.05, 0.1]
+    parts:
+      cutter: {kind: blade, synonyms: [cutter, teeth, serrated edge, blade]}
+      roll: {kind: head, synonyms: [roll, tape, tape roll]}
+      body: {kind: body, synonyms: [body, base, housing]}
+    tasks:
+      use: {desirable: [body], undesirable: [cutter], keywords: [tape, tear, stick, wrap, seal]}
+      handover: {desirable: [body], undesirable: [cutter]}
+  stapler:
+    synonyms: [stapler, desk stapler, paper stapler]
+    description: a desk device with a hinged top arm that is pressed down to drive a staple through papers onto a base
+    shape: elongated
+    footprint_m: [0.1, 0.22]
+    height_m: [0.04, 0.08]
+    parts:
+      head: {kind: head, synonyms: [head, front, nose, staple outlet]}
+      top: {kind: trigger, synonyms: [top, arm, top arm, lever, cap]}
+      base: {kind: base, synonyms: [base, anvil, bottom]}
+      body: {kind: body, synonyms: [body, magazine, back]}
+    tasks:
+      use: {desirable: [top], undesirable: [head], keywords: [staple, papers, fasten, attach, bind]}
+      move: {desirable: [body], undesirable: [], keywords: [move, carry, refill, pass]}
+  hole punch:
+    synonyms: [hole punch, paper punch, puncher, two-hole punch, single hole punch]
+    description: a metal desk device with a long lever handle that punches round holes through a stack of paper
+    shape: box
+    footprint_m: [0.1, 0.32]
+    height_m: [0.04, 0.09]
+    parts:
+      lever: {kind: trigger, synonyms: [lever, handle, top]}
+      slot: {kind: rim, synonyms: [slot, paper slot, guide]}
+      base: {kind: body, synonyms: [base, body, tray, bottom]}
+    tasks:
+      use: {desirable: [lever], undesirable: [slot], keywords: [punch, holes, paper, binder, press down]}
+      move: {desirable: [base], undesirable: [lever], keywords: [move, carry, empty, pass]}
+  binder clip:
+    synonyms: [binder clip, bulldog clip, foldback clip, paper clamp]
+    description: a small black steel spring clip with two folding wire handles for holding a stack of papers together
+    shape: box
+    footprint_m: [0.02, 0.07]
+    height_m: [0.01, 0.04]
+    parts:
+      jaws: {kind: head, synonyms: [jaws, mouth, clip]}
+      wire handles: {kind: handle, synonyms: [wire handles, handles, arms, levers]}
+  clipboard:
+    synonyms: [clipboard, clip board, writing board]
+    description: a rigid flat board with a spring clip at the top for holding sheets of paper while writing
+    shape: box
+    footprint_m: [0.35, 0.42]
+    height_m: [0.005, 0.04]
+    parts:
+      clip: {kind: trigger, synonyms: [clip, spring clip, lever]}
+      board: {kind: body, synonyms: [board, body, edge]}
+  book:
+    synonyms: [book, hardcover, paperback, textbook, novel, hardback]
+    description: a bound stack of printed pages between a front and back cover joined by a spine
+    shape: box
+    footprint_m: [0.18, 0.45]
+    height_m: [0.01, 0.07]
+    parts:
+      cover: {kind: cover, synonyms: [cover, front cover, back cover, jacket]}
+      spine: {kind: handle, synonyms: [spine, back, binding]}
+      pages: {kind: body, synonyms: [pages, body, paper, edges]}
+    tasks:
+      use: {desirable: [spine, cover], undesirable: [pages], keywords: [read, open, page, shelf, flip, put away]}
+  notebook:
+    synonyms: [notebook, notepad, writing pad, jotter, spiral notebook, exercise book, diary]
+    description: a book of blank or lined paper for writing notes, bound with a spiral wire or stitched cover
+    shape: box
+    footprint_m: [0.15, 0.4]
+    height_m: [0.003, 0.03]
+    parts:
+      spiral: {kind: strap, synonyms: [spiral, binding, wire, rings, spine]}
+      cover: {kind: cover, synonyms: [cover, front, back]}
+      pages: {kind: body, synonyms: [pages, body, paper, sheets]}
+    tasks:
+      use: {desirable: [cover], undesirable: [pages], keywords: [write, note, open, take notes, flip]}
+  envelope:
+    synonyms: [envelope, letter, mail, padded envelope]
+    description: a flat paper sleeve for a letter with a gummed triangular flap to seal it and an address on the front
+    shape: box
+    footprint_m: [0.15, 0.4]
+    height_m: [0.001, 0.02]
+    parts:
+      flap: {kind: tab, synonyms: [flap, seal, back]}
+      address: {kind: label, synonyms: [address, stamp, front]}
+      body: {kind: body, synonyms: [body, edge, corner]}
+    tasks:
+      open: {desirable: [flap], undesirable: [], keywords: [open, tear open, unseal, letter]}
+  # ---------------------------------------------------------------- electronics
+  computer mouse:
+    synonyms: [computer mouse, mouse, wireless mouse, optical mouse]
+    description: a palm-sized computer pointing device with two buttons, a scroll wheel and often a cable
+    shape: box
+    footprint_m: [0.08, 0.14]
+    height_m: [0.025, 0.05]
+    parts:
+      buttons: {kind: trigger, synonyms: [buttons, button, left button, right button, click]}
+      scroll wheel: {kind: knob, synonyms: [scroll wheel, wheel]}
+      cable: {kind: strap, synonyms: [cable, cord, wire, tail]}
+      shell: {kind: body, synonyms: [shell, body, housing, sides]}
+    tasks:
+      use: {desirable: [shell], undesirable: [cable], keywords: [click, scroll, point, cursor, computer]}
+  keyboard:
+    synonyms: [keyboard, computer keyboard, wireless keyboard, keypad]
+    description: a flat rectangular computer input device with rows of typing keys in a plastic frame
+    shape: box
+    footprint_m: [0.3, 0.5]
+    height_m: [0.015, 0.045]
+    parts:
+      keys: {kind: trigger, synonyms: [keys, key, buttons, space bar]}
+      cable: {kind: strap, synonyms: [cable, cord, wire]}
+      frame: {kind: body, synonyms: [frame, body, edge, case]}
+    tasks:
+      use: {desirable: [frame], undesirable: [keys], keywords: [move, carry, lift, put, desk]}
+      type: {desirable: [keys], undesirable: [], keywords: [type, typing, press a key, enter, space]}
+  calculator:
+    synonyms: [calculator, pocket calculator, desk calculator, scientific calculator]
+    description: a small flat electronic device with a numeric keypad and a display for doing arithmetic
+    shape: box
+    footprint_m: [0.1, 0.22]
+    height_m: [0.005, 0.03]
+    parts:
+      display: {kind: screen, synonyms: [display, screen, solar panel]}
+      buttons: {kind: trigger, synonyms: [buttons, keys, keypad]}
+      body: {kind: body, synonyms: [body, case, edge]}
+    tasks:
+      use: {desirable: [body], undesirable: [display], keywords: [calculate, compute, add, numbers, sum, math]}
+  phone:
+    synonyms: [phone, mobile phone, smartphone, cell phone, cellphone, iphone, mobile]
+    description: a thin rectangular handheld smartphone with a touchscreen on the front, side buttons and a camera on the back
+    shape: box
+    footprint_m: [0.12, 0.19]
+    height_m: [0.007, 0.015]
+    parts:
+      screen: {kind: screen, synonyms: [screen, display, touchscreen, front]}
+      buttons: {kind: trigger, synonyms: [buttons, button, power button, volume buttons]}
+      case: {kind: body, synonyms: [case, body, back, edges, sides]}
+    tasks:
+      use: {desirable: [case], undesirable: [screen], keywords: [call, text, photo, answer, charge, look at]}
+  tablet:
+    synonyms: [tablet, ipad, e-reader, kindle, tablet computer]
+    description: a flat rectangular touchscreen computer or e-reader larger than a phone, with a thin bezel case
+    shape: box
+    footprint_m: [0.18, 0.38]
+    height_m: [0.006, 0.02]
+    parts:
+      screen: {kind: screen, synonyms: [screen, display, touchscreen, front]}
+      buttons: {kind: trigger, synonyms: [buttons, button, home button]}
+      case: {kind: body, synonyms: [case, body, back, edges, bezel]}
+    tasks:
+      use: {desirable: [case], undesirable: [screen], keywords: [read, watch, browse, charge, show, look at]}
+  laptop:
+    synonyms: [laptop, notebook computer, laptop computer, macbook, chromebook]
+    description: a folding portable computer whose hinged lid holds the screen over a base with keyboard and touchpad
+    shape: box
+    footprint_m: [0.35, 0.48]
+    height_m: [0.015, 0.04]
+    parts:
+      screen: {kind: lid, synonyms: [screen, lid, display, monitor]}
+      keyboard: {kind: trigger, synonyms: [keyboard, keys, touchpad, trackpad]}
+      base: {kind: body, synonyms: [base, body, chassis, bottom, edges]}
+    tasks:
+      use: {desirable: [base], undesirable: [screen, keyboard], keywords: [carry, pack, lift, bag, move]}
+      open: {desirable: [screen], undesirable: [keyboard], keywords: [open, unfold, lift the lid, flip open]}
+  remote control:
+    synonyms: [remote control, remote, tv remote, clicker, remote controller]
+    description: a slim handheld plastic wand with rows of buttons that controls a television or device by infrared
+    shape: elongated
+    footprint_m: [0.14, 0.24]
+    height_m: [0.015, 0.03]
+    parts:
+      buttons: {kind: trigger, synonyms: [buttons, button, keys, power button]}
+      emitter: {kind: tip, synonyms: [emitter, front, infrared, top end]}
+      body: {kind: body, synonyms: [body, case, back, handle]}
+    tasks:
+      use: {desirable: [body], undesirable: [emitter], keywords: [change channel, tv, volume, point, control]}
+      handover: {desirable: [body], undesirable: [buttons]}
+  game controller:
+    synonyms: [game controller, gamepad, joystick, controller, joypad, playstation controller]
+    description: a handheld video game controller with two grips, thumbsticks, a directional pad and buttons
+    shape: box
+    footprint_m: [0.14, 0.2]
+    height_m: [0.04, 0.07]
+    parts:
+      thumbsticks: {kind: knob, synonyms: [thumbsticks, sticks, analog sticks, joysticks]}
+      buttons: {kind: trigger, synonyms: [buttons, triggers, d-pad, bumpers]}
+      grips: {kind: handle, synonyms: [grips, handles, handle]}
+      body: {kind: body, synonyms: [body, middle, case]}
+    tasks:
+      use: {desirable: [grips], undesirable: [thumbsticks], keywords: [play, game, video game, gaming]}
+  headphones:
+    synonyms: [headphones, headset, over-ear headphones, gaming headset]
+    description: a pair of padded ear cups joined by an arched headband, sometimes with a cable, for listening to audio
+    shape: elongated
+    footprint_m: [0.18, 0.28]
+    height_m: [0.05, 0.12]
+    parts:
+      ear cups: {kind: body, synonyms: [ear cups, earcups, cups, cushions, speakers, earpads]}
+      cable: {kind: strap, synonyms: [cable, cord, wire, jack]}
+      headband: {kind: handle, synonyms: [headband, band, arch, top]}
+    tasks:
+      use: {desirable: [headband], undesirable: [ear cups], keywords: [wear, put on, listen, music, head]}
+      handover: {desirable: [ear cups], undesirable: [cable]}
+  earbuds:
+    synonyms: [earbuds, earphones, in-ear headphones, airpods, earbud case]
+    description: small in-ear headphones in a pocket-sized charging case with a hinged lid, or joined by a thin cable
+    shape: box
+    footprint_m: [0.04, 0.08]
+    height_m: [0.02, 0.04]
+    parts:
+      lid: {kind: lid, synonyms: [lid, case lid, top]}
+      buds: {kind: tip, synonyms: [buds, earpieces, tips]}
+      case: {kind: body, synonyms: [case, body, charging case]}
+    tasks:
+      handover: {desirable: [case], undesirable: [buds]}
+  charger:
+    synonyms: [charger, phone charger, power adapter, charging plug, wall plug, usb charger]
+    description: a small block plug with metal prongs that goes into a wall socket and a cable to charge a device
+    shape: box
+    footprint_m: [0.04, 0.1]
+    height_m: [0.02, 0.04]
+    parts:
+      prongs: {kind: tip, synonyms: [prongs, pins, plug pins, plug]}
+      cable: {kind: strap, synonyms: [cable, cord, wire, lead]}
+      body: {kind: body, synonyms: [body, block, brick, housing]}
+    tasks:
+      use: {desirable: [body], undesirable: [prongs], keywords: [plug in, charge, unplug, socket, outlet]}
+  usb stick:
+    synonyms: [usb stick, flash drive, thumb drive, usb drive, memory stick, pen drive]
+    description: a small thumb-sized storage device with a metal usb connector at one end under a cap
+    shape: elongated
+    footprint_m: [0.03, 0.07]
+    height_m: [0.005, 0.015]
+    parts:
+      cap: {kind: cap, synonyms: [cap, cover, lid]}
+      connector: {kind: tip, synonyms: [connector, plug, usb plug, metal end]}
+      body: {kind: body, synonyms: [body, case, housing]}
+    tasks:
+      use: {desirable: [body], undesirable: [connector], keywords: [plug in, insert, copy, file, computer, port]}
+  power bank:
+    synonyms: [power bank, portable charger, battery bank, external battery]
+    description: a flat rectangular rechargeable battery block with usb ports and a power button for charging phones
+    shape: box
+    footprint_m: [0.08, 0.18]
+    height_m: [0.01, 0.03]
+    parts:
+      ports: {kind: rim, synonyms: [ports, port, socket, usb port, end]}
+      button: {kind: trigger, synonyms: [button, power button, switch]}
+      body: {kind: body, synonyms: [body, case, housing]}
+  bluetooth speaker:
+    synonyms: [bluetooth speaker, portable speaker, speaker, smart speaker]
+    description: a portable speaker with a fabric or metal grille, control buttons and sometimes a carrying strap
+    shape: upright
+    footprint_m: [0.08, 0.3]
+    height_m: [0.06, 0.25]
+    parts:
+      strap: {kind: strap, synonyms: [strap, loop, lanyard, handle]}
+      buttons: {kind: trigger, synonyms: [buttons, button, controls, volume]}
+      grille: {kind: cover, synonyms: [grille, grill, mesh, speaker cover, front]}
+      body: {kind: body, synonyms: [body, housing, case]}
+  camera:
+    synonyms: [camera, digital camera, dslr, compact camera, mirrorless camera, film camera]
+    description: a handheld camera body with a protruding lens on the front, a shutter button on top and a hand grip
+    shape: box
+    footprint_m: [0.1, 0.2]
+    height_m: [0.06, 0.12]
+    parts:
+      lens: {kind: screen, synonyms: [lens, lens barrel, front, glass]}
+      shutter: {kind: trigger, synonyms: [shutter, shutter button, button]}
+      grip: {kind: handle, synonyms: [grip, hand grip, handle, right side]}
+      strap: {kind: strap, synonyms: [strap, neck strap, lanyard]}
+      body: {kind: body, synonyms: [body, housing, top]}
+    tasks:
+      use: {desirable: [grip], undesirable: [lens], keywords: [photo, picture, shoot, snap, film, record]}
+      handover: {desirable: [body], undesirable: [lens]}
+  watch:
+    synonyms: [watch, wristwatch, smartwatch, wrist watch, fitness tracker]
+    description: a small timepiece with a round or square face and a side crown, worn on the wrist with a strap
+    shape: elongated
+    footprint_m: [0.04, 0.26]
+    height_m: [0.008, 0.03]
+    parts:
+      face: {kind: screen, synonyms: [face, dial, screen, glass, display]}
+      crown: {kind: knob, synonyms: [crown, button, winder]}
+      strap: {kind: strap, synonyms: [strap, band, bracelet, buckle]}
+      case: {kind: body, synonyms: [case, body, bezel]}
+    tasks:
+      use: {desirable: [strap], undesirable: [face], keywords: [wear, put on, strap on, wrist, time]}
+      handover: {desirable: [case], undesirable: [face]}
+  glasses:
+    synonyms: [glasses, eyeglasses, spectacles, sunglasses, reading glasses, goggles]
+    description: a pair of lenses in a frame that rests on the nose with two folding temple arms over the ears
+    shape: elongated
+    footprint_m: [0.12, 0.16]
+    height_m: [0.02, 0.05]
+    parts:
+      lenses: {kind: screen, synonyms: [lenses, lens, glass]}
+      frame: {kind: body, synonyms: [frame, bridge, rims, front]}
+      temples: {kind: handle, synonyms: [temples, arms, temple arms, earpieces, legs]}
+    tasks:
+      use: {desirable: [temples, frame], undesirable: [lenses], keywords: [wear, put on, look, see, read, fold]}
+      handover: {desirable: [frame], undesirable: [lenses]}
+  # ---------------------------------------------------------------- toys
+  toy car:
+    synonyms: [toy car, model car, matchbox car, toy truck, hot wheels, toy vehicle]
+    description: a small plastic or die-cast model of a car or truck with four rolling wheels
+    shape: box
+    footprint_m: [0.06, 0.3]
+    height_m: [0.02, 0.12]
+    parts:
+      wheels: {kind: base, synonyms: [wheels, wheel, tyres, tires]}
+      roof: {kind: head, synonyms: [roof, top, cabin]}
+      body: {kind: body, synonyms: [body, chassis, sides, car]}
+    tasks:
+      use: {desirable: [body], undesirable: [wheels], keywords: [play, roll, drive, race, push, vroom]}
+  toy airplane:
+    synonyms: [toy airplane, toy plane, model plane, toy aeroplane, toy jet]
+    description: a small plastic or wooden model airplane with a fuselage, two wings and a tail fin
+    shape: elongated
+    footprint_m: [0.1, 0.4]
+    height_m: [0.03, 0.1]
+    parts:
+      wings: {kind: limb, synonyms: [wings, wing]}
+      tail: {kind: tip, synonyms: [tail, tail fin, fin]}
+      body: {kind: body, synonyms: [body, fuselage]}
+    tasks:
+      use: {desirable: [body], undesirable: [wings], keywords: [fly, play, zoom, swoop, throw]}
+      handover: {desirable: [body], undesirable: []}
+  rubber duck:
+    synonyms: [rubber duck, rubber ducky, bath duck, duck toy, squeaky duck]
+    description: a small yellow squeaky rubber bath toy shaped like a duck with a round head and orange beak
+    shape: upright
+    footprint_m: [0.06, 0.12]
+    height_m: [0.05, 0.11]
+    parts:
+      beak: {kind: tip, synonyms: [beak, bill]}
+      head: {kind: head, synonyms: [head, face]}
+      body: {kind: body, synonyms: [body, belly, tail]}
+    tasks:
+      use: {desirable: [body], undesirable: [head], keywords: [squeeze, squeak, bath, play, float]}
+      handover: {desirable: [body], undesirable: []}
+  ball:
+    synonyms: [ball, rubber ball, toy ball, bouncy ball, beach ball, playground ball]
+    description: a round rubber or plastic toy ball for throwing, bouncing, catching and rolling
+    shape: upright
+    footprint_m: [0.04, 0.3]
+    height_m: [0.04, 0.3]
+    parts:
+      body: {kind: body, synonyms: [body, surface, side, ball]}
+      label: {kind: label, synonyms: [label, logo, print]}
+    tasks:
+      use: {desirable: [body], undesirable: [], keywords: [throw, catch, bounce, roll, kick, play, toss]}
+  tennis ball:
+    synonyms: [tennis ball, squash ball, dog ball]
+    description: a fuzzy yellow-green felt-covered hollow rubber ball used in tennis and as a dog toy
+    shape: upright
+    footprint_m: [0.055, 0.075]
+    height_m: [0.055, 0.075]
+    parts:
+      body: {kind: body, synonyms: [body, felt, fuzz, surface]}
+      label: {kind: label, synonyms: [label, logo, seam]}
+    tasks:
+      use: {desirable: [body], undesirable: [], keywords: [serve, throw, hit, fetch, play, bounce]}
+  baseball:
+    synonyms: [baseball, softball, cricket ball, golf ball]
+    description: a small hard ball covered in white leather with red stitching, or a dimpled golf ball, for sport
+    shape: upright
+    footprint_m: [0.04, 0.1]
+    height_m: [0.04, 0.1]
+    parts:
+      stitching: {kind: label, synonyms: [stitching, seams, stitches, dimples]}
+      body: {kind: body, synonyms: [body, leather, surface]}
+    tasks:
+      use: {desirable: [body], undesirable: [], keywords: [throw, pitch, catch, hit, putt, play]}
+  soccer ball:
+    synonyms: [soccer ball, football, basketball, volleyball, rugby ball]
+    description: a large inflated sports ball of leather or synthetic panels with a valve, used for football or basketball
+    shape: upright
+    footprint_m: [0.18, 0.3]
+    height_m: [0.18, 0.3]
+    parts:
+      valve: {kind: tab, synonyms: [valve, air valve, inflation hole]}
+      panels: {kind: body, synonyms: [panels, body, surface, skin]}
+    tasks:
+      use: {desirable: [panels], undesirable: [], keywords: [kick, throw, dribble, shoot, pass, play]}
+      inflate: {desirable: [valve], undesirable: [], keywords: [inflate, pump, air, deflate]}
+  doll:
+    synonyms: [doll, action figure, barbie, baby doll, figurine, toy figure]
+    description: a toy figure of a person with a head, moveable arms and legs and a body, often dressed in clothes
+    shape: elongated
+    footprint_m: [0.08, 0.5]
+    height_m: [0.03, 0.12]
+    parts:
+      head: {kind: head, synonyms: [head, face, hair]}
+      arms: {kind: limb, synonyms: [arms, arm, hands, hand]}
+      legs: {kind: limb, synonyms: [legs, leg, feet, foot]}
+      body: {kind: body, synonyms: [body, torso, waist, dress]}
+    tasks:
+      use: {desirable: [body], undesirable: [head], keywords: [play, dress, hug, pose, carry]}
+      wave: {desirable: [arms], undesirable: [], keywords: [wave, arm, hand, hand up]}
+      handover: {desirable: [body], undesirable: []}
+  building block:
+    synonyms: [building block, toy block, wooden block, alphabet block, stacking block, foam block]
+    description: a wooden or plastic toy cube with letters or pictures on its faces, stacked by children to build towers
+    shape: box
+    footprint_m: [0.03, 0.12]
+    height_m: [0.025, 0.1]
+    parts:
+      faces: {kind: label, synonyms: [faces, letters, pictures, print]}
+      body: {kind: body, synonyms: [body, block, sides, edges]}
+    tasks:
+      use: {desirable: [body], undesirable: [], keywords: [stack, build, tower, play, place, sort]}
+  lego brick:
+    synonyms: [lego brick, lego, duplo, toy brick, interlocking brick]
+    description: a small plastic interlocking toy brick with round studs on top and hollow tubes underneath
+    shape: box
+    footprint_m: [0.015, 0.08]
+    height_m: [0.01, 0.04]
+    parts:
+      studs: {kind: tip, synonyms: [studs, bumps, knobs, top]}
+      underside: {kind: base, synonyms: [underside, tubes, bottom]}
+      body: {kind: body, synonyms: [body, sides, brick]}
+    tasks:
+      use: {desirable: [body], undesirable: [studs, underside], keywords: [build, stack, snap, connect, attach, play]}
+      handover: {desirable: [body], undesirable: []}
+  rubik's cube:
+    synonyms: [rubik's cube, puzzle cube, magic cube, speed cube]
+    description: a cube puzzle of small coloured cubelets whose rows and layers twist to scramble and solve the colours
+    shape: box
+    footprint_m: [0.07, 0.1]
+    height_m: [0.05, 0.07]
+    parts:
+      top layer: {kind: knob, synonyms: [top layer, layer, top face, row]}
+      body: {kind: body, synonyms: [body, sides, cube, faces]}
+    tasks:
+      use: {desirable: [body, top layer], undesirable: [], keywords: [solve, twist, turn, scramble, puzzle]}
+  yo-yo:
+    synonyms: [yo-yo, yoyo, yo yo toy]
+    description: a toy of two joined round discs with a string wound around the axle that spins up and down
+    shape: upright
+    footprint_m: [0.05, 0.07]
+    height_m: [0.03, 0.045]
+    parts:
+      string: {kind: strap, synonyms: [string, cord, loop, finger loop]}
+      body: {kind: body, synonyms: [body, discs, halves, sides]}
+    tasks:
+      use: {desirable: [string], undesirable: [], keywords: [play, spin, throw, walk the dog, yo-yo]}
+  spinning top:
+    synonyms: [spinning top, toy top, whirligig, dreidel, beyblade]
+    description: a toy with a wide round body, a stem to twist by hand on top and a point underneath to spin on
+    shape: upright
+    footprint_m: [0.03, 0.1]
+    height_m: [0.03, 0.1]
+    parts:
+      stem: {kind: knob, synonyms: [stem, handle, top, grip]}
+      point: {kind: tip, synonyms: [point, tip, bottom]}
+      body: {kind: body, synonyms: [body, disc, crown]}
+    tasks:
+      use: {desirable: [stem], undesirable: [point], keywords: [spin, twirl, twist, play, launch]}
+      handover: {desirable: [body], undesirable: [point]}
+  baby rattle:
+    synonyms: [baby rattle, rattle, teether, shaker toy]
+    description: a baby toy with a handle and a hollow rounded head filled with beads that rattles when shaken
+    shape: elongated
+    footprint_m: [0.08, 0.18]
+    height_m: [0.03, 0.06]
+    parts:
+      head: {kind: head, synonyms: [head, ball, bell, rattle]}
+      handle: {kind: handle, synonyms: [handle, grip, ring]}
+    tasks:
+      use: {desirable: [handle], undesirable: [head], keywords: [shake, rattle, baby, play, soothe, entertain]}
+  water gun:
+    synonyms: [water gun, squirt gun, water pistol, super soaker, toy gun]
+    description: a plastic toy pistol with a water tank that squirts a jet from its nozzle when the trigger is pulled
+    shape: elongated
+    footprint_m: [0.15, 0.6]
+    height_m: [0.05, 0.18]
+    parts:
+      nozzle: {kind: nozzle, synonyms: [nozzle, muzzle, barrel, tip]}
+      trigger: {kind: trigger, synonyms: [trigger]}
+      handle: {kind: handle, synonyms: [handle, grip, pistol grip]}
+      tank: {kind: body, synonyms: [tank, reservoir, body]}
+    tasks:
+      use: {desirable: [handle], undesirable: [nozzle], keywords: [squirt, shoot, play, spray, water fight]}
+  # ---------------------------------------------------------------- sport
+  tennis racket:
+    synonyms: [tennis racket, tennis racquet, racket, racquet, badminton racket, squash racket]
+    description: a sports racket with an oval frame of tight strings on a thin throat and a wrapped handle grip
+    shape: elongated
+    footprint_m: [0.55, 0.72]
+    height_m: [0.02, 0.04]
+    parts:
+      head: {kind: head, synonyms: [head, strings, frame, face, string bed]}
+      throat: {kind: shaft, synonyms: [throat, neck, shaft]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+    tasks:
+      use: {desirable: [handle], undesirable: [head], keywords: [hit, swing, serve, play, tennis, rally]}
+  ping pong paddle:
+    synonyms: [ping pong paddle, table tennis bat, ping pong bat, table tennis racket, paddle]
+    description: a small round wooden table tennis bat covered in rubber on both faces with a short handle
+    shape: elongated
+    footprint_m: [0.24, 0.28]
+    height_m: [0.01, 0.03]
+    parts:
+      blade: {kind: head, synonyms: [blade, face, rubber, head]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+    tasks:
+      use: {desirable: [handle], undesirable: [blade], keywords: [hit, serve, play, ping pong, rally]}
+  baseball bat:
+    synonyms: [baseball bat, bat, softball bat, cricket bat, wooden bat]
+    description: a long smooth club of wood or aluminium, thick at the barrel end and thin at the taped handle
+    shape: elongated
+    footprint_m: [0.6, 1.0]
+    height_m: [0.05, 0.1]
+    parts:
+      barrel: {kind: head, synonyms: [barrel, sweet spot, end, thick end]}
+      knob: {kind: base, synonyms: [knob, end cap, bottom]}
+      handle: {kind: handle, synonyms: [handle, grip, thin end]}
+    tasks:
+      use: {desirable: [handle], undesirable: [barrel], keywords: [swing, hit, bat, strike, play baseball]}
+  golf club:
+    synonyms: [golf club, putter, iron club, golf driver]
+    description: a long thin steel shaft with a rubber grip at the top and a heavy flat club head at the bottom
+    shape: elongated
+    footprint_m: [0.8, 1.2]
+    height_m: [0.04, 0.12]
+    parts:
+      club head: {kind: head, synonyms: [club head, head, face, clubface]}
+      shaft: {kind: shaft, synonyms: [shaft]}
+      grip: {kind: handle, synonyms: [grip, handle]}
+    tasks:
+      use: {desirable: [grip], undesirable: [club head], keywords: [swing, putt, golf, hit, tee off]}
+  dumbbell:
+    synonyms: [dumbbell, dumbell, hand weight, free weight, barbell]
+    description: a short bar handle with a heavy weight plate or ball at each end, lifted in one hand for exercise
+    shape: elongated
+    footprint_m: [0.2, 0.45]
+    height_m: [0.06, 0.2]
+    parts:
+      weights: {kind: head, synonyms: [weights, plates, bells, ends, heads]}
+      handle: {kind: handle, synonyms: [handle, bar, grip]}
+    tasks:
+      use: {desirable: [handle], undesirable: [weights], keywords: [lift, curl, exercise, workout, press, train]}
+  kettlebell:
+    synonyms: [kettlebell, kettle bell, kettlebell weight]
+    description: a heavy cast-iron ball weight with a flat base and a thick loop handle on top, swung for exercise
+    shape: upright
+    footprint_m: [0.15, 0.3]
+    height_m: [0.18, 0.32]
+    parts:
+      handle: {kind: handle, synonyms: [handle, horn, loop, grip]}
+      body: {kind: body, synonyms: [body, bell, ball]}
+      base: {kind: base, synonyms: [base, bottom, flat]}
+    tasks:
+      use: {desirable: [handle], undesirable: [], keywords: [swing, lift, exercise, workout, squat, train]}
+  frisbee:
+    synonyms: [frisbee, flying disc, disc, flying saucer toy]
+    description: a light plastic flying disc with a curled rim that is thrown spinning through the air
+    shape: upright
+    footprint_m: [0.2, 0.3]
+    height_m: [0.02, 0.04]
+    parts:
+      rim: {kind: rim, synonyms: [rim, edge, lip]}
+      top: {kind: body, synonyms: [top, body, centre, face]}
+    tasks:
+      use: {desirable: [rim], undesirable: [top], keywords: [throw, catch, toss, fling, flick, play]}
+      handover: {desirable: [top], undesirable: [rim]}
+  jump rope:
+    synonyms: [jump rope, skipping rope, speed rope, skip rope]
+    description: a long rope or cable with a short handle at each end, turned over the head to skip
+    shape: elongated
+    footprint_m: [0.2, 1.5]
+    height_m: [0.02, 0.06]
+    parts:
+      rope: {kind: strap, synonyms: [rope, cord, cable, line]}
+      handles: {kind: handle, synonyms: [handles, handle, grips]}
+    tasks:
+      use: {desirable: [handles], undesirable: [rope], keywords: [skip, jump, exercise, swing, workout]}
+  helmet:
+    synonyms: [helmet, bike helmet, bicycle helmet, hard hat, cycling helmet]
+    description: a rigid protective head shell with foam padding, chin strap and buckle, worn for cycling or building work
+    shape: upright
+    footprint_m: [0.25, 0.35]
+    height_m: [0.15, 0.25]
+    parts:
+      strap: {kind: strap, synonyms: [strap, chin strap, buckle]}
+      visor: {kind: rim, synonyms: [visor, brim, peak, front edge]}
+      shell: {kind: body, synonyms: [shell, body, dome, outside]}
+    tasks:
+      use: {desirable: [shell], undesirable: [strap], keywords: [wear, put on, ride, protect, head]}
+  # ---------------------------------------------------------------- lighting, home and misc
+  umbrella:
+    synonyms: [umbrella, brolly, parasol, folding umbrella, golf umbrella]
+    description: a folding rain shelter of fabric canopy stretched over ribs on a central shaft with a curved handle and pointed tip
+    shape: elongated
+    footprint_m: [0.25, 1.0]
+    height_m: [0.04, 0.12]
+    parts:
+      tip: {kind: tip, synonyms: [tip, ferrule, point, end]}
+      canopy: {kind: cover, synonyms: [canopy, fabric, cover, ribs]}
+      button: {kind: trigger, synonyms: [button, catch, runner, release]}
+      shaft: {kind: shaft, synonyms: [shaft, pole, stick]}
+      handle: {kind: handle, synonyms: [handle, grip, crook, hook]}
+    tasks:
+      open: {desirable: [handle], undesirable: [canopy, tip], keywords: [open, unfold, rain, shelter, put up]}
+      hang: {desirable: [shaft], undesirable: [canopy], keywords: [hang, hook, stand, rack]}
+  candle:
+    synonyms: [candle, pillar candle, taper candle, tealight, scented candle, candle jar]
+    description: a cylinder of wax with a central wick on top that is lit to give light or scent
+    shape: upright
+    footprint_m: [0.03, 0.12]
+    height_m: [0.02, 0.3]
+    parts:
+      wick: {kind: tip, synonyms: [wick, flame, top]}
+      body: {kind: body, synonyms: [body, wax, side, jar]}
+      base: {kind: base, synonyms: [base, bottom, holder]}
+    tasks:
+      use: {desirable: [body, base], undesirable: [wick], keywords: [light, blow out, burn, ignite, scent]}
+      handover: {desirable: [body], undesirable: [wick]}
+  candle holder:
+    synonyms: [candle holder, candlestick, candelabra, tealight holder]
+    description: a metal, glass or ceramic stand with a cup or spike on top to hold a candle upright
+    shape: upright
+    footprint_m: [0.06, 0.2]
+    height_m: [0.04, 0.35]
+    parts:
+      cup: {kind: rim, synonyms: [cup, socket, top, holder]}
+      stem: {kind: handle, synonyms: [stem, shaft, column, neck]}
+      base: {kind: base, synonyms: [base, foot, bottom]}
+  lamp:
+    synonyms: [lamp, table lamp, desk lamp, reading lamp, bedside lamp, night light]
+    description: an electric light with a shade over a bulb on a stem or arm standing on a weighted base, with a switch
+    shape: upright
+    footprint_m: [0.12, 0.45]
+    height_m: [0.25, 0.7]
+    parts:
+      shade: {kind: cover, synonyms: [shade, lampshade, head, bulb]}
+      switch: {kind: trigger, synonyms: [switch, button, pull chain, knob]}
+      stem: {kind: body, synonyms: [stem, arm, neck, pole, body]}
+      base: {kind: base, synonyms: [base, foot, stand, bottom]}
+    tasks:
+      move: {desirable: [stem, base], undesirable: [shade], keywords: [move, carry, lift, put, place]}
+      switch: {desirable: [switch], undesirable: [shade], keywords: [turn on, switch on, turn off, switch off, light up]}
+      use: {desirable: [stem], undesirable: [shade], keywords: [light, read, illuminate, adjust, point]}
+  lantern:
+    synonyms: [lantern, camping lantern, camping light, storm lantern, oil lamp]
+    description: a portable lamp with a glass or plastic globe around the light, a base and a carrying bail handle on top
+    shape: upright
+    footprint_m: [0.1, 0.22]
+    height_m: [0.15, 0.35]
+    parts:
+      handle: {kind: handle, synonyms: [handle, bail, loop, hook]}
+      globe: {kind: screen, synonyms: [globe, glass, chimney, light]}
+      knob: {kind: knob, synonyms: [knob, dial, switch, wick knob]}
+      base: {kind: body, synonyms: [base, body, tank, bottom]}
+    tasks:
+      use: {desirable: [handle], undesirable: [globe], keywords: [carry, light, hang, camp, illuminate]}
+  headlamp:
+    synonyms: [headlamp, head torch, head lamp, headlight]
+    description: a small battery light on an elastic head strap with a tilting lamp housing and a top button
+    shape: box
+    footprint_m: [0.06, 0.25]
+    height_m: [0.02, 0.06]
+    parts:
+      lamp: {kind: screen, synonyms: [lamp, lens, light, front]}
+      button: {kind: trigger, synonyms: [button, switch]}
+      strap: {kind: strap, synonyms: [strap, headband, band, elastic]}
+      housing: {kind: body, synonyms: [housing, body, battery box]}
+    tasks:
+      use: {desirable: [strap], undesirable: [lamp], keywords: [wear, put on, head, light, camp, dark]}
+  penlight:
+    synonyms: [penlight, pen light, pen torch, tactical flashlight, keychain light]
+    description: a slim pen-sized or small tactical metal flashlight with a lens at one end, a tail button and a clip
+    shape: elongated
+    footprint_m: [0.08, 0.16]
+    height_m: [0.01, 0.03]
+    parts:
+      head: {kind: head, synonyms: [head, lens, bulb, front]}
+      button: {kind: trigger, synonyms: [button, tail switch, switch, clicker]}
+      barrel: {kind: handle, synonyms: [barrel, body, grip, clip]}
+    tasks:
+      use: {desirable: [barrel], undesirable: [head], keywords: [shine, light, illuminate, examine, point]}
+  alarm clock:
+    synonyms: [alarm clock, clock, table clock, bedside clock, desk clock]
+    description: a small bedside clock with a face or digital display, a snooze button on top and feet or a stand
+    shape: upright
+    footprint_m: [0.08, 0.2]
+    height_m: [0.06, 0.18]
+    parts:
+      button: {kind: trigger, synonyms: [button, snooze button, snooze, bells, top]}
+      face: {kind: screen, synonyms: [face, display, dial, screen, hands]}
+      body: {kind: body, synonyms: [body, case, housing, back]}
+      feet: {kind: base, synonyms: [feet, base, stand, legs]}
+    tasks:
+      snooze: {desirable: [button], undesirable: [], keywords: [snooze, stop the alarm, turn off the alarm, silence, alarm]}
+      use: {desirable: [body], undesirable: [face], keywords: [set, time, wind, read the time, check]}
+  vase:
+    synonyms: [vase, flower vase, bud vase, urn]
+    description: a decorative ceramic or glass vessel with a narrow neck and open mouth, for holding cut flowers in water
+    shape: upright
+    footprint_m: [0.06, 0.25]
+    height_m: [0.12, 0.45]
+    parts:
+      flowers: {kind: cover, synonyms: [flowers, stems, bouquet, plant]}
+      rim: {kind: rim, synonyms: [rim, mouth, lip, opening]}
+      neck: {kind: shaft, synonyms: [neck, throat]}
+      body: {kind: body, synonyms: [body, belly, side]}
+      base: {kind: base, synonyms: [base, foot, bottom]}
+    tasks:
+      use: {desirable: [body, neck], undesirable: [flowers, rim], keywords: [flowers, water, arrange, fill, display, move]}
+  picture frame:
+    synonyms: [picture frame, photo frame, frame, picture]
+    description: a rectangular wooden or metal border with glass over a photo and a fold-out stand or hook at the back
+    shape: box
+    footprint_m: [0.12, 0.5]
+    height_m: [0.01, 0.35]
+    parts:
+      glass: {kind: screen, synonyms: [glass, photo, picture, front]}
+      stand: {kind: base, synonyms: [stand, back stand, easel, hook]}
+      frame: {kind: body, synonyms: [frame, border, edge, edges]}
+    tasks:
+      use: {desirable: [frame], undesirable: [glass], keywords: [display, show, hang, wall, dust, straighten]}
+      hang: {desirable: [frame], undesirable: [glass], keywords: [hang, nail, wall, hook]}
+  lighter:
+    synonyms: [lighter, cigarette lighter, zippo, bic lighter, pocket lighter]
+    description: a small handheld flame maker with a fuel body, a flame outlet on top and a spark wheel or button
+    shape: upright
+    footprint_m: [0.02, 0.05]
+    height_m: [0.05, 0.09]
+    parts:
+      nozzle: {kind: nozzle, synonyms: [nozzle, flame, top, chimney]}
+      wheel: {kind: trigger, synonyms: [wheel, spark wheel, button, striker, lever]}
+      body: {kind: body, synonyms: [body, case, fuel tank]}
+    tasks:
+      use: {desirable: [body], undesirable: [nozzle], keywords: [light, ignite, flame, candle, fire, spark]}
+  grill lighter:
+    synonyms: [grill lighter, utility lighter, bbq lighter, long lighter, candle lighter, stove lighter]
+    description: a long-necked lighter with a pistol handle and trigger and the flame outlet at the far end of a thin wand
+    shape: elongated
+    footprint_m: [0.2, 0.3]
+    height_m: [0.02, 0.05]
+    parts:
+      nozzle: {kind: nozzle, synonyms: [nozzle, tip, flame, wand end]}
+      wand: {kind: shaft, synonyms: [wand, neck, barrel]}
+      trigger: {kind: trigger, synonyms: [trigger, button]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+    tasks:
+      use: {desirable: [handle], undesirable: [nozzle, wand], keywords: [light, ignite, grill, candle, stove, fire]}
+      handover: {desirable: [wand], undesirable: [nozzle, handle]}
+  matchbox:
+    synonyms: [matchbox, box of matches, matches, match box]
+    description: a small cardboard box with a sliding drawer of wooden matches and rough striking strips on its sides
+    shape: box
+    footprint_m: [0.05, 0.12]
+    height_m: [0.015, 0.03]
+    parts:
+      drawer: {kind: lid, synonyms: [drawer, tray, inside]}
+      striker: {kind: label, synonyms: [striker, striking strip, side strip]}
+      sleeve: {kind: body, synonyms: [sleeve, body, box, cover]}
+    tasks:
+      open: {desirable: [drawer], undesirable: [], keywords: [open, slide, take a match, drawer]}
+  key:
+    synonyms: [key, house key, door key, car key, padlock key]
+    description: a small flat metal key with a notched blade that turns a lock and a wide bow to hold it by
+    shape: elongated
+    footprint_m: [0.04, 0.09]
+    height_m: [0.002, 0.01]
+    parts:
+      blade: {kind: tip, synonyms: [blade, bit, teeth, shank, notches]}
+      bow: {kind: handle, synonyms: [bow, head, handle, grip, ring hole]}
+    tasks:
+      use: {desirable: [bow], undesirable: [blade], keywords: [unlock, lock, door, turn, open, insert]}
+      handover: {desirable: [blade], undesirable: [bow]}
+  key fob:
+    synonyms: [key fob, keychain, key ring, remote key, car remote, bunch of keys]
+    description: a bunch of keys on a metal ring or a small plastic car remote fob with buttons, on a key ring
+    shape: box
+    footprint_m: [0.04, 0.14]
+    height_m: [0.01, 0.03]
+    parts:
+      ring: {kind: strap, synonyms: [ring, key ring, loop, chain]}
+      buttons: {kind: trigger, synonyms: [buttons, button, lock button, unlock button]}
+      body: {kind: body, synonyms: [body, fob, case, keys]}
+  padlock:
+    synonyms: [padlock, lock, combination lock, bike lock, luggage lock]
+    description: a portable lock with a U-shaped steel shackle that snaps into a solid body opened by a key or dial
+    shape: upright
+    footprint_m: [0.03, 0.08]
+    height_m: [0.04, 0.1]
+    parts:
+      shackle: {kind: handle, synonyms: [shackle, loop, hoop, u-bar]}
+      keyhole: {kind: knob, synonyms: [keyhole, dial, dials, combination]}
+      body: {kind: body, synonyms: [body, case, lock body]}
+    tasks:
+      use: {desirable: [body], undesirable: [shackle], keywords: [lock, unlock, open, key, secure, combination]}
+      hang: {desirable: [body], undesirable: [shackle], keywords: [hang, latch, locker, gate, chain]}
+      open: {desirable: [body], undesirable: [shackle], keywords: [open, unlock, key, combination]}
+  bag:
+    synonyms: [bag, handbag, tote bag, shopping bag, purse, carrier bag, paper bag, gift bag]
+    description: a soft bag of fabric, leather, plastic or paper with an open or zipped top and one or two carrying handles
+    shape: upright
+    footprint_m: [0.2, 0.55]
+    height_m: [0.15, 0.45]
+    parts:
+      handles: {kind: handle, synonyms: [handles, handle, straps, strap, loops]}
+      opening: {kind: rim, synonyms: [opening, top, mouth, zip]}
+      body: {kind: body, synonyms: [body, side, bottom]}
+    tasks:
+      use: {desirable: [handles], undesirable: [], keywords: [carry, shop, groceries, pack, tote]}
+  backpack:
+    synonyms: [backpack, rucksack, school bag, knapsack, daypack, schoolbag]
+    description: a fabric bag carried on the back with two shoulder straps, a top grab handle and zipped pockets
+    shape: upright
+    footprint_m: [0.3, 0.5]
+    height_m: [0.3, 0.55]
+    parts:
+      top handle: {kind: handle, synonyms: [top handle, handle, grab loop, loop]}
+      zipper: {kind: tab, synonyms: [zipper, zip, zip pull, puller]}
+      straps: {kind: strap, synonyms: [straps, shoulder straps, strap]}
+      body: {kind: body, synonyms: [body, pack, front, pocket]}
+    tasks:
+      use: {desirable: [top handle], undesirable: [straps], keywords: [carry, pick up, school, lift, hang, bring]}
+      wear: {desirable: [straps], undesirable: [zipper], keywords: [wear, put on, shoulder, back]}
+  briefcase:
+    synonyms: [briefcase, attache case, laptop bag, document case, satchel]
+    description: a flat rectangular leather or hard-shell case with a carrying handle and latches for documents or a laptop
+    shape: box
+    footprint_m: [0.4, 0.55]
+    height_m: [0.08, 0.35]
+    parts:
+      handle: {kind: handle, synonyms: [handle, grip]}
+      latches: {kind: tab, synonyms: [latches, latch, clasps, lock]}
+      body: {kind: body, synonyms: [body, case, side]}
+  basket:
+    synonyms: [basket, wicker basket, picnic basket, shopping basket, fruit basket, laundry basket]
+    description: a woven wicker or plastic container with an open top and one arched or two side handles
+    shape: upright
+    footprint_m: [0.2, 0.6]
+    height_m: [0.1, 0.45]
+    parts:
+      handle: {kind: handle, synonyms: [handle, handles, arch, grips]}
+      rim: {kind: rim, synonyms: [rim, edge, top]}
+      body: {kind: body, synonyms: [body, side, weave]}
+  wallet:
+    synonyms: [wallet, billfold, card holder, coin purse]
+    description: a small flat folding leather case with slots for cards and banknotes, sometimes with a snap flap
+    shape: box
+    footprint_m: [0.1, 0.2]
+    height_m: [0.01, 0.03]
+    parts:
+      flap: {kind: lid, synonyms: [flap, snap, clasp, fold]}
+      body: {kind: body, synonyms: [body, leather, side, spine]}
+  credit card:
+    synonyms: [credit card, bank card, debit card, id card, card, gift card]
+    description: a thin flat plastic card the size of a palm with an embossed number, a chip and a magnetic stripe
+    shape: box
+    footprint_m: [0.09, 0.11]
+    height_m: [0.0005, 0.003]
+    parts:
+      chip: {kind: label, synonyms: [chip, number, stripe, magnetic stripe, print]}
+      body: {kind: body, synonyms: [body, card, edge, edges]}
+  gift box:
+    synonyms: [gift box, present, gift, wrapped present, present box]
+    description: a wrapped box with a ribbon and bow, or a decorated box with a lift-off lid, given as a present
+    shape: box
+    footprint_m: [0.1, 0.5]
+    height_m: [0.05, 0.35]
+    parts:
+      bow: {kind: strap, synonyms: [bow, ribbon, ribbons]}
+      lid: {kind: lid, synonyms: [lid, top, cover]}
+      body: {kind: body, synonyms: [body, box, side, wrapping paper]}
+    tasks:
+      open: {desirable: [bow, lid], undesirable: [], keywords: [open, unwrap, untie, ribbon]}
+  cardboard box:
+    synonyms: [cardboard box, shipping box, package, parcel, moving box, delivery box, amazon box]
+    description: a brown corrugated cardboard box with folding top flaps, sealed with tape and a shipping label
+    shape: box
+    footprint_m: [0.2, 0.8]
+    height_m: [0.08, 0.6]
+    parts:
+      flaps: {kind: lid, synonyms: [flaps, flap, top, lid, tape]}
+      label: {kind: label, synonyms: [label, shipping label, address]}
+      barcode: {kind: barcode, synonyms: [barcode, bar code, tracking code]}
+      body: {kind: body, synonyms: [body, side, sides, corner, edges]}
+  piggy bank:
+    synonyms: [piggy bank, money box, coin bank, savings jar]
+    description: a ceramic or plastic pig-shaped money box with a coin slot on its back and four little legs
+    shape: upright
+    footprint_m: [0.12, 0.25]
+    height_m: [0.08, 0.18]
+    parts:
+      slot: {kind: rim, synonyms: [slot, coin slot, top]}
+      legs: {kind: limb, synonyms: [legs, feet, snout, ears]}
+      plug: {kind: cap, synonyms: [plug, stopper, bottom plug]}
+      body: {kind: body, synonyms: [body, belly, pig, side]}
+    tasks:
+      use: {desirable: [body], undesirable: [slot], keywords: [save, coins, money, insert, shake, put in]}
+  coat hanger:
+    synonyms: [coat hanger, clothes hanger, hanger, wire hanger]
+    description: a triangular wooden, plastic or wire frame with a hook on top for hanging clothes on a rail
+    shape: elongated
+    footprint_m: [0.35, 0.48]
+    height_m: [0.01, 0.04]
+    parts:
+      hook: {kind: head, synonyms: [hook, top, neck]}
+      bar: {kind: handle, synonyms: [bar, crossbar, rung, bottom bar]}
+      body: {kind: body, synonyms: [body, shoulders, arms, frame]}
+    tasks:
+      hang: {desirable: [body], undesirable: [hook], keywords: [hang, rail, closet, wardrobe, clothes, coat]}
+      use: {desirable: [body, bar], undesirable: [hook], keywords: [hang up, shirt, clothes, dress, coat]}
+  desk fan:
+    synonyms: [desk fan, fan, electric fan, table fan, handheld fan]
+    description: an electric fan with spinning blades inside a wire guard on a stand with a base and speed buttons
+    shape: upright
+    footprint_m: [0.12, 0.4]
+    height_m: [0.15, 0.5]
+    parts:
+      guard: {kind: cover, synonyms: [guard, cage, grille, blades, head]}
+      switch: {kind: trigger, synonyms: [switch, buttons, button, knob, speed control]}
+      stand: {kind: body, synonyms: [stand, neck, pole, body]}
+      base: {kind: base, synonyms: [base, foot, bottom]}
+    tasks:
+      move: {desirable: [stand, base], undesirable: [guard], keywords: [move, carry, lift, put, place, turn]}
+      use: {desirable: [stand], undesirable: [guard], keywords: [cool, blow, point, aim, breeze]}
+  clothes iron:
+    synonyms: [clothes iron, iron, steam iron, travel iron]
+    description: an electric household appliance with a hot flat metal soleplate, a closed handle, a temperature dial and a water tank
+    shape: upright
+    footprint_m: [0.2, 0.32]
+    height_m: [0.1, 0.18]
+    parts:
+      soleplate: {kind: base, synonyms: [soleplate, plate, bottom, hot plate]}
+      dial: {kind: knob, synonyms: [dial, knob, temperature dial]}
+      steam button: {kind: trigger, synonyms: [steam button, button, spray button]}
+      handle: {kind: handle, synonyms: [handle, grip]}
+      body: {kind: body, synonyms: [body, tank, water tank]}
+    tasks:
+      use: {desirable: [handle], undesirable: [soleplate], keywords: [iron, shirt, clothes, wrinkles, crease, steam]}
+      press: {desirable: [handle], undesirable: [soleplate], keywords: [press the shirt, press clothes, press trousers]}
+      handover: {desirable: [body], undesirable: [soleplate, handle]}
+  hot water bottle:
+    synonyms: [hot water bottle, hot-water bag, heat pack]
+    description: a flat rubber bag filled with hot water for warmth, with a narrow neck and a screw stopper
+    shape: box
+    footprint_m: [0.25, 0.4]
+    height_m: [0.03, 0.08]
+    parts:
+      stopper: {kind: cap, synonyms: [stopper, cap, plug, top]}
+      neck: {kind: shaft, synonyms: [neck]}
+      body: {kind: body, synonyms: [body, bag, cover]}
