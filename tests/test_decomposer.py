@@ -41,7 +41,6 @@ def with_embeddings():
 
 @pytest.mark.parametrize("text,obj,desirable", [
     ("dice the onions", "knife", {"handle"}),  # one keyword, no object named
-    ("hug the stuffed rabbit", "teddy bear", {"body"}),  # an object close to a known one
     ("boil some water", "kettle", {"handle"}),
 ])
 def test_embeddings_decompose_what_keywords_miss(with_embeddings, text, obj, desirable):
@@ -49,6 +48,11 @@ def test_embeddings_decompose_what_keywords_miss(with_embeddings, text, obj, des
         KnowledgeBaseDecomposer(embeddings=False).decompose(text)
     r = with_embeddings.decompose(text)
     assert r.object == obj and set(r.desirable) == desirable
+
+
+def test_an_object_close_to_a_known_type_is_named_as_an_analogy(with_embeddings):
+    r = with_embeddings.decompose("hug the stuffed rabbit")
+    assert (r.object, r.analogy_of, r.desirable) == ("stuffed rabbit", "teddy bear", ("body",))
 
 
 def test_compound_name_takes_the_head_noun():

@@ -39,6 +39,9 @@ quickly little big small large new old other another same right left front back 
 """.split())
 
 
+DETERMINERS = {"a", "an", "the", "my", "your", "his", "her", "our", "their", "this", "that", "these", "those", "some"}
+
+
 class UnknownTask(ValueError):
     """No graspable object the backend knows or can liken to a known type: abstain rather than guess.
     candidates: the closest known types, (name, similarity), best first."""
@@ -75,8 +78,9 @@ def object_words(task: str, kb: KnowledgeBase) -> list[str]:
     from ovalgrasp.colours import colour_words
     words = re.findall(r"[a-z][a-z'-]*", task.lower())
     runs, run = [], []
-    for w in words:
-        if normalise(w) in stop or colour_words(w):
+    for i, w in enumerate(words):
+        imperative = i == 0 and len(words) > 1 and words[1] in DETERMINERS  # "book a flight": a verb
+        if imperative or normalise(w) in stop or colour_words(w):
             if run:
                 runs.append(run)
             run = []
@@ -174,8 +178,9 @@ class KnowledgeBaseDecomposer:
                     following = " ".join(words[pos + len(syn.split()):])
                     if any(following == n or following.startswith(n + " ") for n in names):
                         continue  # a modifier of the next name ("hammer drill"): the head noun is the object
-                    if pos == 0 and len(syn.split()) == 1 and normalise(syn) in self._verbs:
-                        continue  # the imperative verb ("brush my teeth"), not the brush
+                    if pos == 0 and len(syn.split()) == 1 and (normalise(syn) in self._verbs or (
+                            len(words) > 1 and words[1] in DETERMINERS)):
+                        continue  # the imperative verb ("brush my teeth", "book a flight"), not the brush or book
                     s = 2.0 * len(syn.split())
                     before = " ".join(words[max(0, pos - 2):pos])
                     if re.search(r"\b(with|using)\b", before):
