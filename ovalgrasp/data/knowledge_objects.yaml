@@ -13,7 +13,7 @@ objects:
       handle: {kind: handle, synonyms: [handle, loop]}
       body: {kind: body, synonyms: [body, pot, belly]}
     tasks:
-      use: {desirable: [handle], undesirable: [spout, lid], keywords: [pour, tea, serve, brew, steep]}
+      use: {desirable: [handle], undesirable: [spout, lid], keywords: [brew, steep, infuse, tea leaves]}
   saucepan:
     synonyms: [saucepan, sauce pan, milk pan, sauce pot]
     description: a deep round metal cooking pan with one long straight handle and a lid, for sauces, milk and boiling
@@ -25,7 +25,7 @@ objects:
       handle: {kind: handle, synonyms: [handle, long handle, grip]}
       body: {kind: body, synonyms: [body, pan, side]}
     tasks:
-      use: {desirable: [handle], undesirable: [lid, body], keywords: [cook, heat, boil, stir, sauce, stove, milk]}
+      use: {desirable: [handle], undesirable: [lid, body], keywords: [simmer, sauce, heat, warm the milk]}
   wok:
     synonyms: [wok, stir-fry pan, chinese wok]
     description: a wide round-bottomed steel pan for stir-frying, with a long handle and sometimes a small helper handle
@@ -37,7 +37,7 @@ objects:
       handle: {kind: handle, synonyms: [handle, long handle, grip]}
       pan: {kind: body, synonyms: [pan, bowl, body, cooking surface]}
     tasks:
-      use: {desirable: [handle], undesirable: [pan], keywords: [stir-fry, stir fry, toss, fry, cook, saute, noodles]}
+      use: {desirable: [handle], undesirable: [pan], keywords: [stir-fry, noodles, fried rice, toss the vegetables]}
   watering can:
     synonyms: [watering can, watering pot, sprinkling can]
     description: a garden can for watering plants with a long spout ending in a rose, a top handle and a water tank
@@ -49,7 +49,7 @@ objects:
       handle: {kind: handle, synonyms: [handle, top handle, grip]}
       body: {kind: body, synonyms: [body, tank, reservoir]}
     tasks:
-      use: {desirable: [handle], undesirable: [spout], keywords: [water, plants, flowers, garden, sprinkle, pour]}
+      use: {desirable: [handle], undesirable: [spout], keywords: [sprinkle, water the garden, water the flowers, flower bed]}
   thermos:
     synonyms: [thermos, vacuum flask, flask, thermos flask, insulated bottle]
     description: a tall insulated vacuum flask that keeps drinks hot or cold, with a screw cap that doubles as a cup
@@ -81,7 +81,7 @@ objects:
       body: {kind: body, synonyms: [body, side, glass]}
       base: {kind: base, synonyms: [base, bottom]}
     tasks:
-      use: {desirable: [body], undesirable: [rim], keywords: [drink, sip, water, juice, fill, toast]}
+      use: {desirable: [body], undesirable: [rim], keywords: [juice, lemonade, glass of water, sip]}
   paper cup:
     synonyms: [paper cup, disposable cup, takeaway cup, plastic cup]
     description: a disposable paper or plastic cup for a takeaway drink, often with a snap-on plastic lid and a sleeve
@@ -93,7 +93,7 @@ objects:
       rim: {kind: rim, synonyms: [rim, lip, edge]}
       body: {kind: body, synonyms: [body, side, sleeve]}
     tasks:
-      use: {desirable: [body], undesirable: [lid, rim], keywords: [drink, sip, coffee, hold, carry]}
+      use: {desirable: [body], undesirable: [lid, rim], keywords: [takeaway, latte, to go]}
   sippy cup:
     synonyms: [sippy cup, toddler cup, trainer cup, spill-proof cup]
     description: a spill-proof plastic cup for toddlers with a spouted lid and two side handles
@@ -116,7 +116,7 @@ objects:
       cap: {kind: cap, synonyms: [cap, cover, screw ring, collar]}
       body: {kind: body, synonyms: [body, bottle]}
     tasks:
-      use: {desirable: [body], undesirable: [teat], keywords: [feed, baby, milk, formula, shake]}
+      use: {desirable: [body], undesirable: [teat], keywords: [feed, baby, formula, burp]}
   measuring cup:
     synonyms: [measuring cup, measuring jug, jug with markings]
     description: a clear cup or jug with volume markings, a pouring spout and a side handle, for measuring liquids
@@ -128,7 +128,7 @@ objects:
       handle: {kind: handle, synonyms: [handle, grip]}
       body: {kind: body, synonyms: [body, cup, markings]}
     tasks:
-      use: {desirable: [handle], undesirable: [spout], keywords: [measure, pour, water, milk, flour, millilitres, fill]}
+      use: {desirable: [handle], undesirable: [spout], keywords: [millilitres, measure out, flour]}
   water jug:
     synonyms: [water jug, plastic jug, gallon jug, milk jug, water container, jerrycan, jerry can]
     description: a large plastic jug or container for water or milk with a carrying handle at the top and a screw cap
@@ -140,7 +140,7 @@ objects:
       handle: {kind: handle, synonyms: [handle, grip, carry handle]}
       body: {kind: body, synonyms: [body, side]}
     tasks:
-      use: {desirable: [handle], undesirable: [cap], keywords: [pour, water, carry, fill, refill]}
+      use: {desirable: [handle], undesirable: [cap], keywords: [gallon, refill the jug, water cooler]}
   filter jug:
     synonyms: [filter jug, water filter pitcher, brita jug, filter pitcher]
     description: a water-filtering jug with a hinged lid holding a filter cartridge, a side handle and a spout
@@ -184,7 +184,7 @@ objects:
       handle: {kind: handle, synonyms: [handle, grip]}
       body: {kind: body, synonyms: [body, carafe]}
     tasks:
-      use: {desirable: [handle], undesirable: [spout, lid], keywords: [pour, coffee, serve, refill]}
+      use: {desirable: [handle], undesirable: [spout, lid], keywords: [brew coffee, coffee, refill my cup]}
   french press:
     synonyms: [french press, cafetiere, coffee press, press pot]
     description: a glass coffee maker with a plunger rod through the lid, a mesh filter, a side handle and a spout
@@ -198,8 +198,7 @@ objects:
       handle: {kind: handle, synonyms: [handle, grip]}
       body: {kind: body, synonyms: [body, beaker, glass]}
     tasks:
-      plunge: {desirable: [plunger], undesirable: [spout], keywords: [plunge, push down, press down, brew]}
-      use: {desirable: [handle], undesirable: [plunger], keywords: [pour, coffee, serve]}
+      plunge: {desirable: [plunger], undesirable: [spout], keywords: [plunge, push down, press down, plunger]}
   moka pot:
     synonyms: [moka pot, stovetop espresso maker, espresso pot, bialetti]
     description: an octagonal aluminium stovetop espresso maker with a bottom water chamber, a top pot with spout and a side handle
@@ -223,7 +222,7 @@ objects:
       neck: {kind: shaft, synonyms: [neck]}
       body: {kind: body, synonyms: [body, bowl, base]}
     tasks:
-      use: {desirable: [neck, body], undesirable: [stopper], keywords: [pour, wine, serve, decant]}
+      use: {desirable: [neck, body], undesirable: [stopper], keywords: [aerate, decant the wine, red wine]}
   cocktail shaker:
     synonyms: [cocktail shaker, boston shaker, drink shaker]
     description: a metal tumbler with a strainer top and a small cap for shaking cocktails with ice
@@ -235,7 +234,7 @@ objects:
       strainer: {kind: lid, synonyms: [strainer, strainer top, lid]}
       body: {kind: body, synonyms: [body, tin, cup]}
     tasks:
-      use: {desirable: [body, strainer], undesirable: [cap], keywords: [shake, cocktail, mix, ice, strain]}
+      use: {desirable: [body, strainer], undesirable: [cap], keywords: [cocktail, martini, shake the cocktail, strain]}
   bowl:
     synonyms: [bowl, soup bowl, cereal bowl, mixing bowl, salad bowl, rice bowl]
     description: a round open dish, deeper than a plate, for soup, cereal, salad or mixing, with a rim and a foot
@@ -247,7 +246,7 @@ objects:
       body: {kind: body, synonyms: [body, side, outside]}
       base: {kind: base, synonyms: [base, foot, bottom]}
     tasks:
-      use: {desirable: [body], undesirable: [rim], keywords: [eat, serve, mix, soup, cereal, salad, fill]}
+      use: {desirable: [body], undesirable: [rim], keywords: [cereal, salad, mixing, soup]}
   plate:
     synonyms: [plate, dinner plate, side plate, dish, serving plate]
     description: a flat round dish for serving and eating food, with a raised rim around a flat centre
@@ -259,8 +258,8 @@ objects:
       centre: {kind: body, synonyms: [centre, center, surface, middle, food area]}
       base: {kind: base, synonyms: [base, foot, bottom, underside]}
     tasks:
-      use: {desirable: [rim], undesirable: [centre], keywords: [serve, eat, carry, food, dinner, dishes, table]}
-      move: {desirable: [rim], undesirable: [centre], keywords: [clear, stack, put away, dishwasher]}
+      use: {desirable: [rim], undesirable: [centre], keywords: [dinner, food, main course, plate up]}
+      move: {desirable: [rim], undesirable: [centre], keywords: [clear the table, put away, dishwasher, load]}
       handover: {desirable: [rim], undesirable: [centre]}
   saucer:
     synonyms: [saucer, tea saucer, coffee saucer]
@@ -272,7 +271,7 @@ objects:
       rim: {kind: rim, synonyms: [rim, edge]}
       well: {kind: body, synonyms: [well, centre, middle, surface]}
     tasks:
-      use: {desirable: [rim], undesirable: [well], keywords: [serve, tea, coffee, set, carry]}
+      use: {desirable: [rim], undesirable: [well], keywords: [under the cup, saucer, teacup saucer]}
   tray:
     synonyms: [tray, serving tray, tea tray, breakfast tray]
     description: a flat rectangular board with raised edges and handle cutouts at the ends for carrying dishes and drinks
@@ -284,7 +283,7 @@ objects:
       edge: {kind: rim, synonyms: [edge, rim, lip, border]}
       surface: {kind: body, synonyms: [surface, bed, bottom, centre]}
     tasks:
-      use: {desirable: [handles], undesirable: [surface], keywords: [carry, serve, breakfast, drinks, dishes]}
+      use: {desirable: [handles], undesirable: [surface], keywords: [breakfast in bed, serve drinks, drinks]}
   baking tray:
     synonyms: [baking tray, baking sheet, cookie sheet, sheet pan, oven tray]
     description: a flat rectangular metal sheet with a low rim for baking cookies or roasting in the oven
@@ -356,7 +355,7 @@ objects:
       bowl: {kind: body, synonyms: [bowl, basket, holes, body]}
       base: {kind: base, synonyms: [base, foot, ring]}
     tasks:
-      use: {desirable: [handles], undesirable: [bowl], keywords: [drain, rinse, pasta, strain, wash, vegetables]}
+      use: {desirable: [handles], undesirable: [bowl], keywords: [pasta, rinse, strain, vegetables]}
   sieve:
     synonyms: [sieve, mesh strainer, tea strainer, sifter, flour sieve]
     description: a round fine wire mesh basket on a long handle for sifting flour or straining tea and sauces
@@ -367,7 +366,7 @@ objects:
       mesh: {kind: bowl, synonyms: [mesh, basket, screen, bowl]}
       handle: {kind: handle, synonyms: [handle, grip]}
     tasks:
-      use: {desirable: [handle], undesirable: [mesh], keywords: [sift, strain, flour, tea, sieve, dust]}
+      use: {desirable: [handle], undesirable: [mesh], keywords: [sift, flour, strain, dust with sugar]}
   funnel:
     synonyms: [funnel, kitchen funnel, oil funnel]
     description: a cone with a wide mouth narrowing to a thin tube for pouring liquids or powders into a small opening
@@ -398,7 +397,7 @@ objects:
       head: {kind: head, synonyms: [head, grinding end, rounded end]}
       handle: {kind: handle, synonyms: [handle, grip, shaft]}
     tasks:
-      use: {desirable: [handle], undesirable: [head], keywords: [grind, crush, pound, spices, muddle, mash]}
+      use: {desirable: [handle], undesirable: [head], keywords: [grind, crush, spices, muddle]}
   salt shaker:
     synonyms: [salt shaker, pepper shaker, salt cellar, cruet]
     description: a small container with a perforated cap for sprinkling salt or pepper on food
@@ -409,7 +408,7 @@ objects:
       cap: {kind: cap, synonyms: [cap, top, holes, lid]}
       body: {kind: body, synonyms: [body, side]}
     tasks:
-      use: {desirable: [body], undesirable: [cap], keywords: [sprinkle, season, salt, pepper, shake, food]}
+      use: {desirable: [body], undesirable: [cap], keywords: [sprinkle, season, salt, pepper]}
   pepper mill:
     synonyms: [pepper mill, pepper grinder, salt mill, salt grinder, spice grinder]
     description: a tall cylindrical mill that grinds peppercorns or salt when its top knob is twisted against the body
@@ -421,7 +420,7 @@ objects:
       body: {kind: body, synonyms: [body, barrel, side]}
       outlet: {kind: nozzle, synonyms: [outlet, bottom, grinder]}
     tasks:
-      use: {desirable: [body, knob], undesirable: [outlet], keywords: [grind, pepper, salt, season, twist, crack]}
+      use: {desirable: [body, knob], undesirable: [outlet], keywords: [grind, crack, freshly ground, peppercorns]}
   spice jar:
     synonyms: [spice jar, spice bottle, seasoning jar, herb jar]
     description: a small glass or plastic jar of dried spice or herbs with a shaker insert and a screw cap
@@ -455,8 +454,8 @@ objects:
       dial: {kind: knob, synonyms: [dial, knob, browning control]}
       body: {kind: body, synonyms: [body, housing, side]}
     tasks:
-      use: {desirable: [lever], undesirable: [slots], keywords: [toast, bread, push down, brown, breakfast]}
-      move: {desirable: [body], undesirable: [slots], keywords: [move, carry, lift, unplug]}
+      use: {desirable: [lever], undesirable: [slots], keywords: [toast, bread, push down, breakfast]}
+      move: {desirable: [body], undesirable: [slots], keywords: [unplug, crumb tray, move the toaster]}
   kitchen scale:
     synonyms: [kitchen scale, weighing scale, digital scale, food scale]
     description: a flat electronic scale with a weighing platform, a small digital display and buttons for weighing ingredients
@@ -468,7 +467,7 @@ objects:
       buttons: {kind: trigger, synonyms: [buttons, tare button, power button]}
       platform: {kind: body, synonyms: [platform, top, weighing plate, body]}
     tasks:
-      use: {desirable: [platform], undesirable: [display], keywords: [weigh, grams, ingredients, tare, flour]}
+      use: {desirable: [platform], undesirable: [display], keywords: [weigh, grams, tare, kilograms]}
   kitchen timer:
     synonyms: [kitchen timer, egg timer, cooking timer]
     description: a small wind-up or digital timer with a turning dial or buttons that rings when cooking time is up
@@ -479,7 +478,7 @@ objects:
       dial: {kind: knob, synonyms: [dial, top, knob]}
       body: {kind: body, synonyms: [body, base]}
     tasks:
-      use: {desirable: [dial], undesirable: [], keywords: [set, wind, timer, minutes, countdown]}
+      use: {desirable: [dial], undesirable: [], keywords: [timer, minutes, countdown, set the timer]}
   oven mitt:
     synonyms: [oven mitt, oven glove, pot holder, potholder]
     description: a thick padded fabric glove or pad for holding hot pans and trays, with a hanging loop at the cuff
@@ -558,7 +557,7 @@ objects:
       head: {kind: head, synonyms: [head, face, striking face]}
       handle: {kind: handle, synonyms: [handle, grip, shaft]}
     tasks:
-      use: {desirable: [handle], undesirable: [head], keywords: [hit, strike, pound, tap, tenderise, tenderize, knock]}
+      use: {desirable: [handle], undesirable: [head], keywords: [tap, knock, tenderise, tenderize]}
   ice cream scoop:
     synonyms: [ice cream scoop, scooper, ice cream spoon, cookie scoop, disher]
     description: a kitchen utensil with a round metal scoop head, sometimes with a thumb release lever, on a short handle
@@ -570,7 +569,7 @@ objects:
       lever: {kind: trigger, synonyms: [lever, thumb lever, release]}
       handle: {kind: handle, synonyms: [handle, grip]}
     tasks:
-      use: {desirable: [handle], undesirable: [scoop], keywords: [scoop, ice cream, serve, dessert, portion, balls]}
+      use: {desirable: [handle], undesirable: [scoop], keywords: [ice cream, dessert, sorbet, portion]}
   tongs:
     synonyms: [tongs, kitchen tongs, salad tongs, serving tongs, bbq tongs, grill tongs]
     description: a hinged utensil with two long arms ending in pincers for gripping and turning food
@@ -581,7 +580,7 @@ objects:
       pincers: {kind: head, synonyms: [pincers, tips, ends, grippers, scallops]}
       handle: {kind: handle, synonyms: [handle, arms, hinge end, grip]}
     tasks:
-      use: {desirable: [handle], undesirable: [pincers], keywords: [grab, grip, turn, serve, salad, grill, pick up food]}
+      use: {desirable: [handle], undesirable: [pincers], keywords: [grab, grill, barbecue, pick up food]}
   rolling pin:
     synonyms: [rolling pin, pastry roller, dough roller]
     description: a long wooden or marble cylinder, often with a handle at each end, for rolling out dough
@@ -592,7 +591,7 @@ objects:
       roller: {kind: head, synonyms: [roller, barrel, cylinder, middle]}
       handles: {kind: handle, synonyms: [handles, ends, grips]}
     tasks:
-      use: {desirable: [handles], undesirable: [roller], keywords: [roll, dough, pastry, flatten, pizza, cookies]}
+      use: {desirable: [handles], undesirable: [roller], keywords: [roll, dough, pastry, flatten]}
   grater:
     synonyms: [grater, box grater, cheese grater, vegetable grater]
     description: a metal tool with sharp perforated grating surfaces and a handle for shredding cheese and vegetables
@@ -624,7 +623,7 @@ objects:
       worm: {kind: tip, synonyms: [worm, spiral, screw, helix, point]}
       handle: {kind: handle, synonyms: [handle, lever, arms, grip]}
     tasks:
-      open: {desirable: [handle], undesirable: [worm], keywords: [open, uncork, wine, cork, bottle]}
+      open: {desirable: [handle], undesirable: [worm], keywords: [cork, uncork the wine, wine]}
   bottle opener:
     synonyms: [bottle opener, beer opener, church key, cap lifter]
     description: a small flat metal tool with a hooked opening at one end for prying crown caps off bottles
@@ -635,7 +634,7 @@ objects:
       opener: {kind: head, synonyms: [opener, hook, lip, opening, head]}
       handle: {kind: handle, synonyms: [handle, grip]}
     tasks:
-      open: {desirable: [handle], undesirable: [opener], keywords: [open, beer, bottle, cap, pop]}
+      open: {desirable: [handle], undesirable: [opener], keywords: [beer, pop the cap, crown cap]}
   can opener:
     synonyms: [can opener, tin opener, manual can opener]
     description: a hand tool with two plier-like handles, a cutting wheel and a turning key for opening food tins
@@ -647,8 +646,8 @@ objects:
       key: {kind: knob, synonyms: [key, turning key, crank, butterfly, knob]}
       handles: {kind: handle, synonyms: [handles, arms, grips]}
     tasks:
-      use: {desirable: [handles], undesirable: [cutting wheel], keywords: [open a can, tin, can, cut, lid]}
-      open: {desirable: [handles], undesirable: [cutting wheel], keywords: [open, can, tin, beans]}
+      use: {desirable: [handles], undesirable: [cutting wheel], keywords: [crank, cut the lid, opener]}
+      open: {desirable: [handles], undesirable: [cutting wheel], keywords: [can, tin, beans]}
   pizza cutter:
     synonyms: [pizza cutter, pizza wheel, rotary cutter, pastry wheel]
     description: a sharp rotating circular blade on a handle for slicing pizza or pastry
@@ -669,7 +668,7 @@ objects:
       tines: {kind: tip, synonyms: [tines, prongs, points, head]}
       handle: {kind: handle, synonyms: [handle, grip]}
     tasks:
-      use: {desirable: [handle], undesirable: [tines], keywords: [eat, spear, stab, pasta, salad, meal]}
+      use: {desirable: [handle], undesirable: [tines], keywords: [spear, stab, twirl, pasta]}
   carving fork:
     synonyms: [carving fork, meat fork, bbq fork, serving fork]
     description: a large two-pronged fork with a long handle for holding meat while carving or serving
@@ -689,7 +688,7 @@ objects:
       tips: {kind: tip, synonyms: [tips, points, thin ends, ends]}
       handle: {kind: handle, synonyms: [handle, thick ends, top, upper part]}
     tasks:
-      use: {desirable: [handle], undesirable: [tips], keywords: [eat, pick up food, noodles, sushi, rice]}
+      use: {desirable: [handle], undesirable: [tips], keywords: [noodles, sushi, rice, pick up food]}
   cutting board:
     synonyms: [cutting board, chopping board, breadboard, carving board]
     description: a flat rectangular wooden or plastic board, often with a handle hole, on which food is cut
@@ -700,7 +699,7 @@ objects:
       handle: {kind: handle, synonyms: [handle, hole, handle hole, grip]}
       board: {kind: body, synonyms: [board, surface, edge, body]}
     tasks:
-      use: {desirable: [board], undesirable: [], keywords: [cut, chop, slice, prepare, dice, hold steady]}
+      use: {desirable: [board], undesirable: [], keywords: [food prep, prepare, hold the board]}
   potato masher:
     synonyms: [potato masher, masher, vegetable masher]
     description: a kitchen tool with a flat perforated plate or wire zigzag at the end of a handle for mashing potatoes
@@ -711,7 +710,7 @@ objects:
       plate: {kind: head, synonyms: [plate, masher plate, head, wire, grid]}
       handle: {kind: handle, synonyms: [handle, grip]}
     tasks:
-      use: {desirable: [handle], undesirable: [plate], keywords: [mash, potatoes, crush, puree, smash]}
+      use: {desirable: [handle], undesirable: [plate], keywords: [mash, potatoes, puree, smash]}
   slotted spoon:
     synonyms: [slotted spoon, serving spoon, draining spoon, basting spoon, wooden spoon, mixing spoon]
     description: a large long-handled spoon, metal or wooden, sometimes with slots to drain liquid, for stirring and serving
@@ -722,7 +721,7 @@ objects:
       bowl: {kind: bowl, synonyms: [bowl, head, slots, scoop]}
       handle: {kind: handle, synonyms: [handle, grip]}
     tasks:
-      use: {desirable: [handle], undesirable: [bowl], keywords: [stir, serve, drain, scoop, mix, cook]}
+      use: {desirable: [handle], undesirable: [bowl], keywords: [slotted, lift out, draining]}
   fish slice:
     synonyms: [fish slice, slotted turner, slotted spatula, fish spatula]
     description: a wide thin slotted turner with an angled head on a long handle for lifting and flipping delicate fish
@@ -733,7 +732,7 @@ objects:
       head: {kind: head, synonyms: [head, blade, slots]}
       handle: {kind: handle, synonyms: [handle, grip]}
     tasks:
-      use: {desirable: [handle], undesirable: [head], keywords: [flip, lift, turn, fish, fry, serve]}
+      use: {desirable: [handle], undesirable: [head], keywords: [fish, lift the fish, flip the fish]}
   pie server:
     synonyms: [pie server, cake server, cake slice, cake lifter, pie lifter]
     description: a flat triangular wedge-shaped blade on a handle for cutting and serving slices of cake or pie
@@ -753,7 +752,7 @@ objects:
       basket: {kind: bowl, synonyms: [basket, mesh, head, web, bowl]}
       handle: {kind: handle, synonyms: [handle, grip]}
     tasks:
-      use: {desirable: [handle], undesirable: [basket], keywords: [skim, lift, fry, drain, dumplings, oil]}
+      use: {desirable: [handle], undesirable: [basket], keywords: [skim, dumplings, deep fry, oil]}
   baster:
     synonyms: [baster, turkey baster, bulb baster]
     description: a long tube with a rubber squeeze bulb at one end for sucking up and squirting juices over roasting meat
@@ -765,7 +764,7 @@ objects:
       bulb: {kind: trigger, synonyms: [bulb, squeeze bulb, rubber bulb]}
       tube: {kind: body, synonyms: [tube, barrel, body]}
     tasks:
-      use: {desirable: [tube, bulb], undesirable: [nozzle], keywords: [baste, suck, squeeze, juice, turkey, roast]}
+      use: {desirable: [tube, bulb], undesirable: [nozzle], keywords: [baste, turkey, juices, suck up]}
   garlic press:
     synonyms: [garlic press, garlic crusher, garlic squeezer]
     description: a hinged tool with a perforated chamber and plunger between two handles that squeezes garlic cloves through holes
@@ -776,8 +775,8 @@ objects:
       chamber: {kind: head, synonyms: [chamber, basket, holes, head, plunger]}
       handles: {kind: handle, synonyms: [handles, arms, grips, levers]}
     tasks:
-      use: {desirable: [handles], undesirable: [chamber], keywords: [crush, garlic, mince, squeeze, cloves]}
-      press: {desirable: [handles], undesirable: [chamber], keywords: [press, press the garlic, squeeze the handles]}
+      use: {desirable: [handles], undesirable: [chamber], keywords: [crush, garlic, mince, cloves]}
+      press: {desirable: [handles], undesirable: [chamber], keywords: [press the garlic, squeeze the handles, garlic press]}
   citrus juicer:
     synonyms: [citrus juicer, lemon squeezer, citrus press, reamer, juicer]
     description: a dish with a ribbed cone in the middle, a pouring lip and a handle for squeezing juice from citrus fruit
@@ -790,7 +789,7 @@ objects:
       handle: {kind: handle, synonyms: [handle, grip]}
       body: {kind: body, synonyms: [body, dish, bowl, base]}
     tasks:
-      use: {desirable: [handle, body], undesirable: [cone], keywords: [squeeze, juice, lemon, orange, press]}
+      use: {desirable: [handle, body], undesirable: [cone], keywords: [juice, citrus, reamer, squeeze the juice]}
   measuring spoon:
     synonyms: [measuring spoon, measuring scoop]
     description: a small spoon with a round bowl of an exact volume and a flat handle, often ringed in a set
@@ -823,7 +822,7 @@ objects:
       body: {kind: body, synonyms: [body, side, box]}
       label: {kind: label, synonyms: [label, print]}
     tasks:
-      use: {desirable: [body], undesirable: [straw], keywords: [drink, sip, straw, juice, poke]}
+      use: {desirable: [body], undesirable: [straw], keywords: [straw, poke the straw, juice]}
   ketchup bottle:
     synonyms: [ketchup bottle, ketchup, sauce bottle, squeeze bottle, mayonnaise bottle, mayo]
     description: a plastic squeeze bottle of ketchup or sauce standing on its flip-top cap, with a label
@@ -835,7 +834,7 @@ objects:
       body: {kind: body, synonyms: [body, side, bottle]}
       label: {kind: label, synonyms: [label, sticker]}
     tasks:
-      use: {desirable: [body], undesirable: [cap], keywords: [squeeze, squirt, ketchup, sauce, fries, burger]}
+      use: {desirable: [body], undesirable: [cap], keywords: [ketchup, fries, burger, squirt]}
   mustard bottle:
     synonyms: [mustard bottle, mustard, yellow mustard]
     description: a plastic squeeze bottle of yellow mustard with a pointed dispensing nozzle cap and a label
@@ -847,7 +846,7 @@ objects:
       body: {kind: body, synonyms: [body, side, bottle]}
       label: {kind: label, synonyms: [label, sticker]}
     tasks:
-      use: {desirable: [body], undesirable: [nozzle], keywords: [squeeze, squirt, mustard, hot dog, sandwich]}
+      use: {desirable: [body], undesirable: [nozzle], keywords: [mustard, hot dog, pretzel, squirt]}
   jam jar:
     synonyms: [jam jar, jelly jar, jar of jam, honey jar, peanut butter jar, jar of honey]
     description: a glass or plastic jar of jam, honey or peanut butter with a screw-top metal lid and a label
@@ -870,7 +869,7 @@ objects:
       body: {kind: body, synonyms: [body, side]}
       label: {kind: label, synonyms: [label, wrapper]}
     tasks:
-      open: {desirable: [ring pull], undesirable: [], keywords: [open, pull the ring, peel, pull tab]}
+      open: {desirable: [ring pull], undesirable: [], keywords: [pull the ring, ring pull, tuna]}
   coffee can:
     synonyms: [coffee can, coffee tin, can of coffee, formula tin, master chef can]
     description: a large cylindrical can of ground coffee or milk powder with a plastic snap-on lid and a printed label
@@ -944,8 +943,8 @@ objects:
       body: {kind: body, synonyms: [body, bag, side]}
       label: {kind: label, synonyms: [label, print, brand]}
     tasks:
-      use: {desirable: [body], undesirable: [], keywords: [snack, eat, share, squeeze, shake]}
-      open: {desirable: [seal], undesirable: [], keywords: [open, tear, rip, pull apart]}
+      use: {desirable: [body], undesirable: [], keywords: [snack, crisps, share]}
+      open: {desirable: [seal], undesirable: [], keywords: [tear, rip, pull apart]}
   yogurt cup:
     synonyms: [yogurt cup, yoghurt cup, yogurt, yoghurt pot, pudding cup, dessert cup]
     description: a small plastic cup of yogurt or pudding sealed with a peel-off foil lid that has a tab
@@ -957,7 +956,7 @@ objects:
       body: {kind: body, synonyms: [body, cup, side]}
       label: {kind: label, synonyms: [label, print]}
     tasks:
-      open: {desirable: [lid], undesirable: [], keywords: [open, peel, peel the lid, foil]}
+      open: {desirable: [lid], undesirable: [], keywords: [peel the lid, foil, peel back]}
   apple:
     synonyms: [apple, red apple, green apple]
     description: a round crisp fruit with red or green skin and a short woody stem on top
@@ -968,7 +967,7 @@ objects:
       stem: {kind: tip, synonyms: [stem, stalk, top]}
       body: {kind: body, synonyms: [body, skin, side, fruit]}
     tasks:
-      use: {desirable: [body], undesirable: [], keywords: [eat, bite, wash, cut, slice, fruit]}
+      use: {desirable: [body], undesirable: [], keywords: [bite, crunch, fruit]}
       handover: {desirable: [body], undesirable: []}
   banana:
     synonyms: [banana, plantain]
@@ -980,8 +979,8 @@ objects:
       stalk: {kind: tab, synonyms: [stalk, stem, top, end]}
       body: {kind: body, synonyms: [body, peel, skin, middle]}
     tasks:
-      peel: {desirable: [stalk], undesirable: [], keywords: [peel, unpeel, open, skin]}
-      use: {desirable: [body], undesirable: [], keywords: [eat, bite, snack, fruit, slice]}
+      peel: {desirable: [stalk], undesirable: [], keywords: [peel, unpeel, skin]}
+      use: {desirable: [body], undesirable: [], keywords: [bite, snack, fruit]}
   orange:
     synonyms: [orange, tangerine, mandarin, clementine, grapefruit]
     description: a round citrus fruit with thick peelable orange skin and a small stem end at the top
@@ -992,7 +991,7 @@ objects:
       stem end: {kind: tip, synonyms: [stem end, stem, navel, top]}
       body: {kind: body, synonyms: [body, skin, peel, fruit]}
     tasks:
-      use: {desirable: [body], undesirable: [], keywords: [peel, eat, squeeze, juice, cut, fruit]}
+      use: {desirable: [body], undesirable: [], keywords: [segments, fruit, squeeze]}
       handover: {desirable: [body], undesirable: []}
   peach:
     synonyms: [peach, nectarine, plum, apricot]
@@ -1004,7 +1003,7 @@ objects:
       stem end: {kind: tip, synonyms: [stem end, stem, top]}
       body: {kind: body, synonyms: [body, skin, fruit, flesh]}
     tasks:
-      use: {desirable: [body], undesirable: [], keywords: [eat, bite, wash, cut, slice, fruit]}
+      use: {desirable: [body], undesirable: [], keywords: [bite, ripe, fruit]}
       handover: {desirable: [body], undesirable: []}
   lemon:
     synonyms: [lemon, lime]
@@ -1016,7 +1015,7 @@ objects:
       ends: {kind: tip, synonyms: [ends, tip, stem]}
       body: {kind: body, synonyms: [body, skin, rind, peel]}
     tasks:
-      use: {desirable: [body], undesirable: [], keywords: [squeeze, juice, slice, zest, cut]}
+      use: {desirable: [body], undesirable: [], keywords: [squeeze, zest, juice]}
       handover: {desirable: [body], undesirable: []}
   pear:
     synonyms: [pear, asian pear]
@@ -1029,11 +1028,11 @@ objects:
       neck: {kind: shaft, synonyms: [neck, top, narrow end]}
       body: {kind: body, synonyms: [body, bottom, skin]}
     tasks:
-      use: {desirable: [body], undesirable: [], keywords: [eat, bite, wash, cut, fruit]}
+      use: {desirable: [body], undesirable: [], keywords: [bite, ripe, fruit]}
       handover: {desirable: [body], undesirable: []}
   # ---------------------------------------------------------------- cleaning
-  brush:
-    synonyms: [brush, cleaning brush, dish brush, bottle brush, washing-up brush]
+  cleaning brush:
+    synonyms: [cleaning brush, brush, dish brush, bottle brush, washing-up brush, kitchen brush]
     description: a cleaning brush with stiff bristles at the end of a long handle for scrubbing dishes or bottles
     shape: elongated
     footprint_m: [0.2, 0.35]
@@ -1051,7 +1050,7 @@ objects:
       bristles: {kind: bristles, synonyms: [bristles, underside, brush]}
       back: {kind: handle, synonyms: [back, block, top, grip, handle]}
     tasks:
-      use: {desirable: [back], undesirable: [bristles], keywords: [scrub, clean, floor, grout, nails, stain]}
+      use: {desirable: [back], undesirable: [bristles], keywords: [grout, stain, tiles, scrubbing]}
   wire brush:
     synonyms: [wire brush, steel brush, grill brush]
     description: a brush with stiff steel wire bristles on a wooden handle for removing rust, paint or grill residue
@@ -1072,7 +1071,7 @@ objects:
       pan: {kind: body, synonyms: [pan, scoop, tray, body]}
       handle: {kind: handle, synonyms: [handle, grip]}
     tasks:
-      use: {desirable: [handle], undesirable: [lip], keywords: [sweep, collect, dust, crumbs, dirt, empty]}
+      use: {desirable: [handle], undesirable: [lip], keywords: [crumbs, dust, dirt, collect]}
   hand broom:
     synonyms: [hand broom, whisk broom, sweeping brush, short broom]
     description: a short broom with a row of long bristles and a small handle used with a dustpan
@@ -1101,7 +1100,7 @@ objects:
       head: {kind: head, synonyms: [head, mop head, strings, pad, sponge]}
       handle: {kind: handle, synonyms: [handle, pole, stick]}
     tasks:
-      use: {desirable: [handle], undesirable: [head], keywords: [mop, wash, floor, spill, wipe, wet]}
+      use: {desirable: [handle], undesirable: [head], keywords: [floor, spill, wet floor]}
   squeegee:
     synonyms: [squeegee, window squeegee, window wiper, shower squeegee]
     description: a tool with a flat rubber blade across a T-shaped head on a handle for wiping water off windows
@@ -1112,7 +1111,7 @@ objects:
       rubber blade: {kind: head, synonyms: [rubber blade, blade, wiper, head, rubber]}
       handle: {kind: handle, synonyms: [handle, grip]}
     tasks:
-      use: {desirable: [handle], undesirable: [rubber blade], keywords: [wipe, squeegee, window, shower, glass, water]}
+      use: {desirable: [handle], undesirable: [rubber blade], keywords: [window, shower, streaks]}
   feather duster:
     synonyms: [feather duster, duster, dusting wand, microfibre duster]
     description: a handle topped with a fluffy head of feathers or microfibre for dusting shelves
@@ -1141,7 +1140,7 @@ objects:
       scourer: {kind: head, synonyms: [scourer, scouring side, rough side, green side, pad]}
       body: {kind: body, synonyms: [body, sponge, soft side, sides]}
     tasks:
-      use: {desirable: [body], undesirable: [scourer], keywords: [wipe, scrub, wash, dishes, clean, soak, squeeze]}
+      use: {desirable: [body], undesirable: [scourer], keywords: [dishes, soak, soapy, wash up]}
   toilet brush:
     synonyms: [toilet brush, toilet bowl brush, loo brush, bog brush]
     description: a long-handled brush with a round head of stiff bristles for cleaning a toilet bowl
@@ -1161,7 +1160,7 @@ objects:
       cup: {kind: head, synonyms: [cup, rubber cup, suction cup, head, bell]}
       handle: {kind: handle, synonyms: [handle, stick, shaft, pole]}
     tasks:
-      use: {desirable: [handle], undesirable: [cup], keywords: [plunge, unclog, toilet, drain, sink, blockage]}
+      use: {desirable: [handle], undesirable: [cup], keywords: [plunge, unclog, toilet, blockage]}
   bucket:
     synonyms: [bucket, pail, mop bucket, cleaning bucket, sand bucket]
     description: a round open container with a wire or plastic bail handle for carrying water, mop water or sand
@@ -1173,7 +1172,7 @@ objects:
       rim: {kind: rim, synonyms: [rim, edge, top]}
       body: {kind: body, synonyms: [body, side, pail]}
     tasks:
-      use: {desirable: [handle], undesirable: [], keywords: [carry, fill, water, mop, empty, sand]}
+      use: {desirable: [handle], undesirable: [], keywords: [sand, mop water, pail]}
   trash can:
     synonyms: [trash can, waste bin, wastebasket, garbage can, rubbish bin, dustbin, pedal bin]
     description: a small bin with a lid, sometimes a pedal, for throwing away rubbish in a kitchen, office or bathroom
@@ -1196,7 +1195,7 @@ objects:
       body: {kind: body, synonyms: [body, side, bottle]}
       label: {kind: label, synonyms: [label, warning label]}
     tasks:
-      use: {desirable: [grip, body], undesirable: [cap], keywords: [pour, clean, bleach, disinfect, laundry, squirt]}
+      use: {desirable: [grip, body], undesirable: [cap], keywords: [bleach, disinfect, laundry, detergent]}
   dish soap:
     synonyms: [dish soap, dish soap bottle, dishwashing liquid, washing-up liquid, liquid soap bottle]
     description: a plastic bottle of washing-up liquid with a squeezable body and a push-pull or flip dispensing cap
@@ -1208,7 +1207,7 @@ objects:
       body: {kind: body, synonyms: [body, side, bottle]}
       label: {kind: label, synonyms: [label]}
     tasks:
-      use: {desirable: [body], undesirable: [cap], keywords: [squeeze, squirt, wash, dishes, sponge, soap]}
+      use: {desirable: [body], undesirable: [cap], keywords: [dishes, washing up, soap]}
   # ---------------------------------------------------------------- bathroom and personal care
   soap dispenser:
     synonyms: [soap dispenser, pump bottle, hand soap, soap pump, lotion pump]
@@ -1221,8 +1220,8 @@ objects:
       pump: {kind: trigger, synonyms: [pump, pump head, top, plunger]}
       body: {kind: body, synonyms: [body, bottle, side]}
     tasks:
-      use: {desirable: [pump], undesirable: [nozzle], keywords: [pump, dispense, soap, wash hands, push down, squirt]}
-      move: {desirable: [body], undesirable: [pump], keywords: [move, refill, carry, place]}
+      use: {desirable: [pump], undesirable: [nozzle], keywords: [pump, dispense, wash hands, push down]}
+      move: {desirable: [body], undesirable: [pump], keywords: [refill, top up the soap, soap bottle]}
   lotion bottle:
     synonyms: [lotion bottle, lotion, shampoo bottle, shampoo, conditioner, body wash, sunscreen]
     description: a plastic bottle of lotion, shampoo or sunscreen with a flip-top or screw cap and a printed label
@@ -1234,7 +1233,7 @@ objects:
       body: {kind: body, synonyms: [body, side, bottle]}
       label: {kind: label, synonyms: [label]}
     tasks:
-      use: {desirable: [body], undesirable: [cap], keywords: [squeeze, apply, lotion, shampoo, rub, squirt]}
+      use: {desirable: [body], undesirable: [cap], keywords: [apply, rub in, moisturise, moisturize]}
   toothpaste tube:
     synonyms: [toothpaste tube, toothpaste, tube of toothpaste, tube, ointment tube, cream tube]
     description: a soft squeezable plastic tube of toothpaste or cream with a screw or flip cap and a flat crimped end
@@ -1246,7 +1245,7 @@ objects:
       crimp: {kind: base, synonyms: [crimp, crimped end, flat end, bottom, seal]}
       body: {kind: body, synonyms: [body, tube, middle]}
     tasks:
-      use: {desirable: [body, crimp], undesirable: [cap], keywords: [squeeze, toothpaste, brush, teeth, apply]}
+      use: {desirable: [body, crimp], undesirable: [cap], keywords: [squeeze, toothpaste, teeth]}
   soap bar:
     synonyms: [soap bar, bar of soap, soap, hand soap bar]
     description: a smooth rectangular or oval bar of solid soap for washing hands
@@ -1284,6 +1283,8 @@ objects:
     parts:
       bristles: {kind: bristles, synonyms: [bristles, pins, pad, head]}
       handle: {kind: handle, synonyms: [handle, grip]}
+    tasks:
+      use: {desirable: [handle], undesirable: [bristles], keywords: [brush my hair, brush hair, tangles, hairstyle]}
   comb:
     synonyms: [comb, hair comb, pocket comb, wide-tooth comb]
     description: a thin flat strip of plastic with a row of narrow teeth along a solid spine for combing hair
@@ -1294,7 +1295,7 @@ objects:
       teeth: {kind: tip, synonyms: [teeth, tines, prongs]}
       spine: {kind: handle, synonyms: [spine, back, handle, grip]}
     tasks:
-      use: {desirable: [spine], undesirable: [teeth], keywords: [comb, hair, style, part, detangle]}
+      use: {desirable: [spine], undesirable: [teeth], keywords: [comb, hair, detangle, part]}
   hair dryer:
     synonyms: [hair dryer, hairdryer, blow dryer, hair drier]
     description: an electric pistol-shaped appliance that blows hot air from a nozzle, with a handle, switch and cord
@@ -1308,7 +1309,7 @@ objects:
       cord: {kind: strap, synonyms: [cord, cable, plug]}
       body: {kind: body, synonyms: [body, housing, back, motor]}
     tasks:
-      use: {desirable: [handle], undesirable: [nozzle], keywords: [dry, blow, hair, style, warm air]}
+      use: {desirable: [handle], undesirable: [nozzle], keywords: [dry, blow, hair, warm air]}
   nail clippers:
     synonyms: [nail clippers, toenail clippers, clippers, nail cutter]
     description: a small lever tool with curved cutting jaws at one end for trimming fingernails and toenails
@@ -1320,7 +1321,7 @@ objects:
       lever: {kind: trigger, synonyms: [lever, arm, top]}
       body: {kind: body, synonyms: [body, base, bottom]}
     tasks:
-      use: {desirable: [lever, body], undesirable: [jaws], keywords: [clip, trim, nails, cut, toenails]}
+      use: {desirable: [lever, body], undesirable: [jaws], keywords: [clip, nails, toenails, trim]}
   tweezers:
     synonyms: [tweezers, pair of tweezers, forceps]
     description: a small tool of two thin metal arms joined at one end, squeezed to pinch tiny objects or pluck hairs
@@ -1331,7 +1332,7 @@ objects:
       tips: {kind: tip, synonyms: [tips, points, ends, jaws]}
       arms: {kind: handle, synonyms: [arms, handle, grip, body]}
     tasks:
-      use: {desirable: [arms], undesirable: [tips], keywords: [pluck, pinch, pick, splinter, eyebrows, tweeze]}
+      use: {desirable: [arms], undesirable: [tips], keywords: [pluck, splinter, eyebrows, tweeze]}
   hand mirror:
     synonyms: [hand mirror, mirror, compact mirror, makeup mirror, vanity mirror]
     description: a small round or oval mirror in a frame with a handle or stand for checking one's face
@@ -1343,7 +1344,7 @@ objects:
       frame: {kind: body, synonyms: [frame, back, edge]}
       handle: {kind: handle, synonyms: [handle, grip, stand]}
     tasks:
-      use: {desirable: [handle, frame], undesirable: [glass], keywords: [look, reflect, makeup, check, face]}
+      use: {desirable: [handle, frame], undesirable: [glass], keywords: [reflect, makeup, face, mirror]}
   tissue box:
     synonyms: [tissue box, box of tissues, kleenex, facial tissues, tissues]
     description: a cardboard box of facial tissues with an oval opening in the top from which a tissue sticks out
@@ -1355,8 +1356,8 @@ objects:
       opening: {kind: rim, synonyms: [opening, slot, hole, top]}
       body: {kind: body, synonyms: [body, box, side]}
     tasks:
-      use: {desirable: [tissue], undesirable: [], keywords: [pull a tissue, take a tissue, blow nose, wipe, tissue]}
-      move: {desirable: [body], undesirable: [tissue], keywords: [move, carry, put, place, pass]}
+      use: {desirable: [tissue], undesirable: [], keywords: [pull a tissue, take a tissue, blow nose, tissue]}
+      move: {desirable: [body], undesirable: [tissue], keywords: [box of tissues, tissue box, kleenex]}
   toilet paper:
     synonyms: [toilet paper, toilet roll, loo roll, paper towel roll, kitchen roll]
     description: a soft cylindrical roll of toilet paper or paper towel wound on a cardboard tube
@@ -1368,7 +1369,7 @@ objects:
       tube: {kind: rim, synonyms: [tube, core, hole, cardboard tube]}
       roll: {kind: body, synonyms: [roll, body, side, paper]}
     tasks:
-      use: {desirable: [loose end], undesirable: [], keywords: [tear, tear off, sheet, unroll, wipe]}
+      use: {desirable: [loose end], undesirable: [], keywords: [tear off, sheet, unroll]}
   pill bottle:
     synonyms: [pill bottle, medicine bottle, prescription bottle, vitamin bottle, pill container]
     description: a small plastic medicine bottle with a child-proof push-and-turn cap and a prescription label
@@ -1389,7 +1390,7 @@ objects:
       cap: {kind: cap, synonyms: [cap, lid, brush, top]}
       body: {kind: body, synonyms: [body, bottle, glass]}
     tasks:
-      use: {desirable: [cap], undesirable: [body], keywords: [paint nails, apply, polish, manicure, brush]}
+      use: {desirable: [cap], undesirable: [body], keywords: [paint nails, manicure, polish]}
   lipstick:
     synonyms: [lipstick, lip balm, chapstick, lip gloss]
     description: a small cylindrical tube of lipstick or lip balm with a pull-off cap and a twist-up base
@@ -1401,7 +1402,7 @@ objects:
       twist base: {kind: knob, synonyms: [twist base, base, bottom, dial]}
       body: {kind: body, synonyms: [body, tube, case]}
     tasks:
-      open: {desirable: [cap], undesirable: [], keywords: [open, uncap, take the cap off, remove the cap]}
+      open: {desirable: [cap], undesirable: [], keywords: [take the cap off, remove the cap, uncap the lipstick]}
   deodorant:
     synonyms: [deodorant, deodorant stick, antiperspirant, roll-on]
     description: an oval plastic stick of solid deodorant with a pull-off cap and a twist wheel at the bottom
@@ -1413,7 +1414,7 @@ objects:
       wheel: {kind: knob, synonyms: [wheel, twist wheel, dial, bottom]}
       body: {kind: body, synonyms: [body, side, stick]}
     tasks:
-      open: {desirable: [cap], undesirable: [], keywords: [open, uncap, take the cap off, remove the cap]}
+      open: {desirable: [cap], undesirable: [], keywords: [take the cap off, remove the cap, uncap the deodorant]}
   perfume bottle:
     synonyms: [perfume bottle, perfume, cologne, fragrance, eau de toilette]
     description: a small decorative glass bottle of perfume with a spray pump under a cap
@@ -1436,7 +1437,7 @@ objects:
       body: {kind: body, synonyms: [body, can, side]}
       label: {kind: label, synonyms: [label, print]}
     tasks:
-      use: {desirable: [body], undesirable: [nozzle], keywords: [spray, shake, paint, foam, freshen]}
+      use: {desirable: [body], undesirable: [nozzle], keywords: [shake, foam, freshen, spray paint]}
   # ---------------------------------------------------------------- workshop tools
   pliers:
     synonyms: [pliers, needle-nose pliers, combination pliers, long-nose pliers, slip-joint pliers, locking pliers]
@@ -1448,7 +1449,7 @@ objects:
       jaws: {kind: head, synonyms: [jaws, nose, tips, gripping jaws]}
       handles: {kind: handle, synonyms: [handles, grips, arms]}
     tasks:
-      use: {desirable: [handles], undesirable: [jaws], keywords: [grip, bend, pull, twist, wire, pinch, hold]}
+      use: {desirable: [handles], undesirable: [jaws], keywords: [grip, bend, twist, wire]}
   wire cutters:
     synonyms: [wire cutters, side cutters, diagonal cutters, cable cutter, flush cutters]
     description: a plier-like hand tool with short sharp cutting jaws for snipping wire and cable
@@ -1459,7 +1460,7 @@ objects:
       jaws: {kind: blade, synonyms: [jaws, cutting edges, blades, cutters]}
       handles: {kind: handle, synonyms: [handles, grips, arms]}
     tasks:
-      use: {desirable: [handles], undesirable: [jaws], keywords: [cut, snip, wire, cable, strip, trim]}
+      use: {desirable: [handles], undesirable: [jaws], keywords: [snip, wire, cable, strip]}
   saw:
     synonyms: [saw, hacksaw, coping saw, fret saw, bow saw]
     description: a cutting tool with a thin toothed blade held taut in a metal frame with a pistol handle
@@ -1471,7 +1472,7 @@ objects:
       frame: {kind: body, synonyms: [frame, bow, back]}
       handle: {kind: handle, synonyms: [handle, grip, pistol grip]}
     tasks:
-      use: {desirable: [handle], undesirable: [blade], keywords: [saw, cut, metal, pipe, wood, trim]}
+      use: {desirable: [handle], undesirable: [blade], keywords: [saw, metal, pipe, wood]}
   handsaw:
     synonyms: [handsaw, hand saw, wood saw, panel saw, pruning saw]
     description: a saw with a wide flat toothed steel blade and a closed wooden or plastic handle for cutting wood
@@ -1482,7 +1483,7 @@ objects:
       blade: {kind: blade, synonyms: [blade, teeth, cutting edge]}
       handle: {kind: handle, synonyms: [handle, grip, tote]}
     tasks:
-      use: {desirable: [handle], undesirable: [blade], keywords: [saw, cut, wood, plank, branch, timber]}
+      use: {desirable: [handle], undesirable: [blade], keywords: [saw, plank, branch, timber]}
   chisel:
     synonyms: [chisel, wood chisel, cold chisel, carving chisel]
     description: a tool with a flat sharpened steel blade on the end of a handle, struck with a mallet to carve wood
@@ -1493,9 +1494,9 @@ objects:
       blade: {kind: blade, synonyms: [blade, edge, cutting edge, bevel]}
       handle: {kind: handle, synonyms: [handle, grip]}
     tasks:
-      use: {desirable: [handle], undesirable: [blade], keywords: [carve, chisel, chip, wood, mortise, shape]}
-  file:
-    synonyms: [file, metal file, rasp, flat file, needle file]
+      use: {desirable: [handle], undesirable: [blade], keywords: [carve, chisel, mortise, chip]}
+  metal file:
+    synonyms: [metal file, file, rasp, flat file, needle file, wood file]
     description: a hardened steel bar covered in rough cutting ridges with a handle, for smoothing metal or wood
     shape: elongated
     footprint_m: [0.15, 0.4]
@@ -1504,7 +1505,7 @@ objects:
       file face: {kind: blade, synonyms: [file face, teeth, ridges, surface, blade]}
       handle: {kind: handle, synonyms: [handle, tang, grip]}
     tasks:
-      use: {desirable: [handle], undesirable: [file face], keywords: [file, smooth, shape, deburr, rasp, sand]}
+      use: {desirable: [handle], undesirable: [file face], keywords: [file, deburr, rasp, smooth the edge]}
   nail file:
     synonyms: [nail file, emery board, nail buffer]
     description: a thin flat stick with a rough abrasive surface for shaping and smoothing fingernails
@@ -1515,7 +1516,7 @@ objects:
       abrasive surface: {kind: blade, synonyms: [abrasive surface, surface, rough side, file]}
       handle: {kind: handle, synonyms: [handle, end, grip]}
     tasks:
-      use: {desirable: [handle], undesirable: [abrasive surface], keywords: [file, nails, shape, smooth, manicure]}
+      use: {desirable: [handle], undesirable: [abrasive surface], keywords: [file, nails, manicure, shape the nails]}
   awl:
     synonyms: [awl, scratch awl, bradawl, ice pick, scriber]
     description: a pointed steel spike on a rounded handle for piercing holes in leather or wood and marking lines
@@ -1526,7 +1527,7 @@ objects:
       point: {kind: tip, synonyms: [point, spike, tip, needle, shaft]}
       handle: {kind: handle, synonyms: [handle, grip, knob]}
     tasks:
-      use: {desirable: [handle], undesirable: [point], keywords: [pierce, punch, poke, mark, hole, leather, scribe]}
+      use: {desirable: [handle], undesirable: [point], keywords: [pierce, poke, leather, scribe]}
   utility knife:
     synonyms: [utility knife, stanley knife, craft knife, x-acto knife, hobby knife, retractable knife]
     description: a knife with a small replaceable sharp blade that retracts into a metal or plastic handle via a slider
@@ -1548,7 +1549,7 @@ objects:
       slider: {kind: trigger, synonyms: [slider, button, thumb slide]}
       handle: {kind: handle, synonyms: [handle, body, grip]}
     tasks:
-      use: {desirable: [handle], undesirable: [blade], keywords: [cut, open the box, slice, tape, cardboard, package]}
+      use: {desirable: [handle], undesirable: [blade], keywords: [open the box, cardboard, package, tape]}
   crowbar:
     synonyms: [crowbar, pry bar, wrecking bar, prybar, nail puller, flat bar]
     description: a steel bar with a flattened claw at one end and a curved hooked end for prying and pulling nails
@@ -1560,7 +1561,7 @@ objects:
       hook: {kind: head, synonyms: [hook, curved end, gooseneck]}
       bar: {kind: handle, synonyms: [bar, handle, shaft, middle]}
     tasks:
-      use: {desirable: [bar], undesirable: [claw, hook], keywords: [pry, lever, pull nails, open crate, force, crowbar]}
+      use: {desirable: [bar], undesirable: [claw, hook], keywords: [pry, lever, pull nails, crate]}
   level:
     synonyms: [level, spirit level, bubble level, torpedo level]
     description: a long straight bar with glass bubble vials used to check that a surface is level or plumb
@@ -1571,7 +1572,7 @@ objects:
       vial: {kind: screen, synonyms: [vial, bubble, window, glass]}
       body: {kind: body, synonyms: [body, bar, frame, edge]}
     tasks:
-      use: {desirable: [body], undesirable: [vial], keywords: [level, check, straight, plumb, shelf, flat]}
+      use: {desirable: [body], undesirable: [vial], keywords: [level, plumb, straight, bubble]}
   tape measure:
     synonyms: [tape measure, measuring tape, tape rule, retractable tape]
     description: a compact case holding a retractable steel measuring tape with a hook on its end and a lock button
@@ -1583,7 +1584,7 @@ objects:
       lock: {kind: trigger, synonyms: [lock, lock button, brake, button]}
       case: {kind: body, synonyms: [case, housing, body, clip]}
     tasks:
-      use: {desirable: [case], undesirable: [hook], keywords: [measure, length, distance, width, extend]}
+      use: {desirable: [case], undesirable: [hook], keywords: [length, distance, width, extend]}
       handover: {desirable: [case], undesirable: [hook]}
   ruler:
     synonyms: [ruler, straightedge, scale ruler, meter stick, yardstick]
@@ -1595,7 +1596,7 @@ objects:
       markings: {kind: label, synonyms: [markings, scale, numbers, graduations]}
       body: {kind: body, synonyms: [body, strip, edge, end]}
     tasks:
-      use: {desirable: [body], undesirable: [markings], keywords: [measure, draw, line, length, straight, underline]}
+      use: {desirable: [body], undesirable: [markings], keywords: [line, length, straight, underline]}
   caulking gun:
     synonyms: [caulking gun, caulk gun, sealant gun, silicone gun]
     description: a frame that holds a tube of sealant and pushes it out of the nozzle with a rod when the trigger is squeezed
@@ -1609,7 +1610,7 @@ objects:
       frame: {kind: body, synonyms: [frame, cradle, barrel, tube, body]}
       rod: {kind: shaft, synonyms: [rod, plunger, pusher]}
     tasks:
-      use: {desirable: [handle], undesirable: [nozzle], keywords: [caulk, seal, silicone, bead, gap, squeeze]}
+      use: {desirable: [handle], undesirable: [nozzle], keywords: [caulk, silicone, sealant, bead]}
   glue gun:
     synonyms: [glue gun, hot glue gun, hot melt gun]
     description: an electric pistol-shaped tool that melts glue sticks and pushes hot glue out of a metal nozzle by a trigger
@@ -1622,7 +1623,7 @@ objects:
       handle: {kind: handle, synonyms: [handle, grip, pistol grip]}
       body: {kind: body, synonyms: [body, barrel, housing]}
     tasks:
-      use: {desirable: [handle], undesirable: [nozzle], keywords: [glue, stick, craft, bond, attach, hot glue]}
+      use: {desirable: [handle], undesirable: [nozzle], keywords: [glue, hot glue, craft, bond]}
   soldering iron:
     synonyms: [soldering iron, solder iron, soldering pen]
     description: an electric pen-like tool with a long heated metal tip on an insulated handle for melting solder
@@ -1635,7 +1636,7 @@ objects:
       handle: {kind: handle, synonyms: [handle, grip]}
       cord: {kind: strap, synonyms: [cord, cable, wire]}
     tasks:
-      use: {desirable: [handle], undesirable: [tip, barrel], keywords: [solder, wire, circuit, melt, join, electronics]}
+      use: {desirable: [handle], undesirable: [tip, barrel], keywords: [solder, circuit, electronics, melt]}
       handover: {desirable: [handle], undesirable: [tip, barrel]}
   multimeter:
     synonyms: [multimeter, voltmeter, voltage tester, meter]
@@ -1649,7 +1650,7 @@ objects:
       dial: {kind: knob, synonyms: [dial, selector, knob, switch]}
       body: {kind: body, synonyms: [body, case, housing]}
     tasks:
-      use: {desirable: [body], undesirable: [probes, display], keywords: [measure, voltage, current, test, circuit, battery]}
+      use: {desirable: [body], undesirable: [probes, display], keywords: [voltage, current, test, circuit]}
       handover: {desirable: [body], undesirable: [probes]}
   paint roller:
     synonyms: [paint roller, roller brush, paint roller frame, foam roller]
@@ -1662,7 +1663,7 @@ objects:
       frame: {kind: shaft, synonyms: [frame, wire frame, arm, cage]}
       handle: {kind: handle, synonyms: [handle, grip]}
     tasks:
-      use: {desirable: [handle], undesirable: [roller], keywords: [paint, roll, wall, ceiling, coat, tray]}
+      use: {desirable: [handle], undesirable: [roller], keywords: [roll, wall, ceiling, coat]}
   paint can:
     synonyms: [paint can, paint tin, can of paint, paint bucket, paint pot]
     description: a round metal or plastic can of paint with a pry-off lid, a wire bail handle and a label
@@ -1675,7 +1676,7 @@ objects:
       body: {kind: body, synonyms: [body, side]}
       label: {kind: label, synonyms: [label, colour swatch]}
     tasks:
-      use: {desirable: [handle], undesirable: [lid], keywords: [carry, paint, pour, stir, dip]}
+      use: {desirable: [handle], undesirable: [lid], keywords: [dip, paint tin, can of paint]}
   putty knife:
     synonyms: [putty knife, scraper, paint scraper, filling knife, spackle knife, joint knife]
     description: a tool with a flat flexible steel blade with a blunt square edge on a handle for spreading filler or scraping paint
@@ -1686,7 +1687,7 @@ objects:
       blade: {kind: blade, synonyms: [blade, edge, spreader]}
       handle: {kind: handle, synonyms: [handle, grip]}
     tasks:
-      use: {desirable: [handle], undesirable: [blade], keywords: [scrape, spread, filler, putty, spackle, remove paint]}
+      use: {desirable: [handle], undesirable: [blade], keywords: [scrape, filler, putty, spackle]}
   trowel:
     synonyms: [trowel, masonry trowel, plastering trowel, brick trowel, pointing trowel]
     description: a flat pointed or rectangular steel blade joined by a raised shank to a handle, for spreading mortar or plaster
@@ -1697,7 +1698,7 @@ objects:
       blade: {kind: head, synonyms: [blade, plate, face, point]}
       handle: {kind: handle, synonyms: [handle, grip]}
     tasks:
-      use: {desirable: [handle], undesirable: [blade], keywords: [spread, mortar, plaster, smooth, brick, cement]}
+      use: {desirable: [handle], undesirable: [blade], keywords: [mortar, plaster, brick, cement]}
   allen key:
     synonyms: [allen key, hex key, allen wrench, hex wrench]
     description: an L-shaped bar of hexagonal steel whose short arm is inserted into a hex socket screw and turned by the long arm
@@ -1708,7 +1709,7 @@ objects:
       short arm: {kind: tip, synonyms: [short arm, tip, end, hex end]}
       long arm: {kind: handle, synonyms: [long arm, handle, grip]}
     tasks:
-      use: {desirable: [long arm], undesirable: [short arm], keywords: [tighten, loosen, hex, bolt, furniture, assemble]}
+      use: {desirable: [long arm], undesirable: [short arm], keywords: [hex, flat-pack, furniture, assemble]}
   ratchet:
     synonyms: [ratchet, socket wrench, ratchet wrench, socket set]
     description: a wrench with a ratcheting head that holds a socket, a small direction lever and a long handle
@@ -1731,7 +1732,7 @@ objects:
       handle: {kind: handle, synonyms: [handle, grip, trigger handle]}
       frame: {kind: body, synonyms: [frame, bar, body]}
     tasks:
-      use: {desirable: [handle, frame], undesirable: [jaws], keywords: [clamp, hold, glue, tighten, secure, fix]}
+      use: {desirable: [handle, frame], undesirable: [jaws], keywords: [clamp, secure, glue up, hold together]}
   staple gun:
     synonyms: [staple gun, tacker, stapling gun, upholstery stapler]
     description: a heavy-duty hand stapler with a long squeeze lever on top for driving staples into wood
@@ -1743,7 +1744,7 @@ objects:
       lever: {kind: trigger, synonyms: [lever, handle lever, trigger]}
       body: {kind: body, synonyms: [body, magazine, base, grip]}
     tasks:
-      use: {desirable: [lever, body], undesirable: [nose], keywords: [staple, fasten, upholstery, tack, attach]}
+      use: {desirable: [lever, body], undesirable: [nose], keywords: [staple, upholstery, tack, fasten]}
   axe:
     synonyms: [axe, ax, hatchet, splitting axe, tomahawk]
     description: a chopping tool with a heavy wedge-shaped steel head and sharp edge on a long wooden handle
@@ -1754,7 +1755,7 @@ objects:
       head: {kind: blade, synonyms: [head, blade, bit, edge]}
       handle: {kind: handle, synonyms: [handle, haft, helve, grip]}
     tasks:
-      use: {desirable: [handle], undesirable: [head], keywords: [chop, split, wood, log, kindling, cut]}
+      use: {desirable: [handle], undesirable: [head], keywords: [split, log, kindling, firewood]}
   sledgehammer:
     synonyms: [sledgehammer, sledge hammer, sledge, club hammer, lump hammer]
     description: a heavy hammer with a large flat steel head on a long handle for demolition or driving stakes
@@ -1776,7 +1777,7 @@ objects:
       lid: {kind: lid, synonyms: [lid, cover, top]}
       body: {kind: body, synonyms: [body, box, side]}
     tasks:
-      open: {desirable: [latch], undesirable: [handle], keywords: [open, unlatch, latch, lid]}
+      open: {desirable: [latch], undesirable: [handle], keywords: [unlatch, latch, toolbox]}
   duct tape:
     synonyms: [duct tape, roll of tape, tape roll, masking tape, packing tape, electrical tape]
     description: a flat ring-shaped roll of adhesive tape wound on a cardboard core, lying on the table
@@ -1788,8 +1789,8 @@ objects:
       core: {kind: rim, synonyms: [core, hole, centre, cardboard core]}
       roll: {kind: body, synonyms: [roll, body, side, outside]}
     tasks:
-      use: {desirable: [roll], undesirable: [], keywords: [tape, stick, wrap, seal, tear, fix]}
-      peel: {desirable: [loose end], undesirable: [], keywords: [peel, pull the end, find the end, unroll, pull off]}
+      use: {desirable: [roll], undesirable: [], keywords: [tape, stick, wrap, seal]}
+      peel: {desirable: [loose end], undesirable: [], keywords: [peel, pull the end, find the end, unroll]}
   # ---------------------------------------------------------------- garden
   hand rake:
     synonyms: [hand rake, hand cultivator, cultivator, garden claw, hand fork]
@@ -1801,7 +1802,7 @@ objects:
       tines: {kind: tip, synonyms: [tines, prongs, claws, teeth, head]}
       handle: {kind: handle, synonyms: [handle, grip]}
     tasks:
-      use: {desirable: [handle], undesirable: [tines], keywords: [rake, loosen, soil, weed, cultivate, garden]}
+      use: {desirable: [handle], undesirable: [tines], keywords: [rake, soil, weed, cultivate]}
   rake:
     synonyms: [rake, leaf rake, lawn rake, garden rake]
     description: a long-handled garden tool with a wide fan or bar of tines for gathering leaves or levelling soil
@@ -1812,7 +1813,7 @@ objects:
       tines: {kind: tip, synonyms: [tines, teeth, head, fan]}
       handle: {kind: handle, synonyms: [handle, pole, shaft]}
     tasks:
-      use: {desirable: [handle], undesirable: [tines], keywords: [rake, leaves, lawn, gather, level, soil]}
+      use: {desirable: [handle], undesirable: [tines], keywords: [rake, leaves, gather leaves, autumn]}
   hand trowel:
     synonyms: [hand trowel, garden trowel, planting trowel, transplanter, garden scoop]
     description: a small garden tool with a pointed scoop-shaped metal blade on a short handle for digging planting holes
@@ -1823,7 +1824,7 @@ objects:
       blade: {kind: head, synonyms: [blade, scoop, head, point]}
       handle: {kind: handle, synonyms: [handle, grip]}
     tasks:
-      use: {desirable: [handle], undesirable: [blade], keywords: [dig, plant, soil, scoop, bulbs, pot]}
+      use: {desirable: [handle], undesirable: [blade], keywords: [plant, soil, bulbs, seedlings]}
   hoe:
     synonyms: [hoe, garden hoe, dutch hoe, draw hoe]
     description: a long-handled garden tool with a flat blade set at an angle at the end for weeding and breaking soil
@@ -1834,7 +1835,7 @@ objects:
       blade: {kind: blade, synonyms: [blade, head, edge]}
       handle: {kind: handle, synonyms: [handle, pole, shaft]}
     tasks:
-      use: {desirable: [handle], undesirable: [blade], keywords: [hoe, weed, chop, soil, garden, till]}
+      use: {desirable: [handle], undesirable: [blade], keywords: [hoe, weed, till, furrow]}
   pruning shears:
     synonyms: [pruning shears, secateurs, pruners, garden shears, hedge shears, loppers]
     description: spring-loaded garden cutters with short curved bypass blades and a safety catch between two handles, for cutting stems
@@ -1846,7 +1847,7 @@ objects:
       catch: {kind: trigger, synonyms: [catch, lock, safety catch, latch]}
       handles: {kind: handle, synonyms: [handles, grips, arms]}
     tasks:
-      use: {desirable: [handles], undesirable: [blades], keywords: [prune, cut, trim, branch, stem, roses, hedge]}
+      use: {desirable: [handles], undesirable: [blades], keywords: [prune, branch, roses, hedge]}
   hose nozzle:
     synonyms: [hose nozzle, spray nozzle, garden hose nozzle, hose gun, spray wand]
     description: a pistol-shaped garden hose attachment with a squeeze trigger and an adjustable spray head
@@ -1859,7 +1860,7 @@ objects:
       handle: {kind: handle, synonyms: [handle, grip, pistol grip]}
       connector: {kind: base, synonyms: [connector, hose connector, coupling, end]}
     tasks:
-      use: {desirable: [handle], undesirable: [nozzle], keywords: [water, spray, garden, plants, wash, car, hose]}
+      use: {desirable: [handle], undesirable: [nozzle], keywords: [hose, wash the car, garden, jet]}
       handover: {desirable: [nozzle], undesirable: [handle]}
   garden sprayer:
     synonyms: [garden sprayer, pump sprayer, pressure sprayer, weed sprayer]
@@ -1882,10 +1883,10 @@ objects:
       shaft: {kind: shaft, synonyms: [shaft, pole, stick]}
       handle: {kind: handle, synonyms: [handle, d-grip, grip, top]}
     tasks:
-      use: {desirable: [handle, shaft], undesirable: [blade], keywords: [dig, shovel, soil, snow, hole, scoop]}
+      use: {desirable: [handle, shaft], undesirable: [blade], keywords: [shovel, soil, snow, hole]}
       handover: {desirable: [shaft], undesirable: [blade]}
   flower pot:
-    synonyms: [flower pot, plant pot, planter, flowerpot, terracotta pot, plant]
+    synonyms: [flower pot, plant pot, planter, flowerpot, terracotta pot]
     description: a tapered terracotta or plastic pot, often holding a plant, with a rim, a drainage hole and a saucer
     shape: upright
     footprint_m: [0.1, 0.35]
@@ -1896,7 +1897,7 @@ objects:
       body: {kind: body, synonyms: [body, side, pot]}
       saucer: {kind: base, synonyms: [saucer, base, tray, bottom]}
     tasks:
-      use: {desirable: [body], undesirable: [plant], keywords: [water, plant, repot, move, carry, sunlight]}
+      use: {desirable: [body], undesirable: [plant], keywords: [repot, sunlight, windowsill, potting soil]}
   # ---------------------------------------------------------------- office and stationery
   pen:
     synonyms: [pen, ballpoint pen, ballpoint, biro, gel pen, rollerball, click pen]
@@ -1958,7 +1959,7 @@ objects:
       rubbing face: {kind: head, synonyms: [rubbing face, pad, felt, bottom, end]}
       body: {kind: body, synonyms: [body, block, sleeve, back]}
     tasks:
-      use: {desirable: [body], undesirable: [rubbing face], keywords: [erase, rub out, wipe, board, mistake]}
+      use: {desirable: [body], undesirable: [rubbing face], keywords: [erase, rub out, mistake, whiteboard]}
   pencil sharpener:
     synonyms: [pencil sharpener, sharpener, crayon sharpener]
     description: a small block with a conical hole and an angled blade that shaves a pencil to a point when twisted
@@ -1982,7 +1983,7 @@ objects:
       twist base: {kind: knob, synonyms: [twist base, base, dial, bottom]}
       body: {kind: body, synonyms: [body, tube, barrel]}
     tasks:
-      open: {desirable: [cap], undesirable: [], keywords: [open, uncap, take the cap off, remove the cap]}
+      open: {desirable: [cap], undesirable: [], keywords: [take the cap off, remove the cap, uncap the glue]}
   kitchen scissors:
     synonyms: [kitchen scissors, kitchen shears, poultry shears, herb scissors]
     description: strong scissors with thick serrated blades and large plastic finger loops for cutting food and packaging
@@ -2021,7 +2022,7 @@ objects:
       roll: {kind: head, synonyms: [roll, tape, tape roll]}
       body: {kind: body, synonyms: [body, base, housing]}
     tasks:
-      use: {desirable: [body], undesirable: [cutter], keywords: [tape, tear, stick, wrap, seal]}
+      use: {desirable: [body], undesirable: [cutter], keywords: [tape, tear, stick, wrap]}
       handover: {desirable: [body], undesirable: [cutter]}
   stapler:
     synonyms: [stapler, desk stapler, paper stapler]
@@ -2035,8 +2036,8 @@ objects:
       base: {kind: base, synonyms: [base, anvil, bottom]}
       body: {kind: body, synonyms: [body, magazine, back]}
     tasks:
-      use: {desirable: [top], undesirable: [head], keywords: [staple, papers, fasten, attach, bind]}
-      move: {desirable: [body], undesirable: [], keywords: [move, carry, refill, pass]}
+      use: {desirable: [top], undesirable: [head], keywords: [staple, papers, fasten, bind]}
+      move: {desirable: [body], undesirable: [], keywords: [refill, staples, stapler]}
   hole punch:
     synonyms: [hole punch, paper punch, puncher, two-hole punch, single hole punch]
     description: a metal desk device with a long lever handle that punches round holes through a stack of paper
@@ -2048,8 +2049,8 @@ objects:
       slot: {kind: rim, synonyms: [slot, paper slot, guide]}
       base: {kind: body, synonyms: [base, body, tray, bottom]}
     tasks:
-      use: {desirable: [lever], undesirable: [slot], keywords: [punch, holes, paper, binder, press down]}
-      move: {desirable: [base], undesirable: [lever], keywords: [move, carry, empty, pass]}
+      use: {desirable: [lever], undesirable: [slot], keywords: [punch, holes, paper, binder]}
+      move: {desirable: [base], undesirable: [lever], keywords: [empty the punch, confetti, hole punch]}
   binder clip:
     synonyms: [binder clip, bulldog clip, foldback clip, paper clamp]
     description: a small black steel spring clip with two folding wire handles for holding a stack of papers together
@@ -2069,7 +2070,7 @@ objects:
       clip: {kind: trigger, synonyms: [clip, spring clip, lever]}
       board: {kind: body, synonyms: [board, body, edge]}
   book:
-    synonyms: [book, hardcover, paperback, textbook, novel, hardback]
+    synonyms: [book, hardcover, paperback, textbook, novel, hardback, storybook]
     description: a bound stack of printed pages between a front and back cover joined by a spine
     shape: box
     footprint_m: [0.18, 0.45]
@@ -2079,7 +2080,7 @@ objects:
       spine: {kind: handle, synonyms: [spine, back, binding]}
       pages: {kind: body, synonyms: [pages, body, paper, edges]}
     tasks:
-      use: {desirable: [spine, cover], undesirable: [pages], keywords: [read, open, page, shelf, flip, put away]}
+      use: {desirable: [spine, cover], undesirable: [pages], keywords: [page, put away, bookshelf, chapter]}
   notebook:
     synonyms: [notebook, notepad, writing pad, jotter, spiral notebook, exercise book, diary]
     description: a book of blank or lined paper for writing notes, bound with a spiral wire or stitched cover
@@ -2091,9 +2092,9 @@ objects:
       cover: {kind: cover, synonyms: [cover, front, back]}
       pages: {kind: body, synonyms: [pages, body, paper, sheets]}
     tasks:
-      use: {desirable: [cover], undesirable: [pages], keywords: [write, note, open, take notes, flip]}
+      use: {desirable: [cover], undesirable: [pages], keywords: [note, take notes, jot]}
   envelope:
-    synonyms: [envelope, letter, mail, padded envelope]
+    synonyms: [envelope, letter, padded envelope, mailer]
     description: a flat paper sleeve for a letter with a gummed triangular flap to seal it and an address on the front
     shape: box
     footprint_m: [0.15, 0.4]
@@ -2103,7 +2104,7 @@ objects:
       address: {kind: label, synonyms: [address, stamp, front]}
       body: {kind: body, synonyms: [body, edge, corner]}
     tasks:
-      open: {desirable: [flap], undesirable: [], keywords: [open, tear open, unseal, letter]}
+      open: {desirable: [flap], undesirable: [], keywords: [tear open, letter, unseal the envelope]}
   # ---------------------------------------------------------------- electronics
   computer mouse:
     synonyms: [computer mouse, mouse, wireless mouse, optical mouse]
@@ -2117,7 +2118,7 @@ objects:
       cable: {kind: strap, synonyms: [cable, cord, wire, tail]}
       shell: {kind: body, synonyms: [shell, body, housing, sides]}
     tasks:
-      use: {desirable: [shell], undesirable: [cable], keywords: [click, scroll, point, cursor, computer]}
+      use: {desirable: [shell], undesirable: [cable], keywords: [scroll, cursor, computer, double-click]}
   keyboard:
     synonyms: [keyboard, computer keyboard, wireless keyboard, keypad]
     description: a flat rectangular computer input device with rows of typing keys in a plastic frame
@@ -2129,7 +2130,7 @@ objects:
       cable: {kind: strap, synonyms: [cable, cord, wire]}
       frame: {kind: body, synonyms: [frame, body, edge, case]}
     tasks:
-      use: {desirable: [frame], undesirable: [keys], keywords: [move, carry, lift, put, desk]}
+      use: {desirable: [frame], undesirable: [keys], keywords: [desk, computer, keyboard]}
       type: {desirable: [keys], undesirable: [], keywords: [type, typing, press a key, enter, space]}
   calculator:
     synonyms: [calculator, pocket calculator, desk calculator, scientific calculator]
@@ -2142,7 +2143,7 @@ objects:
       buttons: {kind: trigger, synonyms: [buttons, keys, keypad]}
       body: {kind: body, synonyms: [body, case, edge]}
     tasks:
-      use: {desirable: [body], undesirable: [display], keywords: [calculate, compute, add, numbers, sum, math]}
+      use: {desirable: [body], undesirable: [display], keywords: [calculate, compute, numbers, sum]}
   phone:
     synonyms: [phone, mobile phone, smartphone, cell phone, cellphone, iphone, mobile]
     description: a thin rectangular handheld smartphone with a touchscreen on the front, side buttons and a camera on the back
@@ -2154,7 +2155,7 @@ objects:
       buttons: {kind: trigger, synonyms: [buttons, button, power button, volume buttons]}
       case: {kind: body, synonyms: [case, body, back, edges, sides]}
     tasks:
-      use: {desirable: [case], undesirable: [screen], keywords: [call, text, photo, answer, charge, look at]}
+      use: {desirable: [case], undesirable: [screen], keywords: [call, text, answer, charge]}
   tablet:
     synonyms: [tablet, ipad, e-reader, kindle, tablet computer]
     description: a flat rectangular touchscreen computer or e-reader larger than a phone, with a thin bezel case
@@ -2166,7 +2167,7 @@ objects:
       buttons: {kind: trigger, synonyms: [buttons, button, home button]}
       case: {kind: body, synonyms: [case, body, back, edges, bezel]}
     tasks:
-      use: {desirable: [case], undesirable: [screen], keywords: [read, watch, browse, charge, show, look at]}
+      use: {desirable: [case], undesirable: [screen], keywords: [browse, watch, swipe, charge]}
   laptop:
     synonyms: [laptop, notebook computer, laptop computer, macbook, chromebook]
     description: a folding portable computer whose hinged lid holds the screen over a base with keyboard and touchpad
@@ -2178,8 +2179,8 @@ objects:
       keyboard: {kind: trigger, synonyms: [keyboard, keys, touchpad, trackpad]}
       base: {kind: body, synonyms: [base, body, chassis, bottom, edges]}
     tasks:
-      use: {desirable: [base], undesirable: [screen, keyboard], keywords: [carry, pack, lift, bag, move]}
-      open: {desirable: [screen], undesirable: [keyboard], keywords: [open, unfold, lift the lid, flip open]}
+      use: {desirable: [base], undesirable: [screen, keyboard], keywords: [pack, bag, work]}
+      open: {desirable: [screen], undesirable: [keyboard], keywords: [unfold, lift the lid, flip open]}
   remote control:
     synonyms: [remote control, remote, tv remote, clicker, remote controller]
     description: a slim handheld plastic wand with rows of buttons that controls a television or device by infrared
@@ -2191,7 +2192,7 @@ objects:
       emitter: {kind: tip, synonyms: [emitter, front, infrared, top end]}
       body: {kind: body, synonyms: [body, case, back, handle]}
     tasks:
-      use: {desirable: [body], undesirable: [emitter], keywords: [change channel, tv, volume, point, control]}
+      use: {desirable: [body], undesirable: [emitter], keywords: [change channel, tv, volume, channel]}
       handover: {desirable: [body], undesirable: [buttons]}
   game controller:
     synonyms: [game controller, gamepad, joystick, controller, joypad, playstation controller]
@@ -2205,7 +2206,7 @@ objects:
       grips: {kind: handle, synonyms: [grips, handles, handle]}
       body: {kind: body, synonyms: [body, middle, case]}
     tasks:
-      use: {desirable: [grips], undesirable: [thumbsticks], keywords: [play, game, video game, gaming]}
+      use: {desirable: [grips], undesirable: [thumbsticks], keywords: [game, video game, gaming]}
   headphones:
     synonyms: [headphones, headset, over-ear headphones, gaming headset]
     description: a pair of padded ear cups joined by an arched headband, sometimes with a cable, for listening to audio
@@ -2217,7 +2218,7 @@ objects:
       cable: {kind: strap, synonyms: [cable, cord, wire, jack]}
       headband: {kind: handle, synonyms: [headband, band, arch, top]}
     tasks:
-      use: {desirable: [headband], undesirable: [ear cups], keywords: [wear, put on, listen, music, head]}
+      use: {desirable: [headband], undesirable: [ear cups], keywords: [wear, put on, listen, headset on]}
       handover: {desirable: [ear cups], undesirable: [cable]}
   earbuds:
     synonyms: [earbuds, earphones, in-ear headphones, airpods, earbud case]
@@ -2242,7 +2243,7 @@ objects:
       cable: {kind: strap, synonyms: [cable, cord, wire, lead]}
       body: {kind: body, synonyms: [body, block, brick, housing]}
     tasks:
-      use: {desirable: [body], undesirable: [prongs], keywords: [plug in, charge, unplug, socket, outlet]}
+      use: {desirable: [body], undesirable: [prongs], keywords: [plug in, charge, unplug, socket]}
   usb stick:
     synonyms: [usb stick, flash drive, thumb drive, usb drive, memory stick, pen drive]
     description: a small thumb-sized storage device with a metal usb connector at one end under a cap
@@ -2254,7 +2255,7 @@ objects:
       connector: {kind: tip, synonyms: [connector, plug, usb plug, metal end]}
       body: {kind: body, synonyms: [body, case, housing]}
     tasks:
-      use: {desirable: [body], undesirable: [connector], keywords: [plug in, insert, copy, file, computer, port]}
+      use: {desirable: [body], undesirable: [connector], keywords: [plug in, insert, copy, port]}
   power bank:
     synonyms: [power bank, portable charger, battery bank, external battery]
     description: a flat rectangular rechargeable battery block with usb ports and a power button for charging phones
@@ -2289,10 +2290,10 @@ objects:
       strap: {kind: strap, synonyms: [strap, neck strap, lanyard]}
       body: {kind: body, synonyms: [body, housing, top]}
     tasks:
-      use: {desirable: [grip], undesirable: [lens], keywords: [photo, picture, shoot, snap, film, record]}
+      use: {desirable: [grip], undesirable: [lens], keywords: [photo, picture, shoot, snap]}
       handover: {desirable: [body], undesirable: [lens]}
-  watch:
-    synonyms: [watch, wristwatch, smartwatch, wrist watch, fitness tracker]
+  wristwatch:
+    synonyms: [wristwatch, watch, smartwatch, wrist watch, fitness tracker]
     description: a small timepiece with a round or square face and a side crown, worn on the wrist with a strap
     shape: elongated
     footprint_m: [0.04, 0.26]
@@ -2303,7 +2304,7 @@ objects:
       strap: {kind: strap, synonyms: [strap, band, bracelet, buckle]}
       case: {kind: body, synonyms: [case, body, bezel]}
     tasks:
-      use: {desirable: [strap], undesirable: [face], keywords: [wear, put on, strap on, wrist, time]}
+      use: {desirable: [strap], undesirable: [face], keywords: [wear, put on, strap on, wrist]}
       handover: {desirable: [case], undesirable: [face]}
   glasses:
     synonyms: [glasses, eyeglasses, spectacles, sunglasses, reading glasses, goggles]
@@ -2316,7 +2317,7 @@ objects:
       frame: {kind: body, synonyms: [frame, bridge, rims, front]}
       temples: {kind: handle, synonyms: [temples, arms, temple arms, earpieces, legs]}
     tasks:
-      use: {desirable: [temples, frame], undesirable: [lenses], keywords: [wear, put on, look, see, read, fold]}
+      use: {desirable: [temples, frame], undesirable: [lenses], keywords: [wear, put on, see, fold]}
       handover: {desirable: [frame], undesirable: [lenses]}
   # ---------------------------------------------------------------- toys
   toy car:
@@ -2330,7 +2331,7 @@ objects:
       roof: {kind: head, synonyms: [roof, top, cabin]}
       body: {kind: body, synonyms: [body, chassis, sides, car]}
     tasks:
-      use: {desirable: [body], undesirable: [wheels], keywords: [play, roll, drive, race, push, vroom]}
+      use: {desirable: [body], undesirable: [wheels], keywords: [drive, race, vroom, push]}
   toy airplane:
     synonyms: [toy airplane, toy plane, model plane, toy aeroplane, toy jet]
     description: a small plastic or wooden model airplane with a fuselage, two wings and a tail fin
@@ -2342,7 +2343,7 @@ objects:
       tail: {kind: tip, synonyms: [tail, tail fin, fin]}
       body: {kind: body, synonyms: [body, fuselage]}
     tasks:
-      use: {desirable: [body], undesirable: [wings], keywords: [fly, play, zoom, swoop, throw]}
+      use: {desirable: [body], undesirable: [wings], keywords: [fly, zoom, swoop]}
       handover: {desirable: [body], undesirable: []}
   rubber duck:
     synonyms: [rubber duck, rubber ducky, bath duck, duck toy, squeaky duck]
@@ -2355,7 +2356,7 @@ objects:
       head: {kind: head, synonyms: [head, face]}
       body: {kind: body, synonyms: [body, belly, tail]}
     tasks:
-      use: {desirable: [body], undesirable: [head], keywords: [squeeze, squeak, bath, play, float]}
+      use: {desirable: [body], undesirable: [head], keywords: [squeak, bath, float]}
       handover: {desirable: [body], undesirable: []}
   ball:
     synonyms: [ball, rubber ball, toy ball, bouncy ball, beach ball, playground ball]
@@ -2367,7 +2368,7 @@ objects:
       body: {kind: body, synonyms: [body, surface, side, ball]}
       label: {kind: label, synonyms: [label, logo, print]}
     tasks:
-      use: {desirable: [body], undesirable: [], keywords: [throw, catch, bounce, roll, kick, play, toss]}
+      use: {desirable: [body], undesirable: [], keywords: [throw, catch, bounce, kick]}
   tennis ball:
     synonyms: [tennis ball, squash ball, dog ball]
     description: a fuzzy yellow-green felt-covered hollow rubber ball used in tennis and as a dog toy
@@ -2378,7 +2379,7 @@ objects:
       body: {kind: body, synonyms: [body, felt, fuzz, surface]}
       label: {kind: label, synonyms: [label, logo, seam]}
     tasks:
-      use: {desirable: [body], undesirable: [], keywords: [serve, throw, hit, fetch, play, bounce]}
+      use: {desirable: [body], undesirable: [], keywords: [throw, fetch, bounce, tennis]}
   baseball:
     synonyms: [baseball, softball, cricket ball, golf ball]
     description: a small hard ball covered in white leather with red stitching, or a dimpled golf ball, for sport
@@ -2389,7 +2390,7 @@ objects:
       stitching: {kind: label, synonyms: [stitching, seams, stitches, dimples]}
       body: {kind: body, synonyms: [body, leather, surface]}
     tasks:
-      use: {desirable: [body], undesirable: [], keywords: [throw, pitch, catch, hit, putt, play]}
+      use: {desirable: [body], undesirable: [], keywords: [throw, pitch, catch, putt]}
   soccer ball:
     synonyms: [soccer ball, football, basketball, volleyball, rugby ball]
     description: a large inflated sports ball of leather or synthetic panels with a valve, used for football or basketball
@@ -2400,7 +2401,7 @@ objects:
       valve: {kind: tab, synonyms: [valve, air valve, inflation hole]}
       panels: {kind: body, synonyms: [panels, body, surface, skin]}
     tasks:
-      use: {desirable: [panels], undesirable: [], keywords: [kick, throw, dribble, shoot, pass, play]}
+      use: {desirable: [panels], undesirable: [], keywords: [kick, dribble, shoot, header]}
       inflate: {desirable: [valve], undesirable: [], keywords: [inflate, pump, air, deflate]}
   doll:
     synonyms: [doll, action figure, barbie, baby doll, figurine, toy figure]
@@ -2414,8 +2415,8 @@ objects:
       legs: {kind: limb, synonyms: [legs, leg, feet, foot]}
       body: {kind: body, synonyms: [body, torso, waist, dress]}
     tasks:
-      use: {desirable: [body], undesirable: [head], keywords: [play, dress, hug, pose, carry]}
-      wave: {desirable: [arms], undesirable: [], keywords: [wave, arm, hand, hand up]}
+      use: {desirable: [body], undesirable: [head], keywords: [dress, hug, pose]}
+      wave: {desirable: [arms], undesirable: [], keywords: [wave, arm, hand up]}
       handover: {desirable: [body], undesirable: []}
   building block:
     synonyms: [building block, toy block, wooden block, alphabet block, stacking block, foam block]
@@ -2427,7 +2428,7 @@ objects:
       faces: {kind: label, synonyms: [faces, letters, pictures, print]}
       body: {kind: body, synonyms: [body, block, sides, edges]}
     tasks:
-      use: {desirable: [body], undesirable: [], keywords: [stack, build, tower, play, place, sort]}
+      use: {desirable: [body], undesirable: [], keywords: [stack, build, tower, sort]}
   lego brick:
     synonyms: [lego brick, lego, duplo, toy brick, interlocking brick]
     description: a small plastic interlocking toy brick with round studs on top and hollow tubes underneath
@@ -2439,7 +2440,7 @@ objects:
       underside: {kind: base, synonyms: [underside, tubes, bottom]}
       body: {kind: body, synonyms: [body, sides, brick]}
     tasks:
-      use: {desirable: [body], undesirable: [studs, underside], keywords: [build, stack, snap, connect, attach, play]}
+      use: {desirable: [body], undesirable: [studs, underside], keywords: [build, snap, connect, attach]}
       handover: {desirable: [body], undesirable: []}
   rubik's cube:
     synonyms: [rubik's cube, puzzle cube, magic cube, speed cube]
@@ -2451,7 +2452,7 @@ objects:
       top layer: {kind: knob, synonyms: [top layer, layer, top face, row]}
       body: {kind: body, synonyms: [body, sides, cube, faces]}
     tasks:
-      use: {desirable: [body, top layer], undesirable: [], keywords: [solve, twist, turn, scramble, puzzle]}
+      use: {desirable: [body, top layer], undesirable: [], keywords: [solve, twist, scramble, puzzle]}
   yo-yo:
     synonyms: [yo-yo, yoyo, yo yo toy]
     description: a toy of two joined round discs with a string wound around the axle that spins up and down
@@ -2462,7 +2463,7 @@ objects:
       string: {kind: strap, synonyms: [string, cord, loop, finger loop]}
       body: {kind: body, synonyms: [body, discs, halves, sides]}
     tasks:
-      use: {desirable: [string], undesirable: [], keywords: [play, spin, throw, walk the dog, yo-yo]}
+      use: {desirable: [string], undesirable: [], keywords: [spin, throw, walk the dog, yo-yo]}
   spinning top:
     synonyms: [spinning top, toy top, whirligig, dreidel, beyblade]
     description: a toy with a wide round body, a stem to twist by hand on top and a point underneath to spin on
@@ -2474,7 +2475,7 @@ objects:
       point: {kind: tip, synonyms: [point, tip, bottom]}
       body: {kind: body, synonyms: [body, disc, crown]}
     tasks:
-      use: {desirable: [stem], undesirable: [point], keywords: [spin, twirl, twist, play, launch]}
+      use: {desirable: [stem], undesirable: [point], keywords: [spin, twirl, launch]}
       handover: {desirable: [body], undesirable: [point]}
   baby rattle:
     synonyms: [baby rattle, rattle, teether, shaker toy]
@@ -2486,7 +2487,7 @@ objects:
       head: {kind: head, synonyms: [head, ball, bell, rattle]}
       handle: {kind: handle, synonyms: [handle, grip, ring]}
     tasks:
-      use: {desirable: [handle], undesirable: [head], keywords: [shake, rattle, baby, play, soothe, entertain]}
+      use: {desirable: [handle], undesirable: [head], keywords: [shake, rattle, baby, soothe]}
   water gun:
     synonyms: [water gun, squirt gun, water pistol, super soaker, toy gun]
     description: a plastic toy pistol with a water tank that squirts a jet from its nozzle when the trigger is pulled
@@ -2499,7 +2500,7 @@ objects:
       handle: {kind: handle, synonyms: [handle, grip, pistol grip]}
       tank: {kind: body, synonyms: [tank, reservoir, body]}
     tasks:
-      use: {desirable: [handle], undesirable: [nozzle], keywords: [squirt, shoot, play, spray, water fight]}
+      use: {desirable: [handle], undesirable: [nozzle], keywords: [squirt, shoot, water fight]}
   # ---------------------------------------------------------------- sport
   tennis racket:
     synonyms: [tennis racket, tennis racquet, racket, racquet, badminton racket, squash racket]
@@ -2512,7 +2513,7 @@ objects:
       throat: {kind: shaft, synonyms: [throat, neck, shaft]}
       handle: {kind: handle, synonyms: [handle, grip]}
     tasks:
-      use: {desirable: [handle], undesirable: [head], keywords: [hit, swing, serve, play, tennis, rally]}
+      use: {desirable: [handle], undesirable: [head], keywords: [swing, tennis, rally, forehand]}
   ping pong paddle:
     synonyms: [ping pong paddle, table tennis bat, ping pong bat, table tennis racket, paddle]
     description: a small round wooden table tennis bat covered in rubber on both faces with a short handle
@@ -2523,7 +2524,7 @@ objects:
       blade: {kind: head, synonyms: [blade, face, rubber, head]}
       handle: {kind: handle, synonyms: [handle, grip]}
     tasks:
-      use: {desirable: [handle], undesirable: [blade], keywords: [hit, serve, play, ping pong, rally]}
+      use: {desirable: [handle], undesirable: [blade], keywords: [ping pong, table tennis, rally]}
   baseball bat:
     synonyms: [baseball bat, bat, softball bat, cricket bat, wooden bat]
     description: a long smooth club of wood or aluminium, thick at the barrel end and thin at the taped handle
@@ -2535,7 +2536,7 @@ objects:
       knob: {kind: base, synonyms: [knob, end cap, bottom]}
       handle: {kind: handle, synonyms: [handle, grip, thin end]}
     tasks:
-      use: {desirable: [handle], undesirable: [barrel], keywords: [swing, hit, bat, strike, play baseball]}
+      use: {desirable: [handle], undesirable: [barrel], keywords: [swing, bat, home run, baseball]}
   golf club:
     synonyms: [golf club, putter, iron club, golf driver]
     description: a long thin steel shaft with a rubber grip at the top and a heavy flat club head at the bottom
@@ -2547,7 +2548,7 @@ objects:
       shaft: {kind: shaft, synonyms: [shaft]}
       grip: {kind: handle, synonyms: [grip, handle]}
     tasks:
-      use: {desirable: [grip], undesirable: [club head], keywords: [swing, putt, golf, hit, tee off]}
+      use: {desirable: [grip], undesirable: [club head], keywords: [swing, putt, golf, tee off]}
   dumbbell:
     synonyms: [dumbbell, dumbell, hand weight, free weight, barbell]
     description: a short bar handle with a heavy weight plate or ball at each end, lifted in one hand for exercise
@@ -2558,7 +2559,7 @@ objects:
       weights: {kind: head, synonyms: [weights, plates, bells, ends, heads]}
       handle: {kind: handle, synonyms: [handle, bar, grip]}
     tasks:
-      use: {desirable: [handle], undesirable: [weights], keywords: [lift, curl, exercise, workout, press, train]}
+      use: {desirable: [handle], undesirable: [weights], keywords: [curl, exercise, workout, reps]}
   kettlebell:
     synonyms: [kettlebell, kettle bell, kettlebell weight]
     description: a heavy cast-iron ball weight with a flat base and a thick loop handle on top, swung for exercise
@@ -2570,7 +2571,7 @@ objects:
       body: {kind: body, synonyms: [body, bell, ball]}
       base: {kind: base, synonyms: [base, bottom, flat]}
     tasks:
-      use: {desirable: [handle], undesirable: [], keywords: [swing, lift, exercise, workout, squat, train]}
+      use: {desirable: [handle], undesirable: [], keywords: [swing, exercise, workout, squat]}
   frisbee:
     synonyms: [frisbee, flying disc, disc, flying saucer toy]
     description: a light plastic flying disc with a curled rim that is thrown spinning through the air
@@ -2581,7 +2582,7 @@ objects:
       rim: {kind: rim, synonyms: [rim, edge, lip]}
       top: {kind: body, synonyms: [top, body, centre, face]}
     tasks:
-      use: {desirable: [rim], undesirable: [top], keywords: [throw, catch, toss, fling, flick, play]}
+      use: {desirable: [rim], undesirable: [top], keywords: [throw, catch, fling, flick]}
       handover: {desirable: [top], undesirable: [rim]}
   jump rope:
     synonyms: [jump rope, skipping rope, speed rope, skip rope]
@@ -2593,7 +2594,7 @@ objects:
       rope: {kind: strap, synonyms: [rope, cord, cable, line]}
       handles: {kind: handle, synonyms: [handles, handle, grips]}
     tasks:
-      use: {desirable: [handles], undesirable: [rope], keywords: [skip, jump, exercise, swing, workout]}
+      use: {desirable: [handles], undesirable: [rope], keywords: [skip, jump, exercise, workout]}
   helmet:
     synonyms: [helmet, bike helmet, bicycle helmet, hard hat, cycling helmet]
     description: a rigid protective head shell with foam padding, chin strap and buckle, worn for cycling or building work
@@ -2605,7 +2606,7 @@ objects:
       visor: {kind: rim, synonyms: [visor, brim, peak, front edge]}
       shell: {kind: body, synonyms: [shell, body, dome, outside]}
     tasks:
-      use: {desirable: [shell], undesirable: [strap], keywords: [wear, put on, ride, protect, head]}
+      use: {desirable: [shell], undesirable: [strap], keywords: [wear, ride, bike, protect]}
   # ---------------------------------------------------------------- lighting, home and misc
   umbrella:
     synonyms: [umbrella, brolly, parasol, folding umbrella, golf umbrella]
@@ -2620,8 +2621,8 @@ objects:
       shaft: {kind: shaft, synonyms: [shaft, pole, stick]}
       handle: {kind: handle, synonyms: [handle, grip, crook, hook]}
     tasks:
-      open: {desirable: [handle], undesirable: [canopy, tip], keywords: [open, unfold, rain, shelter, put up]}
-      hang: {desirable: [shaft], undesirable: [canopy], keywords: [hang, hook, stand, rack]}
+      open: {desirable: [handle], undesirable: [canopy, tip], keywords: [unfold, rain, shelter, put up]}
+      hang: {desirable: [shaft], undesirable: [canopy], keywords: [umbrella stand, hang it up, coat hook]}
   candle:
     synonyms: [candle, pillar candle, taper candle, tealight, scented candle, candle jar]
     description: a cylinder of wax with a central wick on top that is lit to give light or scent
@@ -2633,7 +2634,7 @@ objects:
       body: {kind: body, synonyms: [body, wax, side, jar]}
       base: {kind: base, synonyms: [base, bottom, holder]}
     tasks:
-      use: {desirable: [body, base], undesirable: [wick], keywords: [light, blow out, burn, ignite, scent]}
+      use: {desirable: [body, base], undesirable: [wick], keywords: [blow out, wick, burn, scented]}
       handover: {desirable: [body], undesirable: [wick]}
   candle holder:
     synonyms: [candle holder, candlestick, candelabra, tealight holder]
@@ -2657,9 +2658,7 @@ objects:
       stem: {kind: body, synonyms: [stem, arm, neck, pole, body]}
       base: {kind: base, synonyms: [base, foot, stand, bottom]}
     tasks:
-      move: {desirable: [stem, base], undesirable: [shade], keywords: [move, carry, lift, put, place]}
-      switch: {desirable: [switch], undesirable: [shade], keywords: [turn on, switch on, turn off, switch off, light up]}
-      use: {desirable: [stem], undesirable: [shade], keywords: [light, read, illuminate, adjust, point]}
+      use: {desirable: [stem], undesirable: [shade], keywords: [adjust, angle, lampshade, reading light]}
   lantern:
     synonyms: [lantern, camping lantern, camping light, storm lantern, oil lamp]
     description: a portable lamp with a glass or plastic globe around the light, a base and a carrying bail handle on top
@@ -2672,7 +2671,7 @@ objects:
       knob: {kind: knob, synonyms: [knob, dial, switch, wick knob]}
       base: {kind: body, synonyms: [base, body, tank, bottom]}
     tasks:
-      use: {desirable: [handle], undesirable: [globe], keywords: [carry, light, hang, camp, illuminate]}
+      use: {desirable: [handle], undesirable: [globe], keywords: [camp, camping, lantern light]}
   headlamp:
     synonyms: [headlamp, head torch, head lamp, headlight]
     description: a small battery light on an elastic head strap with a tilting lamp housing and a top button
@@ -2685,7 +2684,7 @@ objects:
       strap: {kind: strap, synonyms: [strap, headband, band, elastic]}
       housing: {kind: body, synonyms: [housing, body, battery box]}
     tasks:
-      use: {desirable: [strap], undesirable: [lamp], keywords: [wear, put on, head, light, camp, dark]}
+      use: {desirable: [strap], undesirable: [lamp], keywords: [wear, head, camping, dark]}
   penlight:
     synonyms: [penlight, pen light, pen torch, tactical flashlight, keychain light]
     description: a slim pen-sized or small tactical metal flashlight with a lens at one end, a tail button and a clip
@@ -2697,7 +2696,7 @@ objects:
       button: {kind: trigger, synonyms: [button, tail switch, switch, clicker]}
       barrel: {kind: handle, synonyms: [barrel, body, grip, clip]}
     tasks:
-      use: {desirable: [barrel], undesirable: [head], keywords: [shine, light, illuminate, examine, point]}
+      use: {desirable: [barrel], undesirable: [head], keywords: [shine, examine, pupils]}
   alarm clock:
     synonyms: [alarm clock, clock, table clock, bedside clock, desk clock]
     description: a small bedside clock with a face or digital display, a snooze button on top and feet or a stand
@@ -2710,8 +2709,8 @@ objects:
       body: {kind: body, synonyms: [body, case, housing, back]}
       feet: {kind: base, synonyms: [feet, base, stand, legs]}
     tasks:
-      snooze: {desirable: [button], undesirable: [], keywords: [snooze, stop the alarm, turn off the alarm, silence, alarm]}
-      use: {desirable: [body], undesirable: [face], keywords: [set, time, wind, read the time, check]}
+      snooze: {desirable: [button], undesirable: [], keywords: [snooze, stop the alarm, turn off the alarm, silence]}
+      use: {desirable: [body], undesirable: [face], keywords: [set the alarm, time, wind, wake up]}
   vase:
     synonyms: [vase, flower vase, bud vase, urn]
     description: a decorative ceramic or glass vessel with a narrow neck and open mouth, for holding cut flowers in water
@@ -2725,7 +2724,7 @@ objects:
       body: {kind: body, synonyms: [body, belly, side]}
       base: {kind: base, synonyms: [base, foot, bottom]}
     tasks:
-      use: {desirable: [body, neck], undesirable: [flowers, rim], keywords: [flowers, water, arrange, fill, display, move]}
+      use: {desirable: [body, neck], undesirable: [flowers, rim], keywords: [flowers, arrange, bouquet, display]}
   picture frame:
     synonyms: [picture frame, photo frame, frame, picture]
     description: a rectangular wooden or metal border with glass over a photo and a fold-out stand or hook at the back
@@ -2737,8 +2736,8 @@ objects:
       stand: {kind: base, synonyms: [stand, back stand, easel, hook]}
       frame: {kind: body, synonyms: [frame, border, edge, edges]}
     tasks:
-      use: {desirable: [frame], undesirable: [glass], keywords: [display, show, hang, wall, dust, straighten]}
-      hang: {desirable: [frame], undesirable: [glass], keywords: [hang, nail, wall, hook]}
+      use: {desirable: [frame], undesirable: [glass], keywords: [display, straighten, photo, picture]}
+      hang: {desirable: [frame], undesirable: [glass], keywords: [nail, wall, picture hook]}
   lighter:
     synonyms: [lighter, cigarette lighter, zippo, bic lighter, pocket lighter]
     description: a small handheld flame maker with a fuel body, a flame outlet on top and a spark wheel or button
@@ -2750,7 +2749,7 @@ objects:
       wheel: {kind: trigger, synonyms: [wheel, spark wheel, button, striker, lever]}
       body: {kind: body, synonyms: [body, case, fuel tank]}
     tasks:
-      use: {desirable: [body], undesirable: [nozzle], keywords: [light, ignite, flame, candle, fire, spark]}
+      use: {desirable: [body], undesirable: [nozzle], keywords: [ignite, flame, spark, cigarette]}
   grill lighter:
     synonyms: [grill lighter, utility lighter, bbq lighter, long lighter, candle lighter, stove lighter]
     description: a long-necked lighter with a pistol handle and trigger and the flame outlet at the far end of a thin wand
@@ -2763,11 +2762,11 @@ objects:
       trigger: {kind: trigger, synonyms: [trigger, button]}
       handle: {kind: handle, synonyms: [handle, grip]}
     tasks:
-      use: {desirable: [handle], undesirable: [nozzle, wand], keywords: [light, ignite, grill, candle, stove, fire]}
+      use: {desirable: [handle], undesirable: [nozzle, wand], keywords: [ignite, grill, barbecue, burner]}
       handover: {desirable: [wand], undesirable: [nozzle, handle]}
   matchbox:
     synonyms: [matchbox, box of matches, matches, match box]
-    description: a small cardboard box with a sliding drawer of wooden matches and rough striking strips on its sides
+    description: a small cardboard box of wooden matches whose inner tray pushes out of a sleeve with rough striking strips
     shape: box
     footprint_m: [0.05, 0.12]
     height_m: [0.015, 0.03]
@@ -2776,7 +2775,7 @@ objects:
       striker: {kind: label, synonyms: [striker, striking strip, side strip]}
       sleeve: {kind: body, synonyms: [sleeve, body, box, cover]}
     tasks:
-      open: {desirable: [drawer], undesirable: [], keywords: [open, slide, take a match, drawer]}
+      open: {desirable: [drawer], undesirable: [], keywords: [take a match, push out the tray, strike a match]}
   key:
     synonyms: [key, house key, door key, car key, padlock key]
     description: a small flat metal key with a notched blade that turns a lock and a wide bow to hold it by
@@ -2787,7 +2786,7 @@ objects:
       blade: {kind: tip, synonyms: [blade, bit, teeth, shank, notches]}
       bow: {kind: handle, synonyms: [bow, head, handle, grip, ring hole]}
     tasks:
-      use: {desirable: [bow], undesirable: [blade], keywords: [unlock, lock, door, turn, open, insert]}
+      use: {desirable: [bow], undesirable: [blade], keywords: [unlock, turn the key, insert, keyhole]}
       handover: {desirable: [blade], undesirable: [bow]}
   key fob:
     synonyms: [key fob, keychain, key ring, remote key, car remote, bunch of keys]
@@ -2810,9 +2809,9 @@ objects:
       keyhole: {kind: knob, synonyms: [keyhole, dial, dials, combination]}
       body: {kind: body, synonyms: [body, case, lock body]}
     tasks:
-      use: {desirable: [body], undesirable: [shackle], keywords: [lock, unlock, open, key, secure, combination]}
-      hang: {desirable: [body], undesirable: [shackle], keywords: [hang, latch, locker, gate, chain]}
-      open: {desirable: [body], undesirable: [shackle], keywords: [open, unlock, key, combination]}
+      use: {desirable: [body], undesirable: [shackle], keywords: [unlock, combination, secure, shackle]}
+      hang: {desirable: [body], undesirable: [shackle], keywords: [latch, locker, gate]}
+      open: {desirable: [body], undesirable: [shackle], keywords: [unlock the padlock, open the lock, open the padlock]}
   bag:
     synonyms: [bag, handbag, tote bag, shopping bag, purse, carrier bag, paper bag, gift bag]
     description: a soft bag of fabric, leather, plastic or paper with an open or zipped top and one or two carrying handles
@@ -2824,7 +2823,7 @@ objects:
       opening: {kind: rim, synonyms: [opening, top, mouth, zip]}
       body: {kind: body, synonyms: [body, side, bottom]}
     tasks:
-      use: {desirable: [handles], undesirable: [], keywords: [carry, shop, groceries, pack, tote]}
+      use: {desirable: [handles], undesirable: [], keywords: [shop, groceries, tote]}
   backpack:
     synonyms: [backpack, rucksack, school bag, knapsack, daypack, schoolbag]
     description: a fabric bag carried on the back with two shoulder straps, a top grab handle and zipped pockets
@@ -2837,8 +2836,8 @@ objects:
       straps: {kind: strap, synonyms: [straps, shoulder straps, strap]}
       body: {kind: body, synonyms: [body, pack, front, pocket]}
     tasks:
-      use: {desirable: [top handle], undesirable: [straps], keywords: [carry, pick up, school, lift, hang, bring]}
-      wear: {desirable: [straps], undesirable: [zipper], keywords: [wear, put on, shoulder, back]}
+      use: {desirable: [top handle], undesirable: [straps], keywords: [school, pick up the backpack, grab handle]}
+      wear: {desirable: [straps], undesirable: [zipper], keywords: [wear, put on, shoulder]}
   briefcase:
     synonyms: [briefcase, attache case, laptop bag, document case, satchel]
     description: a flat rectangular leather or hard-shell case with a carrying handle and latches for documents or a laptop
@@ -2888,7 +2887,7 @@ objects:
       lid: {kind: lid, synonyms: [lid, top, cover]}
       body: {kind: body, synonyms: [body, box, side, wrapping paper]}
     tasks:
-      open: {desirable: [bow, lid], undesirable: [], keywords: [open, unwrap, untie, ribbon]}
+      open: {desirable: [bow, lid], undesirable: [], keywords: [unwrap, untie, ribbon]}
   cardboard box:
     synonyms: [cardboard box, shipping box, package, parcel, moving box, delivery box, amazon box]
     description: a brown corrugated cardboard box with folding top flaps, sealed with tape and a shipping label
@@ -2912,7 +2911,7 @@ objects:
       plug: {kind: cap, synonyms: [plug, stopper, bottom plug]}
       body: {kind: body, synonyms: [body, belly, pig, side]}
     tasks:
-      use: {desirable: [body], undesirable: [slot], keywords: [save, coins, money, insert, shake, put in]}
+      use: {desirable: [body], undesirable: [slot], keywords: [save, coins, money, put in]}
   coat hanger:
     synonyms: [coat hanger, clothes hanger, hanger, wire hanger]
     description: a triangular wooden, plastic or wire frame with a hook on top for hanging clothes on a rail
@@ -2924,8 +2923,8 @@ objects:
       bar: {kind: handle, synonyms: [bar, crossbar, rung, bottom bar]}
       body: {kind: body, synonyms: [body, shoulders, arms, frame]}
     tasks:
-      hang: {desirable: [body], undesirable: [hook], keywords: [hang, rail, closet, wardrobe, clothes, coat]}
-      use: {desirable: [body, bar], undesirable: [hook], keywords: [hang up, shirt, clothes, dress, coat]}
+      hang: {desirable: [body], undesirable: [hook], keywords: [rail, closet, wardrobe]}
+      use: {desirable: [body, bar], undesirable: [hook], keywords: [hang up, shirt, clothes, coat]}
   desk fan:
     synonyms: [desk fan, fan, electric fan, table fan, handheld fan]
     description: an electric fan with spinning blades inside a wire guard on a stand with a base and speed buttons
@@ -2938,8 +2937,8 @@ objects:
       stand: {kind: body, synonyms: [stand, neck, pole, body]}
       base: {kind: base, synonyms: [base, foot, bottom]}
     tasks:
-      move: {desirable: [stand, base], undesirable: [guard], keywords: [move, carry, lift, put, place, turn]}
-      use: {desirable: [stand], undesirable: [guard], keywords: [cool, blow, point, aim, breeze]}
+      move: {desirable: [stand, base], undesirable: [guard], keywords: [move the fan, turn the fan, fan]}
+      use: {desirable: [stand], undesirable: [guard], keywords: [cool, blow, aim, breeze]}
   clothes iron:
     synonyms: [clothes iron, iron, steam iron, travel iron]
     description: an electric household appliance with a hot flat metal soleplate, a closed handle, a temperature dial and a water tank
@@ -2953,7 +2952,7 @@ objects:
       handle: {kind: handle, synonyms: [handle, grip]}
       body: {kind: body, synonyms: [body, tank, water tank]}
     tasks:
-      use: {desirable: [handle], undesirable: [soleplate], keywords: [iron, shirt, clothes, wrinkles, crease, steam]}
+      use: {desirable: [handle], undesirable: [soleplate], keywords: [iron, shirt, wrinkles, crease]}
       press: {desirable: [handle], undesirable: [soleplate], keywords: [press the shirt, press clothes, press trousers]}
       handover: {desirable: [body], undesirable: [soleplate, handle]}
   hot water bottle:
