@@ -37,6 +37,13 @@ some something anything thing stuff bit piece kind sort want need like get got g
 hold grab pick put use using used bring fetch carry move lift set place help while without safely carefully gently
 quickly little big small large new old other another same right left front back top bottom side end first last
 """.split())
+# Words that describe an object without making it another kind ("the sharp knife", "a plastic bottle").
+DESCRIPTIVE_WORDS = set("""
+hot cold warm cool sharp blunt dull dirty clean empty full heavy light long short tall wide narrow thin thick
+broken wet dry sticky open closed spare favourite favorite nice good best tiny huge whole half same usual
+plastic metal metallic steel wooden wood glass paper ceramic rubber silver golden leather cardboard stainless
+electric manual cordless kitchen
+""".split())
 
 
 DETERMINERS = {"a", "an", "the", "my", "your", "his", "her", "our", "their", "this", "that", "these", "those", "some"}
@@ -157,6 +164,12 @@ class KnowledgeBaseDecomposer:
         order = s.argsort()[::-1][:k]
         return [(names[i], float(s[i])) for i in order]
 
+    def _similarity_to(self, phrase: str, type_name: str) -> float:
+        encoder, _, _, names, name_vectors, description_vectors = self._embedding_tables()
+        v = encoder.encode([phrase])[0]
+        k = names.index(type_name)
+        return float(0.5 * (name_vectors[k] @ v) + 0.5 * (description_vectors[k] @ v))
+
     def _analogy(self, task: str) -> tuple[str, str, float, list[tuple[str, float]]]:
         """(object word, nearest type, similarity, closest types) over the task's candidate object words."""
         best = ("", "", -1.0, [])
@@ -166,13 +179,21 @@ class KnowledgeBaseDecomposer:
                 best = (phrase, near[0][0], near[0][1], near)
         return best
 
-    def _object_scores(self, text: str) -> dict[str, float]:
-        """Name hits score 2 per word (+1 after 'with'/'using'); each of the type's own task keywords 0.4."""
+    def _object_scores(self, text: str, raw: list[str] | None = None) -> tuple[dict[str, float], dict[str, str]]:
+        """Name hits score 2 per word (+2.5 after 'with'/'using', +1 after 'from'); each of the type's own task
+        keywords 0.4. Also, per type, the compound the task names when an unknown modifier stands before one of
+        its names ("hedge shears", "carving knife"): another kind of object, named as an analogy.
+        raw: the task's words as written, aligned with `text`'s."""
         scores: dict[str, float] = {}
+        compounds: dict[str, str] = {}
         names = [normalise(s) for o in self.kb.objects.values() for s in o.synonyms]
         words = text.split()
+        raw = raw if raw is not None and len(raw) == len(words) else words
         for obj in self.kb.objects.values():
             score = 0.0
+            # Words of its own names and task keywords keep an object what it is ("soup tin", "tea kettle").
+            own_words = {w for s in obj.synonyms for w in normalise(s).split()} | {
+                normalise(k) for i in self.kb.intent_names(obj.name) for k in self.kb.keywords(obj.name, i)}
             for syn in obj.synonyms:
                 for pos in _phrase_hits(text, normalise(syn)):
                     following = " ".join(words[pos + len(syn.split()):])
@@ -182,6 +203,10 @@ class KnowledgeBaseDecomposer:
                             len(words) > 1 and words[1] in DETERMINERS)):
                         continue  # the imperative verb ("brush my teeth", "book a flight"), not the brush or book
                     s = 2.0 * len(syn.split())
+                    modifier = words[pos - 1] if pos > 0 else ""
+                    if modifier and self._is_modifier(modifier) and modifier not in own_words and not any(
+                            _phrase_hits(text, n) for n in names if modifier in n.split() and n != normalise(syn)):
+                        compounds[obj.name] = " ".join(raw[pos - 1:pos + len(syn.split())])
                     before = " ".join(words[max(0, pos - 2):pos])
                     if re.search(r"\b(with|using)\b", before):
                         s += 2.5  # the instrument of the task is what gets grasped, however short its name
@@ -192,7 +217,14 @@ class KnowledgeBaseDecomposer:
                 score += 0.4 * sum(1 for k in intent.keywords if _phrase_hits(text, normalise(k)))
             if score > 0:
                 scores[obj.name] = score
-        return scores
+        return scores, compounds
+
+    def _is_modifier(self, word: str) -> bool:
+        """A word before an object's name that makes it another kind of object: not a function, descriptive,
+        intent-verb or colour word."""
+        from ovalgrasp.colours import colour_words
+        return not (word in FUNCTION_WORDS or word in DESCRIPTIVE_WORDS or word in self._verbs
+                    or colour_words(word) or word.isdigit())
 
     def _intent_score(self, text: str, keywords) -> float:
         score = 0.0
@@ -223,11 +255,14 @@ class KnowledgeBaseDecomposer:
         """`image_png` is accepted for interface parity with vision LLMs; the knowledge base does not look."""
         task = validate_task(task)
         text = normalise(task)
-        scores = self._object_scores(text)
+        scores, compounds = self._object_scores(text, re.findall(r"[a-z0-9]+", re.sub(r"'s\b", "", task.lower())))
         named = {o: s for o, s in scores.items() if s >= 2.0}
         sims, word, similarity = None, "", 0.0
         if named:
             obj = self.kb.objects[max(named, key=named.get)]
+            if obj.name in compounds:  # "hedge shears": another kind of shears
+                word = compounds[obj.name]
+                similarity = self._similarity_to(word, obj.name) if self.embeddings else 0.0
         elif scores and max(scores.values()) >= 0.75:  # two task words of one object
             obj = self.kb.objects[max(scores, key=scores.get)]
         elif self.embeddings:
