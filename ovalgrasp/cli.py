@@ -116,7 +116,8 @@ def cmd_decompose(args) -> int:
 def cmd_build_suite(args) -> int:
     from tqdm import tqdm
 
-    from sim.suite import build_suite
+    from sim.suite import build_suite, build_unseen_suite
+    build = build_unseen_suite if args.family == "unseen" else build_suite
     start = time.time()
     bar = tqdm(total=1, desc="build-suite")
 
@@ -124,9 +125,9 @@ def cmd_build_suite(args) -> int:
         bar.total = n
         bar.n = k
         bar.refresh()
-    trials = build_suite(Path(args.out), seed=args.seed, depth_noise=not args.no_depth_noise, progress=progress)
+    trials = build(Path(args.out), seed=args.seed, depth_noise=not args.no_depth_noise, progress=progress)
     bar.close()
-    kinds = {k: sum(t.kind == k for t in trials) for k in ("single", "clutter", "visual")}
+    kinds = {k: sum(t.kind == k for t in trials) for k in dict.fromkeys(t.kind for t in trials)}
     print(json.dumps({"suite": str(args.out), "trials": len(trials), **kinds, "seconds": round(time.time() - start, 1)}))
     return 0
 
@@ -174,8 +175,10 @@ def main(argv=None) -> int:
     p.set_defaults(func=cmd_decompose)
 
     sim = sub.add_parser("sim", help="the simulated evaluation world").add_subparsers(dest="sim_command", required=True)
-    p = sim.add_parser("build-suite", help="render the public suite to a folder")
+    p = sim.add_parser("build-suite", help="render the public suite (or --family unseen) to a folder")
     p.add_argument("--out", required=True)
+    p.add_argument("--family", choices=["public", "unseen"], default="public",
+                   help="unseen: the held-out object family, cameras and backgrounds (sim/objects_unseen.py)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--no-depth-noise", action="store_true")
     p.set_defaults(func=cmd_build_suite)
@@ -183,7 +186,8 @@ def main(argv=None) -> int:
     p.add_argument("--suite", required=True)
     p.add_argument("--out", required=True)
     p.add_argument("--url", help="evaluate a running HTTP API instead of the in-process pipeline")
-    p.add_argument("--kinds", nargs="+", default=["single", "clutter", "visual"])
+    p.add_argument("--kinds", nargs="+", default=None,
+                   help="trial kinds to run (default: all the suite has; unseen: single clutter lookalike topdown)")
     p.add_argument("--no-execute", action="store_true", help="skip grasp execution in MuJoCo")
     p.add_argument("--limit", type=int, help="only the first N trials of the chosen kinds")
     p.add_argument("--ground-truth", nargs="?", const="", default=None, metavar="NOISE",

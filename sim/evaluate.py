@@ -4,6 +4,11 @@ Part selection success: predicted desirable masks cover ≥ 80% of the visible g
 pixels, and the selected grasp's contact lies on a desirable part and on no undesirable one.
 Grasp success: the executor lifted the object and the fingers touched a desirable part and no
 undesirable one.
+
+The unseen suite adds two kinds. `topdown`: scored like `single`, but the frame goes out without a camera
+pose (the trial's `send_pose` is false). `lookalike`: several instances of the named type and no word
+that tells them apart, so the right answer is "ambiguous"; a trial counts as detected when the response
+says `ambiguous: true` (a response without that field counts as not detected).
 """
 from __future__ import annotations
 
@@ -43,6 +48,9 @@ class TrialResult:
     t_propose: float
     t_score: float
     t_total: float
+    ambiguous: bool = False  # the response said the request was ambiguous
+    selected: bool = False  # a grasp was selected
+    candidates_on_instances: int = 0  # lookalike: instances whose box a reported candidate box overlaps
 
 
 def contact_part(scene: SceneOnDisk, instance: int, contact: np.ndarray) -> str:
@@ -72,6 +80,55 @@ def desirable_coverage(scene: SceneOnDisk, trial: Trial, masks: dict) -> float:
     return float((pred & gt).sum() / gt.sum())
 
 
+def _name_key(name: str) -> str:
+    return "".join(ch for ch in (name or "").lower() if ch.isalnum())
+
+
+def same_object(predicted: str, truth: str) -> bool:
+    """The decomposed object names the ground-truth type: the same name up to spaces, hyphens and case, or
+    one of the ground truth's own aliases for it (sim/tasks_unseen.OBJECT_ALIASES)."""
+    from .tasks_unseen import OBJECT_ALIASES
+    key = _name_key(predicted)
+    return bool(key) and key in {_name_key(n) for n in (truth, *OBJECT_ALIASES.get(truth, ()))}
+
+
+def _ambiguity(body: dict | None) -> tuple[bool, list[list[float]]]:
+    """(ambiguous?, candidate boxes) from a response, read defensively: absent fields mean "not ambiguous"."""
+    body = body or {}
+    boxes = []
+    for key in ("ambiguous_objects", "candidates"):  # `candidates` is the grasp count in older responses
+        if isinstance(body.get(key), list):
+            boxes += [c["box"] for c in body[key] if isinstance(c, dict) and "box" in c]
+    return bool(body.get("ambiguous", False)), boxes
+
+
+def _box_iou(a, b) -> float:
+    ix = max(0.0, min(a[2], b[2]) - max(a[0], b[0]))
+    iy = max(0.0, min(a[3], b[3]) - max(a[1], b[1]))
+    inter = ix * iy
+    union = (a[2] - a[0]) * (a[3] - a[1]) + (b[2] - b[0]) * (b[3] - b[1]) - inter
+    return inter / union if union > 0 else 0.0
+
+
+def candidates_on_instances(scene: SceneOnDisk, instances: list[int], boxes) -> int:
+    """How many of the instances have a candidate box overlapping their ground-truth box (IoU ≥ 0.3)."""
+    n = 0
+    for i in instances:
+        ys, xs = np.nonzero(scene.object_mask(i))
+        if len(xs) == 0:
+            continue
+        gt = [float(xs.min()), float(ys.min()), float(xs.max() + 1), float(ys.max() + 1)]
+        n += any(_box_iou(gt, [float(v) for v in b]) >= 0.3 for b in boxes)
+    return n
+
+
+def _run_trial(runner, scene: SceneOnDisk, trial: Trial):
+    """The runner on one trial; the camera pose is withheld when the trial says so."""
+    if getattr(trial, "send_pose", True):
+        return runner.run(scene, trial.task)
+    return runner.run(scene, trial.task, send_pose=False)
+
+
 class InProcessRunner:
     """The pipeline in this process; `ground_truth` swaps in the sim-only ground-truth segmenter."""
 
@@ -80,16 +137,17 @@ class InProcessRunner:
         self.stages = LocalStages()
         self.ground_truth = ground_truth  # GroundTruthNoise, or None for the configured segmenter
 
-    def run(self, scene: SceneOnDisk, task: str):
+    def run(self, scene: SceneOnDisk, task: str, send_pose: bool = True):
         from orchestrator.pipeline import run_pipeline
         from ovalgrasp.types import Frame
         if self.ground_truth is not None:
             from .ground_truth import GroundTruthSegmenter
             self.stages.segmenter = GroundTruthSegmenter(scene, self.ground_truth)
             self.stages.backends["segment"] = self.stages.segmenter.name
-        frame = Frame(scene.rgb, scene.depth, scene.intrinsics, scene.T_world_cam)
+        frame = Frame(scene.rgb, scene.depth, scene.intrinsics, scene.T_world_cam if send_pose else None)
         r = asyncio.run(run_pipeline(self.stages, frame, task))
         body = r.as_json(top_k=1)
+        body.setdefault("ambiguous", bool(getattr(r, "ambiguous", False)))
         masks = {p.name: p.mask for p in r.segmentation.parts if p.found and p.role == "desirable"}
         return body, masks, r.heatmap
 
@@ -99,13 +157,14 @@ class HttpRunner:
         from ovalgrasp.client import OvalGraspClient
         self.client = OvalGraspClient(url)
 
-    def run(self, scene: SceneOnDisk, task: str):
+    def run(self, scene: SceneOnDisk, task: str, send_pose: bool = True):
         import base64
 
         from ovalgrasp.codecs import decode_mask, decode_png_gray
         folder = scene.folder
         body = self.client.grasp((folder / "rgb.png").read_bytes(), (folder / "depth.png").read_bytes(),
-                                 scene.intrinsics.as_dict(), task, scene.T_world_cam, {"top_k": 1, "return_masks": True})
+                                 scene.intrinsics.as_dict(), task, scene.T_world_cam if send_pose else None,
+                                 {"top_k": 1, "return_masks": True})
         heatmap = decode_png_gray(self.client.artifact(body["request_id"], "heatmap.png")).astype(np.float32)
         masks = {p["name"]: decode_mask(base64.b64decode(p["mask_png_b64"]), scene.labels.shape)
                  for p in body["parts"] if p["role"] == "desirable" and p["found"]}
@@ -114,40 +173,47 @@ class HttpRunner:
 
 def evaluate(suite_dir: Path, runner, out: Path, kinds=("single", "clutter", "visual"), execute: bool = True,
              progress=True, segmenter_label: str = "embedded default", limit: int | None = None) -> dict:
+    """`kinds=None` evaluates every kind the suite has."""
     from tqdm import tqdm
     name, trials = load_trials(suite_dir)
-    trials = [t for t in trials if t.kind in kinds][:limit]
+    trials = [t for t in trials if kinds is None or t.kind in kinds][:limit]
     out.mkdir(parents=True, exist_ok=True)
     results: list[TrialResult] = []
     for trial in tqdm(trials, disable=not progress, desc=f"sim eval {name}"):
         scene = load_scene(Path(suite_dir) / "scenes" / trial.scene)
         failure = ""
         try:
-            body, masks, heatmap = runner.run(scene, trial.task)
+            body, masks, heatmap = _run_trial(runner, scene, trial)
         except Exception as exc:  # a failed request is a failed trial, recorded with its reason
             body, masks, heatmap, failure = None, {}, None, f"request failed: {exc}"
         d = (body or {}).get("decomposition", {})
         sel = (body or {}).get("selected_grasp")
         cov = desirable_coverage(scene, trial, masks) if body else 0.0
         cpart = contact_part(scene, trial.target, np.array(sel["contact_m"])) if sel else ""
-        part_ok = (bool(sel) and d.get("object") == trial.object and cov >= COVERAGE and cpart in trial.desirable
+        part_ok = (bool(sel) and same_object(d.get("object", ""), trial.object) and cov >= COVERAGE and cpart in trial.desirable
                    and cpart not in trial.undesirable)
+        ambiguous, boxes = _ambiguity(body)
+        on_instances = candidates_on_instances(scene, trial.instances, boxes) if trial.kind == "lookalike" else 0
+        if trial.kind == "lookalike":  # the right answer is "ambiguous"; a confident pick is wrong
+            part_ok = False
+            failure = failure or ("" if ambiguous else "not reported ambiguous")
         lifted, touched, grasp_ok = False, [], False
-        if sel and execute and trial.kind != "clutter":
+        if sel and execute and trial.kind not in ("clutter", "lookalike"):
             world = scene.world()
             outcome = world.execute_grasp(np.array(sel["T_cam_grasp"]), trial.target, min(sel["width_m"], 0.1))
             world.close()
             lifted, touched = outcome.lifted, outcome.touched_parts
             grasp_ok = lifted and bool(set(touched) & set(trial.desirable)) and not set(touched) & set(trial.undesirable)
             failure = failure or outcome.reason
-        elif not sel and not failure:
-            failure = "no grasp selected"
+        elif not sel and not failure and trial.kind != "lookalike":
+            failure = "no grasp selected (ambiguous)" if ambiguous else "no grasp selected"
         t = (body or {}).get("timings_s", {})
         results.append(TrialResult(trial.id, trial.kind, trial.task, d.get("object", ""), "|".join(d.get("desirable", [])),
                                    round(cov, 3), cpart, part_ok, lifted, "|".join(touched), grasp_ok, failure,
                                    t.get("decompose", 0), t.get("segment", 0), t.get("propose", 0), t.get("score", 0),
-                                   t.get("total", 0)))
-        if not (part_ok and (grasp_ok or trial.kind == "clutter")) and heatmap is not None:
+                                   t.get("total", 0), ambiguous, bool(sel), on_instances))
+        ok = ambiguous if trial.kind == "lookalike" else part_ok and (grasp_ok or trial.kind == "clutter")
+        if not ok and heatmap is not None:
             _failure_image(out / "failures" / f"{trial.id}.png", scene, heatmap, sel)
     with open(out / "trials.csv", "w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=list(asdict(results[0]).keys()))
@@ -172,7 +238,7 @@ def _failure_image(path: Path, scene: SceneOnDisk, heatmap: np.ndarray, sel) -> 
 
 def summarise(name: str, results: list[TrialResult]) -> dict:
     summary = {"suite": name, "trials": len(results)}
-    for kind in ("single", "clutter", "visual"):
+    for kind in ("single", "clutter", "visual", "topdown"):
         rs = [r for r in results if r.kind == kind]
         if not rs:
             continue
@@ -181,6 +247,12 @@ def summarise(name: str, results: list[TrialResult]) -> dict:
         if kind != "clutter":
             summary[f"{kind}_grasp_success"] = round(100 * np.mean([r.grasp_success for r in rs]), 1)
         summary[f"{kind}_time_p50_s"] = round(float(np.median([r.t_total for r in rs])), 3)
+    rs = [r for r in results if r.kind == "lookalike"]
+    if rs:
+        summary["lookalike_trials"] = len(rs)
+        summary["lookalike_ambiguous"] = round(100 * np.mean([r.ambiguous for r in rs]), 1)
+        summary["lookalike_confident_pick"] = round(100 * np.mean([r.selected and not r.ambiguous for r in rs]), 1)
+        summary["lookalike_time_p50_s"] = round(float(np.median([r.t_total for r in rs])), 3)
     return summary
 
 
@@ -203,6 +275,17 @@ def report_markdown(s: dict) -> str:
         lines += ["", "## Visual-semantic trials (barcode, label)", "",
                   f"Part selection {s['visual_part_selection']}%, grasp success {s['visual_grasp_success']}% "
                   f"over {s['visual_trials']} trials."]
+    if "topdown_trials" in s:
+        lines += ["", "## Top-down 1280×720 frames, sent without a camera pose", "",
+                  f"Part selection {s['topdown_part_selection']}%, grasp success {s['topdown_grasp_success']}% "
+                  f"over {s['topdown_trials']} trials ({s['topdown_time_p50_s']} s p50)."]
+    if "lookalike_trials" in s:
+        lines += ["", "## Look-alikes: 2–3 instances of the named type, no word tells them apart", "",
+                  f"Reported ambiguous in {s['lookalike_ambiguous']}% of {s['lookalike_trials']} trials; "
+                  f"a grasp picked anyway in {s['lookalike_confident_pick']}%."]
+    if s["suite"] != "public":
+        lines += ["", f"Suite `{s['suite']}` is not the paper's protocol: its objects, cameras and phrasings were not "
+                  "used for tuning, and the paper's rows above are for orientation only."]
     return "\n".join(lines) + "\n"
 
 
@@ -215,7 +298,8 @@ def run_eval_cli(suite: str, out: str, url: str | None, kinds: list[str], no_exe
         GroundTruthNoise.parse(ground_truth) if ground_truth is not None else None)
     start = time.time()
     label = "ground truth (sim)" if ground_truth is not None else (f"API at {url}" if url else "embedded default")
-    summary = evaluate(Path(suite), runner, Path(out), tuple(kinds), execute=not no_execute, segmenter_label=label,
+    summary = evaluate(Path(suite), runner, Path(out), tuple(kinds) if kinds else None, execute=not no_execute,
+                       segmenter_label=label,
                        limit=limit)
     summary["wall_s"] = round(time.time() - start, 1)
     return summary

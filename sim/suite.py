@@ -8,12 +8,19 @@ Layout of a suite folder:
     scenes/<id>/intrinsics.json     fx, fy, cx, cy, width, height
     scenes/<id>/camera_pose.json    {"T_world_cam": 4×4} optical camera → world (z up)
     scenes/<id>/scene.json          placements, camera, settled state, label table (to replay in MuJoCo)
+
+Two families share the layout. `build_suite` is the public suite (sim/objects.py, one head camera);
+`build_unseen_suite` is the held-out one (sim/objects_unseen.py, Fetch head at several tilts and heights,
+a top-down 1280×720 RealSense-like view, walls, robot base, small tables). Its trials add `send_pose`
+(false: evaluate without T_world_cam; camera_pose.json is then ground truth only) and `instances` (every
+instance of the named type, for the look-alike trials, whose right answer is "ambiguous").
 """
 from __future__ import annotations
 
 import json
 import math
-from dataclasses import asdict, dataclass
+import zlib
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 import cv2
@@ -22,10 +29,13 @@ import numpy as np
 from ovalgrasp.camera import Intrinsics
 from ovalgrasp.codecs import encode_depth_png, encode_png
 
-from .objects import build_object
-from .sensor import noisy_depth
+from .objects import OBJECT_BUILDERS, build_object
+from .objects_unseen import UNSEEN_BUILDERS, geom_points
+from .sensor import noisy_depth, realsense_depth
 from .tasks import SINGLE_OBJECT_TYPES, TASKS, VISUAL_TASKS, Task
-from .world import CameraSpec, Placement, Render, SceneSpec, World
+from .tasks_unseen import TOPDOWN_TASKS, UNSEEN_TASKS
+from .world import (TABLE_TOP, Backdrop, CameraSpec, Placement, Render, RigCamera, SceneSpec,
+                    World, build_spec)
 
 CLUTTER_SCENES = 15
 DISTRACTOR_TYPES = sorted(TASKS)
@@ -34,13 +44,18 @@ DISTRACTOR_TYPES = sorted(TASKS)
 @dataclass
 class Trial:
     id: str
-    kind: str  # single | clutter | visual
+    kind: str  # single | clutter | visual; the unseen suite: single | clutter | lookalike | topdown
     scene: str
     target: int  # instance index of the target object in the scene
     task: str
     object: str
     desirable: list[str]
     undesirable: list[str]
+    send_pose: bool = True  # False: the frame goes out without T_world_cam
+    instances: list[int] = field(default_factory=list)  # lookalike: every instance of the named type
+
+
+EXTENSION_FIELDS = ("send_pose", "instances")  # not written by the public suite (its suite.json is unchanged)
 
 
 def footprint_radius(type_name: str, seed: int) -> float:
@@ -130,9 +145,15 @@ def _target_ok(world: World, render: Render, target: int, task: Task | None, clu
     return True
 
 
-def write_scene(folder: Path, world: World, render: Render, depth_noise: bool, seed: int) -> None:
+def write_scene(folder: Path, world: World, render: Render, depth_noise: bool, seed: int,
+                sensor: str = "structured-light", extra: dict | None = None) -> None:
     folder.mkdir(parents=True, exist_ok=True)
-    depth = noisy_depth(render.depth, np.random.default_rng(seed)) if depth_noise else render.depth
+    if not depth_noise:
+        depth = render.depth
+    elif sensor == "realsense-d4xx":
+        depth = realsense_depth(render.depth, np.random.default_rng(seed), fx=render.intrinsics.fx)
+    else:
+        depth = noisy_depth(render.depth, np.random.default_rng(seed))
     (folder / "rgb.png").write_bytes(encode_png(render.rgb))
     (folder / "depth.png").write_bytes(encode_depth_png(depth))
     (folder / "labels.png").write_bytes(encode_png(render.labels.astype(np.uint16)))
@@ -148,6 +169,9 @@ def write_scene(folder: Path, world: World, render: Render, depth_noise: bool, s
         "barcodes": {str(i): s.barcode for i, s in enumerate(world.specs) if s.barcode},
         "depth_noise": depth_noise,
     }
+    if world.scene.backdrop is not None:
+        meta["backdrop"] = asdict(world.scene.backdrop)
+    meta.update(extra or {})
     (folder / "scene.json").write_text(json.dumps(meta, indent=1))
 
 
@@ -188,8 +212,9 @@ def build_suite(out: Path, seed: int = 0, depth_noise: bool = True, progress=Non
                                 list(task.desirable), list(task.undesirable)))
         if progress:
             progress(k + 1, len(jobs))
+    public = [{k: v for k, v in asdict(t).items() if k not in EXTENSION_FIELDS} for t in trials]
     (out / "suite.json").write_text(json.dumps({"name": "public", "seed": seed, "depth_noise": depth_noise,
-                                                "trials": [asdict(t) for t in trials]}, indent=1))
+                                                "trials": public}, indent=1))
     return trials
 
 
@@ -205,8 +230,11 @@ class SceneOnDisk:
 
     def world(self) -> World:
         """The MuJoCo world in the state the scene was rendered in."""
+        cam = self.meta["camera"]
+        backdrop = self.meta.get("backdrop")
         spec = SceneSpec(self.meta["scene_id"], [Placement(**p) for p in self.meta["placements"]],
-                         CameraSpec(**self.meta["camera"]))
+                         RigCamera(**cam) if "model" in cam else CameraSpec(**cam),
+                         Backdrop(**backdrop) if backdrop else None)
         return World(spec, settled_qpos=np.array(self.meta["settled_qpos"]))
 
     def part_mask(self, instance: int, part: str) -> np.ndarray:
@@ -232,3 +260,273 @@ def load_scene(folder: Path) -> SceneOnDisk:
 def load_trials(suite_dir: Path) -> tuple[str, list[Trial]]:
     data = json.loads((Path(suite_dir) / "suite.json").read_text())
     return data["name"], [Trial(**t) for t in data["trials"]]
+
+
+# --- the unseen suite ----------------------------------------------------------------------------------
+UNSEEN_CLUTTER_SCENES = 12
+UNSEEN_LOOKALIKE_SCENES = 12
+UNSEEN_TOPDOWN_SCENES = 12
+UNSEEN_TYPES = list(UNSEEN_BUILDERS)
+ALL_DISTRACTOR_TYPES = sorted(OBJECT_BUILDERS) + sorted(UNSEEN_BUILDERS)
+# Fetch head views: (height range, horizontal distance range) per tilt.
+FETCH_VIEWS = {"oblique": ((0.95, 1.05), (0.85, 1.0)), "standard": ((1.05, 1.2), (0.7, 0.9)),
+               "steep": ((1.2, 1.35), (0.6, 0.75))}
+TABLE_COLOURS = [(0.92, 0.92, 0.9, 1), (0.2, 0.2, 0.22, 1), (0.55, 0.58, 0.62, 1), (0.45, 0.3, 0.2, 1),
+                 (0.7, 0.78, 0.85, 1)]
+FLOOR_COLOURS = [(0.35, 0.35, 0.38, 1), (0.5, 0.4, 0.3, 1), (0.75, 0.72, 0.66, 1), (0.22, 0.24, 0.3, 1)]
+WALL_COLOURS = [(0.9, 0.89, 0.85, 1), (0.8, 0.75, 0.65, 1), (0.7, 0.72, 0.75, 1), (0.75, 0.82, 0.88, 1)]
+BASE_COLOURS = [(0.12, 0.12, 0.13, 1), (0.2, 0.2, 0.22, 1), (0.3, 0.3, 0.32, 1), (0.75, 0.76, 0.78, 1)]
+
+
+def radius_any(type_name: str, seed: int) -> float:
+    """Footprint radius about the origin for an object of either family."""
+    if type_name in OBJECT_BUILDERS:
+        return footprint_radius(type_name, seed)
+    pts = np.vstack([geom_points(g) for g in build_spec(type_name, seed).geoms])
+    return float(np.max(np.hypot(pts[:, 0], pts[:, 1])))
+
+
+def _yaw_any(rng, type_name: str, seed: int) -> float:
+    lo, hi = build_spec(type_name, seed).yaw_range
+    return float(rng.uniform(lo, hi))
+
+
+def _pick(rng, items):
+    return items[int(rng.integers(len(items)))]
+
+
+def fetch_camera(rng) -> RigCamera:
+    """The Fetch head (640×480 Primesense intrinsics) at a sampled tilt and height; robot at x = 0."""
+    profile = _pick(rng, list(FETCH_VIEWS))
+    (h0, h1), (d0, d1) = FETCH_VIEWS[profile]
+    h, d, yaw = float(rng.uniform(h0, h1)), float(rng.uniform(d0, d1)), float(rng.uniform(-0.15, 0.15))
+    y0 = float(rng.uniform(-0.05, 0.05))
+    target = (d * math.cos(yaw), y0 + d * math.sin(yaw), TABLE_TOP + float(rng.uniform(0.0, 0.05)))
+    return RigCamera("fetch-head", profile, (0.0, y0, h), target)
+
+
+def realsense_topdown(rng, look_xy) -> RigCamera:
+    """A RealSense-like colour-aligned depth camera 0.7–0.9 m above the table, looking nearly straight down,
+    the robot at the bottom of the image."""
+    hz, tilt, yaw = float(rng.uniform(0.7, 0.9)), float(rng.uniform(0.0, 0.2)), float(rng.uniform(-0.35, 0.35))
+    back = hz * math.tan(tilt)
+    pos = (look_xy[0] - back * math.cos(yaw), look_xy[1] - back * math.sin(yaw), TABLE_TOP + hz)
+    fx = float(rng.uniform(905, 915))
+    return RigCamera("realsense-d4xx", "top-down", pos, (look_xy[0], look_xy[1], TABLE_TOP),
+                     (-math.cos(yaw), -math.sin(yaw), 0.0), fx=fx, fy=fx * float(1 + rng.uniform(-0.003, 0.003)),
+                     cx=640 + float(rng.uniform(-4, 4)), cy=360 + float(rng.uniform(-4, 4)), width=1280, height=720)
+
+
+def sample_backdrop(rng, cam: RigCamera, placements: list[Placement], radii: list[float]) -> Backdrop:
+    """A table just large enough for the objects plus a margin (so the floor often shows), and sometimes
+    a wall behind it and the robot's base in front of it, placed where the camera sees it."""
+    topdown = cam.model != "fetch-head"
+    x_lo = min(p.x - r for p, r in zip(placements, radii))
+    x_hi = max(p.x + r for p, r in zip(placements, radii))
+    y_lo = min(p.y - r for p, r in zip(placements, radii))
+    y_hi = max(p.y + r for p, r in zip(placements, radii))
+    near = x_lo - float(rng.uniform(0.03, 0.12) if topdown else rng.uniform(0.06, 0.3))
+    far = x_hi + float(rng.uniform(0.08, 0.4))
+    left, right = y_lo - float(rng.uniform(0.06, 0.4)), y_hi + float(rng.uniform(0.06, 0.4))
+    bd = Backdrop(table_center=((near + far) / 2, (left + right) / 2), table_half=((far - near) / 2, (right - left) / 2),
+                  table_rgba=None if rng.random() < 0.35 else _pick(rng, TABLE_COLOURS),
+                  floor_rgba=_pick(rng, FLOOR_COLOURS), floor_tiles=bool(rng.random() < 0.3),
+                  light_pos=(float(rng.uniform(0.2, 1.2)), float(rng.uniform(-0.8, 0.8)), float(rng.uniform(2.0, 2.8))),
+                  light_diffuse=float(rng.uniform(0.45, 0.75)), ambient=float(rng.uniform(0.25, 0.42)))
+    bd.wall_rgba = _pick(rng, WALL_COLOURS)
+    if rng.random() < (0.2 if topdown else 0.45):
+        bd.wall_x = far + float(rng.uniform(0.0, 0.35))
+    elif not topdown:
+        bd.room_x = float(rng.uniform(2.6, 3.8))
+    if rng.random() < (0.6 if topdown else 0.45):
+        top = float(rng.uniform(0.35, 0.7)) if topdown else float(rng.uniform(0.5, 0.7))
+        front_max = near - 0.02
+        if topdown:
+            front_min = front_max - 0.1
+        else:  # the lowest ray of the view must reach the base's top before its front edge
+            pos, tgt = np.asarray(cam.pos), np.asarray(cam.target)
+            dep = math.atan2(pos[2] - tgt[2], math.hypot(*(tgt[:2] - pos[:2])))
+            low = dep + math.atan((cam.height / 2) / cam.fy)
+            front_min = pos[0] + (pos[2] - top) / math.tan(min(low, 1.5)) + 0.03
+        if front_min < front_max:
+            bd.base = "cylinder" if rng.random() < 0.5 else "box"
+            bd.base_front_x = float(rng.uniform(front_min, front_max))
+            bd.base_top, bd.base_radius = top, float(rng.uniform(0.26, 0.32))
+            bd.base_y = float(cam.pos[1] + rng.uniform(-0.05, 0.05))
+            bd.base_rgba = _pick(rng, BASE_COLOURS)
+    return bd
+
+
+def _spread(rng, target: Placement, target_r: float, kinds: list[str], n: int, cam_x_dir: float,
+            x_span: float, y_span: float, occluder: bool):
+    """Distractors around a target, none overlapping; optionally the first stands in front of it."""
+    placements, radii = [target], [target_r]
+    attempts = 0
+    while len(placements) < 1 + n and attempts < 600:
+        attempts += 1
+        kind = _pick(rng, kinds)
+        s = int(rng.integers(1 << 30))
+        r = radius_any(kind, s)
+        if occluder and len(placements) == 1:
+            x = target.x - cam_x_dir * (target_r + r + float(rng.uniform(0.01, 0.05)))
+            y = target.y + float(rng.choice([-1, 1])) * float(rng.uniform(0.03, 0.07))
+        else:
+            x = target.x + float(rng.uniform(-x_span, x_span))
+            y = target.y + float(rng.uniform(-y_span, y_span))
+        if any(math.hypot(x - p.x, y - p.y) < r + rp + 0.01 for p, rp in zip(placements, radii)):
+            continue
+        placements.append(Placement(kind, s, x, y, float(rng.uniform(-math.pi, math.pi))))
+        radii.append(r)
+    return placements, radii
+
+
+def unseen_scene(scene_id: str, kind: str, type_name: str, seed: int) -> SceneSpec:
+    """A scene of the unseen suite: `kind` is single | clutter | lookalike | topdown; instance 0 is the target."""
+    rng = np.random.default_rng(seed)
+    if kind == "topdown":
+        look = (float(rng.uniform(0.6, 0.85)), float(rng.uniform(-0.1, 0.1)))
+        cam = realsense_topdown(rng, look)
+        centre = look
+    else:
+        cam = fetch_camera(rng)
+        centre = (cam.target[0], cam.target[1])
+    t_seed = int(rng.integers(1 << 30))
+    back = 0.06 if kind == "clutter" else 0.0
+    target = Placement(type_name, t_seed, centre[0] + back + float(rng.uniform(-0.03, 0.03)),
+                       centre[1] + float(rng.uniform(-0.04, 0.04)), _yaw_any(rng, type_name, t_seed))
+    r0 = radius_any(type_name, t_seed)
+    kinds = [t for t in ALL_DISTRACTOR_TYPES if t != type_name]
+    if kind == "clutter":
+        placements, radii = _spread(rng, target, r0, kinds, int(rng.integers(2, 6)), 1.0, 0.2 + 0.3 * r0,
+                                    0.28 + 0.8 * r0, True)
+    elif kind == "topdown":
+        placements, radii = _spread(rng, target, r0, kinds, int(_pick(rng, [0, 0, 1, 2])), 1.0, 0.15, 0.25, False)
+    elif kind == "lookalike":
+        n = int(rng.integers(2, 4))
+        seeds = [t_seed]
+        while len(seeds) < n:  # similar size: footprints within 20 % of the first
+            s = int(rng.integers(1 << 30))
+            if abs(radius_any(type_name, s) / r0 - 1) <= 0.2:
+                seeds.append(s)
+        rs = [radius_any(type_name, s) for s in seeds]
+        gaps = [float(rng.uniform(0.03, 0.08)) for _ in range(n - 1)]
+        width = 2 * sum(rs) + sum(gaps)
+        y = centre[1] + width / 2
+        placements, radii = [], []
+        for k, (s, r) in enumerate(zip(seeds, rs)):
+            y -= r
+            placements.append(Placement(type_name, s, centre[0] + float(rng.uniform(-0.03, 0.03)), y,
+                                        _yaw_any(rng, type_name, s)))
+            radii.append(r)
+            y -= r + (gaps[k] if k < n - 1 else 0)
+        # The named target is instance 0 wherever it stands; shuffle so it is not always the leftmost.
+        order = [0] + list(rng.permutation(np.arange(1, n)))
+        placements = [placements[i] for i in order]
+        radii = [radii[i] for i in order]
+    else:
+        placements, radii = [target], [r0]
+    return SceneSpec(scene_id, placements, cam, sample_backdrop(rng, cam, placements, radii))
+
+
+def _on_table(world: World, instance: int) -> bool:
+    T = world.object_pose(instance)
+    bd = world.scene.backdrop
+    (cx, cy), (hx, hy) = bd.table_center, bd.table_half
+    return (abs(T[2, 3] - TABLE_TOP) < 0.05 and abs(T[0, 3] - cx) < hx - 0.01 and abs(T[1, 3] - cy) < hy - 0.01)
+
+
+def _unseen_ok(world: World, render: Render, kind: str, task: Task, instances: list[int]) -> bool:
+    scale = render.labels.size / (640 * 480)
+    if not all(_on_table(world, i) for i in range(len(world.specs))):
+        return False
+    totals = []
+    for i in instances:
+        visible = _part_pixels(render, world, i)
+        if any(visible.get(p, 0) < 30 * scale for p in task.desirable):
+            return False
+        if any(visible.get(p, 0) < 3 * scale for p in task.undesirable):
+            return False
+        totals.append(sum(visible.values()))
+    if min(totals) < 300 * scale or min(totals) < 0.4 * max(totals):
+        return False
+    if kind == "clutter":
+        if len(world.specs) < 3:  # 2–5 distractors
+            return False
+        alone = world.render(hide_instances=tuple(range(1, len(world.specs))))
+        unoccluded = sum(_part_pixels(alone, world, 0).values())
+        if unoccluded == 0 or not 0.03 <= 1 - totals[0] / unoccluded <= 0.6:
+            return False
+    return True
+
+
+def _unseen_jobs(limit: int | None = None) -> list[tuple[str, str, str, Task]]:
+    """(kind, scene id, type, task) for every scene of the unseen suite, in a fixed order."""
+    jobs = []
+    n = 0
+    for t in UNSEEN_TYPES:
+        for j, task in enumerate(UNSEEN_TASKS[t]):
+            jobs.append(("single", f"single-{n:02d}-{t.replace(' ', '_')}-{j}", t, task))
+            n += 1
+    for n in range(UNSEEN_CLUTTER_SCENES):
+        t = UNSEEN_TYPES[(n * 8 + 1) % len(UNSEEN_TYPES)]
+        task = UNSEEN_TASKS[t][n % len(UNSEEN_TASKS[t])]
+        jobs.append(("clutter", f"clutter-{n:02d}-{t.replace(' ', '_')}", t, task))
+    for n in range(UNSEEN_LOOKALIKE_SCENES):
+        t = UNSEEN_TYPES[(n * 7 + 3) % len(UNSEEN_TYPES)]
+        task = UNSEEN_TASKS[t][(n // 2) % len(UNSEEN_TASKS[t])]
+        jobs.append(("lookalike", f"lookalike-{n:02d}-{t.replace(' ', '_')}", t, task))
+    for n in range(UNSEEN_TOPDOWN_SCENES):
+        t, j = TOPDOWN_TASKS[n % len(TOPDOWN_TASKS)]
+        jobs.append(("topdown", f"topdown-{n:02d}-{t.replace(' ', '_')}", t, UNSEEN_TASKS[t][j]))
+    if limit is not None:
+        per_kind: dict[str, int] = {}
+        kept = []
+        for job in jobs:
+            per_kind[job[0]] = per_kind.get(job[0], 0) + 1
+            if per_kind[job[0]] <= limit:
+                kept.append(job)
+        jobs = kept
+    return jobs
+
+
+def build_unseen_scene(scene_id: str, kind: str, type_name: str, task: Task, seed: int, tries: int = 30):
+    """(world, render, used seed, instances) of the first valid layout from `seed` on."""
+    for k in range(tries):
+        used = seed + 7919 * k
+        spec = unseen_scene(scene_id, kind, type_name, used)
+        world = World(spec)
+        instances = [i for i, p in enumerate(spec.placements) if p.type == type_name] if kind == "lookalike" else [0]
+        render = world.render()
+        if _unseen_ok(world, render, kind, task, instances):
+            return world, render, used, instances
+        world.close()
+    raise RuntimeError(f"no valid layout for {scene_id} after {tries} tries")
+
+
+def build_unseen_suite(out: Path, seed: int = 0, depth_noise: bool = True, progress=None,
+                       limit: int | None = None) -> list[Trial]:
+    """Render the unseen suite into `out` (same layout as the public one); `limit` keeps the first N scenes
+    of each kind (for tests). Nothing here was used to tune the knowledge base, the part rules or the
+    calibration: freeze a build and report on it before tuning anything on other seeds."""
+    out = Path(out)
+    (out / "scenes").mkdir(parents=True, exist_ok=True)
+    jobs = _unseen_jobs(limit)
+    trials: list[Trial] = []
+    for k, (kind, scene_id, type_name, task) in enumerate(jobs):
+        scene_seed = seed * 100003 + zlib.crc32(scene_id.encode()) % 100000  # a partial build makes the same scenes
+        world, render, used, instances = build_unseen_scene(scene_id, kind, type_name, task, scene_seed)
+        cam = world.scene.camera
+        send_pose = kind != "topdown"
+        extra = {"family": "unseen", "kind": kind, "sensor": "realsense-d4xx" if kind == "topdown" else "structured-light",
+                 "camera_model": cam.model, "camera_profile": cam.profile, "send_pose": send_pose,
+                 "background_pixels": world.geom_pixels(render)}
+        write_scene(out / "scenes" / scene_id, world, render, depth_noise, used, extra["sensor"], extra)
+        world.close()
+        trials.append(Trial(f"{scene_id}-t0", kind, scene_id, 0, task.text, task.object, list(task.desirable),
+                            list(task.undesirable), send_pose, instances if kind == "lookalike" else []))
+        if progress:
+            progress(k + 1, len(jobs))
+    (out / "suite.json").write_text(json.dumps({
+        "name": "unseen", "family": "unseen", "seed": seed, "depth_noise": depth_noise, "types": UNSEEN_TYPES,
+        "trials": [asdict(t) for t in trials]}, indent=1))
+    return trials

@@ -16,7 +16,8 @@ import numpy as np  # noqa: E402
 
 from ovalgrasp.camera import Intrinsics  # noqa: E402
 
-from .objects import ObjectSpec, build_object  # noqa: E402
+from .objects import OBJECT_BUILDERS, ObjectSpec, build_object  # noqa: E402
+from .objects_unseen import UNSEEN_BUILDERS, build_unseen_object  # noqa: E402
 
 TABLE_TOP = 0.72
 WIDTH, HEIGHT = 640, 480
@@ -61,12 +62,124 @@ class CameraSpec:
         down = np.cross(forward, right)
         return pos, np.stack([right, down, forward], axis=1)
 
+    def intrinsics(self) -> Intrinsics:
+        return FETCH_INTRINSICS
+
+
+@dataclass
+class RigCamera:
+    """A pinhole camera anywhere (Fetch head at any tilt, a top-down RealSense …), looking at `target`.
+
+    `down_hint` is the world direction the image's down (+y optical) leans towards: −z for a head camera,
+    towards the robot for a camera looking straight down. Serialised with `model`, which tells it apart
+    from a `CameraSpec` in scene.json.
+    """
+    model: str = "fetch-head"
+    profile: str = ""  # e.g. "oblique", "standard", "steep", "top-down"
+    pos: tuple[float, float, float] = (0.0, 0.0, 1.1)
+    target: tuple[float, float, float] = (0.8, 0.0, TABLE_TOP)
+    down_hint: tuple[float, float, float] = (0.0, 0.0, -1.0)
+    fx: float = FETCH_INTRINSICS.fx
+    fy: float = FETCH_INTRINSICS.fy
+    cx: float = FETCH_INTRINSICS.cx
+    cy: float = FETCH_INTRINSICS.cy
+    width: int = WIDTH
+    height: int = HEIGHT
+
+    def pose(self) -> tuple[np.ndarray, np.ndarray]:
+        pos = np.asarray(self.pos, float)
+        forward = np.asarray(self.target, float) - pos
+        forward /= np.linalg.norm(forward)
+        right = np.cross(np.asarray(self.down_hint, float), forward)
+        right /= np.linalg.norm(right)
+        down = np.cross(forward, right)
+        return pos, np.stack([right, down, forward], axis=1)
+
+    def intrinsics(self) -> Intrinsics:
+        return Intrinsics(fx=float(self.fx), fy=float(self.fy), cx=float(self.cx), cy=float(self.cy),
+                          width=int(self.width), height=int(self.height))
+
+
+@dataclass
+class Backdrop:
+    """What surrounds the objects: a table of any size and colour, the floor, a wall, the robot's own base.
+
+    Everything here is background (label 0). None on a SceneSpec keeps the public suite's fixed table.
+    """
+    table_center: tuple[float, float] = (0.85, 0.0)
+    table_half: tuple[float, float] = (0.45, 0.6)
+    table_rgba: tuple[float, float, float, float] | None = None  # None: the wood texture
+    table_legs: bool = True
+    floor_rgba: tuple[float, float, float, float] = (0.35, 0.35, 0.38, 1.0)
+    floor_tiles: bool = False
+    wall_x: float | None = None  # a wall facing the robot at this x
+    wall_rgba: tuple[float, float, float, float] = (0.86, 0.85, 0.8, 1.0)
+    room_x: float | None = None  # the far wall of the room (so a level view shows no void above the floor)
+    base: str | None = None  # "cylinder" | "box": the robot's base and torso, floor to `base_top`
+    base_front_x: float = 0.3
+    base_y: float = 0.0
+    base_top: float = 0.6
+    base_radius: float = 0.3
+    base_rgba: tuple[float, float, float, float] = (0.15, 0.15, 0.16, 1.0)
+    light_pos: tuple[float, float, float] = (0.6, 0.3, 2.5)
+    light_diffuse: float = 0.6
+    ambient: float = 0.35
+
+    def xml(self) -> tuple[str, str]:
+        """(asset XML, worldbody XML) for the background geoms."""
+        assets = []
+        if self.table_rgba is None:
+            assets.append('<texture name="wood" type="2d" builtin="flat" rgb1="0.62 0.5 0.38" width="64" height="64" '
+                          'mark="random" random="0.08" markrgb="0.55 0.43 0.32"/>'
+                          '<material name="table" texture="wood" texrepeat="4 4"/>')
+            table_look = 'material="table"'
+        else:
+            table_look = f'rgba="{_fmt(self.table_rgba)}"'
+        if self.floor_tiles:
+            c = np.asarray(self.floor_rgba[:3])
+            assets.append(f'<texture name="tiles" type="2d" builtin="checker" rgb1="{_fmt(c)}" '
+                          f'rgb2="{_fmt(np.clip(c * 0.8, 0, 1))}" width="256" height="256"/>'
+                          '<material name="floor" texture="tiles" texrepeat="8 8"/>')
+            floor_look = 'material="floor"'
+        else:
+            floor_look = f'rgba="{_fmt(self.floor_rgba)}"'
+        (tx, ty), (hx, hy) = self.table_center, self.table_half
+        body = [f'<light pos="{_fmt(self.light_pos)}" dir="0 -0.1 -1" diffuse="{_fmt([self.light_diffuse] * 3)}" '
+                'castshadow="true"/>',
+                f'<geom name="floor" type="plane" size="4 4 0.1" {floor_look}/>',
+                f'<geom name="table" type="box" size="{hx:.6g} {hy:.6g} 0.02" '
+                f'pos="{tx:.6g} {ty:.6g} {TABLE_TOP - 0.02:.6g}" '
+                f'{table_look} friction="0.8 0.01 0.001"/>']
+        if self.table_legs:
+            leg_h = (TABLE_TOP - 0.04) / 2
+            for k, (sx, sy) in enumerate(((1, 1), (1, -1), (-1, 1), (-1, -1))):
+                body.append(f'<geom name="bg_leg{k}" type="box" size="0.025 0.025 {leg_h:.6g}" '
+                            f'pos="{tx + sx * (hx - 0.04):.6g} {ty + sy * (hy - 0.04):.6g} {leg_h:.6g}" {table_look}/>')
+        if self.wall_x is not None:
+            body.append(f'<geom name="bg_wall" type="box" size="0.03 4 1.3" pos="{self.wall_x + 0.03:.6g} 0 1.3" '
+                        f'rgba="{_fmt(self.wall_rgba)}"/>')
+        if self.room_x is not None:
+            body.append(f'<geom name="bg_room" type="box" size="0.05 6 1.5" pos="{self.room_x + 0.05:.6g} 0 1.5" '
+                        f'rgba="{_fmt(self.wall_rgba)}"/>')
+        if self.base is not None:
+            h = self.base_top / 2
+            if self.base == "cylinder":
+                body.append(f'<geom name="bg_robot_base" type="cylinder" size="{self.base_radius:.6g} {h:.6g}" '
+                            f'pos="{self.base_front_x - self.base_radius:.6g} {self.base_y:.6g} {h:.6g}" '
+                            f'rgba="{_fmt(self.base_rgba)}"/>')
+            else:
+                body.append(f'<geom name="bg_robot_base" type="box" size="{self.base_radius:.6g} {self.base_radius:.6g} '
+                            f'{h:.6g}" pos="{self.base_front_x - self.base_radius:.6g} {self.base_y:.6g} {h:.6g}" '
+                            f'rgba="{_fmt(self.base_rgba)}"/>')
+        return "".join(assets), "\n    ".join(body)
+
 
 @dataclass
 class SceneSpec:
     scene_id: str
     placements: list[Placement]
-    camera: CameraSpec = field(default_factory=CameraSpec)
+    camera: CameraSpec | RigCamera = field(default_factory=CameraSpec)
+    backdrop: Backdrop | None = None  # None: the public suite's table and floor
 
 
 @dataclass
@@ -76,6 +189,7 @@ class Render:
     labels: np.ndarray  # (H,W) int32, 0 = background, else 1 + index into World.part_labels
     intrinsics: Intrinsics
     T_world_cam: np.ndarray  # (4,4) optical camera → world
+    geom_ids: np.ndarray | None = None  # (H,W) int32 MuJoCo geom id per pixel, −1 = none (backgrounds too)
 
 
 @dataclass
@@ -125,9 +239,18 @@ def _gripper_xml() -> str:
     </body>"""
 
 
+def build_spec(type_name: str, seed: int) -> ObjectSpec:
+    """An object of either family (the names are disjoint)."""
+    if type_name in OBJECT_BUILDERS:
+        return build_object(type_name, seed)
+    if type_name in UNSEEN_BUILDERS:
+        return build_unseen_object(type_name, seed)
+    raise KeyError(f"unknown object type {type_name!r}")
+
+
 def scene_xml(scene: SceneSpec) -> tuple[str, dict[str, bytes], list[ObjectSpec]]:
     """MJCF for the scene, its texture assets, and the built object specs (in placement order)."""
-    specs = [build_object(p.type, p.seed) for p in scene.placements]
+    specs = [build_spec(p.type, p.seed) for p in scene.placements]
     assets: dict[str, bytes] = {}
     asset_xml, bodies = [], []
     for i, (pl, spec) in enumerate(zip(scene.placements, specs)):
@@ -139,6 +262,16 @@ def scene_xml(scene: SceneSpec) -> tuple[str, dict[str, bytes], list[ObjectSpec]
         quat = _euler_to_quat((0, 0, pl.yaw))
         geoms = []
         for k, g in enumerate(spec.geoms):
+            if g.kind == "mesh":  # sim/objects_unseen.MeshGeom
+                uv = f' texcoord="{_fmt(g.texcoord)}"' if g.texcoord else ""
+                asset_xml.append(f'<mesh name="o{i}_m{k}" vertex="{_fmt(g.vertices)}" '
+                                 f'face="{" ".join(map(str, g.faces))}"{uv}/>')
+                attrs = [f'name="o{i}/{g.part}/{k}"', 'type="mesh"', f'mesh="o{i}_m{k}"',
+                         f'rgba="{_fmt(g.rgba)}"', f'friction="{spec.friction} 0.01 0.001"']
+                if g.material:
+                    attrs.append(f'material="o{i}_{g.material}"')
+                geoms.append(f"<geom {' '.join(attrs)}/>")
+                continue
             attrs = [f'name="o{i}/{g.part}/{k}"', f'type="{g.kind}"', f'size="{_fmt(g.size)}"',
                      f'rgba="{_fmt(g.rgba)}"', f'friction="{spec.friction} 0.01 0.001"']
             if g.fromto is not None:
@@ -154,28 +287,38 @@ def scene_xml(scene: SceneSpec) -> tuple[str, dict[str, bytes], list[ObjectSpec]
                       f'<freejoint name="o{i}_free"/>{"".join(geoms)}</body>')
     cam_pos, R = scene.camera.pose()
     R_mj = R @ OPTICAL_FROM_MJCAM
-    fx, fy = FETCH_INTRINSICS.fx, FETCH_INTRINSICS.fy
+    K = scene.camera.intrinsics()
+    fx, fy = K.fx, K.fy
     # MuJoCo's principal point sits at (W−1)/2 in OpenCV pixel coordinates; shift it to cx, cy.
-    px = (WIDTH - 1) / 2 - FETCH_INTRINSICS.cx
-    py = (HEIGHT - 1) / 2 - FETCH_INTRINSICS.cy
+    px = (K.width - 1) / 2 - K.cx
+    py = (K.height - 1) / 2 - K.cy
+    sensor = f"{K.width * 1e-5:.6g} {K.height * 1e-5:.6g}"  # 10 µm pixels; only the pixel ratios matter
+    if scene.backdrop is None:  # the public suite's room, unchanged
+        headlight = "0.35 0.35 0.35"
+        bg_assets = """
+    <texture name="wood" type="2d" builtin="flat" rgb1="0.62 0.5 0.38" width="64" height="64" mark="random"
+             random="0.08" markrgb="0.55 0.43 0.32"/>
+    <material name="table" texture="wood" texrepeat="4 4"/>"""
+        bg_bodies = f"""<light pos="0.6 0.3 2.5" dir="0 -0.1 -1" diffuse="0.6 0.6 0.6" castshadow="true"/>
+    <geom name="floor" type="plane" size="3 3 0.1" rgba="0.35 0.35 0.38 1"/>
+    <geom name="table" type="box" size="0.45 0.6 0.02" pos="0.85 0 {TABLE_TOP - 0.02}" material="table"
+          friction="0.8 0.01 0.001"/>"""
+    else:
+        headlight = _fmt([scene.backdrop.ambient] * 3)
+        bg_assets, bg_bodies = scene.backdrop.xml()
+        bg_assets = "\n    " + bg_assets
     xml = f"""<mujoco model="{scene.scene_id}">
   <compiler angle="radian"/>
   <option timestep="0.002" integrator="Euler" cone="elliptic" impratio="10"/>
   <default><geom solref="0.004 1" solimp="0.95 0.99 0.001"/></default>
-  <visual><map znear="0.05" zfar="6"/><quality shadowsize="2048"/><global offwidth="{WIDTH}" offheight="{HEIGHT}"/>
-    <headlight ambient="0.35 0.35 0.35" diffuse="0.4 0.4 0.4"/></visual>
-  <asset>{''.join(asset_xml)}
-    <texture name="wood" type="2d" builtin="flat" rgb1="0.62 0.5 0.38" width="64" height="64" mark="random"
-             random="0.08" markrgb="0.55 0.43 0.32"/>
-    <material name="table" texture="wood" texrepeat="4 4"/>
+  <visual><map znear="0.05" zfar="6"/><quality shadowsize="2048"/><global offwidth="{K.width}" offheight="{K.height}"/>
+    <headlight ambient="{headlight}" diffuse="0.4 0.4 0.4"/></visual>
+  <asset>{''.join(asset_xml)}{bg_assets}
   </asset>
   <worldbody>
-    <light pos="0.6 0.3 2.5" dir="0 -0.1 -1" diffuse="0.6 0.6 0.6" castshadow="true"/>
-    <geom name="floor" type="plane" size="3 3 0.1" rgba="0.35 0.35 0.38 1"/>
-    <geom name="table" type="box" size="0.45 0.6 0.02" pos="0.85 0 {TABLE_TOP - 0.02}" material="table"
-          friction="0.8 0.01 0.001"/>
+    {bg_bodies}
     <camera name="head" pos="{_fmt(cam_pos)}" xyaxes="{_fmt(R_mj[:, 0])} {_fmt(R_mj[:, 1])}"
-            focalpixel="{fx} {fy}" principalpixel="{px} {py}" resolution="{WIDTH} {HEIGHT}" sensorsize="0.0064 0.0048"/>
+            focalpixel="{fx} {fy}" principalpixel="{px} {py}" resolution="{K.width} {K.height}" sensorsize="{sensor}"/>
     {''.join(bodies)}
     {_gripper_xml()}
   </worldbody>
@@ -192,7 +335,7 @@ def scene_xml(scene: SceneSpec) -> tuple[str, dict[str, bytes], list[ObjectSpec]
 class World:
     """One scene, compiled once: settle, render, and execute any number of grasps from the same state."""
 
-    def __init__(self, scene: SceneSpec, settled_qpos: np.ndarray | None = None):
+    def __init__(self, scene: SceneSpec, settled_qpos: np.ndarray | None = None, settle_seconds: float = 1.5):
         self.scene = scene
         xml, assets, self.specs = scene_xml(scene)
         self.model = mujoco.MjModel.from_xml_string(xml, assets)
@@ -231,7 +374,7 @@ class World:
         self._grip_body = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "gripper")
         self._renderer: mujoco.Renderer | None = None
         if settled_qpos is None:
-            self.settle()
+            self.settle(settle_seconds)
         else:
             self.settled_qpos = np.asarray(settled_qpos, np.float64).copy()
             self._restore()
@@ -286,8 +429,9 @@ class World:
             a = self._obj_qadr[i]
             self.data.qpos[a:a + 3] = [0, 0, -5 - i]
         mujoco.mj_forward(self.model, self.data)
+        K = self.scene.camera.intrinsics()
         if self._renderer is None:
-            self._renderer = mujoco.Renderer(self.model, HEIGHT, WIDTH)
+            self._renderer = mujoco.Renderer(self.model, K.height, K.width)
         r = self._renderer
         opt = mujoco.MjvOption()
         opt.geomgroup[GRIPPER_GROUP] = 0
@@ -303,11 +447,24 @@ class World:
         r.disable_segmentation_rendering()
         geom_ids = seg[..., 0]
         is_geom = (seg[..., 1] == int(mujoco.mjtObj.mjOBJ_GEOM)) & (geom_ids >= 0)
-        labels = np.zeros((HEIGHT, WIDTH), np.int32)
+        labels = np.zeros((K.height, K.width), np.int32)
         labels[is_geom] = self._geom_label[geom_ids[is_geom]]
         depth[depth >= self.model.vis.map.zfar * self.model.stat.extent * 0.99] = 0
         self._restore()
-        return Render(rgb, depth, labels, FETCH_INTRINSICS, self.T_world_cam)
+        return Render(rgb, depth, labels, K, self.T_world_cam, np.where(is_geom, geom_ids, -1).astype(np.int32))
+
+    def geom_pixels(self, render: Render) -> dict[str, int]:
+        """Pixels per named background geom in a render (floor, table, bg_wall, bg_robot_base, …)."""
+        if render.geom_ids is None:
+            return {}
+        ids, counts = np.unique(render.geom_ids[render.geom_ids >= 0], return_counts=True)
+        out: dict[str, int] = {}
+        for gid, n in zip(ids, counts):
+            if self._geom_instance[gid] < 0:
+                name = mujoco.mj_id2name(self.model, mujoco.mjtObj.mjOBJ_GEOM, int(gid)) or ""
+                key = "table" if name.startswith("bg_leg") else name.removeprefix("bg_")
+                out[key] = out.get(key, 0) + int(n)
+        return out
 
     def close(self) -> None:
         if self._renderer is not None:
