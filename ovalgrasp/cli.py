@@ -20,10 +20,28 @@ def _load_frame(rgb: str, depth: str, intrinsics: str, camera_pose: str | None):
     return build_frame(Path(rgb).read_bytes(), Path(depth).read_bytes(), Path(intrinsics).read_text(), pose, None)
 
 
-def _run_local(frame, task: str, top_k: int):
+def _run_local(frame, task: str, top_k: int, target=None):
     from orchestrator.pipeline import run_pipeline
     from orchestrator.stages import LocalStages
-    return asyncio.run(run_pipeline(LocalStages(), frame, task))
+    return asyncio.run(run_pipeline(LocalStages(), frame, task, target=target))
+
+
+def _target(args, shape):
+    """The --target / --target-mask hint, checked against the frame (InvalidInput names the option)."""
+    from ovalgrasp.camera import InvalidInput
+    from ovalgrasp.types import TargetHint
+    from ovalgrasp.wire import check_target
+    if getattr(args, "target_mask", None):
+        from ovalgrasp.codecs import decode_mask
+        return check_target(TargetHint(mask=decode_mask(Path(args.target_mask).read_bytes(), shape, "--target-mask")),
+                            shape, "--target-mask")
+    target = getattr(args, "target", None)
+    if not target:
+        return None
+    if len(target) not in (2, 4):
+        raise InvalidInput("--target", f"takes 2 numbers (U V) or 4 (X0 Y0 X1 Y1), got {len(target)}")
+    hint = TargetHint(point=tuple(target)) if len(target) == 2 else TargetHint(box=tuple(target))
+    return check_target(hint, shape, "--target")
 
 
 def cmd_grasp(args) -> int:
@@ -34,18 +52,25 @@ def cmd_grasp(args) -> int:
         pose = json.loads(Path(args.camera_pose).read_text()) if args.camera_pose else None
         if isinstance(pose, dict):
             pose = pose["T_world_cam"]
+        target = Path(args.target_mask).read_bytes() if args.target_mask else args.target
         body = client.grasp(Path(args.rgb).read_bytes(), Path(args.depth).read_bytes(),
-                            json.loads(Path(args.intrinsics).read_text()), args.task, pose, {"top_k": args.top_k})
+                            json.loads(Path(args.intrinsics).read_text()), args.task, pose, {"top_k": args.top_k},
+                            target=target)
         Path(args.out).write_bytes(client.artifact(body["request_id"]))
     else:
         try:
             frame = _load_frame(args.rgb, args.depth, args.intrinsics, args.camera_pose)
+            target = _target(args, frame.depth.shape)
         except InvalidInput as exc:
             print(f"error: {exc}", file=sys.stderr)
             return 2
         from orchestrator.app import render_overlay
         from ovalgrasp.codecs import encode_png
-        result = _run_local(frame, args.task, args.top_k)
+        try:
+            result = _run_local(frame, args.task, args.top_k, target)
+        except InvalidInput as exc:  # e.g. a task naming no known object: the reason, not a traceback
+            print(f"error: {exc}", file=sys.stderr)
+            return 2
         body = result.as_json(args.top_k)
         Path(args.out).write_bytes(encode_png(render_overlay(result)))
     print(json.dumps(body, indent=1))
@@ -155,6 +180,10 @@ def main(argv=None) -> int:
     p.add_argument("--intrinsics", required=True, help="JSON: fx, fy, cx, cy, width, height")
     p.add_argument("--camera-pose", help="JSON 4×4 T_world_cam (optional)")
     p.add_argument("--url", help="HTTP API base URL; in-process when absent")
+    hint = p.add_mutually_exclusive_group()
+    hint.add_argument("--target", type=float, nargs="+", metavar="PX",
+                      help="which object is meant: U V (a pixel on it) or X0 Y0 X1 Y1 (its box)")
+    hint.add_argument("--target-mask", metavar="PNG", help="which object is meant: its mask (full-size PNG)")
     grasp_args(p, True)
     p.set_defaults(func=cmd_grasp)
 

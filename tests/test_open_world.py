@@ -147,3 +147,26 @@ def test_http_ambiguity_has_no_selected_grasp_and_the_target_option_is_checked(t
         r = client.post("/v1/grasp", files=files, data={**base, "task": "tell me a joke about the weather"})
         assert r.status_code == 422 and r.json()["detail"][0]["field"] == "task"
         assert len(r.json()["detail"][0]["closest_known_types"]) == 3
+
+
+def test_cli_takes_a_target_and_names_a_bad_one(tmp_path, capsys, two_mugs):
+    from ovalgrasp.cli import main
+    from ovalgrasp.codecs import encode_depth_png, encode_mask_png, encode_png
+    frame, masks = two_mugs
+    i = frame.intrinsics
+    (tmp_path / "rgb.png").write_bytes(encode_png(frame.rgb))
+    (tmp_path / "depth.png").write_bytes(encode_depth_png(frame.depth))
+    (tmp_path / "intr.json").write_text(json.dumps({"fx": i.fx, "fy": i.fy, "cx": i.cx, "cy": i.cy,
+                                                    "width": i.width, "height": i.height}))
+    (tmp_path / "pose.json").write_text(json.dumps(frame.T_world_cam.tolist()))
+    (tmp_path / "mask.png").write_bytes(encode_mask_png(masks[0]))
+    common = ["grasp", "--rgb", str(tmp_path / "rgb.png"), "--depth", str(tmp_path / "depth.png"), "--intrinsics",
+              str(tmp_path / "intr.json"), "--camera-pose", str(tmp_path / "pose.json"), "--task", "drink from the mug",
+              "--out", str(tmp_path / "o.png")]
+    assert main(common + ["--target", "1", "2", "3"]) == 2
+    assert "--target" in capsys.readouterr().err
+    assert main(common + ["--target-mask", str(tmp_path / "mask.png")]) == 0
+    body = json.loads(capsys.readouterr().out)
+    assert body["target"] == {"mask_pixels": int(masks[0].sum())} and body["selected_grasp"] is not None
+    assert main(common[:-4] + ["--task", "tell me a joke about the weather", "--out", str(tmp_path / "o.png")]) == 2
+    assert "closest known types" in capsys.readouterr().err
