@@ -8,10 +8,10 @@ objects:
     footprint_m: [0.16, 0.3]
     height_m: [0.1, 0.22]
     parts:
-      spout: {kind: spout, synonyms: [spout, snout]}
-      lid: {kind: lid, synonyms: [lid, cover, top]}
-      handle: {kind: handle, synonyms: [handle, loop]}
-      body: {kind: body, synonyms: [body, pot, belly]}
+      handle: {kind: handle, synonyms: [handle, loop], rule: {protrusion: looped}}
+      spout: {kind: spout, synonyms: [spout, snout], rule: {protrusion: largest}}
+      lid: {kind: lid, synonyms: [lid, cover, top], rule: {top: 0.2}}
+      body: {kind: body, synonyms: [body, pot, belly], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [spout, lid], keywords: [brew, steep, infuse, tea leaves]}
   saucepan:
@@ -21,9 +21,9 @@ objects:
     footprint_m: [0.25, 0.45]
     height_m: [0.07, 0.16]
     parts:
-      lid: {kind: lid, synonyms: [lid, cover]}
-      handle: {kind: handle, synonyms: [handle, long handle, grip]}
-      body: {kind: body, synonyms: [body, pan, side]}
+      handle: {kind: handle, synonyms: [handle, long handle, grip], rule: {protrusion: largest}}
+      lid: {kind: lid, synonyms: [lid, cover], rule: {top: 0.22}}
+      body: {kind: body, synonyms: [body, pan, side], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [lid, body], keywords: [simmer, sauce, heat, warm the milk]}
   wok:
@@ -33,9 +33,9 @@ objects:
     footprint_m: [0.4, 0.65]
     height_m: [0.08, 0.15]
     parts:
-      helper handle: {kind: handle, synonyms: [helper handle, side handle, loop]}
-      handle: {kind: handle, synonyms: [handle, long handle, grip]}
-      pan: {kind: body, synonyms: [pan, bowl, body, cooking surface]}
+      handle: {kind: handle, synonyms: [handle, long handle, grip], rule: {protrusion: largest}}
+      helper handle: {kind: handle, synonyms: [helper handle, side handle, loop], rule: {protrusion: smallest}}
+      pan: {kind: body, synonyms: [pan, bowl, body, cooking surface], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [pan], keywords: [stir-fry, noodles, fried rice, toss the vegetables]}
   watering can:
@@ -45,9 +45,9 @@ objects:
     footprint_m: [0.3, 0.6]
     height_m: [0.2, 0.4]
     parts:
-      spout: {kind: spout, synonyms: [spout, rose, sprinkler head, nozzle]}
-      handle: {kind: handle, synonyms: [handle, top handle, grip]}
-      body: {kind: body, synonyms: [body, tank, reservoir]}
+      spout: {kind: spout, synonyms: [spout, rose, sprinkler head, nozzle], rule: {protrusion: farthest}}
+      handle: {kind: handle, synonyms: [handle, top handle, grip], rule: {top: 0.25}}
+      body: {kind: body, synonyms: [body, tank, reservoir], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [spout], keywords: [sprinkle, water the garden, water the flowers, flower bed]}
   thermos:
@@ -57,9 +57,9 @@ objects:
     footprint_m: [0.07, 0.13]
     height_m: [0.2, 0.35]
     parts:
-      cap: {kind: cap, synonyms: [cap, cup, lid, stopper, top]}
-      body: {kind: body, synonyms: [body, flask, side]}
-      base: {kind: base, synonyms: [base, bottom]}
+      cap: {kind: cap, synonyms: [cap, cup, lid, stopper, top], rule: {top: 0.2}}
+      base: {kind: base, synonyms: [base, bottom], rule: {bottom: 0.08}}
+      body: {kind: body, synonyms: [body, flask, side], rule: core}
   travel mug:
     synonyms: [travel mug, travel cup, commuter mug, coffee tumbler]
     description: an insulated cylindrical mug for coffee on the go, with a sip lid on top and sometimes a side handle
@@ -67,9 +67,9 @@ objects:
     footprint_m: [0.07, 0.14]
     height_m: [0.14, 0.22]
     parts:
-      lid: {kind: lid, synonyms: [lid, sip lid, top, mouthpiece]}
-      handle: {kind: handle, synonyms: [handle, grip]}
-      body: {kind: body, synonyms: [body, cup, sleeve]}
+      handle: {kind: handle, synonyms: [handle, grip], rule: {protrusion: looped}}
+      lid: {kind: lid, synonyms: [lid, sip lid, top, mouthpiece], rule: {top: 0.16}}
+      body: {kind: body, synonyms: [body, cup, sleeve], rule: core}
   drinking glass:
     synonyms: [drinking glass, tumbler, water glass, highball glass, juice glass, beer glass, pint glass]
     description: a plain cylindrical glass without a stem for drinking water, juice or beer
@@ -77,9 +77,9 @@ objects:
     footprint_m: [0.06, 0.1]
     height_m: [0.08, 0.17]
     parts:
-      rim: {kind: rim, synonyms: [rim, lip, edge, top]}
-      body: {kind: body, synonyms: [body, side, glass]}
-      base: {kind: base, synonyms: [base, bottom]}
+      rim: {kind: rim, synonyms: [rim, lip, edge, top], rule: {top: 0.1}}
+      base: {kind: base, synonyms: [base, bottom], rule: {bottom: 0.1}}
+      body: {kind: body, synonyms: [body, side, glass], rule: core}
     tasks:
       use: {desirable: [body], undesirable: [rim], keywords: [juice, lemonade, glass of water, sip]}
   paper cup:
@@ -89,9 +89,9 @@ objects:
     footprint_m: [0.06, 0.11]
     height_m: [0.08, 0.17]
     parts:
-      lid: {kind: lid, synonyms: [lid, plastic lid, top]}
-      rim: {kind: rim, synonyms: [rim, lip, edge]}
-      body: {kind: body, synonyms: [body, side, sleeve]}
+      lid: {kind: lid, synonyms: [lid, plastic lid, top], rule: {top: 0.13}}
+      rim: {kind: rim, synonyms: [rim, lip, edge], rule: {top: 0.2}}
+      body: {kind: body, synonyms: [body, side, sleeve], rule: core}
     tasks:
       use: {desirable: [body], undesirable: [lid, rim], keywords: [takeaway, latte, to go]}
   sippy cup:
@@ -101,10 +101,10 @@ objects:
     footprint_m: [0.08, 0.15]
     height_m: [0.1, 0.17]
     parts:
-      spout: {kind: spout, synonyms: [spout, mouthpiece, straw]}
-      lid: {kind: lid, synonyms: [lid, top]}
-      handles: {kind: handle, synonyms: [handles, side handles, grips]}
-      body: {kind: body, synonyms: [body, cup]}
+      handles: {kind: handle, synonyms: [handles, side handles, grips], rule: {protrusion: all}}
+      spout: {kind: spout, synonyms: [spout, mouthpiece, straw], rule: {top: 0.15}}
+      lid: {kind: lid, synonyms: [lid, top], rule: {top: 0.25}}
+      body: {kind: body, synonyms: [body, cup], rule: core}
   baby bottle:
     synonyms: [baby bottle, feeding bottle, nursing bottle]
     description: a small plastic bottle for feeding a baby milk, with a rubber teat held by a screw ring and a clear body
@@ -112,9 +112,9 @@ objects:
     footprint_m: [0.05, 0.1]
     height_m: [0.12, 0.22]
     parts:
-      teat: {kind: nozzle, synonyms: [teat, nipple, tip]}
-      cap: {kind: cap, synonyms: [cap, cover, screw ring, collar]}
-      body: {kind: body, synonyms: [body, bottle]}
+      teat: {kind: nozzle, synonyms: [teat, nipple, tip], rule: {top: 0.18}}
+      cap: {kind: cap, synonyms: [cap, cover, screw ring, collar], rule: {top: 0.28}}
+      body: {kind: body, synonyms: [body, bottle], rule: core}
     tasks:
       use: {desirable: [body], undesirable: [teat], keywords: [feed, baby, formula, burp]}
   measuring cup:
@@ -124,9 +124,9 @@ objects:
     footprint_m: [0.1, 0.22]
     height_m: [0.07, 0.17]
     parts:
-      spout: {kind: spout, synonyms: [spout, lip]}
-      handle: {kind: handle, synonyms: [handle, grip]}
-      body: {kind: body, synonyms: [body, cup, markings]}
+      handle: {kind: handle, synonyms: [handle, grip], rule: {protrusion: looped}}
+      spout: {kind: spout, synonyms: [spout, lip], rule: {protrusion: largest}}
+      body: {kind: body, synonyms: [body, cup, markings], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [spout], keywords: [millilitres, measure out, flour]}
   water jug:
@@ -136,9 +136,9 @@ objects:
     footprint_m: [0.15, 0.35]
     height_m: [0.2, 0.4]
     parts:
-      cap: {kind: cap, synonyms: [cap, lid, spout cap]}
-      handle: {kind: handle, synonyms: [handle, grip, carry handle]}
-      body: {kind: body, synonyms: [body, side]}
+      cap: {kind: cap, synonyms: [cap, lid, spout cap], rule: {top: 0.08}}
+      handle: {kind: handle, synonyms: [handle, grip, carry handle], rule: {top: 0.35}}
+      body: {kind: body, synonyms: [body, side], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [cap], keywords: [gallon, refill the jug, water cooler]}
   filter jug:
@@ -148,10 +148,10 @@ objects:
     footprint_m: [0.2, 0.3]
     height_m: [0.22, 0.3]
     parts:
-      spout: {kind: spout, synonyms: [spout, lip]}
-      lid: {kind: lid, synonyms: [lid, flap, cover]}
-      handle: {kind: handle, synonyms: [handle, grip]}
-      body: {kind: body, synonyms: [body, reservoir]}
+      handle: {kind: handle, synonyms: [handle, grip], rule: {protrusion: looped}}
+      spout: {kind: spout, synonyms: [spout, lip], rule: {protrusion: largest}}
+      lid: {kind: lid, synonyms: [lid, flap, cover], rule: {top: 0.12}}
+      body: {kind: body, synonyms: [body, reservoir], rule: core}
   creamer:
     synonyms: [creamer, cream jug, cream pitcher, milk creamer]
     description: a small jug with a lip and a little handle for serving milk or cream with coffee and tea
@@ -159,9 +159,9 @@ objects:
     footprint_m: [0.07, 0.14]
     height_m: [0.06, 0.12]
     parts:
-      spout: {kind: spout, synonyms: [spout, lip]}
-      handle: {kind: handle, synonyms: [handle, loop]}
-      body: {kind: body, synonyms: [body, belly]}
+      handle: {kind: handle, synonyms: [handle, loop], rule: {protrusion: looped}}
+      spout: {kind: spout, synonyms: [spout, lip], rule: {protrusion: largest}}
+      body: {kind: body, synonyms: [body, belly], rule: core}
   gravy boat:
     synonyms: [gravy boat, sauce boat]
     description: a low boat-shaped serving jug for gravy or sauce with a long lip at one end and a handle at the other
@@ -169,9 +169,9 @@ objects:
     footprint_m: [0.15, 0.25]
     height_m: [0.06, 0.12]
     parts:
-      spout: {kind: spout, synonyms: [spout, lip]}
-      handle: {kind: handle, synonyms: [handle, loop]}
-      body: {kind: body, synonyms: [body, boat]}
+      handle: {kind: handle, synonyms: [handle, loop], rule: {protrusion: looped}}
+      spout: {kind: spout, synonyms: [spout, lip], rule: {protrusion: largest}}
+      body: {kind: body, synonyms: [body, boat], rule: core}
   coffee pot:
     synonyms: [coffee pot, coffee carafe, percolator, coffee server]
     description: a tall pot or glass carafe for serving brewed coffee with a side handle, a pouring spout and a lid
@@ -179,10 +179,10 @@ objects:
     footprint_m: [0.15, 0.25]
     height_m: [0.15, 0.28]
     parts:
-      spout: {kind: spout, synonyms: [spout, lip]}
-      lid: {kind: lid, synonyms: [lid, top]}
-      handle: {kind: handle, synonyms: [handle, grip]}
-      body: {kind: body, synonyms: [body, carafe]}
+      handle: {kind: handle, synonyms: [handle, grip], rule: {protrusion: looped}}
+      spout: {kind: spout, synonyms: [spout, lip], rule: {protrusion: largest}}
+      lid: {kind: lid, synonyms: [lid, top], rule: {top: 0.12}}
+      body: {kind: body, synonyms: [body, carafe], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [spout, lid], keywords: [brew coffee, coffee, refill my cup]}
   french press:
@@ -192,11 +192,11 @@ objects:
     footprint_m: [0.12, 0.2]
     height_m: [0.18, 0.28]
     parts:
-      plunger: {kind: knob, synonyms: [plunger, plunger knob, rod, knob]}
-      spout: {kind: spout, synonyms: [spout, lip]}
-      lid: {kind: lid, synonyms: [lid, top]}
-      handle: {kind: handle, synonyms: [handle, grip]}
-      body: {kind: body, synonyms: [body, beaker, glass]}
+      handle: {kind: handle, synonyms: [handle, grip], rule: {protrusion: looped}}
+      spout: {kind: spout, synonyms: [spout, lip], rule: {protrusion: largest}}
+      plunger: {kind: knob, synonyms: [plunger, plunger knob, rod, knob], rule: {top: 0.12, inner: 0.45}}
+      lid: {kind: lid, synonyms: [lid, top], rule: {top: 0.2}}
+      body: {kind: body, synonyms: [body, beaker, glass], rule: core}
     tasks:
       plunge: {desirable: [plunger], undesirable: [spout], keywords: [plunge, push down, press down, plunger]}
   moka pot:
@@ -206,11 +206,11 @@ objects:
     footprint_m: [0.12, 0.2]
     height_m: [0.14, 0.25]
     parts:
-      spout: {kind: spout, synonyms: [spout]}
-      lid: {kind: lid, synonyms: [lid, top]}
-      handle: {kind: handle, synonyms: [handle, grip]}
-      base: {kind: base, synonyms: [base, boiler, bottom chamber]}
-      body: {kind: body, synonyms: [body, collector, top chamber]}
+      handle: {kind: handle, synonyms: [handle, grip], rule: {protrusion: looped}}
+      spout: {kind: spout, synonyms: [spout], rule: {protrusion: largest}}
+      lid: {kind: lid, synonyms: [lid, top], rule: {top: 0.12}}
+      base: {kind: base, synonyms: [base, boiler, bottom chamber], rule: {bottom: 0.42}}
+      body: {kind: body, synonyms: [body, collector, top chamber], rule: core}
   decanter:
     synonyms: [decanter, wine decanter, whisky decanter]
     description: a glass vessel with a wide body and a narrow neck, closed by a glass stopper, for serving wine or spirits
@@ -218,9 +218,9 @@ objects:
     footprint_m: [0.1, 0.25]
     height_m: [0.2, 0.35]
     parts:
-      stopper: {kind: cap, synonyms: [stopper, cork, cap]}
-      neck: {kind: shaft, synonyms: [neck]}
-      body: {kind: body, synonyms: [body, bowl, base]}
+      stopper: {kind: cap, synonyms: [stopper, cork, cap], rule: {top: 0.15}}
+      neck: {kind: shaft, synonyms: [neck], rule: {band: [0.55, 0.85]}}
+      body: {kind: body, synonyms: [body, bowl, base], rule: core}
     tasks:
       use: {desirable: [neck, body], undesirable: [stopper], keywords: [aerate, decant the wine, red wine]}
   cocktail shaker:
@@ -230,9 +230,9 @@ objects:
     footprint_m: [0.08, 0.12]
     height_m: [0.18, 0.28]
     parts:
-      cap: {kind: cap, synonyms: [cap, top cap]}
-      strainer: {kind: lid, synonyms: [strainer, strainer top, lid]}
-      body: {kind: body, synonyms: [body, tin, cup]}
+      cap: {kind: cap, synonyms: [cap, top cap], rule: {top: 0.12}}
+      strainer: {kind: lid, synonyms: [strainer, strainer top, lid], rule: {top: 0.35}}
+      body: {kind: body, synonyms: [body, tin, cup], rule: core}
     tasks:
       use: {desirable: [body, strainer], undesirable: [cap], keywords: [cocktail, martini, shake the cocktail, strain]}
   bowl:
@@ -242,9 +242,9 @@ objects:
     footprint_m: [0.1, 0.32]
     height_m: [0.04, 0.14]
     parts:
-      rim: {kind: rim, synonyms: [rim, edge, lip]}
-      body: {kind: body, synonyms: [body, side, outside]}
-      base: {kind: base, synonyms: [base, foot, bottom]}
+      rim: {kind: rim, synonyms: [rim, edge, lip], rule: {top: 0.12}}
+      base: {kind: base, synonyms: [base, foot, bottom], rule: {bottom: 0.08}}
+      body: {kind: body, synonyms: [body, side, outside], rule: core}
     tasks:
       use: {desirable: [body], undesirable: [rim], keywords: [cereal, salad, mixing, soup]}
   plate:
@@ -254,9 +254,9 @@ objects:
     footprint_m: [0.15, 0.32]
     height_m: [0.01, 0.04]
     parts:
-      rim: {kind: rim, synonyms: [rim, edge, border]}
-      centre: {kind: body, synonyms: [centre, center, surface, middle, food area]}
-      base: {kind: base, synonyms: [base, foot, bottom, underside]}
+      rim: {kind: rim, synonyms: [rim, edge, border], rule: {top: 0.5}}
+      base: {kind: base, synonyms: [base, foot, bottom, underside], rule: {bottom: 0.15}}
+      centre: {kind: body, synonyms: [centre, center, surface, middle, food area], rule: core}
     tasks:
       use: {desirable: [rim], undesirable: [centre], keywords: [dinner, food, main course, plate up]}
       move: {desirable: [rim], undesirable: [centre], keywords: [clear the table, put away, dishwasher, load]}
@@ -268,8 +268,8 @@ objects:
     footprint_m: [0.12, 0.17]
     height_m: [0.01, 0.03]
     parts:
-      rim: {kind: rim, synonyms: [rim, edge]}
-      well: {kind: body, synonyms: [well, centre, middle, surface]}
+      rim: {kind: rim, synonyms: [rim, edge], rule: {top: 0.5}}
+      well: {kind: body, synonyms: [well, centre, middle, surface], rule: core}
     tasks:
       use: {desirable: [rim], undesirable: [well], keywords: [under the cup, saucer, teacup saucer]}
   tray:
@@ -279,9 +279,9 @@ objects:
     footprint_m: [0.35, 0.7]
     height_m: [0.02, 0.07]
     parts:
-      handles: {kind: handle, synonyms: [handles, handle cutouts, handholds, ends]}
-      edge: {kind: rim, synonyms: [edge, rim, lip, border]}
-      surface: {kind: body, synonyms: [surface, bed, bottom, centre]}
+      handles: {kind: handle, synonyms: [handles, handle cutouts, handholds, ends], rule: {end: [taller, 0.12]}}
+      edge: {kind: rim, synonyms: [edge, rim, lip, border], rule: {top: 0.5}}
+      surface: {kind: body, synonyms: [surface, bed, bottom, centre], rule: core}
     tasks:
       use: {desirable: [handles], undesirable: [surface], keywords: [breakfast in bed, serve drinks, drinks]}
   baking tray:
@@ -291,8 +291,8 @@ objects:
     footprint_m: [0.35, 0.6]
     height_m: [0.01, 0.04]
     parts:
-      rim: {kind: rim, synonyms: [rim, edge, lip]}
-      surface: {kind: body, synonyms: [surface, sheet, bottom]}
+      rim: {kind: rim, synonyms: [rim, edge, lip], rule: {top: 0.6}}
+      surface: {kind: body, synonyms: [surface, sheet, bottom], rule: core}
     tasks:
       use: {desirable: [rim], undesirable: [surface], keywords: [bake, oven, cookies, roast, slide, biscuits]}
   baking dish:
@@ -302,9 +302,9 @@ objects:
     footprint_m: [0.3, 0.5]
     height_m: [0.05, 0.1]
     parts:
-      handles: {kind: handle, synonyms: [handles, side handles, ears, grips]}
-      rim: {kind: rim, synonyms: [rim, edge]}
-      body: {kind: body, synonyms: [body, dish, side]}
+      handles: {kind: handle, synonyms: [handles, side handles, ears, grips], rule: {end: [narrower, 0.1]}}
+      rim: {kind: rim, synonyms: [rim, edge], rule: {top: 0.15}}
+      body: {kind: body, synonyms: [body, dish, side], rule: core}
   pot lid:
     synonyms: [pot lid, pan lid, saucepan lid, glass lid]
     description: a round cover for a cooking pot or pan with a small knob handle at its centre
@@ -312,9 +312,9 @@ objects:
     footprint_m: [0.16, 0.32]
     height_m: [0.02, 0.08]
     parts:
-      knob: {kind: handle, synonyms: [knob, handle, grip]}
-      rim: {kind: rim, synonyms: [rim, edge]}
-      body: {kind: body, synonyms: [body, surface, dome]}
+      knob: {kind: handle, synonyms: [knob, handle, grip], rule: {top: 0.4}}
+      rim: {kind: rim, synonyms: [rim, edge], rule: {bottom: 0.15}}
+      body: {kind: body, synonyms: [body, surface, dome], rule: core}
   jar:
     synonyms: [jar, glass jar, mason jar, storage jar, cookie jar, pickle jar]
     description: a wide-mouthed glass or plastic container with a screw lid for storing food
@@ -322,9 +322,9 @@ objects:
     footprint_m: [0.06, 0.16]
     height_m: [0.07, 0.22]
     parts:
-      lid: {kind: lid, synonyms: [lid, cap, top]}
-      body: {kind: body, synonyms: [body, side, glass]}
-      label: {kind: label, synonyms: [label, sticker]}
+      lid: {kind: lid, synonyms: [lid, cap, top], rule: {top: 0.15}}
+      body: {kind: body, synonyms: [body, side, glass], rule: core}
+      label: {kind: label, synonyms: [label, sticker], rule: {texture: label}}
   food container:
     synonyms: [food container, tupperware, storage container, plastic container, lunch container]
     description: a plastic or glass box with a snap-on lid for storing leftovers or packed food
@@ -332,8 +332,8 @@ objects:
     footprint_m: [0.12, 0.3]
     height_m: [0.04, 0.12]
     parts:
-      lid: {kind: lid, synonyms: [lid, cover, top, clips]}
-      body: {kind: body, synonyms: [body, box, tub]}
+      lid: {kind: lid, synonyms: [lid, cover, top, clips], rule: {top: 0.25}}
+      body: {kind: body, synonyms: [body, box, tub], rule: core}
   lunch box:
     synonyms: [lunch box, lunchbox, bento box, lunch pail]
     description: a small box with a hinged lid and a carrying handle on top for taking a packed lunch to school or work
@@ -341,9 +341,9 @@ objects:
     footprint_m: [0.2, 0.32]
     height_m: [0.07, 0.16]
     parts:
-      handle: {kind: handle, synonyms: [handle, carry handle]}
-      lid: {kind: lid, synonyms: [lid, cover, latch]}
-      body: {kind: body, synonyms: [body, box]}
+      handle: {kind: handle, synonyms: [handle, carry handle], rule: {top: 0.25}}
+      lid: {kind: lid, synonyms: [lid, cover, latch], rule: {top: 0.5}}
+      body: {kind: body, synonyms: [body, box], rule: core}
   colander:
     synonyms: [colander, strainer, pasta strainer, pasta drainer]
     description: a perforated metal or plastic bowl with two side handles and a foot ring for draining pasta and rinsing food
@@ -351,9 +351,9 @@ objects:
     footprint_m: [0.22, 0.38]
     height_m: [0.08, 0.16]
     parts:
-      handles: {kind: handle, synonyms: [handles, side handles, grips, ears]}
-      bowl: {kind: body, synonyms: [bowl, basket, holes, body]}
-      base: {kind: base, synonyms: [base, foot, ring]}
+      handles: {kind: handle, synonyms: [handles, side handles, grips, ears], rule: {protrusion: all}}
+      base: {kind: base, synonyms: [base, foot, ring], rule: {bottom: 0.1}}
+      bowl: {kind: body, synonyms: [bowl, basket, holes, body], rule: core}
     tasks:
       use: {desirable: [handles], undesirable: [bowl], keywords: [pasta, rinse, strain, vegetables]}
   sieve:
@@ -363,8 +363,8 @@ objects:
     footprint_m: [0.12, 0.4]
     height_m: [0.03, 0.1]
     parts:
-      mesh: {kind: bowl, synonyms: [mesh, basket, screen, bowl]}
-      handle: {kind: handle, synonyms: [handle, grip]}
+      mesh: {kind: bowl, synonyms: [mesh, basket, screen, bowl], rule: {end: [wider, 0.45]}}
+      handle: {kind: handle, synonyms: [handle, grip], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [mesh], keywords: [sift, flour, strain, dust with sugar]}
   funnel:
@@ -374,9 +374,9 @@ objects:
     footprint_m: [0.08, 0.2]
     height_m: [0.08, 0.2]
     parts:
-      stem: {kind: nozzle, synonyms: [stem, tube, outlet, spout]}
-      rim: {kind: rim, synonyms: [rim, mouth, wide end]}
-      body: {kind: body, synonyms: [body, cone]}
+      stem: {kind: nozzle, synonyms: [stem, tube, outlet, spout], rule: {top: 0.35}}
+      rim: {kind: rim, synonyms: [rim, mouth, wide end], rule: {bottom: 0.1}}
+      body: {kind: body, synonyms: [body, cone], rule: core}
   mortar:
     synonyms: [mortar, mortar and pestle, mortar bowl]
     description: a heavy stone or ceramic bowl in which spices and herbs are crushed with a pestle
@@ -384,9 +384,9 @@ objects:
     footprint_m: [0.1, 0.2]
     height_m: [0.06, 0.14]
     parts:
-      rim: {kind: rim, synonyms: [rim, lip, edge]}
-      body: {kind: body, synonyms: [body, bowl, side]}
-      base: {kind: base, synonyms: [base, foot]}
+      rim: {kind: rim, synonyms: [rim, lip, edge], rule: {top: 0.12}}
+      base: {kind: base, synonyms: [base, foot], rule: {bottom: 0.15}}
+      body: {kind: body, synonyms: [body, bowl, side], rule: core}
   pestle:
     synonyms: [pestle, grinding stick, muddler]
     description: a short heavy club-shaped stick with a rounded end for grinding spices in a mortar
@@ -394,8 +394,8 @@ objects:
     footprint_m: [0.1, 0.22]
     height_m: [0.03, 0.06]
     parts:
-      head: {kind: head, synonyms: [head, grinding end, rounded end]}
-      handle: {kind: handle, synonyms: [handle, grip, shaft]}
+      head: {kind: head, synonyms: [head, grinding end, rounded end], rule: {end: [taller, 0.4]}}
+      handle: {kind: handle, synonyms: [handle, grip, shaft], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [head], keywords: [grind, crush, spices, muddle]}
   salt shaker:
@@ -405,8 +405,8 @@ objects:
     footprint_m: [0.03, 0.07]
     height_m: [0.06, 0.12]
     parts:
-      cap: {kind: cap, synonyms: [cap, top, holes, lid]}
-      body: {kind: body, synonyms: [body, side]}
+      cap: {kind: cap, synonyms: [cap, top, holes, lid], rule: {top: 0.25}}
+      body: {kind: body, synonyms: [body, side], rule: core}
     tasks:
       use: {desirable: [body], undesirable: [cap], keywords: [sprinkle, season, salt, pepper]}
   pepper mill:
@@ -416,9 +416,9 @@ objects:
     footprint_m: [0.04, 0.08]
     height_m: [0.12, 0.3]
     parts:
-      knob: {kind: knob, synonyms: [knob, top, finial, crown]}
-      body: {kind: body, synonyms: [body, barrel, side]}
-      outlet: {kind: nozzle, synonyms: [outlet, bottom, grinder]}
+      knob: {kind: knob, synonyms: [knob, top, finial, crown], rule: {top: 0.12}}
+      outlet: {kind: nozzle, synonyms: [outlet, bottom, grinder], rule: {bottom: 0.08}}
+      body: {kind: body, synonyms: [body, barrel, side], rule: core}
     tasks:
       use: {desirable: [body, knob], undesirable: [outlet], keywords: [grind, crack, freshly ground, peppercorns]}
   spice jar:
@@ -428,9 +428,9 @@ objects:
     footprint_m: [0.04, 0.07]
     height_m: [0.07, 0.13]
     parts:
-      cap: {kind: cap, synonyms: [cap, lid, top]}
-      body: {kind: body, synonyms: [body, side]}
-      label: {kind: label, synonyms: [label, sticker]}
+      cap: {kind: cap, synonyms: [cap, lid, top], rule: {top: 0.2}}
+      body: {kind: body, synonyms: [body, side], rule: core}
+      label: {kind: label, synonyms: [label, sticker], rule: {texture: label}}
   oil bottle:
     synonyms: [oil bottle, olive oil bottle, oil cruet, vinegar bottle, cooking oil]
     description: a glass or plastic bottle of cooking oil or vinegar with a pour spout or screw cap and a label
@@ -438,10 +438,10 @@ objects:
     footprint_m: [0.06, 0.12]
     height_m: [0.2, 0.35]
     parts:
-      cap: {kind: cap, synonyms: [cap, pourer, stopper, top]}
-      neck: {kind: shaft, synonyms: [neck]}
-      body: {kind: body, synonyms: [body, side]}
-      label: {kind: label, synonyms: [label]}
+      cap: {kind: cap, synonyms: [cap, pourer, stopper, top], rule: {top: 0.1}}
+      neck: {kind: shaft, synonyms: [neck], rule: {band: [0.62, 0.9]}}
+      body: {kind: body, synonyms: [body, side], rule: core}
+      label: {kind: label, synonyms: [label], rule: {texture: label}}
   toaster:
     synonyms: [toaster, pop-up toaster, bread toaster]
     description: an electric box appliance with slots on top for bread slices, a push-down lever and a browning dial
@@ -449,10 +449,10 @@ objects:
     footprint_m: [0.25, 0.42]
     height_m: [0.16, 0.24]
     parts:
-      slots: {kind: rim, synonyms: [slots, slot, opening, top]}
-      lever: {kind: trigger, synonyms: [lever, handle, push-down lever]}
-      dial: {kind: knob, synonyms: [dial, knob, browning control]}
-      body: {kind: body, synonyms: [body, housing, side]}
+      slots: {kind: rim, synonyms: [slots, slot, opening, top], rule: {top: 0.08}}
+      lever: {kind: trigger, synonyms: [lever, handle, push-down lever], rule: {end: [narrower, 0.1]}}
+      dial: {kind: knob, synonyms: [dial, knob, browning control], rule: {end: [narrower, 0.1]}}
+      body: {kind: body, synonyms: [body, housing, side], rule: core}
     tasks:
       use: {desirable: [lever], undesirable: [slots], keywords: [toast, bread, push down, breakfast]}
       move: {desirable: [body], undesirable: [slots], keywords: [unplug, crumb tray, move the toaster]}
@@ -463,9 +463,9 @@ objects:
     footprint_m: [0.2, 0.32]
     height_m: [0.02, 0.05]
     parts:
-      display: {kind: screen, synonyms: [display, screen, readout]}
-      buttons: {kind: trigger, synonyms: [buttons, tare button, power button]}
-      platform: {kind: body, synonyms: [platform, top, weighing plate, body]}
+      display: {kind: screen, synonyms: [display, screen, readout], rule: {end: [shorter, 0.15]}}
+      buttons: {kind: trigger, synonyms: [buttons, tare button, power button], rule: {end: [shorter, 0.15]}}
+      platform: {kind: body, synonyms: [platform, top, weighing plate, body], rule: core}
     tasks:
       use: {desirable: [platform], undesirable: [display], keywords: [weigh, grams, tare, kilograms]}
   kitchen timer:
@@ -475,8 +475,8 @@ objects:
     footprint_m: [0.05, 0.1]
     height_m: [0.04, 0.09]
     parts:
-      dial: {kind: knob, synonyms: [dial, top, knob]}
-      body: {kind: body, synonyms: [body, base]}
+      dial: {kind: knob, synonyms: [dial, top, knob], rule: {top: 0.4}}
+      body: {kind: body, synonyms: [body, base], rule: core}
     tasks:
       use: {desirable: [dial], undesirable: [], keywords: [timer, minutes, countdown, set the timer]}
   oven mitt:
@@ -486,9 +486,9 @@ objects:
     footprint_m: [0.2, 0.35]
     height_m: [0.02, 0.05]
     parts:
-      loop: {kind: strap, synonyms: [loop, hanging loop, tag]}
-      cuff: {kind: rim, synonyms: [cuff, opening, wrist]}
-      body: {kind: body, synonyms: [body, mitt, pad]}
+      cuff: {kind: rim, synonyms: [cuff, opening, wrist], rule: {end: [narrower, 0.3]}}
+      loop: {kind: strap, synonyms: [loop, hanging loop, tag], rule: {end: [narrower, 0.1]}}
+      body: {kind: body, synonyms: [body, mitt, pad], rule: core}
   egg carton:
     synonyms: [egg carton, egg box, carton of eggs, box of eggs]
     description: a moulded cardboard or plastic box with a hinged lid and cups holding a dozen or half dozen eggs
@@ -496,9 +496,9 @@ objects:
     footprint_m: [0.2, 0.35]
     height_m: [0.06, 0.08]
     parts:
-      lid: {kind: lid, synonyms: [lid, top, flap]}
-      body: {kind: body, synonyms: [body, tray, cups]}
-      label: {kind: label, synonyms: [label, print]}
+      lid: {kind: lid, synonyms: [lid, top, flap], rule: {top: 0.5}}
+      body: {kind: body, synonyms: [body, tray, cups], rule: core}
+      label: {kind: label, synonyms: [label, print], rule: {texture: label}}
   # ---------------------------------------------------------------- kitchen: utensils and tools
   whisk:
     synonyms: [whisk, balloon whisk, egg whisk, wire whisk]
@@ -507,8 +507,8 @@ objects:
     footprint_m: [0.2, 0.32]
     height_m: [0.04, 0.08]
     parts:
-      wires: {kind: head, synonyms: [wires, wire loops, balloon, loops]}
-      handle: {kind: handle, synonyms: [handle, grip]}
+      wires: {kind: head, synonyms: [wires, wire loops, balloon, loops], rule: {end: [wider, 0.6]}}
+      handle: {kind: handle, synonyms: [handle, grip], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [wires], keywords: [whisk, beat, whip, eggs, cream, batter]}
   cleaver:
@@ -518,8 +518,8 @@ objects:
     footprint_m: [0.25, 0.35]
     height_m: [0.01, 0.03]
     parts:
-      blade: {kind: blade, synonyms: [blade, edge, cutting edge, spine]}
-      handle: {kind: handle, synonyms: [handle, grip]}
+      handle: {kind: handle, synonyms: [handle, grip], rule: {end: [taller, 0.4]}}
+      blade: {kind: blade, synonyms: [blade, edge, cutting edge, spine], rule: core}
   bread knife:
     synonyms: [bread knife, serrated knife, carving knife, slicing knife]
     description: a long knife with a serrated blade for slicing bread, cakes and roasts
@@ -527,8 +527,8 @@ objects:
     footprint_m: [0.3, 0.42]
     height_m: [0.01, 0.03]
     parts:
-      blade: {kind: blade, synonyms: [blade, edge, serrations, teeth]}
-      handle: {kind: handle, synonyms: [handle, grip]}
+      handle: {kind: handle, synonyms: [handle, grip], rule: {end: [taller, 0.38]}}
+      blade: {kind: blade, synonyms: [blade, edge, serrations, teeth], rule: core}
   paring knife:
     synonyms: [paring knife, vegetable knife, peeling knife, small knife, steak knife]
     description: a small knife with a short pointed blade for peeling, trimming and cutting fruit, vegetables or steak
@@ -536,8 +536,8 @@ objects:
     footprint_m: [0.15, 0.24]
     height_m: [0.01, 0.025]
     parts:
-      blade: {kind: blade, synonyms: [blade, edge, point]}
-      handle: {kind: handle, synonyms: [handle, grip]}
+      handle: {kind: handle, synonyms: [handle, grip], rule: {end: [taller, 0.5]}}
+      blade: {kind: blade, synonyms: [blade, edge, point], rule: core}
   pocket knife:
     synonyms: [pocket knife, penknife, swiss army knife, folding knife, jackknife, multitool]
     description: a small folding knife whose blades and tools fold into a handle that fits in a pocket
@@ -545,8 +545,8 @@ objects:
     footprint_m: [0.08, 0.22]
     height_m: [0.01, 0.03]
     parts:
-      blade: {kind: blade, synonyms: [blade, edge, tools]}
-      handle: {kind: handle, synonyms: [handle, body, scales, grip]}
+      handle: {kind: handle, synonyms: [handle, body, scales, grip], rule: {end: [taller, 0.5]}}
+      blade: {kind: blade, synonyms: [blade, edge, tools], rule: core}
   mallet:
     synonyms: [mallet, rubber mallet, wooden mallet, meat tenderizer, meat mallet]
     description: a hammer with a large rubber, wooden or textured head for striking without damage or for tenderising meat
@@ -554,8 +554,8 @@ objects:
     footprint_m: [0.2, 0.38]
     height_m: [0.04, 0.09]
     parts:
-      head: {kind: head, synonyms: [head, face, striking face]}
-      handle: {kind: handle, synonyms: [handle, grip, shaft]}
+      head: {kind: head, synonyms: [head, face, striking face], rule: {end: [taller, 0.2]}}
+      handle: {kind: handle, synonyms: [handle, grip, shaft], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [head], keywords: [tap, knock, tenderise, tenderize]}
   ice cream scoop:
@@ -565,9 +565,9 @@ objects:
     footprint_m: [0.17, 0.25]
     height_m: [0.03, 0.07]
     parts:
-      scoop: {kind: bowl, synonyms: [scoop, bowl, head, cup]}
-      lever: {kind: trigger, synonyms: [lever, thumb lever, release]}
-      handle: {kind: handle, synonyms: [handle, grip]}
+      scoop: {kind: bowl, synonyms: [scoop, bowl, head, cup], rule: {end: [wider, 0.3]}}
+      lever: {kind: trigger, synonyms: [lever, thumb lever, release], rule: {top: 0.45}}
+      handle: {kind: handle, synonyms: [handle, grip], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [scoop], keywords: [ice cream, dessert, sorbet, portion]}
   tongs:
@@ -577,8 +577,8 @@ objects:
     footprint_m: [0.2, 0.42]
     height_m: [0.02, 0.06]
     parts:
-      pincers: {kind: head, synonyms: [pincers, tips, ends, grippers, scallops]}
-      handle: {kind: handle, synonyms: [handle, arms, hinge end, grip]}
+      pincers: {kind: head, synonyms: [pincers, tips, ends, grippers, scallops], rule: {end: [wider, 0.3]}}
+      handle: {kind: handle, synonyms: [handle, arms, hinge end, grip], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [pincers], keywords: [grab, grill, barbecue, pick up food]}
   rolling pin:
@@ -588,8 +588,8 @@ objects:
     footprint_m: [0.3, 0.5]
     height_m: [0.04, 0.07]
     parts:
-      roller: {kind: head, synonyms: [roller, barrel, cylinder, middle]}
-      handles: {kind: handle, synonyms: [handles, ends, grips]}
+      roller: {kind: head, synonyms: [roller, barrel, cylinder, middle], rule: {top: 0.4}}
+      handles: {kind: handle, synonyms: [handles, ends, grips], rule: core}
     tasks:
       use: {desirable: [handles], undesirable: [roller], keywords: [roll, dough, pastry, flatten]}
   grater:
@@ -599,9 +599,9 @@ objects:
     footprint_m: [0.12, 0.3]
     height_m: [0.15, 0.26]
     parts:
-      grating surface: {kind: blade, synonyms: [grating surface, blades, holes, surface, teeth]}
-      handle: {kind: handle, synonyms: [handle, top handle, grip]}
-      base: {kind: base, synonyms: [base, bottom, rim]}
+      handle: {kind: handle, synonyms: [handle, top handle, grip], rule: {top: 0.18}}
+      base: {kind: base, synonyms: [base, bottom, rim], rule: {bottom: 0.06}}
+      grating surface: {kind: blade, synonyms: [grating surface, blades, holes, surface, teeth], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [grating surface], keywords: [grate, shred, cheese, zest, carrot]}
   peeler:
@@ -611,8 +611,8 @@ objects:
     footprint_m: [0.14, 0.22]
     height_m: [0.01, 0.03]
     parts:
-      blade: {kind: blade, synonyms: [blade, edge, slot]}
-      handle: {kind: handle, synonyms: [handle, grip]}
+      handle: {kind: handle, synonyms: [handle, grip], rule: {end: [taller, 0.6]}}
+      blade: {kind: blade, synonyms: [blade, edge, slot], rule: core}
   corkscrew:
     synonyms: [corkscrew, cork screw, wine opener, waiter's friend, wine key]
     description: a tool with a metal spiral worm and a handle or lever arms for pulling corks out of wine bottles
@@ -620,8 +620,8 @@ objects:
     footprint_m: [0.1, 0.2]
     height_m: [0.02, 0.07]
     parts:
-      worm: {kind: tip, synonyms: [worm, spiral, screw, helix, point]}
-      handle: {kind: handle, synonyms: [handle, lever, arms, grip]}
+      worm: {kind: tip, synonyms: [worm, spiral, screw, helix, point], rule: {end: [narrower, 0.45]}}
+      handle: {kind: handle, synonyms: [handle, lever, arms, grip], rule: core}
     tasks:
       open: {desirable: [handle], undesirable: [worm], keywords: [cork, uncork the wine, wine]}
   bottle opener:
@@ -631,8 +631,8 @@ objects:
     footprint_m: [0.08, 0.2]
     height_m: [0.003, 0.02]
     parts:
-      opener: {kind: head, synonyms: [opener, hook, lip, opening, head]}
-      handle: {kind: handle, synonyms: [handle, grip]}
+      opener: {kind: head, synonyms: [opener, hook, lip, opening, head], rule: {end: [wider, 0.35]}}
+      handle: {kind: handle, synonyms: [handle, grip], rule: core}
     tasks:
       open: {desirable: [handle], undesirable: [opener], keywords: [beer, pop the cap, crown cap]}
   can opener:
@@ -642,9 +642,9 @@ objects:
     footprint_m: [0.15, 0.24]
     height_m: [0.02, 0.05]
     parts:
-      cutting wheel: {kind: blade, synonyms: [cutting wheel, wheel, cutter, blade]}
-      key: {kind: knob, synonyms: [key, turning key, crank, butterfly, knob]}
-      handles: {kind: handle, synonyms: [handles, arms, grips]}
+      key: {kind: knob, synonyms: [key, turning key, crank, butterfly, knob], rule: {end: [taller, 0.25]}}
+      cutting wheel: {kind: blade, synonyms: [cutting wheel, wheel, cutter, blade], rule: {end: [wider, 0.35]}}
+      handles: {kind: handle, synonyms: [handles, arms, grips], rule: core}
     tasks:
       use: {desirable: [handles], undesirable: [cutting wheel], keywords: [crank, cut the lid, opener]}
       open: {desirable: [handles], undesirable: [cutting wheel], keywords: [can, tin, beans]}
@@ -655,9 +655,9 @@ objects:
     footprint_m: [0.16, 0.25]
     height_m: [0.02, 0.1]
     parts:
-      wheel: {kind: blade, synonyms: [wheel, blade, cutting wheel, disc]}
-      guard: {kind: trigger, synonyms: [guard, thumb guard]}
-      handle: {kind: handle, synonyms: [handle, grip]}
+      wheel: {kind: blade, synonyms: [wheel, blade, cutting wheel, disc], rule: {end: [wider, 0.4]}}
+      guard: {kind: trigger, synonyms: [guard, thumb guard], rule: {end: [wider, 0.5]}}
+      handle: {kind: handle, synonyms: [handle, grip], rule: core}
   fork:
     synonyms: [fork, dinner fork, table fork, dessert fork, salad fork]
     description: an eating utensil with a handle and three or four pointed tines for spearing food
@@ -665,8 +665,8 @@ objects:
     footprint_m: [0.14, 0.22]
     height_m: [0.005, 0.03]
     parts:
-      tines: {kind: tip, synonyms: [tines, prongs, points, head]}
-      handle: {kind: handle, synonyms: [handle, grip]}
+      tines: {kind: tip, synonyms: [tines, prongs, points, head], rule: {end: [wider, 0.3]}}
+      handle: {kind: handle, synonyms: [handle, grip], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [tines], keywords: [spear, stab, twirl, pasta]}
   carving fork:
@@ -676,8 +676,8 @@ objects:
     footprint_m: [0.25, 0.38]
     height_m: [0.01, 0.03]
     parts:
-      prongs: {kind: tip, synonyms: [prongs, tines, points]}
-      handle: {kind: handle, synonyms: [handle, grip]}
+      handle: {kind: handle, synonyms: [handle, grip], rule: {end: [taller, 0.4]}}
+      prongs: {kind: tip, synonyms: [prongs, tines, points], rule: core}
   chopsticks:
     synonyms: [chopsticks, pair of chopsticks, eating sticks]
     description: a pair of thin tapered sticks, held in one hand, for picking up food in East Asian cuisine
@@ -685,8 +685,8 @@ objects:
     footprint_m: [0.2, 0.28]
     height_m: [0.005, 0.02]
     parts:
-      tips: {kind: tip, synonyms: [tips, points, thin ends, ends]}
-      handle: {kind: handle, synonyms: [handle, thick ends, top, upper part]}
+      tips: {kind: tip, synonyms: [tips, points, thin ends, ends], rule: {end: [narrower, 0.35]}}
+      handle: {kind: handle, synonyms: [handle, thick ends, top, upper part], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [tips], keywords: [noodles, sushi, rice, pick up food]}
   cutting board:
@@ -696,8 +696,8 @@ objects:
     footprint_m: [0.3, 0.6]
     height_m: [0.01, 0.04]
     parts:
-      handle: {kind: handle, synonyms: [handle, hole, handle hole, grip]}
-      board: {kind: body, synonyms: [board, surface, edge, body]}
+      handle: {kind: handle, synonyms: [handle, hole, handle hole, grip], rule: {end: [narrower, 0.15]}}
+      board: {kind: body, synonyms: [board, surface, edge, body], rule: core}
     tasks:
       use: {desirable: [board], undesirable: [], keywords: [food prep, prepare, hold the board]}
   potato masher:
@@ -707,8 +707,8 @@ objects:
     footprint_m: [0.22, 0.32]
     height_m: [0.04, 0.1]
     parts:
-      plate: {kind: head, synonyms: [plate, masher plate, head, wire, grid]}
-      handle: {kind: handle, synonyms: [handle, grip]}
+      plate: {kind: head, synonyms: [plate, masher plate, head, wire, grid], rule: {end: [taller, 0.25]}}
+      handle: {kind: handle, synonyms: [handle, grip], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [plate], keywords: [mash, potatoes, puree, smash]}
   slotted spoon:
@@ -718,8 +718,8 @@ objects:
     footprint_m: [0.25, 0.38]
     height_m: [0.01, 0.05]
     parts:
-      bowl: {kind: bowl, synonyms: [bowl, head, slots, scoop]}
-      handle: {kind: handle, synonyms: [handle, grip]}
+      bowl: {kind: bowl, synonyms: [bowl, head, slots, scoop], rule: {end: [wider, 0.33]}}
+      handle: {kind: handle, synonyms: [handle, grip], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [bowl], keywords: [slotted, lift out, draining]}
   fish slice:
@@ -729,8 +729,8 @@ objects:
     footprint_m: [0.25, 0.36]
     height_m: [0.01, 0.04]
     parts:
-      head: {kind: head, synonyms: [head, blade, slots]}
-      handle: {kind: handle, synonyms: [handle, grip]}
+      handle: {kind: handle, synonyms: [handle, grip], rule: {end: [taller, 0.6]}}
+      head: {kind: head, synonyms: [head, blade, slots], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [head], keywords: [fish, lift the fish, flip the fish]}
   pie server:
@@ -740,8 +740,8 @@ objects:
     footprint_m: [0.22, 0.3]
     height_m: [0.01, 0.03]
     parts:
-      head: {kind: head, synonyms: [head, wedge, blade, edge]}
-      handle: {kind: handle, synonyms: [handle, grip]}
+      handle: {kind: handle, synonyms: [handle, grip], rule: {end: [taller, 0.5]}}
+      head: {kind: head, synonyms: [head, wedge, blade, edge], rule: core}
   skimmer:
     synonyms: [skimmer, spider strainer, wire skimmer, mesh skimmer, frying skimmer]
     description: a long-handled utensil with a flat wire mesh basket for lifting food out of hot oil or boiling water
@@ -749,8 +749,8 @@ objects:
     footprint_m: [0.3, 0.45]
     height_m: [0.02, 0.06]
     parts:
-      basket: {kind: bowl, synonyms: [basket, mesh, head, web, bowl]}
-      handle: {kind: handle, synonyms: [handle, grip]}
+      basket: {kind: bowl, synonyms: [basket, mesh, head, web, bowl], rule: {end: [wider, 0.35]}}
+      handle: {kind: handle, synonyms: [handle, grip], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [basket], keywords: [skim, dumplings, deep fry, oil]}
   baster:
@@ -760,9 +760,9 @@ objects:
     footprint_m: [0.25, 0.35]
     height_m: [0.03, 0.06]
     parts:
-      nozzle: {kind: nozzle, synonyms: [nozzle, tip, tube end]}
-      bulb: {kind: trigger, synonyms: [bulb, squeeze bulb, rubber bulb]}
-      tube: {kind: body, synonyms: [tube, barrel, body]}
+      bulb: {kind: trigger, synonyms: [bulb, squeeze bulb, rubber bulb], rule: {end: [wider, 0.22]}}
+      nozzle: {kind: nozzle, synonyms: [nozzle, tip, tube end], rule: {end: [narrower, 0.2]}}
+      tube: {kind: body, synonyms: [tube, barrel, body], rule: core}
     tasks:
       use: {desirable: [tube, bulb], undesirable: [nozzle], keywords: [baste, turkey, juices, suck up]}
   garlic press:
@@ -772,8 +772,8 @@ objects:
     footprint_m: [0.15, 0.22]
     height_m: [0.02, 0.05]
     parts:
-      chamber: {kind: head, synonyms: [chamber, basket, holes, head, plunger]}
-      handles: {kind: handle, synonyms: [handles, arms, grips, levers]}
+      chamber: {kind: head, synonyms: [chamber, basket, holes, head, plunger], rule: {end: [taller, 0.3]}}
+      handles: {kind: handle, synonyms: [handles, arms, grips, levers], rule: core}
     tasks:
       use: {desirable: [handles], undesirable: [chamber], keywords: [crush, garlic, mince, cloves]}
       press: {desirable: [handles], undesirable: [chamber], keywords: [press the garlic, squeeze the handles, garlic press]}
@@ -784,10 +784,10 @@ objects:
     footprint_m: [0.12, 0.22]
     height_m: [0.06, 0.14]
     parts:
-      cone: {kind: head, synonyms: [cone, reamer cone, ridges, dome]}
-      spout: {kind: spout, synonyms: [spout, lip]}
-      handle: {kind: handle, synonyms: [handle, grip]}
-      body: {kind: body, synonyms: [body, dish, bowl, base]}
+      handle: {kind: handle, synonyms: [handle, grip], rule: {protrusion: largest}}
+      spout: {kind: spout, synonyms: [spout, lip], rule: {protrusion: largest}}
+      cone: {kind: head, synonyms: [cone, reamer cone, ridges, dome], rule: {top: 0.5}}
+      body: {kind: body, synonyms: [body, dish, bowl, base], rule: core}
     tasks:
       use: {desirable: [handle, body], undesirable: [cone], keywords: [juice, citrus, reamer, squeeze the juice]}
   measuring spoon:
@@ -797,8 +797,8 @@ objects:
     footprint_m: [0.08, 0.16]
     height_m: [0.01, 0.03]
     parts:
-      bowl: {kind: bowl, synonyms: [bowl, scoop, head]}
-      handle: {kind: handle, synonyms: [handle, ring]}
+      bowl: {kind: bowl, synonyms: [bowl, scoop, head], rule: {end: [taller, 0.4]}}
+      handle: {kind: handle, synonyms: [handle, ring], rule: core}
   # ---------------------------------------------------------------- food packages and food
   milk carton:
     synonyms: [milk carton, carton of milk, juice carton, gable top carton, cream carton]
@@ -807,10 +807,10 @@ objects:
     footprint_m: [0.09, 0.14]
     height_m: [0.18, 0.28]
     parts:
-      cap: {kind: cap, synonyms: [cap, spout, top, screw cap]}
-      body: {kind: body, synonyms: [body, side, carton]}
-      label: {kind: label, synonyms: [label, print, brand]}
-      barcode: {kind: barcode, synonyms: [barcode, bar code]}
+      cap: {kind: cap, synonyms: [cap, spout, top, screw cap], rule: {top: 0.08}}
+      body: {kind: body, synonyms: [body, side, carton], rule: core}
+      label: {kind: label, synonyms: [label, print, brand], rule: {texture: label}}
+      barcode: {kind: barcode, synonyms: [barcode, bar code], rule: {texture: barcode}}
   juice box:
     synonyms: [juice box, drink box, juice pack, drink pouch, capri sun]
     description: a small rectangular drink carton or pouch with a plastic straw stuck through a foil hole on top
@@ -818,9 +818,9 @@ objects:
     footprint_m: [0.06, 0.12]
     height_m: [0.08, 0.14]
     parts:
-      straw: {kind: nozzle, synonyms: [straw, straw hole, hole]}
-      body: {kind: body, synonyms: [body, side, box]}
-      label: {kind: label, synonyms: [label, print]}
+      straw: {kind: nozzle, synonyms: [straw, straw hole, hole], rule: {top: 0.3}}
+      body: {kind: body, synonyms: [body, side, box], rule: core}
+      label: {kind: label, synonyms: [label, print], rule: {texture: label}}
     tasks:
       use: {desirable: [body], undesirable: [straw], keywords: [straw, poke the straw, juice]}
   ketchup bottle:
@@ -830,9 +830,9 @@ objects:
     footprint_m: [0.06, 0.11]
     height_m: [0.15, 0.25]
     parts:
-      cap: {kind: cap, synonyms: [cap, flip top, lid, nozzle]}
-      body: {kind: body, synonyms: [body, side, bottle]}
-      label: {kind: label, synonyms: [label, sticker]}
+      cap: {kind: cap, synonyms: [cap, flip top, lid, nozzle], rule: {bottom: 0.15}}
+      body: {kind: body, synonyms: [body, side, bottle], rule: core}
+      label: {kind: label, synonyms: [label, sticker], rule: {texture: label}}
     tasks:
       use: {desirable: [body], undesirable: [cap], keywords: [ketchup, fries, burger, squirt]}
   mustard bottle:
@@ -842,9 +842,9 @@ objects:
     footprint_m: [0.06, 0.12]
     height_m: [0.15, 0.22]
     parts:
-      nozzle: {kind: nozzle, synonyms: [nozzle, tip, spout, cap]}
-      body: {kind: body, synonyms: [body, side, bottle]}
-      label: {kind: label, synonyms: [label, sticker]}
+      nozzle: {kind: nozzle, synonyms: [nozzle, tip, spout, cap], rule: {top: 0.2}}
+      body: {kind: body, synonyms: [body, side, bottle], rule: core}
+      label: {kind: label, synonyms: [label, sticker], rule: {texture: label}}
     tasks:
       use: {desirable: [body], undesirable: [nozzle], keywords: [mustard, hot dog, pretzel, squirt]}
   jam jar:
@@ -854,9 +854,9 @@ objects:
     footprint_m: [0.06, 0.12]
     height_m: [0.07, 0.15]
     parts:
-      lid: {kind: lid, synonyms: [lid, cap, top]}
-      body: {kind: body, synonyms: [body, side, glass]}
-      label: {kind: label, synonyms: [label, sticker]}
+      lid: {kind: lid, synonyms: [lid, cap, top], rule: {top: 0.15}}
+      body: {kind: body, synonyms: [body, side, glass], rule: core}
+      label: {kind: label, synonyms: [label, sticker], rule: {texture: label}}
   ring pull can:
     synonyms: [ring pull can, pull tab can, tuna can, can of tuna, sardine tin, cat food can, easy open can]
     description: a short food tin of tuna, fish or pet food with a ring-pull easy-open lid on top
@@ -864,10 +864,10 @@ objects:
     footprint_m: [0.07, 0.12]
     height_m: [0.03, 0.08]
     parts:
-      ring pull: {kind: tab, synonyms: [ring pull, pull ring, tab, ring]}
-      lid: {kind: lid, synonyms: [lid, top]}
-      body: {kind: body, synonyms: [body, side]}
-      label: {kind: label, synonyms: [label, wrapper]}
+      ring pull: {kind: tab, synonyms: [ring pull, pull ring, tab, ring], rule: {top: 0.06, inner: 0.75}}
+      lid: {kind: lid, synonyms: [lid, top], rule: {top: 0.12}}
+      body: {kind: body, synonyms: [body, side], rule: core}
+      label: {kind: label, synonyms: [label, wrapper], rule: {texture: label}}
     tasks:
       open: {desirable: [ring pull], undesirable: [], keywords: [pull the ring, ring pull, tuna]}
   coffee can:
@@ -877,9 +877,9 @@ objects:
     footprint_m: [0.1, 0.17]
     height_m: [0.12, 0.2]
     parts:
-      lid: {kind: lid, synonyms: [lid, top, plastic lid]}
-      body: {kind: body, synonyms: [body, side]}
-      label: {kind: label, synonyms: [label, wrapper]}
+      lid: {kind: lid, synonyms: [lid, top, plastic lid], rule: {top: 0.12}}
+      body: {kind: body, synonyms: [body, side], rule: core}
+      label: {kind: label, synonyms: [label, wrapper], rule: {texture: label}}
   potted meat can:
     synonyms: [potted meat can, spam can, spam, luncheon meat tin, corned beef tin]
     description: a small rectangular rounded-corner tin of spam or potted meat with a ring pull or key on top
@@ -887,9 +887,9 @@ objects:
     footprint_m: [0.1, 0.14]
     height_m: [0.05, 0.09]
     parts:
-      ring pull: {kind: tab, synonyms: [ring pull, key, tab]}
-      body: {kind: body, synonyms: [body, side, tin]}
-      label: {kind: label, synonyms: [label, wrapper]}
+      ring pull: {kind: tab, synonyms: [ring pull, key, tab], rule: {top: 0.08}}
+      body: {kind: body, synonyms: [body, side, tin], rule: core}
+      label: {kind: label, synonyms: [label, wrapper], rule: {texture: label}}
   cracker box:
     synonyms: [cracker box, box of crackers, cheez-it box, biscuit box, cookie box]
     description: a rectangular cardboard box of crackers or biscuits with a tuck-in top flap, a printed label and a barcode
@@ -897,10 +897,10 @@ objects:
     footprint_m: [0.16, 0.28]
     height_m: [0.15, 0.25]
     parts:
-      flap: {kind: lid, synonyms: [flap, top flap, top, lid]}
-      body: {kind: body, synonyms: [body, side, box]}
-      label: {kind: label, synonyms: [label, print, brand]}
-      barcode: {kind: barcode, synonyms: [barcode, bar code]}
+      flap: {kind: lid, synonyms: [flap, top flap, top, lid], rule: {top: 0.1}}
+      body: {kind: body, synonyms: [body, side, box], rule: core}
+      label: {kind: label, synonyms: [label, print, brand], rule: {texture: label}}
+      barcode: {kind: barcode, synonyms: [barcode, bar code], rule: {texture: barcode}}
   sugar box:
     synonyms: [sugar box, box of sugar, sugar packet, sugar cubes, flour bag]
     description: a small rectangular cardboard box or paper packet of sugar or flour with a printed label and barcode
@@ -908,10 +908,10 @@ objects:
     footprint_m: [0.1, 0.2]
     height_m: [0.12, 0.2]
     parts:
-      top: {kind: lid, synonyms: [top, flap, spout]}
-      body: {kind: body, synonyms: [body, side, box]}
-      label: {kind: label, synonyms: [label, print]}
-      barcode: {kind: barcode, synonyms: [barcode, bar code]}
+      top: {kind: lid, synonyms: [top, flap, spout], rule: {top: 0.12}}
+      body: {kind: body, synonyms: [body, side, box], rule: core}
+      label: {kind: label, synonyms: [label, print], rule: {texture: label}}
+      barcode: {kind: barcode, synonyms: [barcode, bar code], rule: {texture: barcode}}
   gelatin box:
     synonyms: [gelatin box, jello box, jell-o, pudding box, pudding mix]
     description: a small flat cardboard box of jelly or pudding mix with a printed label and a barcode
@@ -919,9 +919,9 @@ objects:
     footprint_m: [0.08, 0.13]
     height_m: [0.02, 0.1]
     parts:
-      body: {kind: body, synonyms: [body, side, box]}
-      label: {kind: label, synonyms: [label, print]}
-      barcode: {kind: barcode, synonyms: [barcode, bar code]}
+      body: {kind: body, synonyms: [body, side, box], rule: core}
+      label: {kind: label, synonyms: [label, print], rule: {texture: label}}
+      barcode: {kind: barcode, synonyms: [barcode, bar code], rule: {texture: barcode}}
   chips tube:
     synonyms: [chips tube, chips can, pringles, pringles can, crisps tube, potato crisps tube]
     description: a tall cardboard tube of stacked potato crisps with a peelable foil seal under a plastic lid
@@ -929,9 +929,9 @@ objects:
     footprint_m: [0.07, 0.1]
     height_m: [0.1, 0.26]
     parts:
-      lid: {kind: lid, synonyms: [lid, plastic lid, top, foil seal]}
-      body: {kind: body, synonyms: [body, side, tube]}
-      label: {kind: label, synonyms: [label, print]}
+      lid: {kind: lid, synonyms: [lid, plastic lid, top, foil seal], rule: {top: 0.06}}
+      body: {kind: body, synonyms: [body, side, tube], rule: core}
+      label: {kind: label, synonyms: [label, print], rule: {texture: label}}
   chips bag:
     synonyms: [chips bag, bag of chips, crisp packet, snack bag, bag of crisps]
     description: a sealed pillow-shaped foil plastic bag of potato chips or snacks with crimped ends and a printed label
@@ -939,9 +939,9 @@ objects:
     footprint_m: [0.2, 0.4]
     height_m: [0.04, 0.12]
     parts:
-      seal: {kind: tab, synonyms: [seal, crimped end, top, tear notch]}
-      body: {kind: body, synonyms: [body, bag, side]}
-      label: {kind: label, synonyms: [label, print, brand]}
+      seal: {kind: tab, synonyms: [seal, crimped end, top, tear notch], rule: {end: [shorter, 0.12]}}
+      body: {kind: body, synonyms: [body, bag, side], rule: core}
+      label: {kind: label, synonyms: [label, print, brand], rule: {texture: label}}
     tasks:
       use: {desirable: [body], undesirable: [], keywords: [snack, crisps, share]}
       open: {desirable: [seal], undesirable: [], keywords: [tear, rip, pull apart]}
@@ -952,9 +952,9 @@ objects:
     footprint_m: [0.06, 0.1]
     height_m: [0.05, 0.1]
     parts:
-      lid: {kind: tab, synonyms: [lid, foil lid, foil, seal, tab]}
-      body: {kind: body, synonyms: [body, cup, side]}
-      label: {kind: label, synonyms: [label, print]}
+      lid: {kind: tab, synonyms: [lid, foil lid, foil, seal, tab], rule: {top: 0.08}}
+      body: {kind: body, synonyms: [body, cup, side], rule: core}
+      label: {kind: label, synonyms: [label, print], rule: {texture: label}}
     tasks:
       open: {desirable: [lid], undesirable: [], keywords: [peel the lid, foil, peel back]}
   apple:
@@ -964,8 +964,8 @@ objects:
     footprint_m: [0.06, 0.1]
     height_m: [0.05, 0.09]
     parts:
-      stem: {kind: tip, synonyms: [stem, stalk, top]}
-      body: {kind: body, synonyms: [body, skin, side, fruit]}
+      stem: {kind: tip, synonyms: [stem, stalk, top], rule: {top: 0.12, inner: 0.3}}
+      body: {kind: body, synonyms: [body, skin, side, fruit], rule: core}
     tasks:
       use: {desirable: [body], undesirable: [], keywords: [bite, crunch, fruit]}
       handover: {desirable: [body], undesirable: []}
@@ -976,8 +976,8 @@ objects:
     footprint_m: [0.15, 0.24]
     height_m: [0.03, 0.05]
     parts:
-      stalk: {kind: tab, synonyms: [stalk, stem, top, end]}
-      body: {kind: body, synonyms: [body, peel, skin, middle]}
+      stalk: {kind: tab, synonyms: [stalk, stem, top, end], rule: {end: [shorter, 0.15]}}
+      body: {kind: body, synonyms: [body, peel, skin, middle], rule: core}
     tasks:
       peel: {desirable: [stalk], undesirable: [], keywords: [peel, unpeel, skin]}
       use: {desirable: [body], undesirable: [], keywords: [bite, snack, fruit]}
@@ -988,8 +988,8 @@ objects:
     footprint_m: [0.04, 0.12]
     height_m: [0.04, 0.11]
     parts:
-      stem end: {kind: tip, synonyms: [stem end, stem, navel, top]}
-      body: {kind: body, synonyms: [body, skin, peel, fruit]}
+      stem end: {kind: tip, synonyms: [stem end, stem, navel, top], rule: {top: 0.1, inner: 0.3}}
+      body: {kind: body, synonyms: [body, skin, peel, fruit], rule: core}
     tasks:
       use: {desirable: [body], undesirable: [], keywords: [segments, fruit, squeeze]}
       handover: {desirable: [body], undesirable: []}
@@ -1000,8 +1000,8 @@ objects:
     footprint_m: [0.04, 0.09]
     height_m: [0.04, 0.08]
     parts:
-      stem end: {kind: tip, synonyms: [stem end, stem, top]}
-      body: {kind: body, synonyms: [body, skin, fruit, flesh]}
+      stem end: {kind: tip, synonyms: [stem end, stem, top], rule: {top: 0.1, inner: 0.3}}
+      body: {kind: body, synonyms: [body, skin, fruit, flesh], rule: core}
     tasks:
       use: {desirable: [body], undesirable: [], keywords: [bite, ripe, fruit]}
       handover: {desirable: [body], undesirable: []}
@@ -1012,8 +1012,8 @@ objects:
     footprint_m: [0.05, 0.09]
     height_m: [0.04, 0.07]
     parts:
-      ends: {kind: tip, synonyms: [ends, tip, stem]}
-      body: {kind: body, synonyms: [body, skin, rind, peel]}
+      ends: {kind: tip, synonyms: [ends, tip, stem], rule: {protrusion: all}}
+      body: {kind: body, synonyms: [body, skin, rind, peel], rule: core}
     tasks:
       use: {desirable: [body], undesirable: [], keywords: [squeeze, zest, juice]}
       handover: {desirable: [body], undesirable: []}
@@ -1024,9 +1024,9 @@ objects:
     footprint_m: [0.06, 0.1]
     height_m: [0.08, 0.13]
     parts:
-      stem: {kind: tip, synonyms: [stem, stalk]}
-      neck: {kind: shaft, synonyms: [neck, top, narrow end]}
-      body: {kind: body, synonyms: [body, bottom, skin]}
+      stem: {kind: tip, synonyms: [stem, stalk], rule: {top: 0.15, inner: 0.4}}
+      neck: {kind: shaft, synonyms: [neck, top, narrow end], rule: {band: [0.55, 0.85]}}
+      body: {kind: body, synonyms: [body, bottom, skin], rule: core}
     tasks:
       use: {desirable: [body], undesirable: [], keywords: [bite, ripe, fruit]}
       handover: {desirable: [body], undesirable: []}
@@ -1038,8 +1038,8 @@ objects:
     footprint_m: [0.2, 0.35]
     height_m: [0.03, 0.07]
     parts:
-      bristles: {kind: bristles, synonyms: [bristles, brush head, head]}
-      handle: {kind: handle, synonyms: [handle, grip]}
+      bristles: {kind: bristles, synonyms: [bristles, brush head, head], rule: {end: [wider, 0.28]}}
+      handle: {kind: handle, synonyms: [handle, grip], rule: core}
   scrub brush:
     synonyms: [scrub brush, scrubbing brush, nail brush, floor brush, hand brush]
     description: a handleless block brush with stiff bristles underneath and a wooden or plastic back held in the palm
@@ -1047,8 +1047,8 @@ objects:
     footprint_m: [0.1, 0.25]
     height_m: [0.04, 0.09]
     parts:
-      bristles: {kind: bristles, synonyms: [bristles, underside, brush]}
-      back: {kind: handle, synonyms: [back, block, top, grip, handle]}
+      bristles: {kind: bristles, synonyms: [bristles, underside, brush], rule: {bottom: 0.45}}
+      back: {kind: handle, synonyms: [back, block, top, grip, handle], rule: core}
     tasks:
       use: {desirable: [back], undesirable: [bristles], keywords: [grout, stain, tiles, scrubbing]}
   wire brush:
@@ -1058,8 +1058,8 @@ objects:
     footprint_m: [0.2, 0.4]
     height_m: [0.03, 0.06]
     parts:
-      bristles: {kind: bristles, synonyms: [bristles, wires, head]}
-      handle: {kind: handle, synonyms: [handle, grip]}
+      bristles: {kind: bristles, synonyms: [bristles, wires, head], rule: {end: [taller, 0.4]}}
+      handle: {kind: handle, synonyms: [handle, grip], rule: core}
   dustpan:
     synonyms: [dustpan, dust pan, dustpan and brush]
     description: a flat scoop-shaped pan with a thin front lip and a short handle for collecting swept dirt
@@ -1067,9 +1067,9 @@ objects:
     footprint_m: [0.25, 0.4]
     height_m: [0.04, 0.1]
     parts:
-      lip: {kind: rim, synonyms: [lip, edge, front edge, mouth]}
-      pan: {kind: body, synonyms: [pan, scoop, tray, body]}
-      handle: {kind: handle, synonyms: [handle, grip]}
+      handle: {kind: handle, synonyms: [handle, grip], rule: {end: [narrower, 0.3]}}
+      lip: {kind: rim, synonyms: [lip, edge, front edge, mouth], rule: {end: [wider, 0.12]}}
+      pan: {kind: body, synonyms: [pan, scoop, tray, body], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [lip], keywords: [crumbs, dust, dirt, collect]}
   hand broom:
@@ -1079,8 +1079,8 @@ objects:
     footprint_m: [0.25, 0.4]
     height_m: [0.03, 0.08]
     parts:
-      bristles: {kind: bristles, synonyms: [bristles, brush, head]}
-      handle: {kind: handle, synonyms: [handle, grip]}
+      bristles: {kind: bristles, synonyms: [bristles, brush, head], rule: {end: [wider, 0.55]}}
+      handle: {kind: handle, synonyms: [handle, grip], rule: core}
   broom:
     synonyms: [broom, push broom, floor broom, besom]
     description: a long pole with a wide head of bristles at one end for sweeping floors
@@ -1088,8 +1088,8 @@ objects:
     footprint_m: [1.0, 1.6]
     height_m: [0.04, 0.15]
     parts:
-      bristles: {kind: bristles, synonyms: [bristles, head, brush]}
-      handle: {kind: handle, synonyms: [handle, pole, stick, broomstick]}
+      bristles: {kind: bristles, synonyms: [bristles, head, brush], rule: {end: [wider, 0.22]}}
+      handle: {kind: handle, synonyms: [handle, pole, stick, broomstick], rule: core}
   mop:
     synonyms: [mop, floor mop, swiffer, spin mop, flat mop]
     description: a long pole with a head of absorbent strings, sponge or microfibre pad for washing floors
@@ -1097,8 +1097,8 @@ objects:
     footprint_m: [1.0, 1.5]
     height_m: [0.04, 0.15]
     parts:
-      head: {kind: head, synonyms: [head, mop head, strings, pad, sponge]}
-      handle: {kind: handle, synonyms: [handle, pole, stick]}
+      head: {kind: head, synonyms: [head, mop head, strings, pad, sponge], rule: {end: [wider, 0.22]}}
+      handle: {kind: handle, synonyms: [handle, pole, stick], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [head], keywords: [floor, spill, wet floor]}
   squeegee:
@@ -1108,8 +1108,8 @@ objects:
     footprint_m: [0.25, 0.45]
     height_m: [0.02, 0.06]
     parts:
-      rubber blade: {kind: head, synonyms: [rubber blade, blade, wiper, head, rubber]}
-      handle: {kind: handle, synonyms: [handle, grip]}
+      rubber blade: {kind: head, synonyms: [rubber blade, blade, wiper, head, rubber], rule: {end: [wider, 0.35]}}
+      handle: {kind: handle, synonyms: [handle, grip], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [rubber blade], keywords: [window, shower, streaks]}
   feather duster:
@@ -1119,8 +1119,8 @@ objects:
     footprint_m: [0.3, 0.7]
     height_m: [0.04, 0.12]
     parts:
-      feathers: {kind: bristles, synonyms: [feathers, head, fluff, microfibre]}
-      handle: {kind: handle, synonyms: [handle, grip, stick]}
+      feathers: {kind: bristles, synonyms: [feathers, head, fluff, microfibre], rule: {end: [wider, 0.55]}}
+      handle: {kind: handle, synonyms: [handle, grip, stick], rule: core}
   lint roller:
     synonyms: [lint roller, sticky roller, clothes roller, fluff roller]
     description: a roll of sticky paper on a rotating holder with a handle for removing lint and pet hair from clothes
@@ -1128,8 +1128,8 @@ objects:
     footprint_m: [0.2, 0.3]
     height_m: [0.04, 0.07]
     parts:
-      roller: {kind: head, synonyms: [roller, sticky roll, tape, head]}
-      handle: {kind: handle, synonyms: [handle, grip]}
+      roller: {kind: head, synonyms: [roller, sticky roll, tape, head], rule: {end: [wider, 0.3]}}
+      handle: {kind: handle, synonyms: [handle, grip], rule: core}
   sponge:
     synonyms: [sponge, kitchen sponge, scouring pad, dish sponge, bath sponge, loofah]
     description: a soft porous rectangular cleaning block, often with a rough green scouring layer on one side
@@ -1137,8 +1137,8 @@ objects:
     footprint_m: [0.08, 0.16]
     height_m: [0.02, 0.05]
     parts:
-      scourer: {kind: head, synonyms: [scourer, scouring side, rough side, green side, pad]}
-      body: {kind: body, synonyms: [body, sponge, soft side, sides]}
+      scourer: {kind: head, synonyms: [scourer, scouring side, rough side, green side, pad], rule: {top: 0.3}}
+      body: {kind: body, synonyms: [body, sponge, soft side, sides], rule: core}
     tasks:
       use: {desirable: [body], undesirable: [scourer], keywords: [dishes, soak, soapy, wash up]}
   toilet brush:
@@ -1148,8 +1148,8 @@ objects:
     footprint_m: [0.35, 0.5]
     height_m: [0.06, 0.11]
     parts:
-      bristles: {kind: bristles, synonyms: [bristles, brush head, head]}
-      handle: {kind: handle, synonyms: [handle, grip, stick]}
+      bristles: {kind: bristles, synonyms: [bristles, brush head, head], rule: {end: [wider, 0.25]}}
+      handle: {kind: handle, synonyms: [handle, grip, stick], rule: core}
   plunger:
     synonyms: [plunger, toilet plunger, sink plunger, drain plunger]
     description: a rubber suction cup on the end of a wooden stick for unclogging toilets and drains
@@ -1157,8 +1157,8 @@ objects:
     footprint_m: [0.35, 0.6]
     height_m: [0.1, 0.16]
     parts:
-      cup: {kind: head, synonyms: [cup, rubber cup, suction cup, head, bell]}
-      handle: {kind: handle, synonyms: [handle, stick, shaft, pole]}
+      cup: {kind: head, synonyms: [cup, rubber cup, suction cup, head, bell], rule: {end: [wider, 0.22]}}
+      handle: {kind: handle, synonyms: [handle, stick, shaft, pole], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [cup], keywords: [plunge, unclog, toilet, blockage]}
   bucket:
@@ -1168,9 +1168,9 @@ objects:
     footprint_m: [0.2, 0.4]
     height_m: [0.15, 0.35]
     parts:
-      handle: {kind: handle, synonyms: [handle, bail, bail handle, wire handle]}
-      rim: {kind: rim, synonyms: [rim, edge, top]}
-      body: {kind: body, synonyms: [body, side, pail]}
+      handle: {kind: handle, synonyms: [handle, bail, bail handle, wire handle], rule: {protrusion: largest}}
+      rim: {kind: rim, synonyms: [rim, edge, top], rule: {top: 0.1}}
+      body: {kind: body, synonyms: [body, side, pail], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [], keywords: [sand, mop water, pail]}
   trash can:
@@ -1180,9 +1180,9 @@ objects:
     footprint_m: [0.2, 0.45]
     height_m: [0.25, 0.6]
     parts:
-      lid: {kind: lid, synonyms: [lid, cover, top, flap]}
-      rim: {kind: rim, synonyms: [rim, edge, opening]}
-      body: {kind: body, synonyms: [body, side, bin]}
+      lid: {kind: lid, synonyms: [lid, cover, top, flap], rule: {top: 0.12}}
+      rim: {kind: rim, synonyms: [rim, edge, opening], rule: {top: 0.18}}
+      body: {kind: body, synonyms: [body, side, bin], rule: core}
   bleach bottle:
     synonyms: [bleach bottle, bleach, bleach cleanser, detergent bottle, laundry detergent, cleaning bottle]
     description: a plastic bottle of bleach, cleanser or detergent with a child-proof screw cap, a grip and a warning label
@@ -1190,10 +1190,10 @@ objects:
     footprint_m: [0.08, 0.18]
     height_m: [0.2, 0.32]
     parts:
-      cap: {kind: cap, synonyms: [cap, lid, top, nozzle]}
-      grip: {kind: handle, synonyms: [grip, handle, waist]}
-      body: {kind: body, synonyms: [body, side, bottle]}
-      label: {kind: label, synonyms: [label, warning label]}
+      grip: {kind: handle, synonyms: [grip, handle, waist], rule: {protrusion: looped}}
+      cap: {kind: cap, synonyms: [cap, lid, top, nozzle], rule: {top: 0.1}}
+      body: {kind: body, synonyms: [body, side, bottle], rule: core}
+      label: {kind: label, synonyms: [label, warning label], rule: {texture: label}}
     tasks:
       use: {desirable: [grip, body], undesirable: [cap], keywords: [bleach, disinfect, laundry, detergent]}
   dish soap:
@@ -1203,9 +1203,9 @@ objects:
     footprint_m: [0.06, 0.12]
     height_m: [0.18, 0.3]
     parts:
-      cap: {kind: cap, synonyms: [cap, flip cap, nozzle, top]}
-      body: {kind: body, synonyms: [body, side, bottle]}
-      label: {kind: label, synonyms: [label]}
+      cap: {kind: cap, synonyms: [cap, flip cap, nozzle, top], rule: {top: 0.12}}
+      body: {kind: body, synonyms: [body, side, bottle], rule: core}
+      label: {kind: label, synonyms: [label], rule: {texture: label}}
     tasks:
       use: {desirable: [body], undesirable: [cap], keywords: [dishes, washing up, soap]}
   # ---------------------------------------------------------------- bathroom and personal care
@@ -1216,9 +1216,9 @@ objects:
     footprint_m: [0.06, 0.12]
     height_m: [0.15, 0.25]
     parts:
-      nozzle: {kind: nozzle, synonyms: [nozzle, spout, outlet]}
-      pump: {kind: trigger, synonyms: [pump, pump head, top, plunger]}
-      body: {kind: body, synonyms: [body, bottle, side]}
+      nozzle: {kind: nozzle, synonyms: [nozzle, spout, outlet], rule: {protrusion: largest}}
+      pump: {kind: trigger, synonyms: [pump, pump head, top, plunger], rule: {top: 0.2}}
+      body: {kind: body, synonyms: [body, bottle, side], rule: core}
     tasks:
       use: {desirable: [pump], undesirable: [nozzle], keywords: [pump, dispense, wash hands, push down]}
       move: {desirable: [body], undesirable: [pump], keywords: [refill, top up the soap, soap bottle]}
@@ -1229,9 +1229,9 @@ objects:
     footprint_m: [0.05, 0.11]
     height_m: [0.12, 0.25]
     parts:
-      cap: {kind: cap, synonyms: [cap, flip top, lid, top]}
-      body: {kind: body, synonyms: [body, side, bottle]}
-      label: {kind: label, synonyms: [label]}
+      cap: {kind: cap, synonyms: [cap, flip top, lid, top], rule: {top: 0.12}}
+      body: {kind: body, synonyms: [body, side, bottle], rule: core}
+      label: {kind: label, synonyms: [label], rule: {texture: label}}
     tasks:
       use: {desirable: [body], undesirable: [cap], keywords: [apply, rub in, moisturise, moisturize]}
   toothpaste tube:
@@ -1241,9 +1241,9 @@ objects:
     footprint_m: [0.1, 0.22]
     height_m: [0.02, 0.05]
     parts:
-      cap: {kind: cap, synonyms: [cap, lid, top, nozzle]}
-      crimp: {kind: base, synonyms: [crimp, crimped end, flat end, bottom, seal]}
-      body: {kind: body, synonyms: [body, tube, middle]}
+      cap: {kind: cap, synonyms: [cap, lid, top, nozzle], rule: {end: [narrower, 0.12]}}
+      crimp: {kind: base, synonyms: [crimp, crimped end, flat end, bottom, seal], rule: {end: [wider, 0.12]}}
+      body: {kind: body, synonyms: [body, tube, middle], rule: core}
     tasks:
       use: {desirable: [body, crimp], undesirable: [cap], keywords: [squeeze, toothpaste, teeth]}
   soap bar:
@@ -1253,8 +1253,8 @@ objects:
     footprint_m: [0.07, 0.12]
     height_m: [0.02, 0.04]
     parts:
-      body: {kind: body, synonyms: [body, bar, side]}
-      label: {kind: label, synonyms: [label, wrapper, logo]}
+      body: {kind: body, synonyms: [body, bar, side], rule: core}
+      label: {kind: label, synonyms: [label, wrapper, logo], rule: {texture: label}}
   razor:
     synonyms: [razor, safety razor, shaving razor, disposable razor, cartridge razor]
     description: a shaving tool with a head holding thin sharp blades across the end of a long handle
@@ -1262,8 +1262,8 @@ objects:
     footprint_m: [0.1, 0.16]
     height_m: [0.02, 0.04]
     parts:
-      head: {kind: blade, synonyms: [head, blades, blade, cartridge, edge]}
-      handle: {kind: handle, synonyms: [handle, grip]}
+      head: {kind: blade, synonyms: [head, blades, blade, cartridge, edge], rule: {end: [wider, 0.2]}}
+      handle: {kind: handle, synonyms: [handle, grip], rule: core}
   electric shaver:
     synonyms: [electric shaver, shaver, electric razor, beard trimmer, hair clippers]
     description: a handheld battery shaver or trimmer with a foil or rotary cutting head on top and an on switch
@@ -1271,9 +1271,9 @@ objects:
     footprint_m: [0.12, 0.2]
     height_m: [0.03, 0.06]
     parts:
-      head: {kind: blade, synonyms: [head, foil, cutters, trimmer, blades]}
-      switch: {kind: trigger, synonyms: [switch, button, power button]}
-      body: {kind: handle, synonyms: [body, handle, grip, housing]}
+      head: {kind: blade, synonyms: [head, foil, cutters, trimmer, blades], rule: {end: [wider, 0.25]}}
+      switch: {kind: trigger, synonyms: [switch, button, power button], rule: {end: [wider, 0.35]}}
+      body: {kind: handle, synonyms: [body, handle, grip, housing], rule: core}
   hairbrush:
     synonyms: [hairbrush, hair brush, paddle brush, round brush]
     description: a brush with rows of bristles or pins on a paddle or round head and a handle for brushing hair
@@ -1281,8 +1281,8 @@ objects:
     footprint_m: [0.18, 0.28]
     height_m: [0.03, 0.07]
     parts:
-      bristles: {kind: bristles, synonyms: [bristles, pins, pad, head]}
-      handle: {kind: handle, synonyms: [handle, grip]}
+      bristles: {kind: bristles, synonyms: [bristles, pins, pad, head], rule: {end: [wider, 0.5]}}
+      handle: {kind: handle, synonyms: [handle, grip], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [bristles], keywords: [brush my hair, brush hair, tangles, hairstyle]}
   comb:
@@ -1292,8 +1292,8 @@ objects:
     footprint_m: [0.1, 0.22]
     height_m: [0.003, 0.01]
     parts:
-      teeth: {kind: tip, synonyms: [teeth, tines, prongs]}
-      spine: {kind: handle, synonyms: [spine, back, handle, grip]}
+      teeth: {kind: tip, synonyms: [teeth, tines, prongs], rule: {bottom: 0.55}}
+      spine: {kind: handle, synonyms: [spine, back, handle, grip], rule: core}
     tasks:
       use: {desirable: [spine], undesirable: [teeth], keywords: [comb, hair, detangle, part]}
   hair dryer:
@@ -1303,11 +1303,11 @@ objects:
     footprint_m: [0.22, 0.32]
     height_m: [0.08, 0.12]
     parts:
-      nozzle: {kind: nozzle, synonyms: [nozzle, concentrator, barrel end, front]}
-      switch: {kind: trigger, synonyms: [switch, button, control]}
-      handle: {kind: handle, synonyms: [handle, grip]}
-      cord: {kind: strap, synonyms: [cord, cable, plug]}
-      body: {kind: body, synonyms: [body, housing, back, motor]}
+      nozzle: {kind: nozzle, synonyms: [nozzle, concentrator, barrel end, front], rule: {end: [narrower, 0.2]}}
+      cord: {kind: strap, synonyms: [cord, cable, plug], rule: {end: [narrower, 0.2]}}
+      handle: {kind: handle, synonyms: [handle, grip], rule: {bottom: 0.5}}
+      switch: {kind: trigger, synonyms: [switch, button, control], rule: {bottom: 0.5}}
+      body: {kind: body, synonyms: [body, housing, back, motor], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [nozzle], keywords: [dry, blow, hair, warm air]}
   nail clippers:
@@ -1317,9 +1317,9 @@ objects:
     footprint_m: [0.05, 0.1]
     height_m: [0.01, 0.025]
     parts:
-      jaws: {kind: blade, synonyms: [jaws, cutting edge, blades, edge]}
-      lever: {kind: trigger, synonyms: [lever, arm, top]}
-      body: {kind: body, synonyms: [body, base, bottom]}
+      jaws: {kind: blade, synonyms: [jaws, cutting edge, blades, edge], rule: {end: [shorter, 0.25]}}
+      lever: {kind: trigger, synonyms: [lever, arm, top], rule: {top: 0.4}}
+      body: {kind: body, synonyms: [body, base, bottom], rule: core}
     tasks:
       use: {desirable: [lever, body], undesirable: [jaws], keywords: [clip, nails, toenails, trim]}
   tweezers:
@@ -1329,8 +1329,8 @@ objects:
     footprint_m: [0.08, 0.15]
     height_m: [0.005, 0.015]
     parts:
-      tips: {kind: tip, synonyms: [tips, points, ends, jaws]}
-      arms: {kind: handle, synonyms: [arms, handle, grip, body]}
+      tips: {kind: tip, synonyms: [tips, points, ends, jaws], rule: {end: [narrower, 0.3]}}
+      arms: {kind: handle, synonyms: [arms, handle, grip, body], rule: core}
     tasks:
       use: {desirable: [arms], undesirable: [tips], keywords: [pluck, splinter, eyebrows, tweeze]}
   hand mirror:
@@ -1340,9 +1340,9 @@ objects:
     footprint_m: [0.1, 0.3]
     height_m: [0.01, 0.04]
     parts:
-      glass: {kind: screen, synonyms: [glass, mirror glass, reflective side, face]}
-      frame: {kind: body, synonyms: [frame, back, edge]}
-      handle: {kind: handle, synonyms: [handle, grip, stand]}
+      handle: {kind: handle, synonyms: [handle, grip, stand], rule: {end: [narrower, 0.4]}}
+      glass: {kind: screen, synonyms: [glass, mirror glass, reflective side, face], rule: {end: [wider, 0.6]}}
+      frame: {kind: body, synonyms: [frame, back, edge], rule: core}
     tasks:
       use: {desirable: [handle, frame], undesirable: [glass], keywords: [reflect, makeup, face, mirror]}
   tissue box:
@@ -1352,9 +1352,9 @@ objects:
     footprint_m: [0.12, 0.3]
     height_m: [0.08, 0.14]
     parts:
-      tissue: {kind: tab, synonyms: [tissue, tissues, top tissue]}
-      opening: {kind: rim, synonyms: [opening, slot, hole, top]}
-      body: {kind: body, synonyms: [body, box, side]}
+      tissue: {kind: tab, synonyms: [tissue, tissues, top tissue], rule: {top: 0.3}}
+      opening: {kind: rim, synonyms: [opening, slot, hole, top], rule: {top: 0.36}}
+      body: {kind: body, synonyms: [body, box, side], rule: core}
     tasks:
       use: {desirable: [tissue], undesirable: [], keywords: [pull a tissue, take a tissue, blow nose, tissue]}
       move: {desirable: [body], undesirable: [tissue], keywords: [box of tissues, tissue box, kleenex]}
@@ -1365,9 +1365,9 @@ objects:
     footprint_m: [0.1, 0.17]
     height_m: [0.09, 0.28]
     parts:
-      loose end: {kind: tab, synonyms: [loose end, end, sheet, flap]}
-      tube: {kind: rim, synonyms: [tube, core, hole, cardboard tube]}
-      roll: {kind: body, synonyms: [roll, body, side, paper]}
+      loose end: {kind: tab, synonyms: [loose end, end, sheet, flap], rule: {protrusion: largest}}
+      tube: {kind: rim, synonyms: [tube, core, hole, cardboard tube], rule: {top: 0.1, inner: 0.4}}
+      roll: {kind: body, synonyms: [roll, body, side, paper], rule: core}
     tasks:
       use: {desirable: [loose end], undesirable: [], keywords: [tear off, sheet, unroll]}
   pill bottle:
@@ -1377,9 +1377,9 @@ objects:
     footprint_m: [0.03, 0.07]
     height_m: [0.05, 0.12]
     parts:
-      cap: {kind: cap, synonyms: [cap, lid, child-proof cap, top]}
-      body: {kind: body, synonyms: [body, side, bottle]}
-      label: {kind: label, synonyms: [label, prescription]}
+      cap: {kind: cap, synonyms: [cap, lid, child-proof cap, top], rule: {top: 0.22}}
+      body: {kind: body, synonyms: [body, side, bottle], rule: core}
+      label: {kind: label, synonyms: [label, prescription], rule: {texture: label}}
   nail polish:
     synonyms: [nail polish, nail varnish, polish bottle]
     description: a small glass bottle of nail varnish closed by a tall cap with a brush attached underneath
@@ -1387,8 +1387,8 @@ objects:
     footprint_m: [0.03, 0.06]
     height_m: [0.06, 0.11]
     parts:
-      cap: {kind: cap, synonyms: [cap, lid, brush, top]}
-      body: {kind: body, synonyms: [body, bottle, glass]}
+      cap: {kind: cap, synonyms: [cap, lid, brush, top], rule: {top: 0.45}}
+      body: {kind: body, synonyms: [body, bottle, glass], rule: core}
     tasks:
       use: {desirable: [cap], undesirable: [body], keywords: [paint nails, manicure, polish]}
   lipstick:
@@ -1398,9 +1398,9 @@ objects:
     footprint_m: [0.06, 0.09]
     height_m: [0.015, 0.025]
     parts:
-      cap: {kind: cap, synonyms: [cap, lid, top]}
-      twist base: {kind: knob, synonyms: [twist base, base, bottom, dial]}
-      body: {kind: body, synonyms: [body, tube, case]}
+      cap: {kind: cap, synonyms: [cap, lid, top], rule: {end: [wider, 0.45]}}
+      twist base: {kind: knob, synonyms: [twist base, base, bottom, dial], rule: {end: [narrower, 0.2]}}
+      body: {kind: body, synonyms: [body, tube, case], rule: core}
     tasks:
       open: {desirable: [cap], undesirable: [], keywords: [take the cap off, remove the cap, uncap the lipstick]}
   deodorant:
@@ -1410,9 +1410,9 @@ objects:
     footprint_m: [0.04, 0.08]
     height_m: [0.1, 0.16]
     parts:
-      cap: {kind: cap, synonyms: [cap, lid, top]}
-      wheel: {kind: knob, synonyms: [wheel, twist wheel, dial, bottom]}
-      body: {kind: body, synonyms: [body, side, stick]}
+      cap: {kind: cap, synonyms: [cap, lid, top], rule: {top: 0.25}}
+      wheel: {kind: knob, synonyms: [wheel, twist wheel, dial, bottom], rule: {bottom: 0.1}}
+      body: {kind: body, synonyms: [body, side, stick], rule: core}
     tasks:
       open: {desirable: [cap], undesirable: [], keywords: [take the cap off, remove the cap, uncap the deodorant]}
   perfume bottle:
@@ -1422,9 +1422,9 @@ objects:
     footprint_m: [0.04, 0.1]
     height_m: [0.07, 0.15]
     parts:
-      cap: {kind: cap, synonyms: [cap, lid, top]}
-      nozzle: {kind: nozzle, synonyms: [nozzle, atomiser, atomizer, sprayer, pump]}
-      body: {kind: body, synonyms: [body, bottle, glass]}
+      cap: {kind: cap, synonyms: [cap, lid, top], rule: {top: 0.3}}
+      nozzle: {kind: nozzle, synonyms: [nozzle, atomiser, atomizer, sprayer, pump], rule: {top: 0.42}}
+      body: {kind: body, synonyms: [body, bottle, glass], rule: core}
   aerosol can:
     synonyms: [aerosol can, spray can, aerosol, spray paint, hairspray, air freshener, shaving foam, deodorant spray, whipped cream can]
     description: a cylindrical pressurised metal can that sprays paint, foam or scent from a press-down nozzle under a cap
@@ -1432,10 +1432,10 @@ objects:
     footprint_m: [0.05, 0.09]
     height_m: [0.12, 0.3]
     parts:
-      cap: {kind: cap, synonyms: [cap, lid, top]}
-      nozzle: {kind: nozzle, synonyms: [nozzle, actuator, button, sprayer, valve]}
-      body: {kind: body, synonyms: [body, can, side]}
-      label: {kind: label, synonyms: [label, print]}
+      cap: {kind: cap, synonyms: [cap, lid, top], rule: {top: 0.18}}
+      nozzle: {kind: nozzle, synonyms: [nozzle, actuator, button, sprayer, valve], rule: {top: 0.22}}
+      body: {kind: body, synonyms: [body, can, side], rule: core}
+      label: {kind: label, synonyms: [label, print], rule: {texture: label}}
     tasks:
       use: {desirable: [body], undesirable: [nozzle], keywords: [shake, foam, freshen, spray paint]}
   # ---------------------------------------------------------------- workshop tools
@@ -1446,8 +1446,8 @@ objects:
     footprint_m: [0.12, 0.28]
     height_m: [0.01, 0.03]
     parts:
-      jaws: {kind: head, synonyms: [jaws, nose, tips, gripping jaws]}
-      handles: {kind: handle, synonyms: [handles, grips, arms]}
+      jaws: {kind: head, synonyms: [jaws, nose, tips, gripping jaws], rule: {end: [narrower, 0.35]}}
+      handles: {kind: handle, synonyms: [handles, grips, arms], rule: core}
     tasks:
       use: {desirable: [handles], undesirable: [jaws], keywords: [grip, bend, twist, wire]}
   wire cutters:
@@ -1457,8 +1457,8 @@ objects:
     footprint_m: [0.1, 0.22]
     height_m: [0.01, 0.025]
     parts:
-      jaws: {kind: blade, synonyms: [jaws, cutting edges, blades, cutters]}
-      handles: {kind: handle, synonyms: [handles, grips, arms]}
+      jaws: {kind: blade, synonyms: [jaws, cutting edges, blades, cutters], rule: {end: [narrower, 0.3]}}
+      handles: {kind: handle, synonyms: [handles, grips, arms], rule: core}
     tasks:
       use: {desirable: [handles], undesirable: [jaws], keywords: [snip, wire, cable, strip]}
   saw:
@@ -1468,9 +1468,9 @@ objects:
     footprint_m: [0.3, 0.65]
     height_m: [0.02, 0.12]
     parts:
-      blade: {kind: blade, synonyms: [blade, teeth, cutting edge]}
-      frame: {kind: body, synonyms: [frame, bow, back]}
-      handle: {kind: handle, synonyms: [handle, grip, pistol grip]}
+      handle: {kind: handle, synonyms: [handle, grip, pistol grip], rule: {end: [taller, 0.25]}}
+      blade: {kind: blade, synonyms: [blade, teeth, cutting edge], rule: {bottom: 0.3}}
+      frame: {kind: body, synonyms: [frame, bow, back], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [blade], keywords: [saw, metal, pipe, wood]}
   handsaw:
@@ -1480,8 +1480,8 @@ objects:
     footprint_m: [0.4, 0.7]
     height_m: [0.02, 0.06]
     parts:
-      blade: {kind: blade, synonyms: [blade, teeth, cutting edge]}
-      handle: {kind: handle, synonyms: [handle, grip, tote]}
+      handle: {kind: handle, synonyms: [handle, grip, tote], rule: {end: [taller, 0.3]}}
+      blade: {kind: blade, synonyms: [blade, teeth, cutting edge], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [blade], keywords: [saw, plank, branch, timber]}
   chisel:
@@ -1491,8 +1491,8 @@ objects:
     footprint_m: [0.15, 0.35]
     height_m: [0.015, 0.04]
     parts:
-      blade: {kind: blade, synonyms: [blade, edge, cutting edge, bevel]}
-      handle: {kind: handle, synonyms: [handle, grip]}
+      handle: {kind: handle, synonyms: [handle, grip], rule: {end: [taller, 0.45]}}
+      blade: {kind: blade, synonyms: [blade, edge, cutting edge, bevel], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [blade], keywords: [carve, chisel, mortise, chip]}
   metal file:
@@ -1502,8 +1502,8 @@ objects:
     footprint_m: [0.15, 0.4]
     height_m: [0.01, 0.03]
     parts:
-      file face: {kind: blade, synonyms: [file face, teeth, ridges, surface, blade]}
-      handle: {kind: handle, synonyms: [handle, tang, grip]}
+      handle: {kind: handle, synonyms: [handle, tang, grip], rule: {end: [taller, 0.3]}}
+      file face: {kind: blade, synonyms: [file face, teeth, ridges, surface, blade], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [file face], keywords: [file, deburr, rasp, smooth the edge]}
   nail file:
@@ -1513,8 +1513,8 @@ objects:
     footprint_m: [0.1, 0.2]
     height_m: [0.002, 0.01]
     parts:
-      abrasive surface: {kind: blade, synonyms: [abrasive surface, surface, rough side, file]}
-      handle: {kind: handle, synonyms: [handle, end, grip]}
+      handle: {kind: handle, synonyms: [handle, end, grip], rule: {end: [taller, 0.3]}}
+      abrasive surface: {kind: blade, synonyms: [abrasive surface, surface, rough side, file], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [abrasive surface], keywords: [file, nails, manicure, shape the nails]}
   awl:
@@ -1524,8 +1524,8 @@ objects:
     footprint_m: [0.12, 0.22]
     height_m: [0.02, 0.04]
     parts:
-      point: {kind: tip, synonyms: [point, spike, tip, needle, shaft]}
-      handle: {kind: handle, synonyms: [handle, grip, knob]}
+      handle: {kind: handle, synonyms: [handle, grip, knob], rule: {end: [taller, 0.55]}}
+      point: {kind: tip, synonyms: [point, spike, tip, needle, shaft], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [point], keywords: [pierce, poke, leather, scribe]}
   utility knife:
@@ -1535,9 +1535,9 @@ objects:
     footprint_m: [0.12, 0.2]
     height_m: [0.01, 0.03]
     parts:
-      blade: {kind: blade, synonyms: [blade, edge, tip]}
-      slider: {kind: trigger, synonyms: [slider, button, thumb slide, lock]}
-      handle: {kind: handle, synonyms: [handle, body, grip, housing]}
+      blade: {kind: blade, synonyms: [blade, edge, tip], rule: {end: [shorter, 0.15]}}
+      slider: {kind: trigger, synonyms: [slider, button, thumb slide, lock], rule: {top: 0.2}}
+      handle: {kind: handle, synonyms: [handle, body, grip, housing], rule: core}
   box cutter:
     synonyms: [box cutter, snap-off knife, carton cutter, boxcutter, safety cutter]
     description: a slim plastic knife with a long snap-off segmented blade extended by a slider, for opening cardboard boxes
@@ -1545,9 +1545,9 @@ objects:
     footprint_m: [0.12, 0.2]
     height_m: [0.01, 0.03]
     parts:
-      blade: {kind: blade, synonyms: [blade, edge, segment]}
-      slider: {kind: trigger, synonyms: [slider, button, thumb slide]}
-      handle: {kind: handle, synonyms: [handle, body, grip]}
+      blade: {kind: blade, synonyms: [blade, edge, segment], rule: {end: [shorter, 0.2]}}
+      slider: {kind: trigger, synonyms: [slider, button, thumb slide], rule: {top: 0.2}}
+      handle: {kind: handle, synonyms: [handle, body, grip], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [blade], keywords: [open the box, cardboard, package, tape]}
   crowbar:
@@ -1557,9 +1557,9 @@ objects:
     footprint_m: [0.3, 0.9]
     height_m: [0.02, 0.08]
     parts:
-      claw: {kind: tip, synonyms: [claw, flat end, blade, chisel end]}
-      hook: {kind: head, synonyms: [hook, curved end, gooseneck]}
-      bar: {kind: handle, synonyms: [bar, handle, shaft, middle]}
+      hook: {kind: head, synonyms: [hook, curved end, gooseneck], rule: {end: [wider, 0.25]}}
+      claw: {kind: tip, synonyms: [claw, flat end, blade, chisel end], rule: {end: [narrower, 0.12]}}
+      bar: {kind: handle, synonyms: [bar, handle, shaft, middle], rule: core}
     tasks:
       use: {desirable: [bar], undesirable: [claw, hook], keywords: [pry, lever, pull nails, crate]}
   level:
@@ -1569,8 +1569,8 @@ objects:
     footprint_m: [0.2, 1.2]
     height_m: [0.02, 0.07]
     parts:
-      vial: {kind: screen, synonyms: [vial, bubble, window, glass]}
-      body: {kind: body, synonyms: [body, bar, frame, edge]}
+      vial: {kind: screen, synonyms: [vial, bubble, window, glass], rule: {end: [wider, 0.15]}}
+      body: {kind: body, synonyms: [body, bar, frame, edge], rule: core}
     tasks:
       use: {desirable: [body], undesirable: [vial], keywords: [level, plumb, straight, bubble]}
   tape measure:
@@ -1580,9 +1580,9 @@ objects:
     footprint_m: [0.06, 0.12]
     height_m: [0.03, 0.09]
     parts:
-      hook: {kind: tip, synonyms: [hook, tab, end, tape end, blade]}
-      lock: {kind: trigger, synonyms: [lock, lock button, brake, button]}
-      case: {kind: body, synonyms: [case, housing, body, clip]}
+      hook: {kind: tip, synonyms: [hook, tab, end, tape end, blade], rule: {end: [narrower, 0.1]}}
+      lock: {kind: trigger, synonyms: [lock, lock button, brake, button], rule: {top: 0.1}}
+      case: {kind: body, synonyms: [case, housing, body, clip], rule: core}
     tasks:
       use: {desirable: [case], undesirable: [hook], keywords: [length, distance, width, extend]}
       handover: {desirable: [case], undesirable: [hook]}
@@ -1593,8 +1593,8 @@ objects:
     footprint_m: [0.15, 1.0]
     height_m: [0.002, 0.01]
     parts:
-      markings: {kind: label, synonyms: [markings, scale, numbers, graduations]}
-      body: {kind: body, synonyms: [body, strip, edge, end]}
+      body: {kind: body, synonyms: [body, strip, edge, end], rule: core}
+      markings: {kind: label, synonyms: [markings, scale, numbers, graduations], rule: {texture: label}}
     tasks:
       use: {desirable: [body], undesirable: [markings], keywords: [line, length, straight, underline]}
   caulking gun:
@@ -1604,11 +1604,11 @@ objects:
     footprint_m: [0.3, 0.45]
     height_m: [0.06, 0.15]
     parts:
-      nozzle: {kind: nozzle, synonyms: [nozzle, tip, tube tip, spout]}
-      trigger: {kind: trigger, synonyms: [trigger, lever]}
-      handle: {kind: handle, synonyms: [handle, grip, pistol grip]}
-      frame: {kind: body, synonyms: [frame, cradle, barrel, tube, body]}
-      rod: {kind: shaft, synonyms: [rod, plunger, pusher]}
+      nozzle: {kind: nozzle, synonyms: [nozzle, tip, tube tip, spout], rule: {end: [taller, 0.12]}}
+      rod: {kind: shaft, synonyms: [rod, plunger, pusher], rule: {end: [shorter, 0.2]}}
+      handle: {kind: handle, synonyms: [handle, grip, pistol grip], rule: {bottom: 0.55}}
+      trigger: {kind: trigger, synonyms: [trigger, lever], rule: {bottom: 0.55}}
+      frame: {kind: body, synonyms: [frame, cradle, barrel, tube, body], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [nozzle], keywords: [caulk, silicone, sealant, bead]}
   glue gun:
@@ -1618,10 +1618,10 @@ objects:
     footprint_m: [0.15, 0.28]
     height_m: [0.03, 0.16]
     parts:
-      nozzle: {kind: nozzle, synonyms: [nozzle, tip, metal tip]}
-      trigger: {kind: trigger, synonyms: [trigger, feed trigger]}
-      handle: {kind: handle, synonyms: [handle, grip, pistol grip]}
-      body: {kind: body, synonyms: [body, barrel, housing]}
+      nozzle: {kind: nozzle, synonyms: [nozzle, tip, metal tip], rule: {end: [narrower, 0.15]}}
+      handle: {kind: handle, synonyms: [handle, grip, pistol grip], rule: {end: [wider, 0.5]}}
+      trigger: {kind: trigger, synonyms: [trigger, feed trigger], rule: {end: [wider, 0.5]}}
+      body: {kind: body, synonyms: [body, barrel, housing], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [nozzle], keywords: [glue, hot glue, craft, bond]}
   soldering iron:
@@ -1631,10 +1631,10 @@ objects:
     footprint_m: [0.18, 0.3]
     height_m: [0.02, 0.04]
     parts:
-      tip: {kind: tip, synonyms: [tip, bit, hot tip, point]}
-      barrel: {kind: shaft, synonyms: [barrel, heating element, shaft]}
-      handle: {kind: handle, synonyms: [handle, grip]}
-      cord: {kind: strap, synonyms: [cord, cable, wire]}
+      tip: {kind: tip, synonyms: [tip, bit, hot tip, point], rule: {end: [narrower, 0.15]}}
+      handle: {kind: handle, synonyms: [handle, grip], rule: {end: [wider, 0.55]}}
+      cord: {kind: strap, synonyms: [cord, cable, wire], rule: {end: [narrower, 0.15]}}
+      barrel: {kind: shaft, synonyms: [barrel, heating element, shaft], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [tip, barrel], keywords: [solder, circuit, electronics, melt]}
       handover: {desirable: [handle], undesirable: [tip, barrel]}
@@ -1645,10 +1645,10 @@ objects:
     footprint_m: [0.14, 0.22]
     height_m: [0.03, 0.06]
     parts:
-      probes: {kind: tip, synonyms: [probes, leads, test leads, tips]}
-      display: {kind: screen, synonyms: [display, screen, readout]}
-      dial: {kind: knob, synonyms: [dial, selector, knob, switch]}
-      body: {kind: body, synonyms: [body, case, housing]}
+      probes: {kind: tip, synonyms: [probes, leads, test leads, tips], rule: {end: [narrower, 0.15]}}
+      display: {kind: screen, synonyms: [display, screen, readout], rule: {end: [wider, 0.3]}}
+      dial: {kind: knob, synonyms: [dial, selector, knob, switch], rule: {top: 0.2}}
+      body: {kind: body, synonyms: [body, case, housing], rule: core}
     tasks:
       use: {desirable: [body], undesirable: [probes, display], keywords: [voltage, current, test, circuit]}
       handover: {desirable: [body], undesirable: [probes]}
@@ -1659,9 +1659,9 @@ objects:
     footprint_m: [0.25, 0.45]
     height_m: [0.04, 0.12]
     parts:
-      roller: {kind: head, synonyms: [roller, roller cover, sleeve, nap]}
-      frame: {kind: shaft, synonyms: [frame, wire frame, arm, cage]}
-      handle: {kind: handle, synonyms: [handle, grip]}
+      roller: {kind: head, synonyms: [roller, roller cover, sleeve, nap], rule: {end: [taller, 0.5]}}
+      handle: {kind: handle, synonyms: [handle, grip], rule: {end: [shorter, 0.3]}}
+      frame: {kind: shaft, synonyms: [frame, wire frame, arm, cage], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [roller], keywords: [roll, wall, ceiling, coat]}
   paint can:
@@ -1671,10 +1671,10 @@ objects:
     footprint_m: [0.12, 0.3]
     height_m: [0.1, 0.3]
     parts:
-      lid: {kind: lid, synonyms: [lid, top, cover]}
-      handle: {kind: handle, synonyms: [handle, bail, wire handle]}
-      body: {kind: body, synonyms: [body, side]}
-      label: {kind: label, synonyms: [label, colour swatch]}
+      handle: {kind: handle, synonyms: [handle, bail, wire handle], rule: {protrusion: largest}}
+      lid: {kind: lid, synonyms: [lid, top, cover], rule: {top: 0.06}}
+      body: {kind: body, synonyms: [body, side], rule: core}
+      label: {kind: label, synonyms: [label, colour swatch], rule: {texture: label}}
     tasks:
       use: {desirable: [handle], undesirable: [lid], keywords: [dip, paint tin, can of paint]}
   putty knife:
@@ -1684,8 +1684,8 @@ objects:
     footprint_m: [0.18, 0.3]
     height_m: [0.01, 0.03]
     parts:
-      blade: {kind: blade, synonyms: [blade, edge, spreader]}
-      handle: {kind: handle, synonyms: [handle, grip]}
+      handle: {kind: handle, synonyms: [handle, grip], rule: {end: [taller, 0.5]}}
+      blade: {kind: blade, synonyms: [blade, edge, spreader], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [blade], keywords: [scrape, filler, putty, spackle]}
   trowel:
@@ -1695,8 +1695,8 @@ objects:
     footprint_m: [0.2, 0.4]
     height_m: [0.05, 0.1]
     parts:
-      blade: {kind: head, synonyms: [blade, plate, face, point]}
-      handle: {kind: handle, synonyms: [handle, grip]}
+      handle: {kind: handle, synonyms: [handle, grip], rule: {end: [taller, 0.4]}}
+      blade: {kind: head, synonyms: [blade, plate, face, point], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [blade], keywords: [mortar, plaster, brick, cement]}
   allen key:
@@ -1706,8 +1706,8 @@ objects:
     footprint_m: [0.05, 0.2]
     height_m: [0.005, 0.05]
     parts:
-      short arm: {kind: tip, synonyms: [short arm, tip, end, hex end]}
-      long arm: {kind: handle, synonyms: [long arm, handle, grip]}
+      short arm: {kind: tip, synonyms: [short arm, tip, end, hex end], rule: {end: [wider, 0.15]}}
+      long arm: {kind: handle, synonyms: [long arm, handle, grip], rule: core}
     tasks:
       use: {desirable: [long arm], undesirable: [short arm], keywords: [hex, flat-pack, furniture, assemble]}
   ratchet:
@@ -1717,9 +1717,9 @@ objects:
     footprint_m: [0.15, 0.35]
     height_m: [0.02, 0.06]
     parts:
-      head: {kind: head, synonyms: [head, socket, drive]}
-      lever: {kind: trigger, synonyms: [lever, switch, direction lever]}
-      handle: {kind: handle, synonyms: [handle, grip]}
+      head: {kind: head, synonyms: [head, socket, drive], rule: {end: [wider, 0.22]}}
+      lever: {kind: trigger, synonyms: [lever, switch, direction lever], rule: {end: [wider, 0.3]}}
+      handle: {kind: handle, synonyms: [handle, grip], rule: core}
   clamp:
     synonyms: [clamp, c-clamp, g-clamp, bar clamp, quick clamp, spring clamp]
     description: a tool with two jaws closed by a screw or squeeze handle for holding workpieces together
@@ -1727,10 +1727,10 @@ objects:
     footprint_m: [0.1, 0.45]
     height_m: [0.02, 0.1]
     parts:
-      jaws: {kind: head, synonyms: [jaws, pads, jaw]}
-      screw: {kind: knob, synonyms: [screw, spindle, tommy bar, knob]}
-      handle: {kind: handle, synonyms: [handle, grip, trigger handle]}
-      frame: {kind: body, synonyms: [frame, bar, body]}
+      jaws: {kind: head, synonyms: [jaws, pads, jaw], rule: {end: [wider, 0.3]}}
+      handle: {kind: handle, synonyms: [handle, grip, trigger handle], rule: {end: [narrower, 0.3]}}
+      screw: {kind: knob, synonyms: [screw, spindle, tommy bar, knob], rule: {end: [narrower, 0.3]}}
+      frame: {kind: body, synonyms: [frame, bar, body], rule: core}
     tasks:
       use: {desirable: [handle, frame], undesirable: [jaws], keywords: [clamp, secure, glue up, hold together]}
   staple gun:
@@ -1740,9 +1740,9 @@ objects:
     footprint_m: [0.15, 0.3]
     height_m: [0.04, 0.12]
     parts:
-      nose: {kind: tip, synonyms: [nose, head, front, staple outlet]}
-      lever: {kind: trigger, synonyms: [lever, handle lever, trigger]}
-      body: {kind: body, synonyms: [body, magazine, base, grip]}
+      nose: {kind: tip, synonyms: [nose, head, front, staple outlet], rule: {end: [taller, 0.25]}}
+      lever: {kind: trigger, synonyms: [lever, handle lever, trigger], rule: {top: 0.35}}
+      body: {kind: body, synonyms: [body, magazine, base, grip], rule: core}
     tasks:
       use: {desirable: [lever, body], undesirable: [nose], keywords: [staple, upholstery, tack, fasten]}
   axe:
@@ -1752,8 +1752,8 @@ objects:
     footprint_m: [0.3, 0.9]
     height_m: [0.03, 0.18]
     parts:
-      head: {kind: blade, synonyms: [head, blade, bit, edge]}
-      handle: {kind: handle, synonyms: [handle, haft, helve, grip]}
+      head: {kind: blade, synonyms: [head, blade, bit, edge], rule: {end: [wider, 0.18]}}
+      handle: {kind: handle, synonyms: [handle, haft, helve, grip], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [head], keywords: [split, log, kindling, firewood]}
   sledgehammer:
@@ -1763,8 +1763,8 @@ objects:
     footprint_m: [0.25, 0.9]
     height_m: [0.06, 0.14]
     parts:
-      head: {kind: head, synonyms: [head, face, striking face]}
-      handle: {kind: handle, synonyms: [handle, haft, grip]}
+      head: {kind: head, synonyms: [head, face, striking face], rule: {end: [taller, 0.15]}}
+      handle: {kind: handle, synonyms: [handle, haft, grip], rule: core}
   toolbox:
     synonyms: [toolbox, tool box, tool case, tool chest]
     description: a metal or plastic box with a hinged lid, latches and a carrying handle on top for storing tools
@@ -1772,10 +1772,10 @@ objects:
     footprint_m: [0.35, 0.6]
     height_m: [0.15, 0.3]
     parts:
-      handle: {kind: handle, synonyms: [handle, carry handle, grip]}
-      latch: {kind: tab, synonyms: [latch, latches, clasp, catch]}
-      lid: {kind: lid, synonyms: [lid, cover, top]}
-      body: {kind: body, synonyms: [body, box, side]}
+      handle: {kind: handle, synonyms: [handle, carry handle, grip], rule: {top: 0.18}}
+      latch: {kind: tab, synonyms: [latch, latches, clasp, catch], rule: {band: [0.55, 0.68]}}
+      lid: {kind: lid, synonyms: [lid, cover, top], rule: {top: 0.4}}
+      body: {kind: body, synonyms: [body, box, side], rule: core}
     tasks:
       open: {desirable: [latch], undesirable: [handle], keywords: [unlatch, latch, toolbox]}
   duct tape:
@@ -1785,9 +1785,9 @@ objects:
     footprint_m: [0.05, 0.14]
     height_m: [0.015, 0.06]
     parts:
-      loose end: {kind: tab, synonyms: [loose end, end, tape end, edge]}
-      core: {kind: rim, synonyms: [core, hole, centre, cardboard core]}
-      roll: {kind: body, synonyms: [roll, body, side, outside]}
+      loose end: {kind: tab, synonyms: [loose end, end, tape end, edge], rule: {protrusion: largest}}
+      core: {kind: rim, synonyms: [core, hole, centre, cardboard core], rule: {top: 0.1, inner: 0.6}}
+      roll: {kind: body, synonyms: [roll, body, side, outside], rule: core}
     tasks:
       use: {desirable: [roll], undesirable: [], keywords: [tape, stick, wrap, seal]}
       peel: {desirable: [loose end], undesirable: [], keywords: [peel, pull the end, find the end, unroll]}
@@ -1799,8 +1799,8 @@ objects:
     footprint_m: [0.25, 0.4]
     height_m: [0.03, 0.08]
     parts:
-      tines: {kind: tip, synonyms: [tines, prongs, claws, teeth, head]}
-      handle: {kind: handle, synonyms: [handle, grip]}
+      tines: {kind: tip, synonyms: [tines, prongs, claws, teeth, head], rule: {end: [wider, 0.4]}}
+      handle: {kind: handle, synonyms: [handle, grip], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [tines], keywords: [rake, soil, weed, cultivate]}
   rake:
@@ -1810,8 +1810,8 @@ objects:
     footprint_m: [1.0, 1.8]
     height_m: [0.03, 0.15]
     parts:
-      tines: {kind: tip, synonyms: [tines, teeth, head, fan]}
-      handle: {kind: handle, synonyms: [handle, pole, shaft]}
+      tines: {kind: tip, synonyms: [tines, teeth, head, fan], rule: {end: [wider, 0.2]}}
+      handle: {kind: handle, synonyms: [handle, pole, shaft], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [tines], keywords: [rake, leaves, gather leaves, autumn]}
   hand trowel:
@@ -1821,8 +1821,8 @@ objects:
     footprint_m: [0.25, 0.35]
     height_m: [0.03, 0.07]
     parts:
-      blade: {kind: head, synonyms: [blade, scoop, head, point]}
-      handle: {kind: handle, synonyms: [handle, grip]}
+      blade: {kind: head, synonyms: [blade, scoop, head, point], rule: {end: [wider, 0.55]}}
+      handle: {kind: handle, synonyms: [handle, grip], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [blade], keywords: [plant, soil, bulbs, seedlings]}
   hoe:
@@ -1832,8 +1832,8 @@ objects:
     footprint_m: [0.3, 1.6]
     height_m: [0.03, 0.15]
     parts:
-      blade: {kind: blade, synonyms: [blade, head, edge]}
-      handle: {kind: handle, synonyms: [handle, pole, shaft]}
+      blade: {kind: blade, synonyms: [blade, head, edge], rule: {end: [wider, 0.15]}}
+      handle: {kind: handle, synonyms: [handle, pole, shaft], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [blade], keywords: [hoe, weed, till, furrow]}
   pruning shears:
@@ -1843,9 +1843,9 @@ objects:
     footprint_m: [0.18, 0.7]
     height_m: [0.02, 0.05]
     parts:
-      blades: {kind: blade, synonyms: [blades, blade, jaws, cutting edge, hook]}
-      catch: {kind: trigger, synonyms: [catch, lock, safety catch, latch]}
-      handles: {kind: handle, synonyms: [handles, grips, arms]}
+      blades: {kind: blade, synonyms: [blades, blade, jaws, cutting edge, hook], rule: {end: [narrower, 0.3]}}
+      catch: {kind: trigger, synonyms: [catch, lock, safety catch, latch], rule: {end: [narrower, 0.3]}}
+      handles: {kind: handle, synonyms: [handles, grips, arms], rule: core}
     tasks:
       use: {desirable: [handles], undesirable: [blades], keywords: [prune, branch, roses, hedge]}
   hose nozzle:
@@ -1855,10 +1855,10 @@ objects:
     footprint_m: [0.15, 0.4]
     height_m: [0.04, 0.15]
     parts:
-      nozzle: {kind: nozzle, synonyms: [nozzle, spray head, head, dial]}
-      trigger: {kind: trigger, synonyms: [trigger, lever]}
-      handle: {kind: handle, synonyms: [handle, grip, pistol grip]}
-      connector: {kind: base, synonyms: [connector, hose connector, coupling, end]}
+      nozzle: {kind: nozzle, synonyms: [nozzle, spray head, head, dial], rule: {end: [taller, 0.25]}}
+      connector: {kind: base, synonyms: [connector, hose connector, coupling, end], rule: {end: [shorter, 0.12]}}
+      trigger: {kind: trigger, synonyms: [trigger, lever], rule: {end: [taller, 0.25]}}
+      handle: {kind: handle, synonyms: [handle, grip, pistol grip], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [nozzle], keywords: [hose, wash the car, garden, jet]}
       handover: {desirable: [nozzle], undesirable: [handle]}
@@ -1869,9 +1869,9 @@ objects:
     footprint_m: [0.2, 0.4]
     height_m: [0.3, 0.55]
     parts:
-      wand: {kind: nozzle, synonyms: [wand, nozzle, lance, hose]}
-      pump handle: {kind: handle, synonyms: [pump handle, handle, pump, plunger]}
-      tank: {kind: body, synonyms: [tank, body, reservoir]}
+      wand: {kind: nozzle, synonyms: [wand, nozzle, lance, hose], rule: {protrusion: largest}}
+      pump handle: {kind: handle, synonyms: [pump handle, handle, pump, plunger], rule: {top: 0.2}}
+      tank: {kind: body, synonyms: [tank, body, reservoir], rule: core}
   shovel:
     synonyms: [shovel, spade, snow shovel, garden spade]
     description: a long-handled digging tool with a broad metal blade at one end and a D-shaped grip at the other
@@ -1879,9 +1879,9 @@ objects:
     footprint_m: [0.8, 1.6]
     height_m: [0.05, 0.2]
     parts:
-      blade: {kind: head, synonyms: [blade, scoop, head, tip, edge]}
-      shaft: {kind: shaft, synonyms: [shaft, pole, stick]}
-      handle: {kind: handle, synonyms: [handle, d-grip, grip, top]}
+      blade: {kind: head, synonyms: [blade, scoop, head, tip, edge], rule: {end: [wider, 0.25]}}
+      handle: {kind: handle, synonyms: [handle, d-grip, grip, top], rule: {end: [narrower, 0.12]}}
+      shaft: {kind: shaft, synonyms: [shaft, pole, stick], rule: core}
     tasks:
       use: {desirable: [handle, shaft], undesirable: [blade], keywords: [shovel, soil, snow, hole]}
       handover: {desirable: [shaft], undesirable: [blade]}
@@ -1892,10 +1892,10 @@ objects:
     footprint_m: [0.1, 0.35]
     height_m: [0.08, 0.35]
     parts:
-      plant: {kind: cover, synonyms: [plant, leaves, flowers, stems, soil]}
-      rim: {kind: rim, synonyms: [rim, lip, edge]}
-      body: {kind: body, synonyms: [body, side, pot]}
-      saucer: {kind: base, synonyms: [saucer, base, tray, bottom]}
+      plant: {kind: cover, synonyms: [plant, leaves, flowers, stems, soil], rule: {top: 0.45}}
+      rim: {kind: rim, synonyms: [rim, lip, edge], rule: {top: 0.55}}
+      saucer: {kind: base, synonyms: [saucer, base, tray, bottom], rule: {bottom: 0.08}}
+      body: {kind: body, synonyms: [body, side, pot], rule: core}
     tasks:
       use: {desirable: [body], undesirable: [plant], keywords: [repot, sunlight, windowsill, potting soil]}
   # ---------------------------------------------------------------- office and stationery
@@ -1906,9 +1906,9 @@ objects:
     footprint_m: [0.12, 0.16]
     height_m: [0.008, 0.016]
     parts:
-      tip: {kind: tip, synonyms: [tip, point, nib, ballpoint]}
-      cap: {kind: cap, synonyms: [cap, lid, top, clicker, button]}
-      barrel: {kind: handle, synonyms: [barrel, body, grip, shaft]}
+      cap: {kind: cap, synonyms: [cap, lid, top, clicker, button], rule: {end: [wider, 0.3]}}
+      tip: {kind: tip, synonyms: [tip, point, nib, ballpoint], rule: {end: [narrower, 0.15]}}
+      barrel: {kind: handle, synonyms: [barrel, body, grip, shaft], rule: core}
   fountain pen:
     synonyms: [fountain pen, ink pen, calligraphy pen, dip pen]
     description: a pen with a metal nib fed with liquid ink from a cartridge inside its barrel, closed by a cap
@@ -1916,9 +1916,9 @@ objects:
     footprint_m: [0.12, 0.16]
     height_m: [0.01, 0.02]
     parts:
-      nib: {kind: tip, synonyms: [nib, tip, point]}
-      cap: {kind: cap, synonyms: [cap, lid, top]}
-      barrel: {kind: handle, synonyms: [barrel, body, grip, section]}
+      cap: {kind: cap, synonyms: [cap, lid, top], rule: {end: [wider, 0.4]}}
+      nib: {kind: tip, synonyms: [nib, tip, point], rule: {end: [narrower, 0.15]}}
+      barrel: {kind: handle, synonyms: [barrel, body, grip, section], rule: core}
   pencil:
     synonyms: [pencil, colored pencil, coloured pencil, mechanical pencil, graphite pencil]
     description: a slim wooden writing stick with a sharpened graphite point at one end and often an eraser at the other
@@ -1926,9 +1926,9 @@ objects:
     footprint_m: [0.1, 0.2]
     height_m: [0.006, 0.01]
     parts:
-      point: {kind: tip, synonyms: [point, tip, lead, graphite]}
-      eraser: {kind: head, synonyms: [eraser, rubber, end, top]}
-      body: {kind: handle, synonyms: [body, barrel, shaft, grip]}
+      point: {kind: tip, synonyms: [point, tip, lead, graphite], rule: {end: [narrower, 0.15]}}
+      eraser: {kind: head, synonyms: [eraser, rubber, end, top], rule: {end: [wider, 0.12]}}
+      body: {kind: handle, synonyms: [body, barrel, shaft, grip], rule: core}
   marker:
     synonyms: [marker, felt-tip pen, highlighter, sharpie, whiteboard marker, permanent marker, marker pen]
     description: a thick pen with a felt tip of coloured ink protected by a pull-off cap, for marking or highlighting
@@ -1936,9 +1936,9 @@ objects:
     footprint_m: [0.11, 0.16]
     height_m: [0.01, 0.025]
     parts:
-      tip: {kind: tip, synonyms: [tip, felt tip, nib, point]}
-      cap: {kind: cap, synonyms: [cap, lid, top]}
-      barrel: {kind: handle, synonyms: [barrel, body, grip]}
+      cap: {kind: cap, synonyms: [cap, lid, top], rule: {end: [wider, 0.35]}}
+      tip: {kind: tip, synonyms: [tip, felt tip, nib, point], rule: {end: [narrower, 0.15]}}
+      barrel: {kind: handle, synonyms: [barrel, body, grip], rule: core}
   crayon:
     synonyms: [crayon, wax crayon, oil pastel, chalk stick]
     description: a short stick of coloured wax or chalk wrapped in a paper sleeve, for children's drawing
@@ -1946,9 +1946,9 @@ objects:
     footprint_m: [0.06, 0.1]
     height_m: [0.006, 0.012]
     parts:
-      tip: {kind: tip, synonyms: [tip, point]}
-      wrapper: {kind: label, synonyms: [wrapper, paper, sleeve]}
-      body: {kind: handle, synonyms: [body, stick]}
+      tip: {kind: tip, synonyms: [tip, point], rule: {end: [narrower, 0.15]}}
+      body: {kind: handle, synonyms: [body, stick], rule: core}
+      wrapper: {kind: label, synonyms: [wrapper, paper, sleeve], rule: {texture: label}}
   eraser:
     synonyms: [eraser, rubber eraser, pencil eraser, whiteboard eraser, blackboard eraser]
     description: a small block of soft rubber in a paper sleeve, or a felt pad on a handle, for rubbing out marks
@@ -1956,8 +1956,8 @@ objects:
     footprint_m: [0.04, 0.16]
     height_m: [0.01, 0.05]
     parts:
-      rubbing face: {kind: head, synonyms: [rubbing face, pad, felt, bottom, end]}
-      body: {kind: body, synonyms: [body, block, sleeve, back]}
+      rubbing face: {kind: head, synonyms: [rubbing face, pad, felt, bottom, end], rule: {bottom: 0.3}}
+      body: {kind: body, synonyms: [body, block, sleeve, back], rule: core}
     tasks:
       use: {desirable: [body], undesirable: [rubbing face], keywords: [erase, rub out, mistake, whiteboard]}
   pencil sharpener:
@@ -1967,9 +1967,9 @@ objects:
     footprint_m: [0.02, 0.08]
     height_m: [0.01, 0.04]
     parts:
-      blade: {kind: blade, synonyms: [blade, edge]}
-      hole: {kind: rim, synonyms: [hole, opening, cone]}
-      body: {kind: body, synonyms: [body, block, case]}
+      blade: {kind: blade, synonyms: [blade, edge], rule: {top: 0.15}}
+      hole: {kind: rim, synonyms: [hole, opening, cone], rule: {end: [taller, 0.35]}}
+      body: {kind: body, synonyms: [body, block, case], rule: core}
     tasks:
       handover: {desirable: [body], undesirable: [blade]}
   glue stick:
@@ -1979,9 +1979,9 @@ objects:
     footprint_m: [0.07, 0.12]
     height_m: [0.02, 0.035]
     parts:
-      cap: {kind: cap, synonyms: [cap, lid, top]}
-      twist base: {kind: knob, synonyms: [twist base, base, dial, bottom]}
-      body: {kind: body, synonyms: [body, tube, barrel]}
+      cap: {kind: cap, synonyms: [cap, lid, top], rule: {end: [wider, 0.3]}}
+      twist base: {kind: knob, synonyms: [twist base, base, dial, bottom], rule: {end: [narrower, 0.12]}}
+      body: {kind: body, synonyms: [body, tube, barrel], rule: core}
     tasks:
       open: {desirable: [cap], undesirable: [], keywords: [take the cap off, remove the cap, uncap the glue]}
   kitchen scissors:
@@ -1991,8 +1991,8 @@ objects:
     footprint_m: [0.18, 0.26]
     height_m: [0.008, 0.025]
     parts:
-      blades: {kind: blade, synonyms: [blades, blade, edges, tips]}
-      finger loops: {kind: handle, synonyms: [finger loops, loops, handles, handle, grips]}
+      finger loops: {kind: handle, synonyms: [finger loops, loops, handles, handle, grips], rule: {end: [wider, 0.45]}}
+      blades: {kind: blade, synonyms: [blades, blade, edges, tips], rule: core}
   kids scissors:
     synonyms: [kids scissors, safety scissors, children's scissors, blunt scissors, school scissors]
     description: small children's scissors with short blunt-tipped blades and colourful plastic finger loops for cutting paper
@@ -2000,8 +2000,8 @@ objects:
     footprint_m: [0.1, 0.15]
     height_m: [0.005, 0.02]
     parts:
-      blades: {kind: blade, synonyms: [blades, blade, edges, tips]}
-      finger loops: {kind: handle, synonyms: [finger loops, loops, handles, handle]}
+      finger loops: {kind: handle, synonyms: [finger loops, loops, handles, handle], rule: {end: [wider, 0.5]}}
+      blades: {kind: blade, synonyms: [blades, blade, edges, tips], rule: core}
   hair scissors:
     synonyms: [hair scissors, hairdressing scissors, barber scissors, nail scissors, thinning scissors]
     description: slim sharp scissors with long or tiny fine blades and a finger rest for cutting hair or nails
@@ -2009,8 +2009,8 @@ objects:
     footprint_m: [0.08, 0.2]
     height_m: [0.005, 0.015]
     parts:
-      blades: {kind: blade, synonyms: [blades, blade, edges, tips, points]}
-      finger loops: {kind: handle, synonyms: [finger loops, loops, handles, handle, finger rest]}
+      finger loops: {kind: handle, synonyms: [finger loops, loops, handles, handle, finger rest], rule: {end: [wider, 0.38]}}
+      blades: {kind: blade, synonyms: [blades, blade, edges, tips, points], rule: core}
   tape dispenser:
     synonyms: [tape dispenser, scotch tape dispenser, sellotape dispenser, desk tape dispenser]
     description: a weighted desk holder for a roll of clear sticky tape with a serrated cutting edge at the front
@@ -2018,9 +2018,9 @@ objects:
     footprint_m: [0.1, 0.2]
     height_m: [0.05, 0.1]
     parts:
-      cutter: {kind: blade, synonyms: [cutter, teeth, serrated edge, blade]}
-      roll: {kind: head, synonyms: [roll, tape, tape roll]}
-      body: {kind: body, synonyms: [body, base, housing]}
+      cutter: {kind: blade, synonyms: [cutter, teeth, serrated edge, blade], rule: {end: [shorter, 0.15]}}
+      roll: {kind: head, synonyms: [roll, tape, tape roll], rule: {top: 0.35}}
+      body: {kind: body, synonyms: [body, base, housing], rule: core}
     tasks:
       use: {desirable: [body], undesirable: [cutter], keywords: [tape, tear, stick, wrap]}
       handover: {desirable: [body], undesirable: [cutter]}
@@ -2031,10 +2031,10 @@ objects:
     footprint_m: [0.1, 0.22]
     height_m: [0.04, 0.08]
     parts:
-      head: {kind: head, synonyms: [head, front, nose, staple outlet]}
-      top: {kind: trigger, synonyms: [top, arm, top arm, lever, cap]}
-      base: {kind: base, synonyms: [base, anvil, bottom]}
-      body: {kind: body, synonyms: [body, magazine, back]}
+      head: {kind: head, synonyms: [head, front, nose, staple outlet], rule: {end: [narrower, 0.2]}}
+      top: {kind: trigger, synonyms: [top, arm, top arm, lever, cap], rule: {top: 0.3}}
+      base: {kind: base, synonyms: [base, anvil, bottom], rule: {bottom: 0.25}}
+      body: {kind: body, synonyms: [body, magazine, back], rule: core}
     tasks:
       use: {desirable: [top], undesirable: [head], keywords: [staple, papers, fasten, bind]}
       move: {desirable: [body], undesirable: [], keywords: [refill, staples, stapler]}
@@ -2045,9 +2045,9 @@ objects:
     footprint_m: [0.1, 0.32]
     height_m: [0.04, 0.09]
     parts:
-      lever: {kind: trigger, synonyms: [lever, handle, top]}
-      slot: {kind: rim, synonyms: [slot, paper slot, guide]}
-      base: {kind: body, synonyms: [base, body, tray, bottom]}
+      lever: {kind: trigger, synonyms: [lever, handle, top], rule: {top: 0.4}}
+      slot: {kind: rim, synonyms: [slot, paper slot, guide], rule: {band: [0.15, 0.3]}}
+      base: {kind: body, synonyms: [base, body, tray, bottom], rule: core}
     tasks:
       use: {desirable: [lever], undesirable: [slot], keywords: [punch, holes, paper, binder]}
       move: {desirable: [base], undesirable: [lever], keywords: [empty the punch, confetti, hole punch]}
@@ -2058,8 +2058,8 @@ objects:
     footprint_m: [0.02, 0.07]
     height_m: [0.01, 0.04]
     parts:
-      jaws: {kind: head, synonyms: [jaws, mouth, clip]}
-      wire handles: {kind: handle, synonyms: [wire handles, handles, arms, levers]}
+      wire handles: {kind: handle, synonyms: [wire handles, handles, arms, levers], rule: {top: 0.5}}
+      jaws: {kind: head, synonyms: [jaws, mouth, clip], rule: core}
   clipboard:
     synonyms: [clipboard, clip board, writing board]
     description: a rigid flat board with a spring clip at the top for holding sheets of paper while writing
@@ -2067,8 +2067,8 @@ objects:
     footprint_m: [0.35, 0.42]
     height_m: [0.005, 0.04]
     parts:
-      clip: {kind: trigger, synonyms: [clip, spring clip, lever]}
-      board: {kind: body, synonyms: [board, body, edge]}
+      clip: {kind: trigger, synonyms: [clip, spring clip, lever], rule: {top: 0.55}}
+      board: {kind: body, synonyms: [board, body, edge], rule: core}
   book:
     synonyms: [book, hardcover, paperback, textbook, novel, hardback, storybook]
     description: a bound stack of printed pages between a front and back cover joined by a spine
@@ -2076,9 +2076,9 @@ objects:
     footprint_m: [0.18, 0.45]
     height_m: [0.01, 0.07]
     parts:
-      cover: {kind: cover, synonyms: [cover, front cover, back cover, jacket]}
-      spine: {kind: handle, synonyms: [spine, back, binding]}
-      pages: {kind: body, synonyms: [pages, body, paper, edges]}
+      cover: {kind: cover, synonyms: [cover, front cover, back cover, jacket], rule: {top: 0.12}}
+      spine: {kind: handle, synonyms: [spine, back, binding], rule: {top: 0.12}}
+      pages: {kind: body, synonyms: [pages, body, paper, edges], rule: core}
     tasks:
       use: {desirable: [spine, cover], undesirable: [pages], keywords: [page, put away, bookshelf, chapter]}
   notebook:
@@ -2088,9 +2088,9 @@ objects:
     footprint_m: [0.15, 0.4]
     height_m: [0.003, 0.03]
     parts:
-      spiral: {kind: strap, synonyms: [spiral, binding, wire, rings, spine]}
-      cover: {kind: cover, synonyms: [cover, front, back]}
-      pages: {kind: body, synonyms: [pages, body, paper, sheets]}
+      spiral: {kind: strap, synonyms: [spiral, binding, wire, rings, spine], rule: {top: 0.2}}
+      cover: {kind: cover, synonyms: [cover, front, back], rule: {top: 0.35}}
+      pages: {kind: body, synonyms: [pages, body, paper, sheets], rule: core}
     tasks:
       use: {desirable: [cover], undesirable: [pages], keywords: [note, take notes, jot]}
   envelope:
@@ -2100,9 +2100,9 @@ objects:
     footprint_m: [0.15, 0.4]
     height_m: [0.001, 0.02]
     parts:
-      flap: {kind: tab, synonyms: [flap, seal, back]}
-      address: {kind: label, synonyms: [address, stamp, front]}
-      body: {kind: body, synonyms: [body, edge, corner]}
+      flap: {kind: tab, synonyms: [flap, seal, back], rule: {top: 0.3}}
+      body: {kind: body, synonyms: [body, edge, corner], rule: core}
+      address: {kind: label, synonyms: [address, stamp, front], rule: {texture: label}}
     tasks:
       open: {desirable: [flap], undesirable: [], keywords: [tear open, letter, unseal the envelope]}
   # ---------------------------------------------------------------- electronics
@@ -2113,10 +2113,10 @@ objects:
     footprint_m: [0.08, 0.14]
     height_m: [0.025, 0.05]
     parts:
-      buttons: {kind: trigger, synonyms: [buttons, button, left button, right button, click]}
-      scroll wheel: {kind: knob, synonyms: [scroll wheel, wheel]}
-      cable: {kind: strap, synonyms: [cable, cord, wire, tail]}
-      shell: {kind: body, synonyms: [shell, body, housing, sides]}
+      cable: {kind: strap, synonyms: [cable, cord, wire, tail], rule: {end: [narrower, 0.12]}}
+      buttons: {kind: trigger, synonyms: [buttons, button, left button, right button, click], rule: {end: [narrower, 0.45]}}
+      scroll wheel: {kind: knob, synonyms: [scroll wheel, wheel], rule: {end: [narrower, 0.45]}}
+      shell: {kind: body, synonyms: [shell, body, housing, sides], rule: core}
     tasks:
       use: {desirable: [shell], undesirable: [cable], keywords: [scroll, cursor, computer, double-click]}
   keyboard:
@@ -2126,9 +2126,9 @@ objects:
     footprint_m: [0.3, 0.5]
     height_m: [0.015, 0.045]
     parts:
-      keys: {kind: trigger, synonyms: [keys, key, buttons, space bar]}
-      cable: {kind: strap, synonyms: [cable, cord, wire]}
-      frame: {kind: body, synonyms: [frame, body, edge, case]}
+      keys: {kind: trigger, synonyms: [keys, key, buttons, space bar], rule: {top: 0.35}}
+      cable: {kind: strap, synonyms: [cable, cord, wire], rule: {top: 0.35}}
+      frame: {kind: body, synonyms: [frame, body, edge, case], rule: core}
     tasks:
       use: {desirable: [frame], undesirable: [keys], keywords: [desk, computer, keyboard]}
       type: {desirable: [keys], undesirable: [], keywords: [type, typing, press a key, enter, space]}
@@ -2139,9 +2139,9 @@ objects:
     footprint_m: [0.1, 0.22]
     height_m: [0.005, 0.03]
     parts:
-      display: {kind: screen, synonyms: [display, screen, solar panel]}
-      buttons: {kind: trigger, synonyms: [buttons, keys, keypad]}
-      body: {kind: body, synonyms: [body, case, edge]}
+      display: {kind: screen, synonyms: [display, screen, solar panel], rule: {end: [taller, 0.3]}}
+      buttons: {kind: trigger, synonyms: [buttons, keys, keypad], rule: {top: 0.3}}
+      body: {kind: body, synonyms: [body, case, edge], rule: core}
     tasks:
       use: {desirable: [body], undesirable: [display], keywords: [calculate, compute, numbers, sum]}
   phone:
@@ -2151,9 +2151,9 @@ objects:
     footprint_m: [0.12, 0.19]
     height_m: [0.007, 0.015]
     parts:
-      screen: {kind: screen, synonyms: [screen, display, touchscreen, front]}
-      buttons: {kind: trigger, synonyms: [buttons, button, power button, volume buttons]}
-      case: {kind: body, synonyms: [case, body, back, edges, sides]}
+      screen: {kind: screen, synonyms: [screen, display, touchscreen, front], rule: {top: 0.2}}
+      buttons: {kind: trigger, synonyms: [buttons, button, power button, volume buttons], rule: {top: 0.2}}
+      case: {kind: body, synonyms: [case, body, back, edges, sides], rule: core}
     tasks:
       use: {desirable: [case], undesirable: [screen], keywords: [call, text, answer, charge]}
   tablet:
@@ -2163,9 +2163,9 @@ objects:
     footprint_m: [0.18, 0.38]
     height_m: [0.006, 0.02]
     parts:
-      screen: {kind: screen, synonyms: [screen, display, touchscreen, front]}
-      buttons: {kind: trigger, synonyms: [buttons, button, home button]}
-      case: {kind: body, synonyms: [case, body, back, edges, bezel]}
+      screen: {kind: screen, synonyms: [screen, display, touchscreen, front], rule: {top: 0.2}}
+      buttons: {kind: trigger, synonyms: [buttons, button, home button], rule: {top: 0.2}}
+      case: {kind: body, synonyms: [case, body, back, edges, bezel], rule: core}
     tasks:
       use: {desirable: [case], undesirable: [screen], keywords: [browse, watch, swipe, charge]}
   laptop:
@@ -2175,9 +2175,9 @@ objects:
     footprint_m: [0.35, 0.48]
     height_m: [0.015, 0.04]
     parts:
-      screen: {kind: lid, synonyms: [screen, lid, display, monitor]}
-      keyboard: {kind: trigger, synonyms: [keyboard, keys, touchpad, trackpad]}
-      base: {kind: body, synonyms: [base, body, chassis, bottom, edges]}
+      screen: {kind: lid, synonyms: [screen, lid, display, monitor], rule: {top: 0.4}}
+      keyboard: {kind: trigger, synonyms: [keyboard, keys, touchpad, trackpad], rule: {top: 0.4}}
+      base: {kind: body, synonyms: [base, body, chassis, bottom, edges], rule: core}
     tasks:
       use: {desirable: [base], undesirable: [screen, keyboard], keywords: [pack, bag, work]}
       open: {desirable: [screen], undesirable: [keyboard], keywords: [unfold, lift the lid, flip open]}
@@ -2188,9 +2188,9 @@ objects:
     footprint_m: [0.14, 0.24]
     height_m: [0.015, 0.03]
     parts:
-      buttons: {kind: trigger, synonyms: [buttons, button, keys, power button]}
-      emitter: {kind: tip, synonyms: [emitter, front, infrared, top end]}
-      body: {kind: body, synonyms: [body, case, back, handle]}
+      emitter: {kind: tip, synonyms: [emitter, front, infrared, top end], rule: {end: [wider, 0.12]}}
+      buttons: {kind: trigger, synonyms: [buttons, button, keys, power button], rule: {top: 0.15}}
+      body: {kind: body, synonyms: [body, case, back, handle], rule: core}
     tasks:
       use: {desirable: [body], undesirable: [emitter], keywords: [change channel, tv, volume, channel]}
       handover: {desirable: [body], undesirable: [buttons]}
@@ -2201,10 +2201,10 @@ objects:
     footprint_m: [0.14, 0.2]
     height_m: [0.04, 0.07]
     parts:
-      thumbsticks: {kind: knob, synonyms: [thumbsticks, sticks, analog sticks, joysticks]}
-      buttons: {kind: trigger, synonyms: [buttons, triggers, d-pad, bumpers]}
-      grips: {kind: handle, synonyms: [grips, handles, handle]}
-      body: {kind: body, synonyms: [body, middle, case]}
+      thumbsticks: {kind: knob, synonyms: [thumbsticks, sticks, analog sticks, joysticks], rule: {top: 0.2}}
+      buttons: {kind: trigger, synonyms: [buttons, triggers, d-pad, bumpers], rule: {top: 0.3}}
+      grips: {kind: handle, synonyms: [grips, handles, handle], rule: {bottom: 0.45}}
+      body: {kind: body, synonyms: [body, middle, case], rule: core}
     tasks:
       use: {desirable: [grips], undesirable: [thumbsticks], keywords: [game, video game, gaming]}
   headphones:
@@ -2214,9 +2214,9 @@ objects:
     footprint_m: [0.18, 0.28]
     height_m: [0.05, 0.12]
     parts:
-      ear cups: {kind: body, synonyms: [ear cups, earcups, cups, cushions, speakers, earpads]}
-      cable: {kind: strap, synonyms: [cable, cord, wire, jack]}
-      headband: {kind: handle, synonyms: [headband, band, arch, top]}
+      headband: {kind: handle, synonyms: [headband, band, arch, top], rule: {bottom: 0.45}}
+      cable: {kind: strap, synonyms: [cable, cord, wire, jack], rule: {bottom: 0.45}}
+      ear cups: {kind: body, synonyms: [ear cups, earcups, cups, cushions, speakers, earpads], rule: core}
     tasks:
       use: {desirable: [headband], undesirable: [ear cups], keywords: [wear, put on, listen, headset on]}
       handover: {desirable: [ear cups], undesirable: [cable]}
@@ -2227,9 +2227,9 @@ objects:
     footprint_m: [0.04, 0.08]
     height_m: [0.02, 0.04]
     parts:
-      lid: {kind: lid, synonyms: [lid, case lid, top]}
-      buds: {kind: tip, synonyms: [buds, earpieces, tips]}
-      case: {kind: body, synonyms: [case, body, charging case]}
+      lid: {kind: lid, synonyms: [lid, case lid, top], rule: {top: 0.45}}
+      buds: {kind: tip, synonyms: [buds, earpieces, tips], rule: {top: 0.45}}
+      case: {kind: body, synonyms: [case, body, charging case], rule: core}
     tasks:
       handover: {desirable: [case], undesirable: [buds]}
   charger:
@@ -2239,9 +2239,9 @@ objects:
     footprint_m: [0.04, 0.1]
     height_m: [0.02, 0.04]
     parts:
-      prongs: {kind: tip, synonyms: [prongs, pins, plug pins, plug]}
-      cable: {kind: strap, synonyms: [cable, cord, wire, lead]}
-      body: {kind: body, synonyms: [body, block, brick, housing]}
+      prongs: {kind: tip, synonyms: [prongs, pins, plug pins, plug], rule: {end: [taller, 0.15]}}
+      cable: {kind: strap, synonyms: [cable, cord, wire, lead], rule: {end: [shorter, 0.15]}}
+      body: {kind: body, synonyms: [body, block, brick, housing], rule: core}
     tasks:
       use: {desirable: [body], undesirable: [prongs], keywords: [plug in, charge, unplug, socket]}
   usb stick:
@@ -2251,9 +2251,9 @@ objects:
     footprint_m: [0.03, 0.07]
     height_m: [0.005, 0.015]
     parts:
-      cap: {kind: cap, synonyms: [cap, cover, lid]}
-      connector: {kind: tip, synonyms: [connector, plug, usb plug, metal end]}
-      body: {kind: body, synonyms: [body, case, housing]}
+      cap: {kind: cap, synonyms: [cap, cover, lid], rule: {end: [wider, 0.3]}}
+      connector: {kind: tip, synonyms: [connector, plug, usb plug, metal end], rule: {end: [wider, 0.3]}}
+      body: {kind: body, synonyms: [body, case, housing], rule: core}
     tasks:
       use: {desirable: [body], undesirable: [connector], keywords: [plug in, insert, copy, port]}
   power bank:
@@ -2263,9 +2263,9 @@ objects:
     footprint_m: [0.08, 0.18]
     height_m: [0.01, 0.03]
     parts:
-      ports: {kind: rim, synonyms: [ports, port, socket, usb port, end]}
-      button: {kind: trigger, synonyms: [button, power button, switch]}
-      body: {kind: body, synonyms: [body, case, housing]}
+      ports: {kind: rim, synonyms: [ports, port, socket, usb port, end], rule: {end: [taller, 0.12]}}
+      button: {kind: trigger, synonyms: [button, power button, switch], rule: {end: [taller, 0.12]}}
+      body: {kind: body, synonyms: [body, case, housing], rule: core}
   bluetooth speaker:
     synonyms: [bluetooth speaker, portable speaker, speaker, smart speaker]
     description: a portable speaker with a fabric or metal grille, control buttons and sometimes a carrying strap
@@ -2273,10 +2273,10 @@ objects:
     footprint_m: [0.08, 0.3]
     height_m: [0.06, 0.25]
     parts:
-      strap: {kind: strap, synonyms: [strap, loop, lanyard, handle]}
-      buttons: {kind: trigger, synonyms: [buttons, button, controls, volume]}
-      grille: {kind: cover, synonyms: [grille, grill, mesh, speaker cover, front]}
-      body: {kind: body, synonyms: [body, housing, case]}
+      strap: {kind: strap, synonyms: [strap, loop, lanyard, handle], rule: {protrusion: largest}}
+      buttons: {kind: trigger, synonyms: [buttons, button, controls, volume], rule: {top: 0.08}}
+      grille: {kind: cover, synonyms: [grille, grill, mesh, speaker cover, front], rule: {band: [0.1, 0.9]}}
+      body: {kind: body, synonyms: [body, housing, case], rule: core}
   camera:
     synonyms: [camera, digital camera, dslr, compact camera, mirrorless camera, film camera]
     description: a handheld camera body with a protruding lens on the front, a shutter button on top and a hand grip
@@ -2284,11 +2284,11 @@ objects:
     footprint_m: [0.1, 0.2]
     height_m: [0.06, 0.12]
     parts:
-      lens: {kind: screen, synonyms: [lens, lens barrel, front, glass]}
-      shutter: {kind: trigger, synonyms: [shutter, shutter button, button]}
-      grip: {kind: handle, synonyms: [grip, hand grip, handle, right side]}
-      strap: {kind: strap, synonyms: [strap, neck strap, lanyard]}
-      body: {kind: body, synonyms: [body, housing, top]}
+      grip: {kind: handle, synonyms: [grip, hand grip, handle, right side], rule: {end: [wider, 0.25]}}
+      shutter: {kind: trigger, synonyms: [shutter, shutter button, button], rule: {end: [wider, 0.25]}}
+      lens: {kind: screen, synonyms: [lens, lens barrel, front, glass], rule: {end: [wider, 0.25]}}
+      strap: {kind: strap, synonyms: [strap, neck strap, lanyard], rule: {end: [wider, 0.25]}}
+      body: {kind: body, synonyms: [body, housing, top], rule: core}
     tasks:
       use: {desirable: [grip], undesirable: [lens], keywords: [photo, picture, shoot, snap]}
       handover: {desirable: [body], undesirable: [lens]}
@@ -2299,10 +2299,10 @@ objects:
     footprint_m: [0.04, 0.26]
     height_m: [0.008, 0.03]
     parts:
-      face: {kind: screen, synonyms: [face, dial, screen, glass, display]}
-      crown: {kind: knob, synonyms: [crown, button, winder]}
-      strap: {kind: strap, synonyms: [strap, band, bracelet, buckle]}
-      case: {kind: body, synonyms: [case, body, bezel]}
+      face: {kind: screen, synonyms: [face, dial, screen, glass, display], rule: {top: 0.2}}
+      case: {kind: body, synonyms: [case, body, bezel], rule: {top: 0.6}}
+      crown: {kind: knob, synonyms: [crown, button, winder], rule: {top: 0.6}}
+      strap: {kind: strap, synonyms: [strap, band, bracelet, buckle], rule: core}
     tasks:
       use: {desirable: [strap], undesirable: [face], keywords: [wear, put on, strap on, wrist]}
       handover: {desirable: [case], undesirable: [face]}
@@ -2313,9 +2313,9 @@ objects:
     footprint_m: [0.12, 0.16]
     height_m: [0.02, 0.05]
     parts:
-      lenses: {kind: screen, synonyms: [lenses, lens, glass]}
-      frame: {kind: body, synonyms: [frame, bridge, rims, front]}
-      temples: {kind: handle, synonyms: [temples, arms, temple arms, earpieces, legs]}
+      temples: {kind: handle, synonyms: [temples, arms, temple arms, earpieces, legs], rule: {end: [taller, 0.15]}}
+      lenses: {kind: screen, synonyms: [lenses, lens, glass], rule: {end: [taller, 0.15]}}
+      frame: {kind: body, synonyms: [frame, bridge, rims, front], rule: core}
     tasks:
       use: {desirable: [temples, frame], undesirable: [lenses], keywords: [wear, put on, see, fold]}
       handover: {desirable: [frame], undesirable: [lenses]}
@@ -2327,9 +2327,9 @@ objects:
     footprint_m: [0.06, 0.3]
     height_m: [0.02, 0.12]
     parts:
-      wheels: {kind: base, synonyms: [wheels, wheel, tyres, tires]}
-      roof: {kind: head, synonyms: [roof, top, cabin]}
-      body: {kind: body, synonyms: [body, chassis, sides, car]}
+      wheels: {kind: base, synonyms: [wheels, wheel, tyres, tires], rule: {bottom: 0.3}}
+      roof: {kind: head, synonyms: [roof, top, cabin], rule: {top: 0.3}}
+      body: {kind: body, synonyms: [body, chassis, sides, car], rule: core}
     tasks:
       use: {desirable: [body], undesirable: [wheels], keywords: [drive, race, vroom, push]}
   toy airplane:
@@ -2339,9 +2339,9 @@ objects:
     footprint_m: [0.1, 0.4]
     height_m: [0.03, 0.1]
     parts:
-      wings: {kind: limb, synonyms: [wings, wing]}
-      tail: {kind: tip, synonyms: [tail, tail fin, fin]}
-      body: {kind: body, synonyms: [body, fuselage]}
+      tail: {kind: tip, synonyms: [tail, tail fin, fin], rule: {end: [taller, 0.15]}}
+      wings: {kind: limb, synonyms: [wings, wing], rule: {bottom: 0.45}}
+      body: {kind: body, synonyms: [body, fuselage], rule: core}
     tasks:
       use: {desirable: [body], undesirable: [wings], keywords: [fly, zoom, swoop]}
       handover: {desirable: [body], undesirable: []}
@@ -2352,9 +2352,9 @@ objects:
     footprint_m: [0.06, 0.12]
     height_m: [0.05, 0.11]
     parts:
-      beak: {kind: tip, synonyms: [beak, bill]}
-      head: {kind: head, synonyms: [head, face]}
-      body: {kind: body, synonyms: [body, belly, tail]}
+      beak: {kind: tip, synonyms: [beak, bill], rule: {protrusion: highest}}
+      head: {kind: head, synonyms: [head, face], rule: {top: 0.45}}
+      body: {kind: body, synonyms: [body, belly, tail], rule: core}
     tasks:
       use: {desirable: [body], undesirable: [head], keywords: [squeak, bath, float]}
       handover: {desirable: [body], undesirable: []}
@@ -2365,8 +2365,8 @@ objects:
     footprint_m: [0.04, 0.3]
     height_m: [0.04, 0.3]
     parts:
-      body: {kind: body, synonyms: [body, surface, side, ball]}
-      label: {kind: label, synonyms: [label, logo, print]}
+      body: {kind: body, synonyms: [body, surface, side, ball], rule: core}
+      label: {kind: label, synonyms: [label, logo, print], rule: {texture: label}}
     tasks:
       use: {desirable: [body], undesirable: [], keywords: [throw, catch, bounce, kick]}
   tennis ball:
@@ -2376,8 +2376,8 @@ objects:
     footprint_m: [0.055, 0.075]
     height_m: [0.055, 0.075]
     parts:
-      body: {kind: body, synonyms: [body, felt, fuzz, surface]}
-      label: {kind: label, synonyms: [label, logo, seam]}
+      body: {kind: body, synonyms: [body, felt, fuzz, surface], rule: core}
+      label: {kind: label, synonyms: [label, logo, seam], rule: {texture: label}}
     tasks:
       use: {desirable: [body], undesirable: [], keywords: [throw, fetch, bounce, tennis]}
   baseball:
@@ -2387,8 +2387,8 @@ objects:
     footprint_m: [0.04, 0.1]
     height_m: [0.04, 0.1]
     parts:
-      stitching: {kind: label, synonyms: [stitching, seams, stitches, dimples]}
-      body: {kind: body, synonyms: [body, leather, surface]}
+      body: {kind: body, synonyms: [body, leather, surface], rule: core}
+      stitching: {kind: label, synonyms: [stitching, seams, stitches, dimples], rule: {texture: label}}
     tasks:
       use: {desirable: [body], undesirable: [], keywords: [throw, pitch, catch, putt]}
   soccer ball:
@@ -2410,10 +2410,10 @@ objects:
     footprint_m: [0.08, 0.5]
     height_m: [0.03, 0.12]
     parts:
-      head: {kind: head, synonyms: [head, face, hair]}
-      arms: {kind: limb, synonyms: [arms, arm, hands, hand]}
-      legs: {kind: limb, synonyms: [legs, leg, feet, foot]}
-      body: {kind: body, synonyms: [body, torso, waist, dress]}
+      head: {kind: head, synonyms: [head, face, hair], rule: {end: [taller, 0.2]}}
+      legs: {kind: limb, synonyms: [legs, leg, feet, foot], rule: {end: [shorter, 0.45]}}
+      arms: {kind: limb, synonyms: [arms, arm, hands, hand], rule: {bottom: 0.5}}
+      body: {kind: body, synonyms: [body, torso, waist, dress], rule: core}
     tasks:
       use: {desirable: [body], undesirable: [head], keywords: [dress, hug, pose]}
       wave: {desirable: [arms], undesirable: [], keywords: [wave, arm, hand up]}
@@ -2425,8 +2425,8 @@ objects:
     footprint_m: [0.03, 0.12]
     height_m: [0.025, 0.1]
     parts:
-      faces: {kind: label, synonyms: [faces, letters, pictures, print]}
-      body: {kind: body, synonyms: [body, block, sides, edges]}
+      body: {kind: body, synonyms: [body, block, sides, edges], rule: core}
+      faces: {kind: label, synonyms: [faces, letters, pictures, print], rule: {texture: label}}
     tasks:
       use: {desirable: [body], undesirable: [], keywords: [stack, build, tower, sort]}
   lego brick:
@@ -2436,9 +2436,9 @@ objects:
     footprint_m: [0.015, 0.08]
     height_m: [0.01, 0.04]
     parts:
-      studs: {kind: tip, synonyms: [studs, bumps, knobs, top]}
-      underside: {kind: base, synonyms: [underside, tubes, bottom]}
-      body: {kind: body, synonyms: [body, sides, brick]}
+      studs: {kind: tip, synonyms: [studs, bumps, knobs, top], rule: {top: 0.15}}
+      underside: {kind: base, synonyms: [underside, tubes, bottom], rule: {bottom: 0.1}}
+      body: {kind: body, synonyms: [body, sides, brick], rule: core}
     tasks:
       use: {desirable: [body], undesirable: [studs, underside], keywords: [build, snap, connect, attach]}
       handover: {desirable: [body], undesirable: []}
@@ -2449,8 +2449,8 @@ objects:
     footprint_m: [0.07, 0.1]
     height_m: [0.05, 0.07]
     parts:
-      top layer: {kind: knob, synonyms: [top layer, layer, top face, row]}
-      body: {kind: body, synonyms: [body, sides, cube, faces]}
+      top layer: {kind: knob, synonyms: [top layer, layer, top face, row], rule: {top: 0.34}}
+      body: {kind: body, synonyms: [body, sides, cube, faces], rule: core}
     tasks:
       use: {desirable: [body, top layer], undesirable: [], keywords: [solve, twist, scramble, puzzle]}
   yo-yo:
@@ -2460,8 +2460,8 @@ objects:
     footprint_m: [0.05, 0.07]
     height_m: [0.03, 0.045]
     parts:
-      string: {kind: strap, synonyms: [string, cord, loop, finger loop]}
-      body: {kind: body, synonyms: [body, discs, halves, sides]}
+      string: {kind: strap, synonyms: [string, cord, loop, finger loop], rule: {protrusion: largest}}
+      body: {kind: body, synonyms: [body, discs, halves, sides], rule: core}
     tasks:
       use: {desirable: [string], undesirable: [], keywords: [spin, throw, walk the dog, yo-yo]}
   spinning top:
@@ -2471,9 +2471,9 @@ objects:
     footprint_m: [0.03, 0.1]
     height_m: [0.03, 0.1]
     parts:
-      stem: {kind: knob, synonyms: [stem, handle, top, grip]}
-      point: {kind: tip, synonyms: [point, tip, bottom]}
-      body: {kind: body, synonyms: [body, disc, crown]}
+      stem: {kind: knob, synonyms: [stem, handle, top, grip], rule: {top: 0.3}}
+      point: {kind: tip, synonyms: [point, tip, bottom], rule: {bottom: 0.25}}
+      body: {kind: body, synonyms: [body, disc, crown], rule: core}
     tasks:
       use: {desirable: [stem], undesirable: [point], keywords: [spin, twirl, launch]}
       handover: {desirable: [body], undesirable: [point]}
@@ -2484,8 +2484,8 @@ objects:
     footprint_m: [0.08, 0.18]
     height_m: [0.03, 0.06]
     parts:
-      head: {kind: head, synonyms: [head, ball, bell, rattle]}
-      handle: {kind: handle, synonyms: [handle, grip, ring]}
+      head: {kind: head, synonyms: [head, ball, bell, rattle], rule: {end: [wider, 0.4]}}
+      handle: {kind: handle, synonyms: [handle, grip, ring], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [head], keywords: [shake, rattle, baby, soothe]}
   water gun:
@@ -2495,10 +2495,10 @@ objects:
     footprint_m: [0.15, 0.6]
     height_m: [0.05, 0.18]
     parts:
-      nozzle: {kind: nozzle, synonyms: [nozzle, muzzle, barrel, tip]}
-      trigger: {kind: trigger, synonyms: [trigger]}
-      handle: {kind: handle, synonyms: [handle, grip, pistol grip]}
-      tank: {kind: body, synonyms: [tank, reservoir, body]}
+      nozzle: {kind: nozzle, synonyms: [nozzle, muzzle, barrel, tip], rule: {end: [narrower, 0.15]}}
+      handle: {kind: handle, synonyms: [handle, grip, pistol grip], rule: {bottom: 0.5}}
+      trigger: {kind: trigger, synonyms: [trigger], rule: {bottom: 0.5}}
+      tank: {kind: body, synonyms: [tank, reservoir, body], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [nozzle], keywords: [squirt, shoot, water fight]}
   # ---------------------------------------------------------------- sport
@@ -2509,9 +2509,9 @@ objects:
     footprint_m: [0.55, 0.72]
     height_m: [0.02, 0.04]
     parts:
-      head: {kind: head, synonyms: [head, strings, frame, face, string bed]}
-      throat: {kind: shaft, synonyms: [throat, neck, shaft]}
-      handle: {kind: handle, synonyms: [handle, grip]}
+      head: {kind: head, synonyms: [head, strings, frame, face, string bed], rule: {end: [wider, 0.45]}}
+      handle: {kind: handle, synonyms: [handle, grip], rule: {end: [narrower, 0.3]}}
+      throat: {kind: shaft, synonyms: [throat, neck, shaft], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [head], keywords: [swing, tennis, rally, forehand]}
   ping pong paddle:
@@ -2521,8 +2521,8 @@ objects:
     footprint_m: [0.24, 0.28]
     height_m: [0.01, 0.03]
     parts:
-      blade: {kind: head, synonyms: [blade, face, rubber, head]}
-      handle: {kind: handle, synonyms: [handle, grip]}
+      blade: {kind: head, synonyms: [blade, face, rubber, head], rule: {end: [wider, 0.6]}}
+      handle: {kind: handle, synonyms: [handle, grip], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [blade], keywords: [ping pong, table tennis, rally]}
   baseball bat:
@@ -2532,9 +2532,9 @@ objects:
     footprint_m: [0.6, 1.0]
     height_m: [0.05, 0.1]
     parts:
-      barrel: {kind: head, synonyms: [barrel, sweet spot, end, thick end]}
-      knob: {kind: base, synonyms: [knob, end cap, bottom]}
-      handle: {kind: handle, synonyms: [handle, grip, thin end]}
+      barrel: {kind: head, synonyms: [barrel, sweet spot, end, thick end], rule: {end: [taller, 0.4]}}
+      knob: {kind: base, synonyms: [knob, end cap, bottom], rule: {end: [shorter, 0.12]}}
+      handle: {kind: handle, synonyms: [handle, grip, thin end], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [barrel], keywords: [swing, bat, home run, baseball]}
   golf club:
@@ -2544,9 +2544,9 @@ objects:
     footprint_m: [0.8, 1.2]
     height_m: [0.04, 0.12]
     parts:
-      club head: {kind: head, synonyms: [club head, head, face, clubface]}
-      shaft: {kind: shaft, synonyms: [shaft]}
-      grip: {kind: handle, synonyms: [grip, handle]}
+      club head: {kind: head, synonyms: [club head, head, face, clubface], rule: {end: [wider, 0.12]}}
+      grip: {kind: handle, synonyms: [grip, handle], rule: {end: [narrower, 0.25]}}
+      shaft: {kind: shaft, synonyms: [shaft], rule: core}
     tasks:
       use: {desirable: [grip], undesirable: [club head], keywords: [swing, putt, golf, tee off]}
   dumbbell:
@@ -2556,8 +2556,8 @@ objects:
     footprint_m: [0.2, 0.45]
     height_m: [0.06, 0.2]
     parts:
-      weights: {kind: head, synonyms: [weights, plates, bells, ends, heads]}
-      handle: {kind: handle, synonyms: [handle, bar, grip]}
+      weights: {kind: head, synonyms: [weights, plates, bells, ends, heads], rule: {top: 0.55}}
+      handle: {kind: handle, synonyms: [handle, bar, grip], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [weights], keywords: [curl, exercise, workout, reps]}
   kettlebell:
@@ -2567,9 +2567,9 @@ objects:
     footprint_m: [0.15, 0.3]
     height_m: [0.18, 0.32]
     parts:
-      handle: {kind: handle, synonyms: [handle, horn, loop, grip]}
-      body: {kind: body, synonyms: [body, bell, ball]}
-      base: {kind: base, synonyms: [base, bottom, flat]}
+      handle: {kind: handle, synonyms: [handle, horn, loop, grip], rule: {top: 0.35}}
+      base: {kind: base, synonyms: [base, bottom, flat], rule: {bottom: 0.08}}
+      body: {kind: body, synonyms: [body, bell, ball], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [], keywords: [swing, exercise, workout, squat]}
   frisbee:
@@ -2579,8 +2579,8 @@ objects:
     footprint_m: [0.2, 0.3]
     height_m: [0.02, 0.04]
     parts:
-      rim: {kind: rim, synonyms: [rim, edge, lip]}
-      top: {kind: body, synonyms: [top, body, centre, face]}
+      rim: {kind: rim, synonyms: [rim, edge, lip], rule: {bottom: 0.75}}
+      top: {kind: body, synonyms: [top, body, centre, face], rule: core}
     tasks:
       use: {desirable: [rim], undesirable: [top], keywords: [throw, catch, fling, flick]}
       handover: {desirable: [top], undesirable: [rim]}
@@ -2591,8 +2591,8 @@ objects:
     footprint_m: [0.2, 1.5]
     height_m: [0.02, 0.06]
     parts:
-      rope: {kind: strap, synonyms: [rope, cord, cable, line]}
-      handles: {kind: handle, synonyms: [handles, handle, grips]}
+      handles: {kind: handle, synonyms: [handles, handle, grips], rule: {top: 0.5}}
+      rope: {kind: strap, synonyms: [rope, cord, cable, line], rule: core}
     tasks:
       use: {desirable: [handles], undesirable: [rope], keywords: [skip, jump, exercise, workout]}
   helmet:
@@ -2602,9 +2602,9 @@ objects:
     footprint_m: [0.25, 0.35]
     height_m: [0.15, 0.25]
     parts:
-      strap: {kind: strap, synonyms: [strap, chin strap, buckle]}
-      visor: {kind: rim, synonyms: [visor, brim, peak, front edge]}
-      shell: {kind: body, synonyms: [shell, body, dome, outside]}
+      strap: {kind: strap, synonyms: [strap, chin strap, buckle], rule: {protrusion: lowest}}
+      visor: {kind: rim, synonyms: [visor, brim, peak, front edge], rule: {protrusion: largest}}
+      shell: {kind: body, synonyms: [shell, body, dome, outside], rule: core}
     tasks:
       use: {desirable: [shell], undesirable: [strap], keywords: [wear, ride, bike, protect]}
   # ---------------------------------------------------------------- lighting, home and misc
@@ -2615,11 +2615,11 @@ objects:
     footprint_m: [0.25, 1.0]
     height_m: [0.04, 0.12]
     parts:
-      tip: {kind: tip, synonyms: [tip, ferrule, point, end]}
-      canopy: {kind: cover, synonyms: [canopy, fabric, cover, ribs]}
-      button: {kind: trigger, synonyms: [button, catch, runner, release]}
-      shaft: {kind: shaft, synonyms: [shaft, pole, stick]}
-      handle: {kind: handle, synonyms: [handle, grip, crook, hook]}
+      handle: {kind: handle, synonyms: [handle, grip, crook, hook], rule: {end: [wider, 0.25]}}
+      tip: {kind: tip, synonyms: [tip, ferrule, point, end], rule: {end: [narrower, 0.1]}}
+      canopy: {kind: cover, synonyms: [canopy, fabric, cover, ribs], rule: {top: 0.5}}
+      button: {kind: trigger, synonyms: [button, catch, runner, release], rule: {end: [wider, 0.25]}}
+      shaft: {kind: shaft, synonyms: [shaft, pole, stick], rule: core}
     tasks:
       open: {desirable: [handle], undesirable: [canopy, tip], keywords: [unfold, rain, shelter, put up]}
       hang: {desirable: [shaft], undesirable: [canopy], keywords: [umbrella stand, hang it up, coat hook]}
@@ -2630,9 +2630,9 @@ objects:
     footprint_m: [0.03, 0.12]
     height_m: [0.02, 0.3]
     parts:
-      wick: {kind: tip, synonyms: [wick, flame, top]}
-      body: {kind: body, synonyms: [body, wax, side, jar]}
-      base: {kind: base, synonyms: [base, bottom, holder]}
+      wick: {kind: tip, synonyms: [wick, flame, top], rule: {top: 0.1, inner: 0.25}}
+      base: {kind: base, synonyms: [base, bottom, holder], rule: {bottom: 0.08}}
+      body: {kind: body, synonyms: [body, wax, side, jar], rule: core}
     tasks:
       use: {desirable: [body, base], undesirable: [wick], keywords: [blow out, wick, burn, scented]}
       handover: {desirable: [body], undesirable: [wick]}
@@ -2643,9 +2643,9 @@ objects:
     footprint_m: [0.06, 0.2]
     height_m: [0.04, 0.35]
     parts:
-      cup: {kind: rim, synonyms: [cup, socket, top, holder]}
-      stem: {kind: handle, synonyms: [stem, shaft, column, neck]}
-      base: {kind: base, synonyms: [base, foot, bottom]}
+      cup: {kind: rim, synonyms: [cup, socket, top, holder], rule: {top: 0.2}}
+      base: {kind: base, synonyms: [base, foot, bottom], rule: {bottom: 0.15}}
+      stem: {kind: handle, synonyms: [stem, shaft, column, neck], rule: core}
   lamp:
     synonyms: [lamp, table lamp, desk lamp, reading lamp, bedside lamp, night light]
     description: an electric light with a shade over a bulb on a stem or arm standing on a weighted base, with a switch
@@ -2653,10 +2653,10 @@ objects:
     footprint_m: [0.12, 0.45]
     height_m: [0.25, 0.7]
     parts:
-      shade: {kind: cover, synonyms: [shade, lampshade, head, bulb]}
-      switch: {kind: trigger, synonyms: [switch, button, pull chain, knob]}
-      stem: {kind: body, synonyms: [stem, arm, neck, pole, body]}
-      base: {kind: base, synonyms: [base, foot, stand, bottom]}
+      shade: {kind: cover, synonyms: [shade, lampshade, head, bulb], rule: {top: 0.45}}
+      base: {kind: base, synonyms: [base, foot, stand, bottom], rule: {bottom: 0.1}}
+      switch: {kind: trigger, synonyms: [switch, button, pull chain, knob], rule: {bottom: 0.1}}
+      stem: {kind: body, synonyms: [stem, arm, neck, pole, body], rule: core}
     tasks:
       use: {desirable: [stem], undesirable: [shade], keywords: [adjust, angle, lampshade, reading light]}
   lantern:
@@ -2666,10 +2666,10 @@ objects:
     footprint_m: [0.1, 0.22]
     height_m: [0.15, 0.35]
     parts:
-      handle: {kind: handle, synonyms: [handle, bail, loop, hook]}
-      globe: {kind: screen, synonyms: [globe, glass, chimney, light]}
-      knob: {kind: knob, synonyms: [knob, dial, switch, wick knob]}
-      base: {kind: body, synonyms: [base, body, tank, bottom]}
+      handle: {kind: handle, synonyms: [handle, bail, loop, hook], rule: {top: 0.2}}
+      knob: {kind: knob, synonyms: [knob, dial, switch, wick knob], rule: {protrusion: largest}}
+      globe: {kind: screen, synonyms: [globe, glass, chimney, light], rule: {band: [0.3, 0.8]}}
+      base: {kind: body, synonyms: [base, body, tank, bottom], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [globe], keywords: [camp, camping, lantern light]}
   headlamp:
@@ -2679,10 +2679,10 @@ objects:
     footprint_m: [0.06, 0.25]
     height_m: [0.02, 0.06]
     parts:
-      lamp: {kind: screen, synonyms: [lamp, lens, light, front]}
-      button: {kind: trigger, synonyms: [button, switch]}
-      strap: {kind: strap, synonyms: [strap, headband, band, elastic]}
-      housing: {kind: body, synonyms: [housing, body, battery box]}
+      strap: {kind: strap, synonyms: [strap, headband, band, elastic], rule: {bottom: 0.35}}
+      lamp: {kind: screen, synonyms: [lamp, lens, light, front], rule: {top: 0.5}}
+      button: {kind: trigger, synonyms: [button, switch], rule: {top: 0.5}}
+      housing: {kind: body, synonyms: [housing, body, battery box], rule: core}
     tasks:
       use: {desirable: [strap], undesirable: [lamp], keywords: [wear, head, camping, dark]}
   penlight:
@@ -2692,9 +2692,9 @@ objects:
     footprint_m: [0.08, 0.16]
     height_m: [0.01, 0.03]
     parts:
-      head: {kind: head, synonyms: [head, lens, bulb, front]}
-      button: {kind: trigger, synonyms: [button, tail switch, switch, clicker]}
-      barrel: {kind: handle, synonyms: [barrel, body, grip, clip]}
+      head: {kind: head, synonyms: [head, lens, bulb, front], rule: {end: [taller, 0.25]}}
+      button: {kind: trigger, synonyms: [button, tail switch, switch, clicker], rule: {end: [shorter, 0.1]}}
+      barrel: {kind: handle, synonyms: [barrel, body, grip, clip], rule: core}
     tasks:
       use: {desirable: [barrel], undesirable: [head], keywords: [shine, examine, pupils]}
   alarm clock:
@@ -2704,10 +2704,10 @@ objects:
     footprint_m: [0.08, 0.2]
     height_m: [0.06, 0.18]
     parts:
-      button: {kind: trigger, synonyms: [button, snooze button, snooze, bells, top]}
-      face: {kind: screen, synonyms: [face, display, dial, screen, hands]}
-      body: {kind: body, synonyms: [body, case, housing, back]}
-      feet: {kind: base, synonyms: [feet, base, stand, legs]}
+      button: {kind: trigger, synonyms: [button, snooze button, snooze, bells, top], rule: {top: 0.15}}
+      feet: {kind: base, synonyms: [feet, base, stand, legs], rule: {bottom: 0.1}}
+      face: {kind: screen, synonyms: [face, display, dial, screen, hands], rule: {top: 0.15}}
+      body: {kind: body, synonyms: [body, case, housing, back], rule: core}
     tasks:
       snooze: {desirable: [button], undesirable: [], keywords: [snooze, stop the alarm, turn off the alarm, silence]}
       use: {desirable: [body], undesirable: [face], keywords: [set the alarm, time, wind, wake up]}
@@ -2718,11 +2718,11 @@ objects:
     footprint_m: [0.06, 0.25]
     height_m: [0.12, 0.45]
     parts:
-      flowers: {kind: cover, synonyms: [flowers, stems, bouquet, plant]}
-      rim: {kind: rim, synonyms: [rim, mouth, lip, opening]}
-      neck: {kind: shaft, synonyms: [neck, throat]}
-      body: {kind: body, synonyms: [body, belly, side]}
-      base: {kind: base, synonyms: [base, foot, bottom]}
+      flowers: {kind: cover, synonyms: [flowers, stems, bouquet, plant], rule: {top: 0.45}}
+      rim: {kind: rim, synonyms: [rim, mouth, lip, opening], rule: {top: 0.5}}
+      neck: {kind: shaft, synonyms: [neck, throat], rule: {band: [0.38, 0.5]}}
+      base: {kind: base, synonyms: [base, foot, bottom], rule: {bottom: 0.05}}
+      body: {kind: body, synonyms: [body, belly, side], rule: core}
     tasks:
       use: {desirable: [body, neck], undesirable: [flowers, rim], keywords: [flowers, arrange, bouquet, display]}
   picture frame:
@@ -2732,9 +2732,9 @@ objects:
     footprint_m: [0.12, 0.5]
     height_m: [0.01, 0.35]
     parts:
-      glass: {kind: screen, synonyms: [glass, photo, picture, front]}
-      stand: {kind: base, synonyms: [stand, back stand, easel, hook]}
-      frame: {kind: body, synonyms: [frame, border, edge, edges]}
+      glass: {kind: screen, synonyms: [glass, photo, picture, front], rule: {band: [0.15, 0.85]}}
+      stand: {kind: base, synonyms: [stand, back stand, easel, hook], rule: {band: [0.15, 0.85]}}
+      frame: {kind: body, synonyms: [frame, border, edge, edges], rule: core}
     tasks:
       use: {desirable: [frame], undesirable: [glass], keywords: [display, straighten, photo, picture]}
       hang: {desirable: [frame], undesirable: [glass], keywords: [nail, wall, picture hook]}
@@ -2745,9 +2745,9 @@ objects:
     footprint_m: [0.02, 0.05]
     height_m: [0.05, 0.09]
     parts:
-      nozzle: {kind: nozzle, synonyms: [nozzle, flame, top, chimney]}
-      wheel: {kind: trigger, synonyms: [wheel, spark wheel, button, striker, lever]}
-      body: {kind: body, synonyms: [body, case, fuel tank]}
+      nozzle: {kind: nozzle, synonyms: [nozzle, flame, top, chimney], rule: {top: 0.12}}
+      wheel: {kind: trigger, synonyms: [wheel, spark wheel, button, striker, lever], rule: {top: 0.25}}
+      body: {kind: body, synonyms: [body, case, fuel tank], rule: core}
     tasks:
       use: {desirable: [body], undesirable: [nozzle], keywords: [ignite, flame, spark, cigarette]}
   grill lighter:
@@ -2757,10 +2757,10 @@ objects:
     footprint_m: [0.2, 0.3]
     height_m: [0.02, 0.05]
     parts:
-      nozzle: {kind: nozzle, synonyms: [nozzle, tip, flame, wand end]}
-      wand: {kind: shaft, synonyms: [wand, neck, barrel]}
-      trigger: {kind: trigger, synonyms: [trigger, button]}
-      handle: {kind: handle, synonyms: [handle, grip]}
+      nozzle: {kind: nozzle, synonyms: [nozzle, tip, flame, wand end], rule: {end: [narrower, 0.1]}}
+      handle: {kind: handle, synonyms: [handle, grip], rule: {end: [wider, 0.4]}}
+      trigger: {kind: trigger, synonyms: [trigger, button], rule: {end: [wider, 0.4]}}
+      wand: {kind: shaft, synonyms: [wand, neck, barrel], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [nozzle, wand], keywords: [ignite, grill, barbecue, burner]}
       handover: {desirable: [wand], undesirable: [nozzle, handle]}
@@ -2771,9 +2771,9 @@ objects:
     footprint_m: [0.05, 0.12]
     height_m: [0.015, 0.03]
     parts:
-      drawer: {kind: lid, synonyms: [drawer, tray, inside]}
-      striker: {kind: label, synonyms: [striker, striking strip, side strip]}
-      sleeve: {kind: body, synonyms: [sleeve, body, box, cover]}
+      drawer: {kind: lid, synonyms: [drawer, tray, inside], rule: {end: [shorter, 0.15]}}
+      sleeve: {kind: body, synonyms: [sleeve, body, box, cover], rule: core}
+      striker: {kind: label, synonyms: [striker, striking strip, side strip], rule: {texture: label}}
     tasks:
       open: {desirable: [drawer], undesirable: [], keywords: [take a match, push out the tray, strike a match]}
   key:
@@ -2783,8 +2783,8 @@ objects:
     footprint_m: [0.04, 0.09]
     height_m: [0.002, 0.01]
     parts:
-      blade: {kind: tip, synonyms: [blade, bit, teeth, shank, notches]}
-      bow: {kind: handle, synonyms: [bow, head, handle, grip, ring hole]}
+      bow: {kind: handle, synonyms: [bow, head, handle, grip, ring hole], rule: {end: [wider, 0.4]}}
+      blade: {kind: tip, synonyms: [blade, bit, teeth, shank, notches], rule: core}
     tasks:
       use: {desirable: [bow], undesirable: [blade], keywords: [unlock, turn the key, insert, keyhole]}
       handover: {desirable: [blade], undesirable: [bow]}
@@ -2795,9 +2795,9 @@ objects:
     footprint_m: [0.04, 0.14]
     height_m: [0.01, 0.03]
     parts:
-      ring: {kind: strap, synonyms: [ring, key ring, loop, chain]}
-      buttons: {kind: trigger, synonyms: [buttons, button, lock button, unlock button]}
-      body: {kind: body, synonyms: [body, fob, case, keys]}
+      ring: {kind: strap, synonyms: [ring, key ring, loop, chain], rule: {end: [narrower, 0.2]}}
+      buttons: {kind: trigger, synonyms: [buttons, button, lock button, unlock button], rule: {top: 0.25}}
+      body: {kind: body, synonyms: [body, fob, case, keys], rule: core}
   padlock:
     synonyms: [padlock, lock, combination lock, bike lock, luggage lock]
     description: a portable lock with a U-shaped steel shackle that snaps into a solid body opened by a key or dial
@@ -2805,9 +2805,9 @@ objects:
     footprint_m: [0.03, 0.08]
     height_m: [0.04, 0.1]
     parts:
-      shackle: {kind: handle, synonyms: [shackle, loop, hoop, u-bar]}
-      keyhole: {kind: knob, synonyms: [keyhole, dial, dials, combination]}
-      body: {kind: body, synonyms: [body, case, lock body]}
+      shackle: {kind: handle, synonyms: [shackle, loop, hoop, u-bar], rule: {top: 0.4}}
+      keyhole: {kind: knob, synonyms: [keyhole, dial, dials, combination], rule: {bottom: 0.1}}
+      body: {kind: body, synonyms: [body, case, lock body], rule: core}
     tasks:
       use: {desirable: [body], undesirable: [shackle], keywords: [unlock, combination, secure, shackle]}
       hang: {desirable: [body], undesirable: [shackle], keywords: [latch, locker, gate]}
@@ -2819,9 +2819,9 @@ objects:
     footprint_m: [0.2, 0.55]
     height_m: [0.15, 0.45]
     parts:
-      handles: {kind: handle, synonyms: [handles, handle, straps, strap, loops]}
-      opening: {kind: rim, synonyms: [opening, top, mouth, zip]}
-      body: {kind: body, synonyms: [body, side, bottom]}
+      handles: {kind: handle, synonyms: [handles, handle, straps, strap, loops], rule: {top: 0.3}}
+      opening: {kind: rim, synonyms: [opening, top, mouth, zip], rule: {top: 0.38}}
+      body: {kind: body, synonyms: [body, side, bottom], rule: core}
     tasks:
       use: {desirable: [handles], undesirable: [], keywords: [shop, groceries, tote]}
   backpack:
@@ -2831,10 +2831,10 @@ objects:
     footprint_m: [0.3, 0.5]
     height_m: [0.3, 0.55]
     parts:
-      top handle: {kind: handle, synonyms: [top handle, handle, grab loop, loop]}
-      zipper: {kind: tab, synonyms: [zipper, zip, zip pull, puller]}
-      straps: {kind: strap, synonyms: [straps, shoulder straps, strap]}
-      body: {kind: body, synonyms: [body, pack, front, pocket]}
+      straps: {kind: strap, synonyms: [straps, shoulder straps, strap], rule: {protrusion: largest}}
+      top handle: {kind: handle, synonyms: [top handle, handle, grab loop, loop], rule: {top: 0.08}}
+      zipper: {kind: tab, synonyms: [zipper, zip, zip pull, puller], rule: {top: 0.08}}
+      body: {kind: body, synonyms: [body, pack, front, pocket], rule: core}
     tasks:
       use: {desirable: [top handle], undesirable: [straps], keywords: [school, pick up the backpack, grab handle]}
       wear: {desirable: [straps], undesirable: [zipper], keywords: [wear, put on, shoulder]}
@@ -2845,9 +2845,9 @@ objects:
     footprint_m: [0.4, 0.55]
     height_m: [0.08, 0.35]
     parts:
-      handle: {kind: handle, synonyms: [handle, grip]}
-      latches: {kind: tab, synonyms: [latches, latch, clasps, lock]}
-      body: {kind: body, synonyms: [body, case, side]}
+      handle: {kind: handle, synonyms: [handle, grip], rule: {top: 0.15}}
+      latches: {kind: tab, synonyms: [latches, latch, clasps, lock], rule: {top: 0.22}}
+      body: {kind: body, synonyms: [body, case, side], rule: core}
   basket:
     synonyms: [basket, wicker basket, picnic basket, shopping basket, fruit basket, laundry basket]
     description: a woven wicker or plastic container with an open top and one arched or two side handles
@@ -2855,9 +2855,9 @@ objects:
     footprint_m: [0.2, 0.6]
     height_m: [0.1, 0.45]
     parts:
-      handle: {kind: handle, synonyms: [handle, handles, arch, grips]}
-      rim: {kind: rim, synonyms: [rim, edge, top]}
-      body: {kind: body, synonyms: [body, side, weave]}
+      handle: {kind: handle, synonyms: [handle, handles, arch, grips], rule: {top: 0.35}}
+      rim: {kind: rim, synonyms: [rim, edge, top], rule: {top: 0.45}}
+      body: {kind: body, synonyms: [body, side, weave], rule: core}
   wallet:
     synonyms: [wallet, billfold, card holder, coin purse]
     description: a small flat folding leather case with slots for cards and banknotes, sometimes with a snap flap
@@ -2865,8 +2865,8 @@ objects:
     footprint_m: [0.1, 0.2]
     height_m: [0.01, 0.03]
     parts:
-      flap: {kind: lid, synonyms: [flap, snap, clasp, fold]}
-      body: {kind: body, synonyms: [body, leather, side, spine]}
+      flap: {kind: lid, synonyms: [flap, snap, clasp, fold], rule: {top: 0.35}}
+      body: {kind: body, synonyms: [body, leather, side, spine], rule: core}
   credit card:
     synonyms: [credit card, bank card, debit card, id card, card, gift card]
     description: a thin flat plastic card the size of a palm with an embossed number, a chip and a magnetic stripe
@@ -2874,8 +2874,8 @@ objects:
     footprint_m: [0.09, 0.11]
     height_m: [0.0005, 0.003]
     parts:
-      chip: {kind: label, synonyms: [chip, number, stripe, magnetic stripe, print]}
-      body: {kind: body, synonyms: [body, card, edge, edges]}
+      body: {kind: body, synonyms: [body, card, edge, edges], rule: core}
+      chip: {kind: label, synonyms: [chip, number, stripe, magnetic stripe, print], rule: {texture: label}}
   gift box:
     synonyms: [gift box, present, gift, wrapped present, present box]
     description: a wrapped box with a ribbon and bow, or a decorated box with a lift-off lid, given as a present
@@ -2883,9 +2883,9 @@ objects:
     footprint_m: [0.1, 0.5]
     height_m: [0.05, 0.35]
     parts:
-      bow: {kind: strap, synonyms: [bow, ribbon, ribbons]}
-      lid: {kind: lid, synonyms: [lid, top, cover]}
-      body: {kind: body, synonyms: [body, box, side, wrapping paper]}
+      bow: {kind: strap, synonyms: [bow, ribbon, ribbons], rule: {top: 0.22}}
+      lid: {kind: lid, synonyms: [lid, top, cover], rule: {top: 0.38}}
+      body: {kind: body, synonyms: [body, box, side, wrapping paper], rule: core}
     tasks:
       open: {desirable: [bow, lid], undesirable: [], keywords: [unwrap, untie, ribbon]}
   cardboard box:
@@ -2895,10 +2895,10 @@ objects:
     footprint_m: [0.2, 0.8]
     height_m: [0.08, 0.6]
     parts:
-      flaps: {kind: lid, synonyms: [flaps, flap, top, lid, tape]}
-      label: {kind: label, synonyms: [label, shipping label, address]}
-      barcode: {kind: barcode, synonyms: [barcode, bar code, tracking code]}
-      body: {kind: body, synonyms: [body, side, sides, corner, edges]}
+      flaps: {kind: lid, synonyms: [flaps, flap, top, lid, tape], rule: {top: 0.08}}
+      body: {kind: body, synonyms: [body, side, sides, corner, edges], rule: core}
+      label: {kind: label, synonyms: [label, shipping label, address], rule: {texture: label}}
+      barcode: {kind: barcode, synonyms: [barcode, bar code, tracking code], rule: {texture: barcode}}
   piggy bank:
     synonyms: [piggy bank, money box, coin bank, savings jar]
     description: a ceramic or plastic pig-shaped money box with a coin slot on its back and four little legs
@@ -2906,10 +2906,10 @@ objects:
     footprint_m: [0.12, 0.25]
     height_m: [0.08, 0.18]
     parts:
-      slot: {kind: rim, synonyms: [slot, coin slot, top]}
-      legs: {kind: limb, synonyms: [legs, feet, snout, ears]}
-      plug: {kind: cap, synonyms: [plug, stopper, bottom plug]}
-      body: {kind: body, synonyms: [body, belly, pig, side]}
+      slot: {kind: rim, synonyms: [slot, coin slot, top], rule: {top: 0.06}}
+      legs: {kind: limb, synonyms: [legs, feet, snout, ears], rule: {bottom: 0.25}}
+      plug: {kind: cap, synonyms: [plug, stopper, bottom plug], rule: {bottom: 0.25}}
+      body: {kind: body, synonyms: [body, belly, pig, side], rule: core}
     tasks:
       use: {desirable: [body], undesirable: [slot], keywords: [save, coins, money, put in]}
   coat hanger:
@@ -2919,9 +2919,9 @@ objects:
     footprint_m: [0.35, 0.48]
     height_m: [0.01, 0.04]
     parts:
-      hook: {kind: head, synonyms: [hook, top, neck]}
-      bar: {kind: handle, synonyms: [bar, crossbar, rung, bottom bar]}
-      body: {kind: body, synonyms: [body, shoulders, arms, frame]}
+      hook: {kind: head, synonyms: [hook, top, neck], rule: {bottom: 0.35}}
+      bar: {kind: handle, synonyms: [bar, crossbar, rung, bottom bar], rule: {bottom: 0.7}}
+      body: {kind: body, synonyms: [body, shoulders, arms, frame], rule: core}
     tasks:
       hang: {desirable: [body], undesirable: [hook], keywords: [rail, closet, wardrobe]}
       use: {desirable: [body, bar], undesirable: [hook], keywords: [hang up, shirt, clothes, coat]}
@@ -2932,10 +2932,10 @@ objects:
     footprint_m: [0.12, 0.4]
     height_m: [0.15, 0.5]
     parts:
-      guard: {kind: cover, synonyms: [guard, cage, grille, blades, head]}
-      switch: {kind: trigger, synonyms: [switch, buttons, button, knob, speed control]}
-      stand: {kind: body, synonyms: [stand, neck, pole, body]}
-      base: {kind: base, synonyms: [base, foot, bottom]}
+      guard: {kind: cover, synonyms: [guard, cage, grille, blades, head], rule: {top: 0.65}}
+      base: {kind: base, synonyms: [base, foot, bottom], rule: {bottom: 0.1}}
+      switch: {kind: trigger, synonyms: [switch, buttons, button, knob, speed control], rule: {bottom: 0.1}}
+      stand: {kind: body, synonyms: [stand, neck, pole, body], rule: core}
     tasks:
       move: {desirable: [stand, base], undesirable: [guard], keywords: [move the fan, turn the fan, fan]}
       use: {desirable: [stand], undesirable: [guard], keywords: [cool, blow, aim, breeze]}
@@ -2946,11 +2946,11 @@ objects:
     footprint_m: [0.2, 0.32]
     height_m: [0.1, 0.18]
     parts:
-      soleplate: {kind: base, synonyms: [soleplate, plate, bottom, hot plate]}
-      dial: {kind: knob, synonyms: [dial, knob, temperature dial]}
-      steam button: {kind: trigger, synonyms: [steam button, button, spray button]}
-      handle: {kind: handle, synonyms: [handle, grip]}
-      body: {kind: body, synonyms: [body, tank, water tank]}
+      soleplate: {kind: base, synonyms: [soleplate, plate, bottom, hot plate], rule: {bottom: 0.15}}
+      handle: {kind: handle, synonyms: [handle, grip], rule: {top: 0.3}}
+      steam button: {kind: trigger, synonyms: [steam button, button, spray button], rule: {top: 0.3}}
+      dial: {kind: knob, synonyms: [dial, knob, temperature dial], rule: {top: 0.42}}
+      body: {kind: body, synonyms: [body, tank, water tank], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [soleplate], keywords: [iron, shirt, wrinkles, crease]}
       press: {desirable: [handle], undesirable: [soleplate], keywords: [press the shirt, press clothes, press trousers]}
@@ -2962,6 +2962,6 @@ objects:
     footprint_m: [0.25, 0.4]
     height_m: [0.03, 0.08]
     parts:
-      stopper: {kind: cap, synonyms: [stopper, cap, plug, top]}
-      neck: {kind: shaft, synonyms: [neck]}
-      body: {kind: body, synonyms: [body, bag, cover]}
+      stopper: {kind: cap, synonyms: [stopper, cap, plug, top], rule: {end: [narrower, 0.1]}}
+      neck: {kind: shaft, synonyms: [neck], rule: {end: [narrower, 0.25]}}
+      body: {kind: body, synonyms: [body, bag, cover], rule: core}
