@@ -1,6 +1,19 @@
 """Tabletop geometry shared by the segmenter and the proposer: gravity, support plane, object clusters.
 
 All functions are pure: arrays in (camera frame, metres), arrays out.
+
+Frames as robots see them: the largest plane is not always the table (a floor, a wall or a robot's base may
+be larger), and the table need not fill the frame. `lift_tabletop` takes as the support the horizontal
+plane that compact objects stand on (with `T_world_cam`: the peaks of the height histogram; without: the
+planes RANSAC finds in turn whose normal a camera above a table can see), preferring a higher one that holds
+a fair share of them (a robot's base or the floor lies below the table; what stands under a table, its
+legs, stands on no lower plane; a wall's foot is no object). Every point beyond the support's edge (its
+convex outline grown by SUPPORT_EDGE_MARGIN), on another large plane (a wall, a cabinet side) or on
+something standing mostly beyond the edge is background: NaN height, so `cluster_objects` never takes it,
+whoever calls it. Flying pixels (depths floating between two surfaces at a depth edge, as RealSense-class
+sensors return them) are dropped first, in frames whose edges have them; large frames are lifted at a pixel
+stride that keeps the work near POINT_BUDGET pixels (`Tabletop.stride`; `pixel_mask` paints full-size
+masks from such points).
 """
 from __future__ import annotations
 
@@ -8,23 +21,59 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .camera import Intrinsics, backproject, transform_points
+from .camera import Intrinsics, backproject
 
 
 class NoSupportPlane(ValueError):
     pass
 
 
+POINT_BUDGET = 640 * 480  # pixels lifted per frame at stride 1: larger frames take a larger stride
+FLYING_MIN_GAP = 0.03  # m: depth edges this deep have flying pixels worth removing (they bridge objects)
+FLYING_MIN_SHARE = 0.15  # a flying pixel lies at least this share of the edge's depth from either side
+FLYING_GAP_RATIO = 3.0  # the edge's depth, over what the surfaces beside it span at their own slope
+FLYING_NOISE = 0.004  # depth noise per metre of range the slopes are floored at (RealSense-class: ~2 mm at 1 m)
+FLYING_FRAME_SHARE = 0.08  # flying pixels are removed from frames where they line this share of the depth edges
+SUPPORT_INLIER = 0.01  # m: points this close to a candidate plane are that plane
+SUPPORT_CELL = 0.02  # m: grid cell of a plane's extent in its own xy
+SUPPORT_EDGE_MARGIN = 0.05  # m: the support's extent grows by this before points count as beyond its edge
+SUPPORT_MIN_SHARE = 0.02  # a candidate support holds at least this share of the points …
+SUPPORT_MIN_AREA = 0.04  # m² … and is a connected patch this large (larger than an object's top)
+SUPPORT_PIECE_SHARE = 0.1  # pieces of a support this share of its largest one are the same support
+SUPPORTED_MAX_HEIGHT = 0.4  # m: objects standing on a candidate support are below this …
+SUPPORTED_MAX_EXTENT = 0.45  # m: … and this wide (a wall's foot, a table's legs, a counter are not)
+SUPPORT_ROOF_AREA = 0.1  # m²: a support this large roofs what stands SUPPORT_ROOF_CLEAR or more under it
+SUPPORT_ROOF_CLEAR = 0.1  # m
+SUPPORT_PREFER_HIGHER = 0.2  # a higher support wins when it holds this share of the best one's objects
+LARGE_PLANE_AREA = 0.15  # m²: a connected plane this large, and …
+LARGE_PLANE_EXTENT = 0.5  # m: … this long, above the support, is background (a wall), not an object's face
+LARGE_PLANE_INLIER = 0.015  # m
+LARGE_PLANE_CLEAR = 0.02  # m: planes are sought this far above the support
+MAX_OBJECT_EXTENT = 0.8  # m: a cluster wider than this (footprint diagonal) is background, not an object
+
+
 @dataclass
 class Tabletop:
-    """Pixels of a frame lifted into a gravity-aligned frame, with the support plane at height 0."""
+    """Pixels of a frame lifted into a gravity-aligned frame, with the support plane at height 0.
+
+    Arrays are per kept pixel (valid depth within range, on the stride's grid, not a flying pixel).
+    """
     T_world_cam: np.ndarray  # (4,4) camera → world with z up and the table at z = table_z
     table_z: float
-    pixels: np.ndarray  # (N,2) (u, v) of every valid pixel kept
-    points_cam: np.ndarray  # (N,3)
-    points_world: np.ndarray  # (N,3)
-    height: np.ndarray  # (N,) height above the table, metres
+    pixels: np.ndarray  # (N,2) int (u, v) of every pixel kept
+    points_cam: np.ndarray  # (N,3) camera frame, metres
+    points_world: np.ndarray  # (N,3) world frame, metres
+    height: np.ndarray  # (N,) above the support, metres; NaN on background (beyond the support's edge, a wall)
     estimated_gravity: bool
+    background: np.ndarray | None = None  # (N,) bool: can be no object (the NaN heights)
+    stride: int = 1  # pixel step of the grid the points were taken on (a point stands for stride × stride pixels)
+    extent: np.ndarray | None = None  # (K,2) world xy, metres: the support's outline (convex, before the margin)
+
+
+def transform_points(T: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """Apply a 4×4 homogeneous transform to (N,3) points (as camera.transform_points; einsum, which does not
+    wait on BLAS threads, several times faster on a busy machine)."""
+    return np.einsum("ij,nj->ni", T[:3, :3], points) + T[:3, 3]
 
 
 def _frame_from_normal(normal: np.ndarray, d: float) -> np.ndarray:
@@ -58,32 +107,374 @@ def fit_plane(points: np.ndarray, distance: float = 0.008, iterations: int = 200
     return n, d, mask
 
 
+def frame_stride(height: int, width: int, stride: int = 1) -> int:
+    """The pixel step for a frame: `stride` at 640×480-class frames, scaled up so that about POINT_BUDGET
+    pixels are lifted (1280×720: 2× the step)."""
+    return max(1, int(stride)) * max(1, int(round(np.sqrt(height * width / POINT_BUDGET))))
+
+
+def depth_edges(depth: np.ndarray, step: int = 1) -> np.ndarray:
+    """(H', W') bool on the grid depth[::step, ::step]: valid pixels whose 5×5 neighbourhood spans a depth
+    edge of at least FLYING_MIN_GAP."""
+    import cv2
+    ok = np.isfinite(depth) & (depth > 0)
+    z = np.where(ok, depth, 0.0).astype(np.float32)
+    kernel = np.ones((5, 5), np.uint8)
+    far = cv2.dilate(z, kernel)
+    near = cv2.erode(np.where(ok, z, np.float32(1e4)), kernel)
+    return ((far - near >= FLYING_MIN_GAP) & ok)[::step, ::step]
+
+
+def flying_pixels(depth: np.ndarray, step: int = 1, edges: np.ndarray | None = None) -> np.ndarray:
+    """(H', W') bool on the grid depth[::step, ::step]: flying pixels, which float between a nearer and a
+    farther surface at a depth edge (stereo or time-of-flight windows straddling the edge).
+
+    Along each of four directions (at full resolution), a pixel, or a run of two adjacent pixels it belongs
+    to (in either order: veils are not monotonic), is flying when the pixels on either side of the run are
+    at least FLYING_MIN_GAP apart in depth, the run lies inside that gap by FLYING_MIN_SHARE of it from
+    either side, and the gap is FLYING_GAP_RATIO times what the surfaces on either side would span over the
+    run at their own slope (two pixels out; at least the sensor's noise): two surfaces, not one steep one.
+    The near and far sides of an edge are kept, so are the rim of a surface curving away (a little step
+    and then the edge) and a surface seen nearly edge-on (it keeps stepping). Only pixels near a depth edge
+    (`edges`, from `depth_edges`) are tested."""
+    H, W = depth.shape
+    if edges is None:
+        edges = depth_edges(depth, step)
+    out = np.zeros(edges.shape, bool)
+    gv, gu = np.nonzero(edges)
+    if len(gv) == 0:
+        return out
+    z = np.where(np.isfinite(depth) & (depth > 0), depth, np.nan).astype(np.float32)
+    r = 4
+    pad = np.pad(z, r, constant_values=np.nan)
+    rows, cols = gv * step + r, gu * step + r
+
+    def at(k: int, dy: int, dx: int) -> np.ndarray:
+        return pad[rows + k * dy, cols + k * dx]
+
+    z0 = at(0, 0, 0)
+    noise = FLYING_NOISE * np.fmax(z0, 0.3)
+    flag = np.zeros(len(z0), bool)
+
+    def inside(lo, hi, b, b2, a, a2, length):
+        """Runs of `length` pixels with depths in [lo, hi] between b (before) and a (after); b2, a2: two
+        pixels further out on each side."""
+        gap = a - b
+        s = FLYING_MIN_SHARE * np.abs(gap)
+        forward = (lo - b >= s) & (a - hi >= s)  # b nearer, a farther
+        backward = (b - hi >= s) & (lo - a >= s)  # b farther, a nearer
+        slope = np.fmax(np.nan_to_num(np.fmax(np.abs(b - b2), np.abs(a2 - a)) / 2, nan=0.0), noise)
+        apart = (np.abs(gap) >= FLYING_MIN_GAP) & (np.abs(gap) >= FLYING_GAP_RATIO * (length + 1) * slope)
+        return apart & (forward | backward)
+    with np.errstate(invalid="ignore"):
+        for dy, dx in ((0, 1), (1, 0), (1, 1), (1, -1)):
+            m = {k: at(-k, dy, dx) for k in range(1, 5)}
+            p = {k: at(k, dy, dx) for k in range(1, 5)}
+            flag |= inside(z0, z0, m[1], m[3], p[1], p[3], 1)
+            flag |= inside(np.minimum(m[1], z0), np.maximum(m[1], z0), m[2], m[4], p[1], p[3], 2)  # run (p − e, p)
+            flag |= inside(np.minimum(z0, p[1]), np.maximum(z0, p[1]), m[1], m[3], p[2], p[4], 2)  # run (p, p + e)
+    out[gv[flag], gu[flag]] = True
+    return out
+
+
+def _grid(xy: np.ndarray, cell: float) -> tuple[np.ndarray, np.ndarray, tuple[int, int]]:
+    """Cell indices (N,2) int (ix, iy) of xy points, the grid origin, and its shape (ny, nx)."""
+    origin = xy.min(axis=0) - 2 * cell
+    idx = np.floor((xy - origin) / cell).astype(np.int64)
+    shape = (int(idx[:, 1].max()) + 3, int(idx[:, 0].max()) + 3)
+    return idx, origin, shape
+
+
+def _support_region(xy: np.ndarray, on_plane: np.ndarray, cell: float = SUPPORT_CELL, margin: float = 0.0,
+                    xy_eval: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, float] | None:
+    """Where a plane extends, in its own xy: the convex outline of its larger connected patches (objects
+    standing on it leave holes and notches and may cut it in pieces; the outline closes them), grown by
+    `margin`. xy (N,2), on_plane (N,) bool: the points it is found from.
+    → (inside the grown outline, inside the outline itself: (N,) bool for xy, or (M,) for `xy_eval` (M,2)
+    when given; the outline (K,2) in xy; the patches' area, m²), or None."""
+    import cv2
+    if on_plane.sum() < 10:
+        return None
+    idx, origin, shape = _grid(xy, cell)
+    occ = np.zeros(shape, np.uint8)
+    occ[idx[on_plane, 1], idx[on_plane, 0]] = 1
+    occ = cv2.morphologyEx(occ, cv2.MORPH_CLOSE, np.ones((3, 3), np.uint8))
+    # Thin lines are where another surface crosses the plane's height (a wall's foot), not the plane.
+    occ = cv2.morphologyEx(occ, cv2.MORPH_OPEN, np.ones((3, 3), np.uint8))
+    n, lab, stats, _ = cv2.connectedComponentsWithStats(occ, connectivity=8)
+    if n <= 1:
+        return None
+    area = stats[:, cv2.CC_STAT_AREA].copy()
+    area[0] = 0
+    # Objects standing on a table can cut it in pieces (their footprints and the table they hide): the
+    # larger pieces are all the table.
+    keep = area >= max(SUPPORT_PIECE_SHARE * area.max(), 4)
+    ys, xs = np.nonzero(keep[lab])
+    hull = cv2.convexHull(np.stack([xs, ys], axis=1).astype(np.int32))
+    core = np.zeros(shape, np.uint8)
+    cv2.fillConvexPoly(core, hull, 1)
+    r = int(np.ceil(margin / cell))
+    grown = cv2.dilate(core, cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * r + 1, 2 * r + 1))) if r > 0 else core
+    outline = (hull.reshape(-1, 2) + 0.5) * cell + origin
+    if xy_eval is not None:
+        idx = np.floor((xy_eval - origin) / cell).astype(np.int64)
+    ok = (idx[:, 0] >= 0) & (idx[:, 0] < shape[1]) & (idx[:, 1] >= 0) & (idx[:, 1] < shape[0])
+    inside, within = np.zeros(len(idx), bool), np.zeros(len(idx), bool)
+    inside[ok] = grown[idx[ok, 1], idx[ok, 0]] > 0
+    core = cv2.erode(core, np.ones((3, 3), np.uint8))  # the outline's cells reach up to a cell beyond the edge
+    within[ok] = core[idx[ok, 1], idx[ok, 0]] > 0
+    return inside, within, outline, float(area[keep].sum()) * cell * cell
+
+
+def _supported(xy: np.ndarray, h: np.ndarray, over: np.ndarray) -> float:
+    """How much a candidate support holds up: the points of compact clusters standing `over` it (its
+    outline, less what a higher support roofs), below SUPPORTED_MAX_HEIGHT, at most SUPPORTED_MAX_EXTENT
+    wide, not cut off by that height (no table leg) and no tall panel (a wall's foot). xy, h: points in the candidate's
+    frame (height above it)."""
+    import cv2
+    above = over & (h > 1.2 * SUPPORT_INLIER) & (h < SUPPORTED_MAX_HEIGHT)
+    if above.sum() < 10:
+        return 0.0
+    idx, _, shape = _grid(xy[above], SUPPORT_CELL)
+    occ = np.zeros(shape, np.uint8)
+    occ[idx[:, 1], idx[:, 0]] = 1
+    n, lab, stats, _ = cv2.connectedComponentsWithStats(occ, connectivity=8)
+    comp = lab[idx[:, 1], idx[:, 0]]
+    count = np.bincount(comp, minlength=n)
+    top = np.zeros(n)
+    np.maximum.at(top, comp, h[above])
+    wide = np.maximum(stats[:, cv2.CC_STAT_WIDTH], stats[:, cv2.CC_STAT_HEIGHT]) * SUPPORT_CELL
+    # A tall thing whose footprint is a long thin line is a panel (the foot of a wall), not an object.
+    thickness = stats[:, cv2.CC_STAT_AREA] * SUPPORT_CELL ** 2 / np.maximum(wide, SUPPORT_CELL)
+    panel = (wide >= 0.2) & (thickness <= 0.05) & (top >= 0.1)
+    compact = (wide <= SUPPORTED_MAX_EXTENT) & (top < SUPPORTED_MAX_HEIGHT - 0.03) & (count >= 3) & ~panel
+    compact[0] = False  # background label of the grid
+    return float(count[compact].sum())
+
+
+def _score_supports(candidates: list[dict]) -> None:
+    """Sets each candidate's "score" (`_supported`) from its "xy" and "h" (the same scoring points in its own
+    frame); 0 for a patch smaller than SUPPORT_MIN_AREA (an object's top). What stands under a higher,
+    parallel support of at least SUPPORT_ROOF_AREA, SUPPORT_ROOF_CLEAR or more below it (a table's legs on
+    the floor), stands on no lower one; nor does what lies on a large plane (a wall's foot)."""
+    for c in candidates:
+        c["region"] = _support_region(c["xy"], np.abs(c["h"]) < SUPPORT_INLIER)
+    for c in candidates:
+        region = c["region"]
+        if region is None or region[3] < SUPPORT_MIN_AREA:
+            c["score"] = 0.0
+            continue
+        over = region[0].copy()
+        for o in candidates:
+            roof = o["region"]
+            if (o is c or roof is None or roof[3] < SUPPORT_ROOF_AREA or o["higher"] <= c["higher"]
+                    or ("n" in c and c["n"] @ o["n"] < np.cos(np.radians(15)))):
+                continue
+            over &= ~(roof[0] & (o["h"] < -SUPPORT_ROOF_CLEAR))
+        band = over & (c["h"] > 1.2 * SUPPORT_INLIER) & (c["h"] < SUPPORTED_MAX_HEIGHT)
+        over &= ~_large_planes(np.column_stack([c["xy"], c["h"]]), c["h"], band)  # a wall's foot
+        c["score"] = _supported(c["xy"], c["h"], over)
+
+
+def _choose(candidates: list[dict]) -> dict:
+    """The support under the objects: the candidate holding most ("score"), unless a higher one ("higher")
+    comparable with it ("comparable": parallel) holds at least SUPPORT_PREFER_HIGHER of that (a robot's
+    base or the floor with a few things on it lies below the table); the first candidate when none holds any."""
+    best = max(candidates, key=lambda c: c["score"])
+    if best["score"] <= 0:
+        return candidates[0]
+    floor = max(3.0, SUPPORT_PREFER_HIGHER * best["score"])
+    eligible = [c for c in candidates if c is best or (c["score"] >= floor and c.get("comparable", True))]
+    return max(eligible, key=lambda c: c["higher"])
+
+
+def _plausible_table_normal(n: np.ndarray) -> bool:
+    """A horizontal surface a camera above it sees (camera frame, n towards the camera): nearly along the
+    view from above (any roll), or up in the image (−y) with a roll under ~35° and not seen edge-on."""
+    return bool(-n[2] >= 0.8 or (n[1] <= 0.3 and abs(n[0]) <= 0.6 and -n[2] >= 0.15))
+
+
+def _large_planes(world: np.ndarray, height: np.ndarray, candidate: np.ndarray, max_planes: int = 3) -> np.ndarray:
+    """(N,) bool: candidate points on a large connected plane (a wall, a cabinet side, a shelf): at least
+    LARGE_PLANE_AREA and LARGE_PLANE_EXTENT long, larger than any object's face. Planes are sought among
+    points clear of the support's noise (above LARGE_PLANE_CLEAR); one parallel to the support within
+    LARGE_PLANE_CLEAR of it is the support's own noise, not a plane of its own."""
+    import cv2
+    out = np.zeros(len(world), bool)
+    idx = np.nonzero(candidate)[0]
+    clear = idx[height[idx] > LARGE_PLANE_CLEAR]
+    if len(clear) < 200:
+        return out
+    rng = np.random.default_rng(1)
+    pool = clear[rng.choice(len(clear), min(len(clear), 6000), replace=False)]
+    for k in range(max_planes):
+        if len(pool) < 200:
+            break
+        n, d, inl = fit_plane(world[pool], distance=0.01, iterations=150, seed=k)
+        if inl.sum() < 100:
+            break
+        scale = np.linalg.norm(n)
+        n, d = n / scale, d / scale
+        if abs(n[2]) > 0.9 and np.median(height[pool[inl]]) < 2 * LARGE_PLANE_CLEAR:
+            pool = pool[~inl]
+            continue
+        near = idx[np.abs(world[idx] @ n + d) < LARGE_PLANE_INLIER]
+        a = np.cross(n, [0.0, 0.0, 1.0] if abs(n[2]) < 0.9 else [1.0, 0.0, 0.0])
+        a /= np.linalg.norm(a)
+        b = np.cross(n, a)
+        uv = np.stack([world[near] @ a, world[near] @ b], axis=1)
+        cell_idx, _, shape = _grid(uv, SUPPORT_CELL)
+        occ = np.zeros(shape, np.uint8)
+        occ[cell_idx[:, 1], cell_idx[:, 0]] = 1
+        occ = cv2.morphologyEx(occ, cv2.MORPH_CLOSE, np.ones((3, 3), np.uint8))
+        m, lab, stats, _ = cv2.connectedComponentsWithStats(occ, connectivity=8)
+        comp = lab[cell_idx[:, 1], cell_idx[:, 0]]
+        area = stats[:, cv2.CC_STAT_AREA] * SUPPORT_CELL ** 2
+        long = np.maximum(stats[:, cv2.CC_STAT_WIDTH], stats[:, cv2.CC_STAT_HEIGHT]) * SUPPORT_CELL
+        large = (area >= LARGE_PLANE_AREA) & (long >= LARGE_PLANE_EXTENT)
+        large[0] = False
+        if not large.any():
+            break  # RANSAC takes the largest plane first: the rest are smaller still
+        out[near[large[comp]]] = True
+        pool = pool[~out[pool] & ~inl]
+    return out
+
+
+def _beyond_edge(xy: np.ndarray, height: np.ndarray, above: np.ndarray, within: np.ndarray) -> np.ndarray:
+    """(N,) bool: points above the support, in its grown margin, that belong to something standing mostly
+    beyond its edge (the strip of a wall just behind the table, seen from above): connected pieces (2D grid
+    of SUPPORT_CELL) of `above` points clear of the support's noise of which less than half lie `within`
+    the support's outline; and the points in the margin still in that noise."""
+    import cv2
+    out = above & ~within & ~(height > LARGE_PLANE_CLEAR / 2)
+    idx = np.nonzero(above & (height > LARGE_PLANE_CLEAR / 2))[0]
+    if len(idx) == 0 or within[idx].all():
+        return out
+    cells, _, shape = _grid(xy[idx], SUPPORT_CELL)
+    occ = np.zeros(shape, np.uint8)
+    occ[cells[:, 1], cells[:, 0]] = 1
+    n, lab = cv2.connectedComponents(occ, connectivity=8)
+    comp = lab[cells[:, 1], cells[:, 0]]
+    share = np.bincount(comp, weights=within[idx], minlength=n) / np.maximum(np.bincount(comp, minlength=n), 1)
+    out[idx[share[comp] < 0.5]] = True
+    return out
+
+
+def _candidates_with_pose(world_sample: np.ndarray, camera_z: float) -> list[dict]:
+    """Heights of horizontal surfaces: the histogram's mode first (the dominant surface), then its other peaks."""
+    z = world_sample[:, 2]
+    edges = np.arange(z.min(), z.max() + 0.01, 0.005)
+    hist, edges = np.histogram(z, bins=edges)
+    k_mode = int(hist.argmax())
+    peaks = [k for k in range(len(hist)) if hist[k] >= max(30, SUPPORT_MIN_SHARE * len(z))
+             and hist[k] == hist[max(0, k - 3):k + 4].max() and k != k_mode]
+    out = []
+    for k in [k_mode] + sorted(peaks, key=lambda k: -hist[k]):
+        near = np.abs(z - (edges[k] + 0.0025)) < 0.01
+        table_z = float(np.median(z[near]))
+        if any(abs(table_z - c["table_z"]) < 0.02 for c in out) or (out and table_z > camera_z - 0.1):
+            continue
+        out.append({"table_z": table_z})
+    return out
+
+
+def _candidates_without_pose(sample: np.ndarray, max_planes: int = 5) -> list[dict]:
+    """Planes (n towards the camera, d = the camera's height above it) found by RANSAC in turn, each on the
+    points the earlier ones left; those a camera above a table could see as its top."""
+    planes, rest = [], sample
+    for k in range(max_planes):
+        if len(rest) < max(50, SUPPORT_MIN_SHARE * len(sample)):
+            break
+        n, d, inl = fit_plane(rest, seed=k)
+        if inl.sum() < max(30, SUPPORT_MIN_SHARE * len(sample)):
+            break
+        scale = np.linalg.norm(n)
+        n, d = n / scale, d / scale
+        if d < 0:  # orient the normal towards the camera: the camera (the origin) is d above the plane
+            n, d = -n, -d
+        if d > 0.05 and not any(abs(n @ p["n"]) > 0.996 and abs(d - p["d"]) < 0.02 for p in planes):
+            planes.append({"n": n, "d": d, "plausible": _plausible_table_normal(n)})
+        rest = rest[~inl]
+    if not planes:
+        raise NoSupportPlane("no plane in the depth points to take as the support")
+    plausible = [p for p in planes if p["plausible"]]
+    return plausible or planes
+
+
 def lift_tabletop(depth: np.ndarray, intr: Intrinsics, T_world_cam: np.ndarray | None = None,
                   stride: int = 1, max_range: float = 2.0) -> Tabletop:
-    """Find the support plane (in the gravity frame when `T_world_cam` is given) and heights above it."""
+    """Find the support plane (in the gravity frame when `T_world_cam` is given) and heights above it.
+
+    depth: (H,W) metres, 0/NaN/inf = no reading. `stride` is the pixel step at 640×480-class frames; larger
+    frames take a proportionally larger one (`frame_stride`). Points beyond the support's edge (grown by
+    SUPPORT_EDGE_MARGIN) or on another large plane are background: NaN height, in `background`."""
+    H, W = depth.shape
+    step = frame_stride(H, W, stride)
     valid = np.zeros(depth.shape, bool)
-    valid[::stride, ::stride] = True
-    valid &= depth < max_range
+    valid[::step, ::step] = True
+    with np.errstate(invalid="ignore"):
+        valid &= depth < max_range
+    edges = depth_edges(depth, step)
+    flying = flying_pixels(depth, step, edges)
+    # Rendered depth, or a driver that filters flying pixels, leaves clean edges: what the test finds there is
+    # the rim of a surface curving away (a spout's base behind a kettle's side), which is kept.
+    if flying.sum() >= FLYING_FRAME_SHARE * max(1, int(edges.sum())):
+        valid[::step, ::step] &= ~flying
     pts, pix = backproject(depth, intr, valid)
     if len(pts) < 50:
         raise NoSupportPlane("too few valid depth points to find the support plane")
     rng = np.random.default_rng(0)
-    sample = pts[rng.choice(len(pts), min(len(pts), 8000), replace=False)]
+    pick = rng.choice(len(pts), min(len(pts), 8000), replace=False)
+    sample = pts[pick]
+    every = max(1, len(pts) // 40000)  # a denser subset to score supports by: the objects' share is small
+    scoring = pts[::every]
     if T_world_cam is not None:
-        world = transform_points(T_world_cam, pts)
-        # The support plane is the dominant horizontal surface: the mode of point heights.
-        sample_w = transform_points(T_world_cam, sample)
-        hist, edges = np.histogram(sample_w[:, 2], bins=np.arange(sample_w[:, 2].min(), sample_w[:, 2].max() + 0.01, 0.005))
-        k = int(hist.argmax())
-        near = np.abs(sample_w[:, 2] - (edges[k] + 0.0025)) < 0.01
-        table_z = float(np.median(sample_w[near, 2]))
-        return Tabletop(np.asarray(T_world_cam, float), table_z, pix, pts, world, world[:, 2] - table_z, False)
-    n, d, _ = fit_plane(sample)
-    if n @ -sample.mean(axis=0) < 0:  # orient the normal towards the camera
-        n, d = -n, -d
-    T = _frame_from_normal(n, d / np.linalg.norm(n))
-    world = transform_points(T, pts)
-    return Tabletop(T, 0.0, pix, pts, world, world[:, 2], True)
+        T = np.asarray(T_world_cam, float)
+        world = transform_points(T, pts)
+        candidates = _candidates_with_pose(world[pick], float(T[2, 3]))
+        if len(candidates) > 1:
+            scoring_w = world[::every]
+            for c in candidates:
+                c["xy"], c["h"], c["higher"] = scoring_w[:, :2], scoring_w[:, 2] - c["table_z"], c["table_z"]
+            _score_supports(candidates)
+            choice = _choose(candidates)
+        else:
+            choice = candidates[0]
+        table_z = choice["table_z"]
+        height = world[:, 2] - table_z
+        estimated = False
+    else:
+        candidates = _candidates_without_pose(sample)
+        if len(candidates) > 1:
+            for c in candidates:
+                w = transform_points(_frame_from_normal(c["n"], c["d"]), scoring)
+                c["xy"], c["h"] = w[:, :2], w[:, 2]
+                c["higher"] = -c["d"]  # parallel planes: the one nearer the camera is higher
+            _score_supports(candidates)
+            best = max(candidates, key=lambda c: c["score"])
+            for c in candidates:  # only planes parallel to the best one compare by height
+                c["comparable"] = bool(c["n"] @ best["n"] > np.cos(np.radians(15)))
+            choice = _choose(candidates)
+        else:
+            choice = candidates[0]
+        T = _frame_from_normal(choice["n"], choice["d"])
+        world = transform_points(T, pts)
+        table_z = 0.0
+        height = world[:, 2].copy()
+        estimated = True
+    fit = world[::every]
+    region = _support_region(fit[:, :2], np.abs(fit[:, 2] - table_z) < SUPPORT_INLIER, margin=SUPPORT_EDGE_MARGIN,
+                             xy_eval=world[:, :2])
+    background = np.zeros(len(pts), bool)
+    outline = None
+    if region is not None:
+        inside, within, outline, _ = region
+        background = ~inside
+        above = inside & (height > FLAT_MIN_HEIGHT) & (height < 0.5)
+        background |= _large_planes(world, height, above)
+        background |= _beyond_edge(world[:, :2], height, above & ~background, within)
+    height[background] = np.nan
+    return Tabletop(T, table_z, pix, pts, world, height, estimated, background, step, outline)
 
 
 CLUSTER_MIN_HEIGHT = 0.008  # clustering starts this far above the support plane (clear of its depth noise)
@@ -92,34 +483,69 @@ FLAT_MIN_HEIGHT = 0.003  # flat objects (scissors lying down) start here, at lea
 
 def flat_floor(height: np.ndarray) -> float:
     """Height above which a point is surely not the table: 5σ of the support plane's depth noise
-    (robust σ from the points near the plane), and at least FLAT_MIN_HEIGHT."""
+    (robust σ from the points near the plane), and at least FLAT_MIN_HEIGHT. NaN heights are ignored."""
     near_table = np.abs(height) < CLUSTER_MIN_HEIGHT
     noise = 1.4826 * float(np.median(np.abs(height[near_table]))) if near_table.any() else 0.001
     return max(FLAT_MIN_HEIGHT, 5 * noise)
 
 
 def cluster_objects(points_world: np.ndarray, height: np.ndarray, min_height: float = CLUSTER_MIN_HEIGHT,
-                    max_height: float = 0.5, voxel: float = 0.006, eps: float = 0.014, min_points: int = 8
-                    ) -> np.ndarray:
-    """Label (N,) per point: −1 for table/background, else an object cluster id (0 = largest)."""
+                    max_height: float = 0.5, voxel: float = 0.006, eps: float = 0.014, min_points: int = 8,
+                    candidate: np.ndarray | None = None, max_extent: float = MAX_OBJECT_EXTENT) -> np.ndarray:
+    """Label (N,) per point: −1 for table/background, else an object cluster id (0 = largest).
+
+    Points with a NaN height (a Tabletop's background) and, when given, outside `candidate` (N,) bool are
+    never clustered; a cluster whose footprint diagonal exceeds `max_extent` is background too."""
     import open3d as o3d
     labels = np.full(len(points_world), -1, np.int64)
-    above = np.nonzero((height > min_height) & (height < max_height))[0]
+    with np.errstate(invalid="ignore"):
+        keep = (height > min_height) & (height < max_height)
+    if candidate is not None:
+        keep &= candidate
+    above = np.nonzero(keep)[0]
     if len(above) < min_points:
         return labels
     keys = np.floor(points_world[above] / voxel).astype(np.int64)
-    _, first, inverse = np.unique(keys, axis=0, return_index=True, return_inverse=True)
+    keys -= keys.min(axis=0)
+    dims = keys.max(axis=0) + 1
+    # One integer per voxel, ordered as the (x, y, z) triples are: the same voxels in the same order as a
+    # row-wise unique, at a fraction of its cost.
+    flat = (keys[:, 0] * dims[1] + keys[:, 1]) * dims[2] + keys[:, 2]
+    _, first, inverse = np.unique(flat, return_index=True, return_inverse=True)
+    inverse = inverse.ravel()
     centres = np.zeros((len(first), 3))
-    np.add.at(centres, inverse.ravel(), points_world[above])
-    centres /= np.bincount(inverse.ravel(), minlength=len(first))[:, None]
+    np.add.at(centres, inverse, points_world[above])
+    centres /= np.bincount(inverse, minlength=len(first))[:, None]
     pcd = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(centres))
     vox_labels = np.asarray(pcd.cluster_dbscan(eps=eps, min_points=min_points, print_progress=False))
-    point_labels = vox_labels[inverse.ravel()]
+    point_labels = vox_labels[inverse]
     ok = point_labels >= 0
     if not ok.any():
         return labels
+    ids, inv, counts = np.unique(point_labels[ok], return_inverse=True, return_counts=True)
+    pts = points_world[above[ok]]
+    lo = np.full((len(ids), 3), np.inf)
+    hi = np.full((len(ids), 3), -np.inf)
+    np.minimum.at(lo, inv, pts)
+    np.maximum.at(hi, inv, pts)
+    too_wide = np.hypot(hi[:, 0] - lo[:, 0], hi[:, 1] - lo[:, 1]) > max_extent
     # Renumber by size so that 0 is the largest cluster.
-    ids, counts = np.unique(point_labels[ok], return_counts=True)
-    rank = {int(i): r for r, i in enumerate(ids[np.argsort(-counts)])}
-    labels[above[ok]] = [rank[int(i)] for i in point_labels[ok]]
+    order = [i for i in np.argsort(-counts) if not too_wide[i]]
+    rank = np.full(len(ids), -1, np.int64)
+    rank[order] = np.arange(len(order))
+    labels[above[ok]] = rank[inv.ravel()]
     return labels
+
+
+def pixel_mask(shape: tuple[int, int], pixels: np.ndarray, stride: int = 1) -> np.ndarray:
+    """(H,W) bool image of points' pixels (N,2) (u, v), each standing for the stride × stride block of pixels
+    it was taken for (a Tabletop's `stride`), so that masks from strided points have no holes."""
+    H, W = shape
+    out = np.zeros((H, W), bool)
+    if len(pixels) == 0:
+        return out
+    u, v = pixels[:, 0], pixels[:, 1]
+    for dv in range(stride):
+        for du in range(stride):
+            out[np.minimum(v + dv, H - 1), np.minimum(u + du, W - 1)] = True
+    return out

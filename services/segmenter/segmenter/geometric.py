@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from ovalgrasp.geometry import CLUSTER_MIN_HEIGHT, cluster_objects, flat_floor, lift_tabletop
+from ovalgrasp.geometry import CLUSTER_MIN_HEIGHT, cluster_objects, flat_floor, lift_tabletop, pixel_mask
 from ovalgrasp.knowledge import KnowledgeBase, ObjectInfo, load_knowledge_base
 from ovalgrasp.types import Candidate, Frame, PartMask, Segmentation, TargetHint
 
@@ -29,8 +29,10 @@ MIN_COLOUR_SHARE = 0.1  # below this share of pixels no cluster is "the red one"
 COLOUR_PART_CONTRAST = 25.0  # Lab distance between a protrusion's and the body's colours that tells them apart
 COLOUR_GROW_STEPS = 6  # pixels a protrusion may grow into the body along its own colour
 BAR_EDGE = 90.0  # horizontal Sobel response of a bar's edge (black on white steps reach ~1000)
-AMBIGUITY_MARGIN = 0.12  # runner-ups within this cost of the choice fit the request as well (tuned on seed-1 suites)
+AMBIGUITY_MARGIN = 0.2  # runner-ups within this cost of the choice fit the request as well …
 AMBIGUITY_MAX_COST = 1.0  # … when the choice itself fits the priors this well (a poor fit is not a look-alike)
+LOOK_ALIKE_DIFFERENCE = 0.3  # … and look like it: extents within 35% (log-ratio). Both tuned on the seed-1 suites
+# of both families: 12/12 look-alike scenes, 1 false alarm in 124 others (a spray bottle beside a bottle)
 BAR_DENSITY = 0.18  # share of an 11×5 window that is rising edge, and falling edge: many bars side by side
 
 
@@ -222,6 +224,23 @@ def choose_target(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray
     return TargetChoice(chosen, (disjoint[1][0] - best_cost) if len(disjoint) > 1 else 3.0, disjoint)
 
 
+def _extent(points: np.ndarray) -> np.ndarray:
+    """(3,) metres: an object's length and width on the table (principal axes) and its height."""
+    xy = points[:, :2] - points[:, :2].mean(axis=0)
+    if len(xy) < 3:
+        return np.full(3, 1e-3)
+    _, _, vt = np.linalg.svd(xy, full_matrices=False)
+    along = xy @ vt.T
+    lo, hi = np.percentile(along, [2, 98], axis=0)
+    z = np.percentile(points[:, 2], [2, 98])
+    return np.maximum(np.array([hi[0] - lo[0], hi[1] - lo[1], z[1] - z[0]]), 1e-3)
+
+
+def _shape_difference(a: np.ndarray, b: np.ndarray) -> float:
+    """Largest log-ratio between two extents: 0 for twins, 0.2 ≈ 20% apart in some dimension."""
+    return float(np.abs(np.log(a / b)).max())
+
+
 def _local_contrast(gray: np.ndarray) -> np.ndarray:
     """Standard deviation of grey levels in a 7×7 window (print), (H,W) float32."""
     g = gray.astype(np.float32)
@@ -356,24 +375,25 @@ class GeometricSegmenter:
         evidence["object_margin"] = margin
         sel = np.isin(labels, members)
         pix = top.pixels[sel]
-        obj_mask = np.zeros((H, W), bool)
-        obj_mask[pix[:, 1], pix[:, 0]] = True
+        obj_mask = pixel_mask((H, W), pix, top.stride)  # a point of a strided frame stands for its block of pixels
         obj_mask = cv2.morphologyEx(obj_mask.astype(np.uint8), cv2.MORPH_CLOSE, np.ones((3, 3), np.uint8)) > 0
-        table = np.zeros((H, W), bool)
         low = top.height < TABLE_HEIGHT
-        table[top.pixels[low, 1], top.pixels[low, 0]] = True
-        others = np.zeros((H, W), bool)
+        table = pixel_mask((H, W), top.pixels[low], top.stride)
         rest = (labels >= 0) & ~sel
-        others[top.pixels[rest, 1], top.pixels[rest, 0]] = True
+        others = pixel_mask((H, W), top.pixels[rest], top.stride)
         clustered = obj_mask
         lab = _lab(frame.rgb)  # once per frame: the silhouette completion and the parts' colours use it
         obj_mask = complete_silhouette(obj_mask, lab, table, others & ~clustered)
         obj_conf = calibration.object(margin) if info is not None else 0.3  # unknown object: the best-seen cluster
         segmentation = Segmentation(PartMask(object_name, "object", True, round(obj_conf, 4), obj_mask))
-        alike = [(c, m) for c, m in choice.rivals if c - choice.rivals[0][0] <= AMBIGUITY_MARGIN]
-        if info is not None and target is None and len(alike) > 1 and choice.rivals[0][0] <= AMBIGUITY_MAX_COST:
+        chosen_shape = _extent(top.points_world[sel])
+        rivals = [(c, m, _extent(top.points_world[np.isin(labels, m)])) for c, m in choice.rivals[1:]]
+        evidence["rivals"] = [(float(c - choice.rivals[0][0]), _shape_difference(chosen_shape, e)) for c, _, e in rivals]
+        alike = [(c, m) for c, m, e in rivals if c - choice.rivals[0][0] <= AMBIGUITY_MARGIN
+                 and _shape_difference(chosen_shape, e) <= LOOK_ALIKE_DIFFERENCE]
+        if info is not None and target is None and alike and choice.rivals[0][0] <= AMBIGUITY_MAX_COST:
             segmentation.ambiguous = True  # look-alikes and no word or hint to tell them apart
-            for c, m in alike:
+            for c, m in [choice.rivals[0][:2], *alike]:
                 p = top.pixels[np.isin(labels, m)]
                 box = (int(p[:, 0].min()), int(p[:, 1].min()), int(p[:, 0].max()), int(p[:, 1].max()))
                 segmentation.candidates.append(Candidate(box, round(float(c), 4)))

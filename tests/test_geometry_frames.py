@@ -1,0 +1,137 @@
+"""Frames as robots see them (ovalgrasp.geometry): the support under the objects rather than the largest
+plane, background that is never an object, RealSense-like depth, 1280×720 at a bounded cost.
+
+The frames are rendered with numpy (bench/bench_frames.py): a table that does not fill the frame, the floor
+beside and in front of it, a wall just behind its far edge, a robot's base below table height at the bottom
+of the frame, four objects (a box in front of a taller cylinder 3 cm behind it, a low box, a cylinder near
+the wall), with depth noise, holes, NaNs and flying pixels at depth edges.
+"""
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from ovalgrasp.geometry import (FLAT_MIN_HEIGHT, Tabletop, cluster_objects, depth_edges, flat_floor, flying_pixels,
+                                frame_stride, lift_tabletop, pixel_mask)
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "bench"))
+from bench_frames import (BASE, FLOOR, FLYING, OBJECT_LABEL, TABLE, TABLE_TOP, WALL,  # noqa: E402
+                          synthetic_frame)
+
+FRAMES = [("oblique", 640), ("oblique", 1280), ("topdown", 1280)]
+
+
+@pytest.fixture(scope="module")
+def frames():
+    return {(name, width): synthetic_frame(name, width) for name, width in FRAMES}
+
+
+def _lift(frame, posed: bool) -> tuple[Tabletop, np.ndarray, np.ndarray]:
+    """The Tabletop, cluster labels (as the segmenter and the proposer call them) and each point's GT label."""
+    top = lift_tabletop(frame.depth, frame.intrinsics, frame.T_world_cam if posed else None)
+    labels = cluster_objects(top.points_world, top.height, min_height=flat_floor(top.height))
+    return top, labels, frame.labels[top.pixels[:, 1], top.pixels[:, 0]]
+
+
+CASES = [(name, width, posed) for name, width in FRAMES for posed in (True, False)]
+
+
+@pytest.mark.parametrize("name,width,posed", CASES)
+def test_the_support_is_the_table_not_the_largest_plane(frames, name, width, posed):
+    frame = frames[(name, width)]
+    top, _, gt = _lift(frame, posed)
+    if posed:
+        assert not top.estimated_gravity and abs(top.table_z - TABLE_TOP) < 0.005
+    else:
+        up_true = frame.T_world_cam[2, :3]  # world z in camera coordinates
+        up = top.T_world_cam[2, :3]
+        assert top.estimated_gravity and np.degrees(np.arccos(np.clip(up @ up_true, -1, 1))) < 2.0
+        assert abs(top.T_world_cam[2, 3] - (frame.T_world_cam[2, 3] - TABLE_TOP)) < 0.01  # camera above the table
+    table_top = (gt == TABLE) & (np.abs(top.height) < 0.02)
+    assert table_top.sum() > 0.5 * (gt == TABLE).sum() * (0.5 if name == "oblique" else 1)  # its top, not its front
+    assert np.nanmedian(top.height[table_top]) == pytest.approx(0.0, abs=0.003)
+
+
+@pytest.mark.parametrize("name,width,posed", CASES)
+def test_floor_wall_and_robot_base_are_never_objects(frames, name, width, posed):
+    frame = frames[(name, width)]
+    top, labels, gt = _lift(frame, posed)
+    for surface in (FLOOR, WALL, BASE):
+        assert not (labels[gt == surface] >= 0).any(), surface
+    assert top.background[np.isin(gt, (FLOOR, BASE))].mean() > 0.95  # beyond the table's edge
+    if name == "oblique":  # the wall's face above the table: a large plane, not an object's face
+        h = np.nan_to_num(top.height, nan=-1.0)
+        assert not ((gt == WALL) & (h > FLAT_MIN_HEIGHT) & (h < 0.5)).any()
+    on_table = labels >= 0
+    assert (gt[on_table] == TABLE).mean() < 0.01
+
+
+@pytest.mark.parametrize("name,width,posed", CASES)
+def test_each_object_is_one_cluster_and_flying_pixels_bridge_none(frames, name, width, posed):
+    frame = frames[(name, width)]
+    _, labels, gt = _lift(frame, posed)
+    owner = {}
+    for k in range(frame.n_objects):
+        mine = gt == OBJECT_LABEL + k
+        ids, counts = np.unique(labels[mine & (labels >= 0)], return_counts=True)
+        assert len(ids), f"object {k} not clustered"
+        main = int(ids[counts.argmax()])
+        assert counts.max() >= 0.9 * mine.sum(), f"object {k} split or lost"
+        owner[k] = main
+    assert len(set(owner.values())) == frame.n_objects, f"objects merged: {owner}"
+    for k, c in owner.items():
+        members = gt[labels == c]
+        assert np.isin(members, (OBJECT_LABEL + k, FLYING)).mean() > 0.97  # nothing else joined it
+
+
+def test_flying_pixels_are_found_on_realsense_depth_and_clean_edges_are_kept():
+    frame = synthetic_frame("oblique", 1280, seed=3)
+    step = frame_stride(*frame.depth.shape)
+    flags = flying_pixels(frame.depth, step)
+    truth = frame.labels[::step, ::step]
+    assert flags[truth == FLYING].mean() > 0.5
+    assert flags[(truth > 0) & (truth != FLYING)].mean() < 0.005
+    # Rendered depth has clean edges: what the test finds there is a surface's rim, and lift_tabletop keeps it.
+    clean = synthetic_frame("oblique", 640, seed=3, realsense=False)
+    edges = depth_edges(clean.depth)
+    assert flying_pixels(clean.depth, 1, edges).sum() < 0.02 * edges.sum()
+    top = lift_tabletop(clean.depth, clean.intrinsics, clean.T_world_cam)
+    assert len(top.pixels) == int(((clean.depth > 0) & (clean.depth < 2.0)).sum())
+
+
+def test_large_frames_are_lifted_at_a_stride_and_masks_stay_whole():
+    assert frame_stride(480, 640) == 1 and frame_stride(720, 1280) == 2 and frame_stride(480, 640, 2) == 2
+    assert frame_stride(720, 1280, 2) == 4
+    pix = np.array([[0, 0], [2, 0], [4, 6], [1279, 719]])
+    m = pixel_mask((720, 1280), pix, 2)
+    assert m.sum() == 3 * 4 + 1 and m[1, 1] and m[7, 5] and m[719, 1279]
+
+
+def test_segmenter_on_a_topdown_1280_frame_without_pose():
+    from ovalgrasp.types import Frame
+    from segmenter.geometric import GeometricSegmenter
+    frame = synthetic_frame("topdown", 1280, seed=1)
+    seg = GeometricSegmenter().segment(Frame(frame.rgb, frame.depth, frame.intrinsics, None), "soda can",
+                                       [], [], ("yellow",))
+    mask = seg.object.mask
+    assert seg.object.found and mask.shape == (720, 1280)
+    can = frame.labels == OBJECT_LABEL + 3  # the yellow cylinder, 15 cm tall
+    assert (mask & can).sum() / (mask | can).sum() > 0.85
+    assert not (mask & np.isin(frame.labels, (FLOOR, BASE, WALL))).any()
+    import cv2
+    closed = cv2.morphologyEx(mask.astype(np.uint8), cv2.MORPH_CLOSE, np.ones((3, 3), np.uint8)) > 0
+    assert closed.sum() - mask.sum() < 0.01 * mask.sum()  # no stride holes
+
+
+def test_an_explicit_candidate_mask_and_tiny_frames():
+    frame = synthetic_frame("oblique", 640, seed=0)
+    top, labels, gt = _lift(frame, True)
+    only_a = gt == OBJECT_LABEL
+    again = cluster_objects(top.points_world, top.height, min_height=flat_floor(top.height), candidate=only_a)
+    assert set(np.unique(gt[again >= 0])) <= {OBJECT_LABEL} and (again >= 0).sum() > 0.9 * only_a.sum()
+    small = frame.depth[::10, ::10].copy()  # 64×48: still a support, no error
+    from ovalgrasp.camera import Intrinsics
+    intr = Intrinsics(40.0, 40.0, 31.5, 23.5, 64, 48)
+    tiny = lift_tabletop(small, intr, frame.T_world_cam)
+    assert len(tiny.pixels) == len(tiny.height) == len(tiny.background)
