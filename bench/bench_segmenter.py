@@ -25,16 +25,28 @@ def iou(a: np.ndarray, b: np.ndarray) -> float:
     return float((a & b).sum() / union) if union else 0.0
 
 
+def trial_frame(scene, trial) -> Frame:
+    """The frame as a client sends it: without the camera pose where the trial says so (top-down views)."""
+    return Frame(scene.rgb, scene.depth, scene.intrinsics,
+                 scene.T_world_cam if getattr(trial, "send_pose", True) else None)
+
+
+def known_type(name: str) -> str:
+    """The knowledge-base type a suite's object type is (another family may spell it differently)."""
+    from ovalgrasp.knowledge import load_knowledge_base
+    return load_knowledge_base().type_named(name) or name
+
+
 def evaluate(make_backend, suite: Path, kinds: list[str]):
     _, trials = load_trials(suite)
     trials = [t for t in trials if t.kind in kinds]
     per_part, per_object, samples, times = defaultdict(list), defaultdict(list), [], []
     for t in trials:
         scene = load_scene(suite / "scenes" / t.scene)
-        frame = Frame(scene.rgb, scene.depth, scene.intrinsics, scene.T_world_cam)
+        frame = trial_frame(scene, t)
         backend = make_backend(scene)
         start = time.perf_counter()
-        seg = backend.segment(frame, t.object, list(t.desirable), list(t.undesirable))
+        seg = backend.segment(frame, known_type(t.object), list(t.desirable), list(t.undesirable))
         times.append(time.perf_counter() - start)
         gt_object = scene.object_mask(t.target)
         per_object[t.kind].append(iou(seg.object.mask, gt_object) if seg.object.found else 0.0)
@@ -125,7 +137,7 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--suite", type=Path, required=True)
     parser.add_argument("--backend", default="geometric", choices=["geometric", "ground-truth"])
-    parser.add_argument("--kinds", nargs="+", default=["single", "clutter", "visual"])
+    parser.add_argument("--kinds", nargs="+", default=["single", "clutter", "visual", "topdown"])
     parser.add_argument("--tiny", action="store_true", help="also time the tiny transformers backends")
     parser.add_argument("--json", type=Path, help="write the samples (confidence, right, part) here")
     args = parser.parse_args()
@@ -138,7 +150,7 @@ def main():
         make = GroundTruthSegmenter
     per_part, per_object, samples, times = evaluate(make, args.suite, args.kinds)
     print(f"{args.backend} segmenter on {args.suite} ({', '.join(args.kinds)})")
-    print(f"latency p50 {np.median(times):.3f} s, max {np.max(times):.3f} s per 640×480 frame")
+    print(f"latency p50 {np.median(times):.3f} s, max {np.max(times):.3f} s per frame")
     for kind, values in per_object.items():
         print(f"object IoU ({kind}): mean {np.mean(values):.3f} over {len(values)} trials")
     by_type = defaultdict(list)

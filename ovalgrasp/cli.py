@@ -159,7 +159,8 @@ def cmd_build_suite(args) -> int:
 
 def cmd_eval(args) -> int:
     from sim.evaluate import run_eval_cli
-    summary = run_eval_cli(args.suite, args.out, args.url, args.kinds, args.no_execute, args.ground_truth, args.limit)
+    summary = run_eval_cli(args.suite, args.out, args.url, args.kinds, args.no_execute, args.ground_truth, args.limit,
+                           args.hint)
     print(f"report: {Path(args.out) / 'report.md'}", file=sys.stderr)
     print(json.dumps(summary))
     return 0
@@ -219,6 +220,8 @@ def main(argv=None) -> int:
                    help="trial kinds to run (default: all the suite has; unseen: single clutter lookalike topdown)")
     p.add_argument("--no-execute", action="store_true", help="skip grasp execution in MuJoCo")
     p.add_argument("--limit", type=int, help="only the first N trials of the chosen kinds")
+    p.add_argument("--hint", choices=["point", "box", "mask"],
+                   help="send each trial's target as a hint (a click on it, its box or its mask)")
     p.add_argument("--ground-truth", nargs="?", const="", default=None, metavar="NOISE",
                    help="use the sim-only ground-truth segmenter, optionally degraded: 'drop=0.2,morph=-2,conf=0.1'")
     p.set_defaults(func=cmd_eval)

@@ -85,6 +85,14 @@ class KnowledgeBase:
                     return of_kind[0]
         return None
 
+    def type_named(self, name: str) -> str | None:
+        """The type one of whose names this is (case, plurals, spaces and hyphens aside), else None."""
+        key = normalise(name.replace("-", " "))
+        for obj in self.objects.values():
+            if key in (normalise(s.replace("-", " ")) for s in obj.synonyms):
+                return obj.name
+        return None
+
     def intent_names(self, obj: str) -> list[str]:
         """The intents a task about `obj` can have: its own, then the shared ones it does not refine."""
         own = list(self.objects[obj].intents)

@@ -122,11 +122,32 @@ def candidates_on_instances(scene: SceneOnDisk, instances: list[int], boxes) -> 
     return n
 
 
-def _run_trial(runner, scene: SceneOnDisk, trial: Trial):
-    """The runner on one trial; the camera pose is withheld when the trial says so."""
-    if getattr(trial, "send_pose", True):
-        return runner.run(scene, trial.task)
-    return runner.run(scene, trial.task, send_pose=False)
+HINTS = ("point", "box", "mask")
+
+
+def target_hint(scene: SceneOnDisk, instance: int, kind: str):
+    """The hint an operator or a detector would give for the target: a click on its most interior visible pixel,
+    its visible box, or its visible mask (from the ground truth)."""
+    import cv2
+
+    from ovalgrasp.types import TargetHint
+    mask = scene.object_mask(instance)
+    if kind == "mask":
+        return TargetHint(mask=mask)
+    ys, xs = np.nonzero(mask)
+    if kind == "box":
+        return TargetHint(box=(float(xs.min()), float(ys.min()), float(xs.max() + 1), float(ys.max() + 1)))
+    inside = cv2.distanceTransform(mask.astype(np.uint8), cv2.DIST_L2, 5)
+    v, u = np.unravel_index(int(inside.argmax()), inside.shape)
+    return TargetHint(point=(float(u), float(v)))
+
+
+def _run_trial(runner, scene: SceneOnDisk, trial: Trial, hint: str | None = None):
+    """The runner on one trial; the camera pose is withheld when the trial says so; `hint` sends a target hint."""
+    extra = {} if getattr(trial, "send_pose", True) else {"send_pose": False}
+    if hint:
+        extra["target"] = target_hint(scene, trial.target, hint)
+    return runner.run(scene, trial.task, **extra)
 
 
 class InProcessRunner:
@@ -137,7 +158,7 @@ class InProcessRunner:
         self.stages = LocalStages()
         self.ground_truth = ground_truth  # GroundTruthNoise, or None for the configured segmenter
 
-    def run(self, scene: SceneOnDisk, task: str, send_pose: bool = True):
+    def run(self, scene: SceneOnDisk, task: str, send_pose: bool = True, target=None):
         from orchestrator.pipeline import run_pipeline
         from ovalgrasp.types import Frame
         if self.ground_truth is not None:
@@ -145,11 +166,17 @@ class InProcessRunner:
             self.stages.segmenter = GroundTruthSegmenter(scene, self.ground_truth)
             self.stages.backends["segment"] = self.stages.segmenter.name
         frame = Frame(scene.rgb, scene.depth, scene.intrinsics, scene.T_world_cam if send_pose else None)
-        r = asyncio.run(run_pipeline(self.stages, frame, task))
+        r = asyncio.run(run_pipeline(self.stages, frame, task, target=target))
         body = r.as_json(top_k=1)
         body.setdefault("ambiguous", bool(getattr(r, "ambiguous", False)))
         masks = {p.name: p.mask for p in r.segmentation.parts if p.found and p.role == "desirable"}
         return body, masks, r.heatmap
+
+
+def _client_target(hint):
+    if hint is None:
+        return None
+    return hint.point if hint.point is not None else hint.box if hint.box is not None else hint.mask
 
 
 class HttpRunner:
@@ -157,14 +184,14 @@ class HttpRunner:
         from ovalgrasp.client import OvalGraspClient
         self.client = OvalGraspClient(url)
 
-    def run(self, scene: SceneOnDisk, task: str, send_pose: bool = True):
+    def run(self, scene: SceneOnDisk, task: str, send_pose: bool = True, target=None):
         import base64
 
         from ovalgrasp.codecs import decode_mask, decode_png_gray
         folder = scene.folder
         body = self.client.grasp((folder / "rgb.png").read_bytes(), (folder / "depth.png").read_bytes(),
                                  scene.intrinsics.as_dict(), task, scene.T_world_cam if send_pose else None,
-                                 {"top_k": 1, "return_masks": True})
+                                 {"top_k": 1, "return_masks": True}, target=_client_target(target))
         heatmap = decode_png_gray(self.client.artifact(body["request_id"], "heatmap.png")).astype(np.float32)
         masks = {p["name"]: decode_mask(base64.b64decode(p["mask_png_b64"]), scene.labels.shape)
                  for p in body["parts"] if p["role"] == "desirable" and p["found"]}
@@ -172,8 +199,10 @@ class HttpRunner:
 
 
 def evaluate(suite_dir: Path, runner, out: Path, kinds=("single", "clutter", "visual"), execute: bool = True,
-             progress=True, segmenter_label: str = "embedded default", limit: int | None = None) -> dict:
-    """`kinds=None` evaluates every kind the suite has."""
+             progress=True, segmenter_label: str = "embedded default", limit: int | None = None,
+             hint: str | None = None) -> dict:
+    """`kinds=None` evaluates every kind the suite has; `hint` (point | box | mask) sends each trial's target
+    as a hint, as an operator's click or a detector would."""
     from tqdm import tqdm
     name, trials = load_trials(suite_dir)
     trials = [t for t in trials if kinds is None or t.kind in kinds][:limit]
@@ -183,7 +212,7 @@ def evaluate(suite_dir: Path, runner, out: Path, kinds=("single", "clutter", "vi
         scene = load_scene(Path(suite_dir) / "scenes" / trial.scene)
         failure = ""
         try:
-            body, masks, heatmap = _run_trial(runner, scene, trial)
+            body, masks, heatmap = _run_trial(runner, scene, trial, hint)
         except Exception as exc:  # a failed request is a failed trial, recorded with its reason
             body, masks, heatmap, failure = None, {}, None, f"request failed: {exc}"
         d = (body or {}).get("decomposition", {})
@@ -290,7 +319,7 @@ def report_markdown(s: dict) -> str:
 
 
 def run_eval_cli(suite: str, out: str, url: str | None, kinds: list[str], no_execute: bool,
-                 ground_truth: str | None = None, limit: int | None = None) -> dict:
+                 ground_truth: str | None = None, limit: int | None = None, hint: str | None = None) -> dict:
     from .ground_truth import GroundTruthNoise
     if url and ground_truth is not None:
         raise ValueError("the ground-truth segmenter runs in-process only; drop --url")
@@ -299,7 +328,6 @@ def run_eval_cli(suite: str, out: str, url: str | None, kinds: list[str], no_exe
     start = time.time()
     label = "ground truth (sim)" if ground_truth is not None else (f"API at {url}" if url else "embedded default")
     summary = evaluate(Path(suite), runner, Path(out), tuple(kinds) if kinds else None, execute=not no_execute,
-                       segmenter_label=label,
-                       limit=limit)
+                       segmenter_label=label + (f", {hint} hint" if hint else ""), limit=limit, hint=hint)
     summary["wall_s"] = round(time.time() - start, 1)
     return summary
