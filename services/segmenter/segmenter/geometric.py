@@ -118,9 +118,10 @@ def _range_cost(value: float, lo: float, hi: float, under_weight: float = 1.0) -
 
 
 def _size_cost(info: ObjectInfo, lo: np.ndarray, hi: np.ndarray, n: int) -> float:
-    """How badly points spanning the box [lo, hi] miss the object's footprint and height priors."""
+    """How badly points spanning the box [lo, hi] (z: height above the support) miss the object's footprint and
+    height priors. The height is the top's: seen from above, the sides are hidden."""
     extent = hi - lo
-    footprint, height = float(np.hypot(extent[0], extent[1])), float(extent[2])
+    footprint, height = float(np.hypot(extent[0], extent[1])), float(hi[2])
     # Occlusion hides footprint, so a small one costs half; height is seen whole more often.
     return (_range_cost(footprint, *info.footprint_m, under_weight=0.5) + _range_cost(height, *info.height_m)
             + TYPICAL_WEIGHT * (_from_typical(footprint, info.footprint_m) + _from_typical(height, info.height_m))
@@ -145,6 +146,7 @@ def choose_target(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray
     candidates; None when the task names a colour no cluster has (that object is not here), or when a hint
     covers no cluster.
 
+    world: (N,3) metres, x and y on the table, z the height above the support.
     hint: (N,) float, per point, how much of the hint's region the point's pixel covers (0 outside): with a hint
     the object is the cluster the hint covers most, grown by its fragments like any other candidate.
 
@@ -225,15 +227,15 @@ def choose_target(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray
 
 
 def _extent(points: np.ndarray) -> np.ndarray:
-    """(3,) metres: an object's length and width on the table (principal axes) and its height."""
+    """(3,) metres: an object's length and width on the table (principal axes) and its height (z: height above
+    the support, so the top's height)."""
     xy = points[:, :2] - points[:, :2].mean(axis=0)
     if len(xy) < 3:
         return np.full(3, 1e-3)
     _, _, vt = np.linalg.svd(xy, full_matrices=False)
     along = xy @ vt.T
     lo, hi = np.percentile(along, [2, 98], axis=0)
-    z = np.percentile(points[:, 2], [2, 98])
-    return np.maximum(np.array([hi[0] - lo[0], hi[1] - lo[1], z[1] - z[0]]), 1e-3)
+    return np.maximum(np.array([hi[0] - lo[0], hi[1] - lo[1], np.percentile(points[:, 2], 98)]), 1e-3)
 
 
 def _shape_difference(a: np.ndarray, b: np.ndarray) -> float:
@@ -366,7 +368,10 @@ class GeometricSegmenter:
             if target.point is not None:  # a click lands near the object, not always on a depth reading
                 region = cv2.GaussianBlur(region, (0, 0), 6.0)
             hint = region[top.pixels[:, 1], top.pixels[:, 0]]
-        choice = None if (labels < 0).all() else choose_target(info, labels, top.points_world, frame.rgb,
+        # x, y on the table and z = height above the support: an object's height is where its top is, also
+        # seen from above, where only the top is visible.
+        standing = np.c_[top.points_world[:, :2], top.height]
+        choice = None if (labels < 0).all() else choose_target(info, labels, standing, frame.rgb,
                                                                   top.pixels, tuple(attributes), hint)
         if choice is None:  # nothing on the table, nothing of the colour the task names, nothing at the hint
             missing = PartMask(object_name, "object", False, 0.0, None)
@@ -386,8 +391,8 @@ class GeometricSegmenter:
         obj_mask = complete_silhouette(obj_mask, lab, table, others & ~clustered)
         obj_conf = calibration.object(margin) if info is not None else 0.3  # unknown object: the best-seen cluster
         segmentation = Segmentation(PartMask(object_name, "object", True, round(obj_conf, 4), obj_mask))
-        chosen_shape = _extent(top.points_world[sel])
-        rivals = [(c, m, _extent(top.points_world[np.isin(labels, m)])) for c, m in choice.rivals[1:]]
+        chosen_shape = _extent(standing[sel])
+        rivals = [(c, m, _extent(standing[np.isin(labels, m)])) for c, m in choice.rivals[1:]]
         evidence["rivals"] = [(float(c - choice.rivals[0][0]), _shape_difference(chosen_shape, e)) for c, _, e in rivals]
         alike = [(c, m) for c, m, e in rivals if c - choice.rivals[0][0] <= AMBIGUITY_MARGIN
                  and _shape_difference(chosen_shape, e) <= LOOK_ALIKE_DIFFERENCE]
