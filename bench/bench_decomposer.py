@@ -158,7 +158,7 @@ def main():
         for name, tasks in (("named object", suite), ("embedding path", [t for t in HELD_OUT if t.object])):
             times = []
             if embeddings:
-                kb._prototype_table()[0]._cache.clear()  # time real encodes, not the cache of the accuracy pass
+                kb._embedding_tables()[0]._cache.clear()  # time real encodes, not the cache of the accuracy pass
             for t in tasks:
                 s = time.perf_counter()
                 try:

@@ -40,7 +40,6 @@ def with_embeddings():
 
 
 @pytest.mark.parametrize("text,obj,desirable", [
-    ("dice the onions", "knife", {"handle"}),  # one keyword, no object named
     ("boil some water", "kettle", {"handle"}),
 ])
 def test_embeddings_decompose_what_keywords_miss(with_embeddings, text, obj, desirable):

@@ -18,10 +18,11 @@ from ovalgrasp.types import Decomposition
 
 MAX_TASK_CHARS = 500
 
-# Cosine similarities (tuned on sim.paraphrases.DEV and bench/data/decomposer_dev_v2.yaml, never on the test set):
+# Cosine similarities, tuned on bench/data/decomposer_dev_v2.yaml (a grid; the suite's tasks and paraphrases kept
+# at 100%), never on the test set. The keyword-relaxed threshold was the main source of false accepts.
 ACCEPT_SIMILARITY = 0.55  # task ↔ a type's prototype sentence, to accept a type the task does not name …
-ACCEPT_SIMILARITY_WITH_KEYWORD = 0.33  # … or when one of the type's own task keywords also occurs
-ANALOGY_SIMILARITY = 0.45  # object word ↔ a known type's names and description, to map one to the other
+ACCEPT_SIMILARITY_WITH_KEYWORD = 0.45  # … or when one of the type's own task keywords also occurs
+ANALOGY_SIMILARITY = 0.55  # object word ↔ a known type's names and description, to map one to the other
 ANALOGY_MARGIN = 0.05  # an object word close to a type is named as an analogy unless the whole task is clearly closer
 INTENT_MARGIN = 0.05  # over the default intent, when no intent keyword occurs
 KEYWORD_BONUS = 0.1  # ranking tie-break in favour of objects whose keywords occur
@@ -115,6 +116,16 @@ class KnowledgeBaseDecomposer:
         self._tables = None
         self._lock = threading.Lock()
         self._verbs = {normalise(k) for i in self.kb.intents.values() for k in i.keywords if " " not in k}
+        # Per type, normalised once: its names, its own task keywords (each occurrence counts), and the words that
+        # keep it what it is before one of its names ("soup tin", "tea kettle").
+        self._names = [normalise(s) for o in self.kb.objects.values() for s in o.synonyms]
+        self._lexicon = {}
+        for o in self.kb.objects.values():
+            synonyms = [normalise(s) for s in o.synonyms]
+            keywords = [normalise(k) for i in o.intents.values() for k in i.keywords]
+            own = {w for s in synonyms for w in s.split()} | {
+                normalise(k) for i in self.kb.intent_names(o.name) for k in self.kb.keywords(o.name, i)}
+            self._lexicon[o.name] = (synonyms, keywords, own)
 
     def warm(self) -> None:
         """Load the encoder and embed the prototypes now rather than on the first unnamed object."""
@@ -186,26 +197,24 @@ class KnowledgeBaseDecomposer:
         raw: the task's words as written, aligned with `text`'s."""
         scores: dict[str, float] = {}
         compounds: dict[str, str] = {}
-        names = [normalise(s) for o in self.kb.objects.values() for s in o.synonyms]
+        names = self._names
         words = text.split()
         raw = raw if raw is not None and len(raw) == len(words) else words
         for obj in self.kb.objects.values():
             score = 0.0
-            # Words of its own names and task keywords keep an object what it is ("soup tin", "tea kettle").
-            own_words = {w for s in obj.synonyms for w in normalise(s).split()} | {
-                normalise(k) for i in self.kb.intent_names(obj.name) for k in self.kb.keywords(obj.name, i)}
-            for syn in obj.synonyms:
-                for pos in _phrase_hits(text, normalise(syn)):
+            synonyms, keywords, own_words = self._lexicon[obj.name]
+            for syn in synonyms:
+                for pos in _phrase_hits(text, syn):
                     following = " ".join(words[pos + len(syn.split()):])
                     if any(following == n or following.startswith(n + " ") for n in names):
                         continue  # a modifier of the next name ("hammer drill"): the head noun is the object
-                    if pos == 0 and len(syn.split()) == 1 and (normalise(syn) in self._verbs or (
+                    if pos == 0 and len(syn.split()) == 1 and (syn in self._verbs or (
                             len(words) > 1 and words[1] in DETERMINERS)):
                         continue  # the imperative verb ("brush my teeth", "book a flight"), not the brush or book
                     s = 2.0 * len(syn.split())
                     modifier = words[pos - 1] if pos > 0 else ""
                     if modifier and self._is_modifier(modifier) and modifier not in own_words and not any(
-                            _phrase_hits(text, n) for n in names if modifier in n.split() and n != normalise(syn)):
+                            _phrase_hits(text, n) for n in names if modifier in n.split() and n != syn):
                         compounds[obj.name] = " ".join(raw[pos - 1:pos + len(syn.split())])
                     before = " ".join(words[max(0, pos - 2):pos])
                     if re.search(r"\b(with|using)\b", before):
@@ -213,8 +222,7 @@ class KnowledgeBaseDecomposer:
                     elif re.search(r"\bfrom\b", before):
                         s += 1.0  # … and the source of what is poured or taken
                     score = max(score, s)
-            for intent in obj.intents.values():
-                score += 0.4 * sum(1 for k in intent.keywords if _phrase_hits(text, normalise(k)))
+            score += 0.4 * sum(1 for k in keywords if _phrase_hits(text, k))
             if score > 0:
                 scores[obj.name] = score
         return scores, compounds
