@@ -28,20 +28,10 @@ def _run_local(frame, task: str, top_k: int, target=None):
 
 def _target(args, shape):
     """The --target / --target-mask hint, checked against the frame (InvalidInput names the option)."""
-    from ovalgrasp.camera import InvalidInput
-    from ovalgrasp.types import TargetHint
-    from ovalgrasp.wire import check_target
-    if getattr(args, "target_mask", None):
-        from ovalgrasp.codecs import decode_mask
-        return check_target(TargetHint(mask=decode_mask(Path(args.target_mask).read_bytes(), shape, "--target-mask")),
-                            shape, "--target-mask")
-    target = getattr(args, "target", None)
-    if not target:
-        return None
-    if len(target) not in (2, 4):
-        raise InvalidInput("--target", f"takes 2 numbers (U V) or 4 (X0 Y0 X1 Y1), got {len(target)}")
-    hint = TargetHint(point=tuple(target)) if len(target) == 2 else TargetHint(box=tuple(target))
-    return check_target(hint, shape, "--target")
+    from ovalgrasp.wire import target_from
+    mask = getattr(args, "target_mask", None)
+    return target_from(getattr(args, "target", None), Path(mask).read_bytes() if mask else None, shape,
+                       "--target", "--target-mask")
 
 
 def cmd_grasp(args) -> int:

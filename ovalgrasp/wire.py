@@ -145,6 +145,23 @@ def check_target(hint: TargetHint, shape: tuple[int, int], field: str = "target"
     return hint
 
 
+def target_from(values, mask_png: bytes | None, shape: tuple[int, int], field: str = "target",
+                mask_field: str = "target_mask") -> TargetHint | None:
+    """A checked hint from a point or box (2 or 4 numbers, pixels) or a full-size mask PNG (HTTP options, CLI);
+    None when neither is given. InvalidInput names the field at fault."""
+    if values is not None and mask_png:
+        raise InvalidInput(field, f"give a point, a box or {mask_field}, not several")
+    if mask_png:
+        return check_target(TargetHint(mask=decode_mask(mask_png, shape, mask_field)), shape, mask_field)
+    if values is None:
+        return None
+    if (not isinstance(values, (list, tuple)) or len(values) not in (2, 4)
+            or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in values)):
+        raise InvalidInput(field, "must be [u, v] (a pixel) or [x0, y0, x1, y1] (a box), in pixels")
+    values = tuple(map(float, values))
+    return check_target(TargetHint(point=values) if len(values) == 2 else TargetHint(box=values), shape, field)
+
+
 def target_to_pb(hint: TargetHint) -> pb.TargetHint:
     if hint.point is not None:
         return pb.TargetHint(point=pb.Point(u=hint.point[0], v=hint.point[1]))

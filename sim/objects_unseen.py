@@ -804,8 +804,3 @@ UNSEEN_BUILDERS: dict[str, Callable[[np.random.Generator], ObjectSpec]] = {
     "trowel": trowel, "plunger": plunger, "pizza cutter": pizza_cutter,
 }
 
-
-def build_unseen_object(type_name: str, seed: int) -> ObjectSpec:
-    if type_name not in UNSEEN_BUILDERS:
-        raise KeyError(f"unknown unseen object type {type_name!r}; known: {', '.join(sorted(UNSEEN_BUILDERS))}")
-    return UNSEEN_BUILDERS[type_name](np.random.default_rng(seed))

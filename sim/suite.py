@@ -77,7 +77,8 @@ def _camera(rng) -> CameraSpec:
 
 
 def _yaw(rng, type_name, seed) -> float:
-    lo, hi = build_object(type_name, seed).yaw_range
+    """A yaw in the range that keeps the object's parts in view (either family)."""
+    lo, hi = build_spec(type_name, seed).yaw_range
     return float(rng.uniform(lo, hi))
 
 
@@ -286,11 +287,6 @@ def radius_any(type_name: str, seed: int) -> float:
     return float(np.max(np.hypot(pts[:, 0], pts[:, 1])))
 
 
-def _yaw_any(rng, type_name: str, seed: int) -> float:
-    lo, hi = build_spec(type_name, seed).yaw_range
-    return float(rng.uniform(lo, hi))
-
-
 def _pick(rng, items):
     return items[int(rng.integers(len(items)))]
 
@@ -393,7 +389,7 @@ def unseen_scene(scene_id: str, kind: str, type_name: str, seed: int) -> SceneSp
     t_seed = int(rng.integers(1 << 30))
     back = 0.06 if kind == "clutter" else 0.0
     target = Placement(type_name, t_seed, centre[0] + back + float(rng.uniform(-0.03, 0.03)),
-                       centre[1] + float(rng.uniform(-0.04, 0.04)), _yaw_any(rng, type_name, t_seed))
+                       centre[1] + float(rng.uniform(-0.04, 0.04)), _yaw(rng, type_name, t_seed))
     r0 = radius_any(type_name, t_seed)
     kinds = [t for t in ALL_DISTRACTOR_TYPES if t != type_name]
     if kind == "clutter":
@@ -416,7 +412,7 @@ def unseen_scene(scene_id: str, kind: str, type_name: str, seed: int) -> SceneSp
         for k, (s, r) in enumerate(zip(seeds, rs)):
             y -= r
             placements.append(Placement(type_name, s, centre[0] + float(rng.uniform(-0.03, 0.03)), y,
-                                        _yaw_any(rng, type_name, s)))
+                                        _yaw(rng, type_name, s)))
             radii.append(r)
             y -= r + (gaps[k] if k < n - 1 else 0)
         # The named target is instance 0 wherever it stands; shuffle so it is not always the leftmost.

@@ -16,8 +16,8 @@ import numpy as np  # noqa: E402
 
 from ovalgrasp.camera import Intrinsics  # noqa: E402
 
-from .objects import OBJECT_BUILDERS, ObjectSpec, build_object  # noqa: E402
-from .objects_unseen import UNSEEN_BUILDERS, build_unseen_object  # noqa: E402
+from .objects import OBJECT_BUILDERS, ObjectSpec  # noqa: E402
+from .objects_unseen import UNSEEN_BUILDERS  # noqa: E402
 
 TABLE_TOP = 0.72
 WIDTH, HEIGHT = 640, 480
@@ -240,12 +240,11 @@ def _gripper_xml() -> str:
 
 
 def build_spec(type_name: str, seed: int) -> ObjectSpec:
-    """An object of either family (the names are disjoint)."""
-    if type_name in OBJECT_BUILDERS:
-        return build_object(type_name, seed)
-    if type_name in UNSEEN_BUILDERS:
-        return build_unseen_object(type_name, seed)
-    raise KeyError(f"unknown object type {type_name!r}")
+    """An object of either family (the names are disjoint), from its seed."""
+    builders = {**OBJECT_BUILDERS, **UNSEEN_BUILDERS}
+    if type_name not in builders:
+        raise KeyError(f"unknown object type {type_name!r}; known: {', '.join(sorted(builders))}")
+    return builders[type_name](np.random.default_rng(seed))
 
 
 def scene_xml(scene: SceneSpec) -> tuple[str, dict[str, bytes], list[ObjectSpec]]:

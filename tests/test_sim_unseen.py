@@ -8,7 +8,8 @@ import pytest
 
 from ovalgrasp.camera import backproject
 from sim.objects import OBJECT_BUILDERS
-from sim.objects_unseen import UNSEEN_BUILDERS, MeshGeom, build_unseen_object
+from sim.objects_unseen import UNSEEN_BUILDERS, MeshGeom
+from sim.world import build_spec
 from sim.sensor import realsense_depth
 from sim.tasks_unseen import TOPDOWN_TASKS, UNSEEN_TASKS
 from sim.world import TABLE_TOP, Backdrop, Placement, RigCamera, SceneSpec, World
@@ -25,7 +26,7 @@ def test_family_is_new_and_large():
 
 def test_every_type_builds_deterministically_from_meshes():
     for name in UNSEEN_BUILDERS:
-        a, b, c = build_unseen_object(name, 7), build_unseen_object(name, 7), build_unseen_object(name, 8)
+        a, b, c = build_spec(name, 7), build_spec(name, 7), build_spec(name, 8)
         assert a == b and a != c, name
         assert set(g.part for g in a.geoms) == set(a.parts), name
         assert any(isinstance(g, MeshGeom) for g in a.geoms), name
@@ -37,7 +38,7 @@ def test_every_type_builds_deterministically_from_meshes():
 def test_tasks_name_only_parts_the_type_has():
     assert set(UNSEEN_TASKS) == set(UNSEEN_BUILDERS)
     for name, tasks in UNSEEN_TASKS.items():
-        parts = set(build_unseen_object(name, 0).parts)
+        parts = set(build_spec(name, 0).parts)
         assert 2 <= len(tasks) <= 3, name
         for t in tasks:
             assert t.object == name and name in t.text, t
@@ -61,7 +62,7 @@ def test_every_type_loads_settles_and_shows_each_part():
     """One render per type from a head camera (a top-down one for what that hides): every part has pixels."""
     missing = {}
     for name in UNSEEN_BUILDERS:
-        spec = build_unseen_object(name, 3)
+        spec = build_spec(name, 3)
         yaw = sum(spec.yaw_range) / 2
         seen = set()
         for cam in (_head_view(), _topdown_view()):

@@ -13,6 +13,8 @@ from __future__ import annotations
 import re
 import threading
 
+import numpy as np
+
 from ovalgrasp.knowledge import KnowledgeBase, ObjectInfo, load_knowledge_base, normalise
 from ovalgrasp.types import Decomposition
 
@@ -75,14 +77,19 @@ def _phrase_hits(text: str, phrase: str) -> list[int]:
     return [i for i in range(len(words) - len(target) + 1) if words[i:i + len(target)] == target]
 
 
-def object_words(task: str, kb: KnowledgeBase) -> list[str]:
-    """Candidate object phrases of a task: runs of up to three words that are not function words, intent
-    keywords or part names, each run and its endings (English puts the head noun last: "watering can", "can")."""
+def stop_words(kb: KnowledgeBase) -> set[str]:
+    """Words that never name the object of a task: function words, intent keywords, part-kind names."""
     stop = set(FUNCTION_WORDS)
     for intent in kb.intents.values():
         stop |= {normalise(k) for k in intent.keywords if " " not in k}
     for kind in kb.kinds.values():
         stop |= {normalise(s) for s in (kind.name, *kind.synonyms)}
+    return stop
+
+
+def object_words(task: str, stop: set[str]) -> list[str]:
+    """Candidate object phrases of a task: runs of up to three words that are not `stop` words (`stop_words`) or
+    colours, each run and its endings (English puts the head noun last: "watering can", "can")."""
     from ovalgrasp.colours import colour_words
     words = re.findall(r"[a-z][a-z'-]*", task.lower())
     runs, run = [], []
@@ -118,6 +125,7 @@ class KnowledgeBaseDecomposer:
         self._verbs = {normalise(k) for i in self.kb.intents.values() for k in i.keywords if " " not in k}
         # Per type, normalised once: its names, its own task keywords (each occurrence counts), and the words that
         # keep it what it is before one of its names ("soup tin", "tea kettle").
+        self._stop = stop_words(self.kb)
         self._names = [normalise(s) for o in self.kb.objects.values() for s in o.synonyms]
         self._lexicon = {}
         for o in self.kb.objects.values():
@@ -167,24 +175,26 @@ class KnowledgeBaseDecomposer:
         ok = s >= ACCEPT_SIMILARITY or (best in keyword_scores and s >= ACCEPT_SIMILARITY_WITH_KEYWORD)
         return (best if ok else None), s, sims
 
-    def nearest_types(self, phrase: str, k: int = CANDIDATES_LISTED) -> list[tuple[str, float]]:
-        """Known types closest to an object phrase: mean of the similarity to its names and to its description."""
+    def _type_similarities(self, phrase: str) -> tuple[list[str], np.ndarray]:
+        """Every known type's closeness to an object phrase: mean of the similarity to its names and to its
+        description. (type names, (T,) cosines)"""
         encoder, _, _, names, name_vectors, description_vectors = self._embedding_tables()
         v = encoder.encode([phrase])[0]
-        s = 0.5 * (name_vectors @ v) + 0.5 * (description_vectors @ v)
-        order = s.argsort()[::-1][:k]
-        return [(names[i], float(s[i])) for i in order]
+        return names, 0.5 * (name_vectors @ v) + 0.5 * (description_vectors @ v)
+
+    def nearest_types(self, phrase: str, k: int = CANDIDATES_LISTED) -> list[tuple[str, float]]:
+        """The k known types closest to an object phrase, best first."""
+        names, s = self._type_similarities(phrase)
+        return [(names[i], float(s[i])) for i in s.argsort()[::-1][:k]]
 
     def _similarity_to(self, phrase: str, type_name: str) -> float:
-        encoder, _, _, names, name_vectors, description_vectors = self._embedding_tables()
-        v = encoder.encode([phrase])[0]
-        k = names.index(type_name)
-        return float(0.5 * (name_vectors[k] @ v) + 0.5 * (description_vectors[k] @ v))
+        names, s = self._type_similarities(phrase)
+        return float(s[names.index(type_name)])
 
     def _analogy(self, task: str) -> tuple[str, str, float, list[tuple[str, float]]]:
         """(object word, nearest type, similarity, closest types) over the task's candidate object words."""
         best = ("", "", -1.0, [])
-        for phrase in object_words(task, self.kb):
+        for phrase in object_words(task, self._stop):
             near = self.nearest_types(phrase)
             if near and near[0][1] > best[2]:
                 best = (phrase, near[0][0], near[0][1], near)

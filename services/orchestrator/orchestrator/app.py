@@ -18,8 +18,8 @@ from ovalgrasp.camera import Intrinsics, InvalidInput
 from ovalgrasp.codecs import decode_depth, decode_rgb, encode_png
 from ovalgrasp.geometry import NoSupportPlane
 from ovalgrasp.service import STAGE_SECONDS, request_id_var
-from ovalgrasp.types import Frame, TargetHint
-from ovalgrasp.wire import check_frame, check_target, validate_camera_pose
+from ovalgrasp.types import Frame
+from ovalgrasp.wire import check_frame, target_from, validate_camera_pose
 
 from .pipeline import GraspResult, run_pipeline
 from .stages import STAGES, GrpcStages, LocalStages, StageUnavailable, UnknownObject
@@ -38,22 +38,6 @@ def _unprocessable(field: str, problem: str, **extra) -> JSONResponse:
     REQUESTS.labels("422").inc()
     return JSONResponse(status_code=422, content={"detail": [{"loc": field.split("."), "field": field, "msg": problem,
                                                               **extra}]})
-
-
-def parse_target(value, mask_png: bytes | None, shape: tuple[int, int]) -> TargetHint | None:
-    """options.target ([u, v] point or [x0, y0, x1, y1] box, pixels) or the target_mask PNG → a checked hint."""
-    from ovalgrasp.codecs import decode_mask
-    if value is not None and mask_png:
-        raise InvalidInput("options.target", "give a point, a box or target_mask, not several")
-    if mask_png:
-        return check_target(TargetHint(mask=decode_mask(mask_png, shape, "target_mask")), shape, "target_mask")
-    if value is None:
-        return None
-    if (not isinstance(value, list) or len(value) not in (2, 4)
-            or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value)):
-        raise InvalidInput("options.target", "must be [u, v] (a pixel) or [x0, y0, x1, y1] (a box), in pixels")
-    hint = TargetHint(point=tuple(map(float, value))) if len(value) == 2 else TargetHint(box=tuple(map(float, value)))
-    return check_target(hint, shape, "options.target")
 
 
 def _parse_options(raw) -> dict:
@@ -183,7 +167,7 @@ def create_app(stages=None) -> FastAPI:
                                 options.get("depth_scale"))
             request_id = uuid.uuid4().hex[:16]
             request_id_var.set(request_id)  # every log line from here on carries it
-            target = parse_target(options.get("target"), fields.get("target_mask"), frame.depth.shape)
+            target = target_from(options.get("target"), fields.get("target_mask"), frame.depth.shape, "options.target")
             result = await run_pipeline(request.app.state.stages, frame, task, request_id, target=target)
         except UnknownObject as exc:
             return _unprocessable(exc.field, exc.problem, closest_known_types=[

@@ -392,10 +392,8 @@ class GeometricSegmenter:
         obj_conf = calibration.object(margin) if info is not None else 0.3  # unknown object: the best-seen cluster
         segmentation = Segmentation(PartMask(object_name, "object", True, round(obj_conf, 4), obj_mask))
         chosen_shape = _extent(standing[sel])
-        rivals = [(c, m, _extent(standing[np.isin(labels, m)])) for c, m in choice.rivals[1:]]
-        evidence["rivals"] = [(float(c - choice.rivals[0][0]), _shape_difference(chosen_shape, e)) for c, _, e in rivals]
-        alike = [(c, m) for c, m, e in rivals if c - choice.rivals[0][0] <= AMBIGUITY_MARGIN
-                 and _shape_difference(chosen_shape, e) <= LOOK_ALIKE_DIFFERENCE]
+        alike = [(c, m) for c, m in choice.rivals[1:] if c - choice.rivals[0][0] <= AMBIGUITY_MARGIN
+                 and _shape_difference(chosen_shape, _extent(standing[np.isin(labels, m)])) <= LOOK_ALIKE_DIFFERENCE]
         if info is not None and target is None and alike and choice.rivals[0][0] <= AMBIGUITY_MAX_COST:
             segmentation.ambiguous = True  # look-alikes and no word or hint to tell them apart
             for c, m in [choice.rivals[0][:2], *alike]:
