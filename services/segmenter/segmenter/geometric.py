@@ -31,8 +31,8 @@ COLOUR_GROW_STEPS = 6  # pixels a protrusion may grow into the body along its ow
 BAR_EDGE = 90.0  # horizontal Sobel response of a bar's edge (black on white steps reach ~1000)
 AMBIGUITY_MARGIN = 0.2  # runner-ups within this cost of the choice fit the request as well …
 AMBIGUITY_MAX_COST = 1.0  # … when the choice itself fits the priors this well (a poor fit is not a look-alike)
-LOOK_ALIKE_DIFFERENCE = 0.3  # … and look like it: extents within 35% (log-ratio). Both tuned on the seed-1 suites
-# of both families: 12/12 look-alike scenes, 1 false alarm in 124 others (a spray bottle beside a bottle)
+LOOK_ALIKE_DIFFERENCE = 0.3  # … and look like it: extents within 35% (log-ratio). Both chosen on the seed-1 suites
+# of both families (`sim eval --suite runs/unseen-seed1`: 11/12 look-alikes answered ambiguous)
 BAR_DENSITY = 0.18  # share of an 11×5 window that is rising edge, and falling edge: many bars side by side
 
 
