@@ -1,23 +1,27 @@
 # The two commands a fresh machine needs: `make demo` (the main job) and `make test`.
+# demo installs the runtime set only; test (and the developer targets proto, bench) adds the test set.
 export MUJOCO_GL ?= egl
 VENV := .venv/bin
 
-.PHONY: setup demo test proto bench suite
+.PHONY: setup setup-test demo test proto bench suite
 
 setup:
 	./scripts/setup.sh
 
+setup-test:
+	./scripts/setup.sh --test
+
 demo: setup
 	$(VENV)/ovalgrasp demo --out overlay.png
 
-test: setup
+test: setup-test
 	./scripts/start_redis.sh
 	$(VENV)/python -m pytest -q
 
-proto: setup
+proto: setup-test
 	./scripts/gen_proto.sh
 
-bench: setup
+bench: setup-test
 	$(VENV)/python bench/bench_scoring.py
 	$(VENV)/python bench/bench_latency.py
 

@@ -1,23 +1,69 @@
-"""The `ovalgrasp` command: up, grasp, demo, decompose, sim build-suite, sim eval."""
+"""The `ovalgrasp` command: up, grasp, demo, decompose, sim build-suite, sim eval.
+
+Exit codes: 0 done; 2 bad input (an invalid field, a task naming no known object, a file that cannot be read;
+argparse's usage errors are 2 as well); 3 a stage unavailable (a stage or the HTTP API behind --url cannot be
+reached or keeps failing). Both print one line on stderr, `error: <field or stage>: <why>`, and no traceback;
+anything else is a bug and keeps its traceback.
+"""
 from __future__ import annotations
 
 import argparse
 import asyncio
 import json
+import os
 import sys
 import time
 from importlib import resources
 from pathlib import Path
+
+EXIT_BAD_INPUT = 2
+EXIT_UNAVAILABLE = 3
+
+# Domain errors, as "module:Class", looked up in sys.modules rather than imported: an error can only have been
+# raised once its module is loaded, and the commands keep their heavy imports lazy. Bad input maps to the field
+# it is about (None: its message names the field already, as InvalidInput's "field: problem" does).
+BAD_INPUT = {"ovalgrasp.camera:InvalidInput": None,  # UnknownObject (orchestrator.stages) derives from it
+             "ovalgrasp.geometry:NoSupportPlane": "depth",  # the field the HTTP API names for it
+             "ovalgrasp.registry:UnknownBackend": None,
+             "llm_decomposer.core:UnknownTask": "task", "llm_decomposer.validation:DecompositionRejected": "task"}
+STAGE_UNAVAILABLE = ("orchestrator.stages:StageUnavailable",)  # "stage <name> unavailable: <why>"
+DECOMPOSER_UNAVAILABLE = ("llm_decomposer.llm:LLMUnavailable",  # its LLM server, or its embedding model
+                          "llm_decomposer.embedding:EmbeddingsUnavailable")
 
 
 def _sample_dir() -> Path:
     return Path(str(resources.files("ovalgrasp").joinpath("data/sample")))
 
 
+def _read(option: str, path: str) -> bytes:
+    """The bytes of an input file; a missing or unreadable one is bad input naming the option."""
+    from ovalgrasp.camera import InvalidInput
+    try:
+        return Path(path).read_bytes()
+    except OSError as exc:
+        raise InvalidInput(option, f"cannot read {path}: {exc.strerror or exc}") from None
+
+
+def _read_json(option: str, path: str):
+    from ovalgrasp.camera import InvalidInput
+    try:
+        return json.loads(_read(option, path))
+    except ValueError as exc:  # JSONDecodeError and UnicodeDecodeError both are
+        raise InvalidInput(option, f"{path} is not valid JSON ({exc})") from None
+
+
+def _write(option: str, path: str, data: bytes) -> None:
+    from ovalgrasp.camera import InvalidInput
+    try:
+        Path(path).write_bytes(data)
+    except OSError as exc:
+        raise InvalidInput(option, f"cannot write {path}: {exc.strerror or exc}") from None
+
+
 def _load_frame(rgb: str, depth: str, intrinsics: str, camera_pose: str | None):
     from orchestrator.app import build_frame
-    pose = json.loads(Path(camera_pose).read_text()) if camera_pose else None
-    return build_frame(Path(rgb).read_bytes(), Path(depth).read_bytes(), Path(intrinsics).read_text(), pose, None)
+    pose = _read_json("--camera-pose", camera_pose) if camera_pose else None
+    return build_frame(_read("--rgb", rgb), _read("--depth", depth), _read_json("--intrinsics", intrinsics), pose, None)
 
 
 def _run_local(frame, task: str, top_k: int, target=None):
@@ -30,39 +76,30 @@ def _target(args, shape):
     """The --target / --target-mask hint, checked against the frame (InvalidInput names the option)."""
     from ovalgrasp.wire import target_from
     mask = getattr(args, "target_mask", None)
-    return target_from(getattr(args, "target", None), Path(mask).read_bytes() if mask else None, shape,
+    return target_from(getattr(args, "target", None), _read("--target-mask", mask) if mask else None, shape,
                        "--target", "--target-mask")
 
 
 def cmd_grasp(args) -> int:
-    from ovalgrasp.camera import InvalidInput
     if args.url:
         from ovalgrasp.client import OvalGraspClient
-        client = OvalGraspClient(args.url)
-        pose = json.loads(Path(args.camera_pose).read_text()) if args.camera_pose else None
+        pose = _read_json("--camera-pose", args.camera_pose) if args.camera_pose else None
         if isinstance(pose, dict):
-            pose = pose["T_world_cam"]
-        target = Path(args.target_mask).read_bytes() if args.target_mask else args.target
-        body = client.grasp(Path(args.rgb).read_bytes(), Path(args.depth).read_bytes(),
-                            json.loads(Path(args.intrinsics).read_text()), args.task, pose, {"top_k": args.top_k},
-                            target=target)
-        Path(args.out).write_bytes(client.artifact(body["request_id"]))
+            pose = pose.get("T_world_cam")
+        target = _read("--target-mask", args.target_mask) if args.target_mask else args.target
+        rgb, depth = _read("--rgb", args.rgb), _read("--depth", args.depth)
+        intrinsics = _read_json("--intrinsics", args.intrinsics)
+        client = OvalGraspClient(args.url)
+        body = client.grasp(rgb, depth, intrinsics, args.task, pose, {"top_k": args.top_k}, target=target)
+        overlay = client.artifact(body["request_id"])
     else:
-        try:
-            frame = _load_frame(args.rgb, args.depth, args.intrinsics, args.camera_pose)
-            target = _target(args, frame.depth.shape)
-        except InvalidInput as exc:
-            print(f"error: {exc}", file=sys.stderr)
-            return 2
         from orchestrator.app import render_overlay
         from ovalgrasp.codecs import encode_png
-        try:
-            result = _run_local(frame, args.task, args.top_k, target)
-        except InvalidInput as exc:  # e.g. a task naming no known object: the reason, not a traceback
-            print(f"error: {exc}", file=sys.stderr)
-            return 2
+        frame = _load_frame(args.rgb, args.depth, args.intrinsics, args.camera_pose)
+        result = _run_local(frame, args.task, args.top_k, _target(args, frame.depth.shape))
         body = result.as_json(args.top_k)
-        Path(args.out).write_bytes(encode_png(render_overlay(result)))
+        overlay = encode_png(render_overlay(result))
+    _write("--out", args.out, overlay)
     print(json.dumps(body, indent=1))
     print(f"overlay written to {args.out}", file=sys.stderr)
     return 0
@@ -102,27 +139,19 @@ def cmd_up(args) -> int:
 
 
 def cmd_decompose(args) -> int:
-    from llm_decomposer.core import UnknownTask
-    from llm_decomposer.llm import LLMUnavailable
     from llm_decomposer.registry import decomposer_from_settings
-    from llm_decomposer.validation import DecompositionRejected
-    from ovalgrasp.camera import InvalidInput
     from ovalgrasp.settings import DecomposerSettings
     settings = DecomposerSettings(backend=args.backend, **({"redis_url": args.redis_url} if args.redis_url else {}))
     backend = decomposer_from_settings(settings)
     image = None
     if args.image:
         from ovalgrasp.codecs import decode_rgb, encode_png
-        image = encode_png(decode_rgb(Path(args.image).read_bytes(), "image"))  # checked, and always PNG
+        image = encode_png(decode_rgb(_read("--image", args.image), "image"))  # checked, and always PNG
     start = time.perf_counter()
-    try:
-        if hasattr(backend, "decompose_with_status"):
-            d, hit = backend.decompose_with_status(args.task, image)
-        else:
-            d, hit = backend.decompose(args.task, image), False
-    except (UnknownTask, InvalidInput, DecompositionRejected, LLMUnavailable) as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 2
+    if hasattr(backend, "decompose_with_status"):
+        d, hit = backend.decompose_with_status(args.task, image)
+    else:
+        d, hit = backend.decompose(args.task, image), False
     print(json.dumps({**d.as_dict(), "backend": backend.name, "model": backend.model, "cache_hit": hit,
                       "latency_s": round(time.perf_counter() - start, 4)}))
     return 0
@@ -157,6 +186,8 @@ def cmd_eval(args) -> int:
 
 
 def main(argv=None) -> int:
+    # stderr carries the command's own lines: no weight-loading bars from transformers (read at its import)
+    os.environ.setdefault("HF_HUB_DISABLE_PROGRESS_BARS", "1")
     parser = argparse.ArgumentParser(prog="ovalgrasp", description="Task-oriented grasping (OVAL-Grasp)")
     sub = parser.add_subparsers(dest="command", required=True)
 
@@ -217,7 +248,65 @@ def main(argv=None) -> int:
     p.set_defaults(func=cmd_eval)
 
     args = parser.parse_args(argv)
-    return args.func(args)
+    try:
+        return args.func(args)
+    except Exception as exc:
+        failure = _failure(exc)
+        if failure is None:
+            raise  # a bug: keep the traceback
+        code, message = failure
+        print(f"error: {' '.join(message.split())}", file=sys.stderr)
+        return code
+
+
+def _loaded(*names: str) -> tuple[type, ...]:
+    """The classes named "module:Class" whose modules are loaded (see BAD_INPUT)."""
+    found = []
+    for name in names:
+        module, cls = name.split(":")
+        if module in sys.modules and hasattr(sys.modules[module], cls):
+            found.append(getattr(sys.modules[module], cls))
+    return tuple(found)
+
+
+def _failure(exc: Exception) -> tuple[int, str] | None:
+    """(exit code, message) for bad input or an unavailable stage; None for anything else."""
+    httpx = sys.modules.get("httpx")
+    if httpx is not None and isinstance(exc, httpx.HTTPStatusError):
+        return _http_failure(exc.response)
+    if httpx is not None and isinstance(exc, (httpx.UnsupportedProtocol, httpx.InvalidURL)):
+        return EXIT_BAD_INPUT, f"--url: {exc}"
+    if httpx is not None and isinstance(exc, httpx.TransportError):  # refused, timed out, reset
+        return EXIT_UNAVAILABLE, f"API at {exc.request.url} unavailable: {type(exc).__name__}: {exc}"
+    if isinstance(exc, _loaded(*STAGE_UNAVAILABLE)):
+        return EXIT_UNAVAILABLE, str(exc)
+    if isinstance(exc, _loaded(*DECOMPOSER_UNAVAILABLE)):
+        return EXIT_UNAVAILABLE, f"stage decompose unavailable: {exc}"
+    for name, field in BAD_INPUT.items():
+        if isinstance(exc, _loaded(name)):
+            return EXIT_BAD_INPUT, f"{field}: {exc}" if field else str(exc)
+    if isinstance(exc, _loaded("pydantic_core:ValidationError")):  # settings from OVALGRASP_* variables
+        first = exc.errors()[0]
+        where = ".".join([exc.title, *map(str, first["loc"])])
+        return EXIT_BAD_INPUT, f"{where}: {first['msg']}"
+    if isinstance(exc, (FileNotFoundError, IsADirectoryError, NotADirectoryError, PermissionError)):
+        return EXIT_BAD_INPUT, f"{exc.filename}: {exc.strerror}"
+    return None
+
+
+def _http_failure(response) -> tuple[int, str]:
+    """The API's answer to a rejected request: 4xx names the field (detail[0].field), 503 the stage."""
+    try:
+        body = response.json()
+    except ValueError:
+        body = {}
+    detail = body.get("detail", response.reason_phrase) if isinstance(body, dict) else response.reason_phrase
+    if isinstance(detail, list) and detail and isinstance(detail[0], dict):
+        first = detail[0]
+        field = first.get("field") or ".".join(map(str, first.get("loc", ())))
+        detail = f"{field}: {first.get('msg', '')}" if field else first.get("msg", "")
+    message = f"{detail} (HTTP {response.status_code} from {response.request.url})"
+    return (EXIT_BAD_INPUT if response.status_code < 500 else EXIT_UNAVAILABLE), message
 
 
 if __name__ == "__main__":
