@@ -1,4 +1,6 @@
-"""The HTTP API on odd input, in-process (same app as served): a 4xx naming a field, never a 500."""
+"""The HTTP API on odd input, in-process (same app as served): a 4xx naming a field, never a 500.
+Too large is 413, a content type other than multipart or JSON 415, every other problem 422."""
+import base64
 import io
 import json
 
@@ -8,7 +10,7 @@ from fastapi.testclient import TestClient
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from orchestrator.app import create_app
+from orchestrator.app import MAX_PAYLOAD_BYTES, create_app
 from orchestrator.stages import LocalStages
 from ovalgrasp.codecs import encode_depth_png, encode_png
 
@@ -53,18 +55,57 @@ def test_odd_multipart_input_is_never_a_500(client, rgb, depth, intr, pose, opti
         assert r.json()["detail"][0]["field"]
 
 
+B64 = {"rgb_b64": base64.b64encode(RGB).decode(), "depth_b64": base64.b64encode(DEPTH).decode(),
+       "intrinsics": json.loads(INTR), "task": "drink from the mug"}
+
+
 @pytest.mark.parametrize("body,field", [
-    ({"rgb_b64": 5}, "rgb_b64"), ({"rgb_b64": "!!"}, "rgb_b64"), ([1, 2], "body"),
-    ({"rgb_b64": "", "depth_b64": ""}, "rgb"), ({"colour": 1}, "colour"),
+    ({"rgb_b64": 5}, "rgb_b64"), ({"rgb_b64": "!!"}, "rgb_b64"), ({"rgb_b64": "é"}, "rgb_b64"), ([1, 2], "body"),
+    ({"rgb_b64": "", "depth_b64": ""}, "rgb"), ({"colour": 1}, "colour"), ({"rgb": "x"}, "rgb"),
+    # Python's JSON reads Infinity and any integer: out of range numbers must name their field, not crash.
+    ({**B64, "options": {"top_k": float("inf")}}, "options.top_k"),
+    ({**B64, "options": {"depth_scale": 10 ** 400}}, "options.depth_scale"),
+    ({**B64, "intrinsics": {**json.loads(INTR), "width": float("inf")}}, "intrinsics"),
+    ({**B64, "T_world_cam": [[10 ** 400] * 4] * 4}, "T_world_cam"),
+    ({**B64, "options": {"target": [10 ** 400, 1]}}, "options.target"),
+    ({**B64, "task": 7}, "task"),
 ])
 def test_odd_json_input(client, body, field):
-    r = client.post("/v1/grasp", json=body)
-    assert r.status_code == 422 and r.json()["detail"][0]["field"] == field
+    r = client.post("/v1/grasp", content=json.dumps(body), headers={"content-type": "application/json"})
+    assert r.status_code == 422 and r.json()["detail"][0]["field"] == field, r.text
 
 
-def test_wrong_content_type(client):
-    r = client.post("/v1/grasp", content=b"x", headers={"content-type": "text/plain"})
-    assert r.status_code == 422 and r.json()["detail"][0]["field"] == "content-type"
+@pytest.mark.parametrize("content", [b"\xff\xfe{", b"[" * 100_000, b"{"])
+def test_unreadable_json_is_422_on_body(client, content):
+    r = client.post("/v1/grasp", content=content, headers={"content-type": "application/json"})
+    assert r.status_code == 422 and r.json()["detail"][0]["field"] == "body"
+
+
+def test_odd_multipart_framing_is_422(client):
+    r = client.post("/v1/grasp", content=b"--x\r\ngarbage", headers={"content-type": "multipart/form-data"})
+    assert r.status_code == 422 and r.json()["detail"][0]["field"] == "body"
+    # text fields sent as files, images as text fields: read as what they are
+    r = client.post("/v1/grasp", data={"rgb": "not a png"},
+                    files={"task": ("t", b"\xff\xfe"), "depth": ("b", DEPTH), "intrinsics": ("i", INTR.encode())})
+    assert r.status_code == 422 and r.json()["detail"][0]["field"] == "task"
+    r = client.post("/v1/grasp", data={"rgb": "not a png", "intrinsics": INTR, "task": "drink from the mug"},
+                    files={"depth": ("b", DEPTH)})
+    assert r.status_code == 422 and r.json()["detail"][0]["field"] == "rgb"
+
+
+@pytest.mark.parametrize("ctype", ["text/plain", "", "application/x-www-form-urlencoded", "image/png"])
+def test_other_content_types_are_415(client, ctype):
+    r = client.post("/v1/grasp", content=b"x", headers={"content-type": ctype})
+    assert r.status_code == 415 and r.json()["detail"][0]["field"] == "content-type"
+
+
+def test_too_large_is_413_with_or_without_a_length(client):
+    big = b"0" * (MAX_PAYLOAD_BYTES + 1)
+    r = client.post("/v1/grasp", content=big, headers={"content-type": "application/json"})
+    assert r.status_code == 413 and r.json()["detail"][0]["field"] == "body"
+    chunks = (big[i:i + (1 << 20)] for i in range(0, len(big), 1 << 20))  # chunked: no content-length
+    r = client.post("/v1/grasp", content=chunks, headers={"content-type": "application/json"})
+    assert r.status_code == 413 and r.json()["detail"][0]["field"] == "body"
 
 
 def test_unknown_request_artifacts_are_404(client):

@@ -1,20 +1,28 @@
-"""The HTTP API: POST /v1/grasp (multipart or JSON), artifacts, health, readiness, metrics."""
+"""The HTTP API: POST /v1/grasp (multipart or JSON), artifacts, health, readiness, metrics.
+
+The bodies are parsed by hand (every problem a 4xx naming the field, never a 500); their schemas, and every
+response, are declared from the models in `ovalgrasp.client` so that OpenAPI documents the real contract.
+"""
 from __future__ import annotations
 
 import base64
-import binascii
 import json
 import logging
 import uuid
 from collections import OrderedDict
-from contextlib import asynccontextmanager
+from contextlib import asynccontextmanager, contextmanager
 
 import numpy as np
 from fastapi import FastAPI, Request
 from fastapi.responses import JSONResponse, Response
 from prometheus_client import CONTENT_TYPE_LATEST, Counter, generate_latest
+from pydantic.json_schema import models_json_schema
+from starlette.exceptions import HTTPException
+from starlette.formparsers import MultiPartException
 
 from ovalgrasp.camera import Intrinsics, InvalidInput
+from ovalgrasp.client import (FieldError, GraspJSONRequest, GraspMultipartRequest, GraspResponse, Health, NotFound,
+                              Readiness, StageError)
 from ovalgrasp.codecs import decode_depth, decode_rgb, encode_png
 from ovalgrasp.geometry import NoSupportPlane
 from ovalgrasp.service import STAGE_SECONDS, request_id_var
@@ -28,16 +36,39 @@ MAX_PAYLOAD_BYTES = 32 * 1024 * 1024
 OPTIONS = {"top_k": (int, 1, 100), "depth_scale": (float, 1e-6, 1.0), "return_masks": (bool, None, None),
            "target": (list, None, None)}
 FIELDS = ("rgb", "depth", "intrinsics", "T_world_cam", "task", "options", "target_mask")
+BINARY_FIELDS = ("rgb", "depth", "target_mask")
+MEDIA_TYPES = ("multipart/form-data", "application/json")
 KEEP_RESULTS = 64
 
 REQUESTS = Counter("ovalgrasp_requests_total", "Grasp requests by outcome", ["status"])
 log = logging.getLogger("ovalgrasp.orchestrator")
 
 
-def _unprocessable(field: str, problem: str, **extra) -> JSONResponse:
-    REQUESTS.labels("422").inc()
-    return JSONResponse(status_code=422, content={"detail": [{"loc": field.split("."), "field": field, "msg": problem,
-                                                              **extra}]})
+class PayloadTooLarge(InvalidInput):
+    """413."""
+
+
+class UnsupportedMediaType(InvalidInput):
+    """415."""
+
+
+def _refused(exc: InvalidInput, **extra) -> JSONResponse:
+    status = 413 if isinstance(exc, PayloadTooLarge) else 415 if isinstance(exc, UnsupportedMediaType) else 422
+    REQUESTS.labels(str(status)).inc()
+    return JSONResponse(status_code=status, content={"detail": [{"loc": exc.field.split("."), "field": exc.field,
+                                                                 "msg": exc.problem, **extra}]})
+
+
+@contextmanager
+def _blame(field: str):
+    """A stray ValueError/TypeError/OverflowError while reading `field` (inf in JSON, a huge integer, a wrong
+    type deep inside) is that field's fault: a 422 naming it, not a 500."""
+    try:
+        yield
+    except InvalidInput:
+        raise
+    except (ValueError, TypeError, OverflowError, RecursionError) as exc:
+        raise InvalidInput(field, f"is malformed ({type(exc).__name__}: {exc})") from None
 
 
 def _parse_options(raw) -> dict:
@@ -46,8 +77,10 @@ def _parse_options(raw) -> dict:
     if isinstance(raw, str):
         try:
             raw = json.loads(raw)
-        except json.JSONDecodeError:
+        except (ValueError, RecursionError):
             raise InvalidInput("options", "must be a JSON object") from None
+    if raw is None:  # JSON null, as a JSON body may send it
+        return {}
     if not isinstance(raw, dict):
         raise InvalidInput("options", "must be a JSON object")
     out = {}
@@ -65,7 +98,7 @@ def _parse_options(raw) -> dict:
             continue
         try:
             v = kind(value)
-        except (TypeError, ValueError):
+        except (TypeError, ValueError, OverflowError):
             raise InvalidInput(f"options.{key}", f"must be a {kind.__name__}") from None
         if isinstance(value, bool) or not lo <= v <= hi:
             raise InvalidInput(f"options.{key}", f"must be within [{lo}, {hi}]")
@@ -79,7 +112,7 @@ def _json_field(raw, field: str):
     if isinstance(raw, str):
         try:
             return json.loads(raw)
-        except json.JSONDecodeError:
+        except (ValueError, RecursionError):
             raise InvalidInput(field, "is not valid JSON") from None
     return raw
 
@@ -87,9 +120,12 @@ def _json_field(raw, field: str):
 def build_frame(rgb_bytes: bytes, depth_bytes: bytes, intrinsics, T_world_cam, depth_scale: float | None) -> Frame:
     if intrinsics is None:
         raise InvalidInput("intrinsics", "is required (fx, fy, cx, cy, width, height)")
-    intr = Intrinsics.from_dict(_json_field(intrinsics, "intrinsics"))
-    rgb = decode_rgb(rgb_bytes, "rgb")
-    depth = decode_depth(depth_bytes, "depth", depth_scale)
+    with _blame("intrinsics"):
+        intr = Intrinsics.from_dict(_json_field(intrinsics, "intrinsics"))
+    with _blame("rgb"):
+        rgb = decode_rgb(rgb_bytes, "rgb")
+    with _blame("depth"):
+        depth = decode_depth(depth_bytes, "depth", depth_scale)
     T = None
     if T_world_cam not in (None, ""):
         value = _json_field(T_world_cam, "T_world_cam")
@@ -97,11 +133,49 @@ def build_frame(rgb_bytes: bytes, depth_bytes: bytes, intrinsics, T_world_cam, d
             value = value.get("T_world_cam")
         try:
             T = validate_camera_pose(np.array(value, dtype=float))
-        except (TypeError, ValueError) as exc:
+        except (TypeError, ValueError, OverflowError) as exc:
             if isinstance(exc, InvalidInput):
                 raise
             raise InvalidInput("T_world_cam", "must be a 4×4 array of numbers") from None
     return check_frame(Frame(rgb, depth, intr, T))
+
+
+def _body_schemas() -> dict:
+    """Component schemas of the hand-parsed request bodies (FastAPI does not see them). A multipart text field
+    holds, as JSON text, what the JSON body holds as a value: its contentSchema says so."""
+    _, defs = models_json_schema([(m, "validation") for m in (GraspMultipartRequest, GraspJSONRequest)],
+                                 ref_template="#/components/schemas/{model}")
+    schemas = defs["$defs"]
+    form, body = (schemas[m.__name__]["properties"] for m in (GraspMultipartRequest, GraspJSONRequest))
+    for name in ("intrinsics", "T_world_cam", "options"):
+        form[name].update(contentMediaType="application/json", contentSchema=body[name])
+    return schemas
+
+
+def _ref(model) -> dict:
+    return {"$ref": f"#/components/schemas/{model.__name__}"}
+
+
+def _json(model, description: str) -> dict:
+    return {"model": model, "description": description}
+
+
+PNG = {"content": {"image/png": {"schema": {"type": "string", "format": "binary"}}}}
+GRASP_BODY = {"requestBody": {"required": True, "content": {
+    "multipart/form-data": {"schema": _ref(GraspMultipartRequest), "encoding": {
+        "rgb": {"contentType": "image/png, image/jpeg"},
+        "depth": {"contentType": "image/png, application/octet-stream"},
+        "target_mask": {"contentType": "image/png"}}},
+    "application/json": {"schema": _ref(GraspJSONRequest)}}}}
+GRASP_RESPONSES = {
+    200: {"description": "ranked grasps (or an ambiguous answer with none selected)",
+          "headers": {"X-Request-ID": {"description": "the request id", "schema": {"type": "string"}}}},
+    413: _json(FieldError, f"body over {MAX_PAYLOAD_BYTES} bytes (`field`: body)"),
+    415: _json(FieldError, "neither multipart/form-data nor application/json (`field`: content-type)"),
+    422: _json(FieldError, "bad input, `detail[0].field` names it (a task naming no known object: "
+                           "`closest_known_types`)"),
+    503: _json(StageError, "a stage is down or past its deadline; `stage` names it"),
+}
 
 
 def create_app(stages=None) -> FastAPI:
@@ -116,41 +190,50 @@ def create_app(stages=None) -> FastAPI:
     app = FastAPI(title="OVAL-Grasp", version="0.1.0", lifespan=lifespan,
                   description="Task-oriented 6-DoF grasps from an RGB-D frame and a task sentence.")
 
+    base_openapi = app.openapi
+
+    def openapi() -> dict:
+        if not app.openapi_schema:
+            base_openapi()["components"]["schemas"].update(_body_schemas())
+        return app.openapi_schema
+
+    app.openapi = openapi
+
     @app.middleware("http")
     async def limit_payload(request: Request, call_next):
         length = request.headers.get("content-length")
         if length and length.isdigit() and int(length) > MAX_PAYLOAD_BYTES:
-            return _unprocessable("body", f"payload of {int(length)} bytes exceeds the {MAX_PAYLOAD_BYTES}-byte limit")
+            return _refused(PayloadTooLarge(
+                "body", f"payload of {int(length)} bytes exceeds the {MAX_PAYLOAD_BYTES}-byte limit"))
         return await call_next(request)
 
-    @app.get("/healthz")
+    @app.get("/healthz", response_model=Health, summary="Liveness")
     async def healthz():
         return {"status": "ok"}
 
-    @app.get("/readyz")
+    @app.get("/readyz", response_model=Readiness, summary="Readiness: every stage SERVING",
+             responses={503: _json(Readiness, "a stage is not SERVING")})
     async def readyz(request: Request):
         health = await request.app.state.stages.health()
         ready = all(health.values())
         return JSONResponse(status_code=200 if ready else 503, content={"ready": ready, "stages": health})
 
-    @app.get("/metrics")
+    @app.get("/metrics", response_class=Response, summary="Prometheus metrics",
+             responses={200: {"description": "Prometheus text exposition",
+                              "content": {CONTENT_TYPE_LATEST: {"schema": {"type": "string"}}}}})
     async def metrics():
         return Response(generate_latest(), media_type=CONTENT_TYPE_LATEST)
 
-    @app.post("/v1/grasp", summary="Task-oriented grasp for one RGB-D frame",
-              description="multipart/form-data: rgb (PNG/JPEG file), depth (16-bit PNG mm or float32 .npy m), "
-                          "intrinsics (JSON), task (text), optional T_world_cam (JSON 4×4), options (JSON: "
-                          "top_k, depth_scale, return_masks, target: [u, v] pixel or [x0, y0, x1, y1] box of the object "
-                          "meant), optional target_mask (PNG, the object's mask). Or application/json with rgb_b64, "
-                          "depth_b64 and target_mask_b64 instead of files. When look-alikes fit the task equally and "
-                          "nothing tells them apart, the answer is 200 with ambiguous: true, ambiguous_objects (box, "
-                          "cost) and no selected grasp: send a target to choose. A task naming no object the "
-                          "decomposer knows or can liken to one is 422 on `task` with the closest known types.")
+    @app.post("/v1/grasp", summary="Task-oriented grasp for one RGB-D frame", response_model=GraspResponse,
+              responses=GRASP_RESPONSES, openapi_extra=GRASP_BODY,
+              description="One RGB-D frame and a task sentence, as multipart/form-data (image files, JSON text "
+                          "fields) or as application/json (images base64): GraspMultipartRequest, GraspJSONRequest. "
+                          "When look-alikes fit the task equally and nothing tells them apart, the answer is 200 with "
+                          "ambiguous: true, ambiguous_objects (box, cost) and no selected grasp: send options.target "
+                          "or target_mask to choose. A task naming no object the decomposer knows or can liken to one "
+                          "is 422 on `task` with the closest known types.")
     async def grasp(request: Request):
         try:
-            body = await request.body()
-            if len(body) > MAX_PAYLOAD_BYTES:
-                raise InvalidInput("body", f"payload exceeds the {MAX_PAYLOAD_BYTES}-byte limit")
             fields = await _read_fields(request)
             unknown = set(fields) - set(FIELDS)
             if unknown:
@@ -159,22 +242,23 @@ def create_app(stages=None) -> FastAPI:
             for name in ("rgb", "depth"):
                 if not fields.get(name):
                     raise InvalidInput(name, "is required")
-            task = fields.get("task")
-            task = task.decode() if isinstance(task, bytes) else task
             from llm_decomposer.core import validate_task
-            task = validate_task(task if isinstance(task, str) else "")
+            task = validate_task(fields.get("task") if isinstance(fields.get("task"), str) else "")
             frame = build_frame(fields["rgb"], fields["depth"], fields.get("intrinsics"), fields.get("T_world_cam"),
                                 options.get("depth_scale"))
             request_id = uuid.uuid4().hex[:16]
             request_id_var.set(request_id)  # every log line from here on carries it
-            target = target_from(options.get("target"), fields.get("target_mask"), frame.depth.shape, "options.target")
+            with _blame("options.target"):
+                target = target_from(options.get("target"), fields.get("target_mask"), frame.depth.shape,
+                                     "options.target")
             result = await run_pipeline(request.app.state.stages, frame, task, request_id, target=target)
         except UnknownObject as exc:
-            return _unprocessable(exc.field, exc.problem, closest_known_types=[
+            return _refused(exc, closest_known_types=[
                 {"object": n, "similarity": round(s, 4)} for n, s in exc.candidates])
-        except (InvalidInput, NoSupportPlane) as exc:
-            field = exc.field if isinstance(exc, InvalidInput) else "depth"
-            return _unprocessable(field, exc.problem if isinstance(exc, InvalidInput) else str(exc))
+        except InvalidInput as exc:
+            return _refused(exc)
+        except NoSupportPlane as exc:
+            return _refused(InvalidInput("depth", str(exc)))
         except StageUnavailable as exc:
             REQUESTS.labels("503").inc()
             return JSONResponse(status_code=503, content={"detail": str(exc), "stage": exc.stage})
@@ -194,14 +278,18 @@ def create_app(stages=None) -> FastAPI:
             return JSONResponse(status_code=404, content={"detail": f"no recent request {request_id}"})
         return results[request_id]
 
-    @app.get("/v1/requests/{request_id}/heatmap.png")
+    artifact = {"response_class": Response,
+                "responses": {200: PNG, 404: _json(NotFound, f"not among the last {KEEP_RESULTS} requests")}}
+
+    @app.get("/v1/requests/{request_id}/heatmap.png", summary="The task heatmap (8-bit gray)", **artifact)
     async def heatmap_png(request_id: str):
         r = _result(request_id)
         if isinstance(r, JSONResponse):
             return r
         return Response(encode_png(np.clip(r.heatmap, 0, 255).astype(np.uint8)), media_type="image/png")
 
-    @app.get("/v1/requests/{request_id}/overlay.png")
+    @app.get("/v1/requests/{request_id}/overlay.png", summary="RGB with the heatmap and the selected gripper",
+             **artifact)
     async def overlay_png(request_id: str):
         r = _result(request_id)
         if isinstance(r, JSONResponse):
@@ -219,32 +307,61 @@ def render_overlay(r: GraspResult) -> np.ndarray:
     return img
 
 
+async def _read_body(request: Request) -> bytes:
+    """The body, refused (413) as soon as it passes the limit: a chunked upload has no content-length."""
+    size, chunks = 0, []
+    async for chunk in request.stream():
+        size += len(chunk)
+        if size > MAX_PAYLOAD_BYTES:
+            raise PayloadTooLarge("body", f"payload exceeds the {MAX_PAYLOAD_BYTES}-byte limit")
+        chunks.append(chunk)
+    request._body = b"".join(chunks)  # Starlette's form() replays a cached body
+    return request._body
+
+
 async def _read_fields(request: Request) -> dict:
-    ctype = request.headers.get("content-type", "")
-    if ctype.startswith("application/json"):
+    """Both bodies as one dict: images as bytes, the rest as text (multipart) or JSON values."""
+    ctype = request.headers.get("content-type", "").split(";")[0].strip().lower()
+    if ctype not in MEDIA_TYPES:
+        raise UnsupportedMediaType("content-type", f"must be {' or '.join(MEDIA_TYPES)}, got {ctype or 'none'}")
+    body = await _read_body(request)
+    if ctype == "application/json":
         try:
-            data = json.loads(await request.body())
-        except json.JSONDecodeError:
+            data = json.loads(body)
+        except (ValueError, RecursionError):
             raise InvalidInput("body", "is not valid JSON") from None
         if not isinstance(data, dict):
             raise InvalidInput("body", "must be a JSON object")
         fields = {}
         for key, value in data.items():
+            if key in BINARY_FIELDS:
+                raise InvalidInput(key, f"in a JSON body send {key}_b64 (base64)")
             if key in ("rgb_b64", "depth_b64", "target_mask_b64"):
                 try:
                     fields[key[:-4]] = base64.b64decode(value or "", validate=True)
-                except (binascii.Error, TypeError):
+                except (ValueError, TypeError):
                     raise InvalidInput(key, "is not valid base64") from None
             else:
                 fields[key] = value
         return fields
-    if ctype.startswith("multipart/form-data"):
-        form = await request.form()
-        fields = {}
-        for key, value in form.multi_items():
-            fields[key] = await value.read() if hasattr(value, "read") else value
-        return fields
-    raise InvalidInput("content-type", "must be multipart/form-data or application/json")
+    try:
+        async with request.form(max_part_size=MAX_PAYLOAD_BYTES) as form:
+            fields = {}
+            for key, value in form.multi_items():
+                raw = await value.read() if hasattr(value, "read") else value
+                if key in BINARY_FIELDS:
+                    fields[key] = raw.encode("utf-8", "surrogatepass") if isinstance(raw, str) else raw
+                elif isinstance(raw, bytes):  # a text field sent as a file
+                    try:
+                        fields[key] = raw.decode("utf-8")
+                    except UnicodeDecodeError:
+                        raise InvalidInput(key, "must be UTF-8 text") from None
+                else:
+                    fields[key] = raw
+    except (HTTPException, MultiPartException) as exc:  # Starlette raises 400 for a malformed multipart body
+        why = getattr(exc, "detail", exc)
+        raise InvalidInput("body", f"is not a readable multipart/form-data body ({why})") from None
+    return fields
 
 
 def _stages_from_env():
