@@ -19,7 +19,9 @@ if [ -n "$missing" ]; then
 fi
 PYTHON=${PYTHON:-python3}
 [ -x .venv/bin/python ] || "$PYTHON" -m venv .venv
-PIP=(.venv/bin/pip install -q --disable-pip-version-check)
+# --no-compile: Python writes the bytecode of what it imports on first use instead of pip compiling every module of
+# torch, transformers, sympy ... up front.
+PIP=(.venv/bin/pip install -q --disable-pip-version-check --no-compile)
 
 # complete STAMP CHECK LOCK...: the set behind STAMP is installed, CHECK imports, and no LOCK changed since.
 complete() {
