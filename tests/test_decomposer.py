@@ -59,6 +59,16 @@ def test_compound_name_takes_the_head_noun():
     assert r.object == "power drill"
 
 
+@pytest.mark.parametrize("text,obj", [
+    ("pass the teapot across so they can hold it", "teapot"),
+    ("can you hand me the knife", "knife"),
+    ("open the can", "soup can"),
+    ("pour the soup from the can", "soup can"),
+])
+def test_the_modal_can_is_not_a_tin_can(text, obj):
+    assert KnowledgeBaseDecomposer(embeddings=False).decompose(text).object == obj
+
+
 def test_encoder_loads_offline_from_the_package(monkeypatch):
     from llm_decomposer.embedding import MiniLMEncoder, model_dir
     monkeypatch.setenv("HF_HUB_OFFLINE", "1")

@@ -104,7 +104,7 @@ def test_bad_input_is_422_naming_the_field(cluster, suite_dir, case, field):
 def test_oversized_payload_is_refused(cluster):
     r = httpx.post(f"{cluster.url}/v1/grasp", content=b"0" * (33 * 1024 * 1024),
                    headers={"content-type": "application/json"}, timeout=60)
-    assert r.status_code == 422 and r.json()["detail"][0]["field"] == "body"
+    assert r.status_code == 413 and r.json()["detail"][0]["field"] == "body"
 
 
 def test_json_form(cluster, suite_dir):

@@ -150,3 +150,24 @@ def test_an_unknown_object_named_by_its_colour_is_the_cluster_of_that_colour():
     assert choose_target(None, labels, world, rgb, pixels).members == [0]
     assert choose_target(None, labels, world, rgb, pixels, ("red",)).members == [1]
     assert choose_target(None, labels, world, rgb, pixels, ("yellow",)) is None
+
+
+def test_a_part_lying_flat_joins_the_object_and_its_shadow_does_not():
+    """A tong's lower arm lies inside the plane's depth noise: its colour, not its height, tells it from the
+    table; a shadow (the table's colour, darker) and a wall's foot beyond the table stay out."""
+    from segmenter.geometric import flat_extension
+    H, W = 120, 160
+    rgb = np.full((H, W, 3), (180, 150, 120), np.uint8)  # a wooden table
+    table = np.zeros((H, W), bool)
+    table[20:, :] = True
+    mask = np.zeros((H, W), bool)
+    mask[60:70, 40:80] = True  # the clustered upper arm
+    rgb[70:76, 40:100] = (90, 60, 160)  # the flat lower arm, touching it
+    rgb[52:60, 40:80] = (90, 75, 60)  # the arm's shadow: the table at half brightness
+    rgb[20:30, :] = (200, 60, 60)  # something red far away, not touching the object
+    flat = flat_extension(mask, rgb, table, np.zeros_like(mask))
+    assert flat[70:76, 40:100].all()
+    assert not flat[52:60].any() and not flat[20:30].any() and not flat[mask].any()
+    rgb[76:120, 95:100] = (90, 60, 160)  # the arm's colour runs on into a cloth that covers the table's edge:
+    rgb[100:120, :] = (90, 60, 160)  # a region many times the object is the table's pattern, not a part
+    assert not flat_extension(mask, rgb, table, np.zeros_like(mask)).any()

@@ -50,6 +50,9 @@ electric manual cordless kitchen
 
 
 DETERMINERS = {"a", "an", "the", "my", "your", "his", "her", "our", "their", "this", "that", "these", "those", "some"}
+# "can" after a subject or before one is the modal verb ("so they can hold it", "can you pass …"), not a tin can.
+MODAL_NAMES = {"can"}
+SUBJECTS = {"i", "you", "we", "they", "he", "she", "it", "who", "that", "which", "one", "someone", "everyone", "so"}
 
 
 class UnknownTask(ValueError):
@@ -221,6 +224,9 @@ class KnowledgeBaseDecomposer:
                     if pos == 0 and len(syn.split()) == 1 and (syn in self._verbs or (
                             len(words) > 1 and words[1] in DETERMINERS)):
                         continue  # the imperative verb ("brush my teeth", "book a flight"), not the brush or book
+                    if syn in MODAL_NAMES and ((pos > 0 and words[pos - 1] in SUBJECTS) or (
+                            pos + 1 < len(words) and words[pos + 1] in SUBJECTS)):
+                        continue
                     s = 2.0 * len(syn.split())
                     modifier = words[pos - 1] if pos > 0 else ""
                     if modifier and self._is_modifier(modifier) and modifier not in own_words and not any(

@@ -20,6 +20,15 @@ RADIAL_FIT_TOLERANCE = 0.25  # fitted body radius vs half the body's width acros
 TABLE_HEIGHT = CLUSTER_MIN_HEIGHT  # points this close to the support plane count as table for its colour
 COMPLETION_STEPS = 2  # pixels grown around the clustered silhouette (tuned on a seed-1 suite)
 COMPLETION_TABLE_DISTANCE = 30.0  # Lab distance from the table's colour that marks a pixel as not-table
+# Parts lying flat on the support (a tong's lower arm, a blade seen from above) sit inside the plane's depth
+# noise: only their colour tells them from the table. Shadows scale the table's RGB, keeping its chromaticity
+# (r, g, b over their sum): seed-1 suites of both families, table within 40 px of objects: chromaticity within
+# 0.011 (p99), brightness 0.53–1.16 of the table's; flat parts of objects mostly ≥ 0.02 away.
+FLAT_CHROMATICITY = 0.03  # chromaticity distance from the table's that marks a pixel on the support as an object's …
+FLAT_BRIGHTNESS = (0.3, 1.3)  # … or brightness outside this share of the table's (darker than any shadow, or brighter)
+FLAT_MIN_BRIGHTNESS = 60  # r + g + b below which chromaticity is noise
+FLAT_REACH_M = 0.12  # on the table this close to the clustered object (not a wall's foot in the image beside it)
+FLAT_MAX_GROWTH = 4.0  # a region larger than this many times the clustered object is the table's own pattern
 STEP_PRIOR_WEIGHT = 1.0  # how strongly an end's cut stays near the knowledge base's fraction
 REJOIN_GAP_M = 0.06  # clusters this close on the table may be one object cut by an occluder …
 REJOIN_GAIN = 0.05  # … and are joined when that lowers the prior cost by at least this
@@ -102,6 +111,32 @@ def complete_silhouette(mask: np.ndarray, lab: np.ndarray, table: np.ndarray,
             break
         out |= add
     return out
+
+
+def flat_extension(mask: np.ndarray, rgb: np.ndarray, table: np.ndarray, others: np.ndarray) -> np.ndarray:
+    """Pixels on the support, joined to the object's mask, whose colour is not the table's even in shadow
+    (parts lying flat). A region that would grow the object more than FLAT_MAX_GROWTH times is left out (the
+    table's own pattern)."""
+    ring_kernel = np.ones((3, 3), np.uint8)
+    grown = lambda m, k: cv2.dilate(m.astype(np.uint8), ring_kernel, iterations=k) > 0  # noqa: E731
+    around = grown(mask, 40) & ~grown(mask, 4) & table
+    if around.sum() < 50:
+        return np.zeros_like(mask)
+    colour = rgb.astype(np.float32) + 1.0
+    brightness = colour.sum(axis=2)
+    chromaticity = colour / brightness[..., None]
+    # The median chromaticity (the ring may cross a flat part, a tong's lower arm beside the upper one) and the
+    # lit table's brightness (the ring may lie mostly in the object's shadow).
+    ref_chromaticity, ref_brightness = np.median(chromaticity[around], axis=0), np.percentile(brightness[around], 75)
+    ratio = brightness / ref_brightness
+    odd = ((np.linalg.norm(chromaticity - ref_chromaticity, axis=2) > FLAT_CHROMATICITY)
+           & (brightness >= FLAT_MIN_BRIGHTNESS)) | (ratio < FLAT_BRIGHTNESS[0]) | (ratio > FLAT_BRIGHTNESS[1])
+    candidates = (table & odd & ~others & ~mask).astype(np.uint8)
+    n, comp, stats, _ = cv2.connectedComponentsWithStats(candidates, connectivity=8)
+    touching = np.unique(comp[grown(mask, 2) & (comp > 0)])
+    limit = FLAT_MAX_GROWTH * mask.sum()
+    keep = [c for c in touching if MIN_PART_PIXELS <= stats[c, cv2.CC_STAT_AREA] <= limit]
+    return np.isin(comp, keep) if keep else np.zeros_like(mask)
 
 
 def _from_typical(value: float, bounds: tuple[float, float]) -> float:
@@ -389,9 +424,21 @@ class GeometricSegmenter:
         clustered = obj_mask
         lab = _lab(frame.rgb)  # once per frame: the silhouette completion and the parts' colours use it
         obj_mask = complete_silhouette(obj_mask, lab, table, others & ~clustered)
+        flat = flat_extension(obj_mask, frame.rgb, table, others & ~clustered)
+        on_flat = (np.abs(top.height) < TABLE_HEIGHT) & flat[top.pixels[:, 1], top.pixels[:, 0]]
+        if on_flat.any():  # its points join the object's, so that the part rules see the whole length
+            from scipy.spatial import cKDTree
+            reach, _ = cKDTree(top.points_world[sel][::2, :2]).query(top.points_world[on_flat, :2],
+                                                                       distance_upper_bound=FLAT_REACH_M)
+            on_flat[np.nonzero(on_flat)[0][~np.isfinite(reach)]] = False
+            flat &= pixel_mask((H, W), top.pixels[on_flat], top.stride)
+            sel |= on_flat
+            pix = top.pixels[sel]
+            clustered = clustered | flat
+            obj_mask = obj_mask | flat
         obj_conf = calibration.object(margin) if info is not None else 0.3  # unknown object: the best-seen cluster
         segmentation = Segmentation(PartMask(object_name, "object", True, round(obj_conf, 4), obj_mask))
-        chosen_shape = _extent(standing[sel])
+        chosen_shape = _extent(standing[np.isin(labels, members)])  # clusters only, as the rivals'
         alike = [(c, m) for c, m in choice.rivals[1:] if c - choice.rivals[0][0] <= AMBIGUITY_MARGIN
                  and _shape_difference(chosen_shape, _extent(standing[np.isin(labels, m)])) <= LOOK_ALIKE_DIFFERENCE]
         if info is not None and target is None and alike and choice.rivals[0][0] <= AMBIGUITY_MAX_COST:
