@@ -216,6 +216,16 @@ def test_answers_are_normalised():
     assert d.decompose("pour the tea") == Decomposition("kettle", ("handle",), ("spout", "lid"))
 
 
+def test_an_object_outside_the_knowledge_base_is_named_as_an_analogy_or_kept_as_said():
+    d = backend([{"object": "cake slice server", "desirable": ["handle"], "undesirable": ["blade"]}])
+    r = d.decompose("serve the cake with the cake slice server")
+    assert (r.object, r.analogy_of, r.known_type) == ("cake slice server", "pie server", "pie server")
+    assert r.similarity >= 0.55 and r.desirable == ("handle",)
+    far = backend([{"object": "hand blender", "desirable": ["handle"], "undesirable": []}])
+    r = far.decompose("blend the soup with the hand blender")
+    assert (r.object, r.analogy_of) == ("hand blender", "")  # nothing close enough: no analogy, no guess
+
+
 def test_server_errors_are_retried_with_backoff_then_give_up():
     seen = []
     assert backend([503, 429, GOOD], seen, max_retries=2).decompose("pour the tea").object == "kettle"

@@ -25,7 +25,7 @@ from pydantic import BaseModel, ConfigDict, Field, SecretStr, ValidationError
 from ovalgrasp.knowledge import KnowledgeBase, load_knowledge_base
 from ovalgrasp.types import Decomposition
 
-from .core import UnknownTask, validate_task
+from .core import ANALOGY_SIMILARITY, UnknownTask, validate_task
 from .validation import DecompositionRejected, validate
 
 log = logging.getLogger(__name__)
@@ -139,6 +139,7 @@ class ChatDecomposer:
                                    timeout=httpx.Timeout(config.timeout_s, connect=min(5.0, config.timeout_s)),
                                    transport=transport)
         self.attempts = 0  # chat calls made by the last decompose (1, or 2 after a re-ask)
+        self._matcher = None  # the knowledge base's own decomposer, for analogies (loaded on first need)
 
     def __repr__(self) -> str:
         return f"{type(self).__name__}(base_url={self.config.base_url!r}, model={self.model!r})"
@@ -199,7 +200,28 @@ class ChatDecomposer:
             raise DecompositionRejected(f"the answer is not the requested JSON ({where}: {first['msg']})") from None
         if answer.object.strip().lower() == UNKNOWN_OBJECT:
             raise UnknownTask(f"the LLM found no graspable object in task {task!r}")
-        return validate(Decomposition(answer.object, tuple(answer.desirable), tuple(answer.undesirable)), task, self.kb)
+        d = validate(Decomposition(answer.object, tuple(answer.desirable), tuple(answer.undesirable)), task, self.kb)
+        return self.liken(d, task)
+
+    def liken(self, d: Decomposition, task: str) -> Decomposition:
+        """An object the knowledge base does not hold gets its nearest known type as `analogy_of`, as the
+        embedded backend does (never silent), so that segmenters working from the type's priors have its
+        shape; below the analogy threshold, or without the embedding model, it stays as the LLM named it."""
+        if d.object in self.kb.objects or d.analogy_of:
+            return d
+        from .core import KnowledgeBaseDecomposer
+        from .embedding import EmbeddingsUnavailable
+        try:
+            if self._matcher is None:
+                self._matcher = KnowledgeBaseDecomposer(self.kb)
+            (name, similarity), = self._matcher.nearest_types(d.object, k=1)
+        except EmbeddingsUnavailable as exc:
+            log.info("no analogy for %r: %s", d.object, exc)
+            return d
+        if similarity < ANALOGY_SIMILARITY:
+            return d
+        return validate(Decomposition(d.object, d.desirable, d.undesirable, d.attributes, name, similarity), task,
+                        self.kb)
 
     def decompose(self, task: str, image_png: bytes | None = None) -> Decomposition:
         task = validate_task(task)
