@@ -74,7 +74,7 @@ class SegmenterSettings(BaseSettings):
 
 
 class ProposerSettings(BaseSettings):
-    """Contact-GraspNet options apply when backend = contact-graspnet."""
+    """Contact-GraspNet options apply when backend = contact-graspnet (grasp_proposer.registry builds it)."""
     model_config = SettingsConfigDict(env_prefix="OVALGRASP_PROPOSER_")
     backend: str = "antipodal"
     device: str = Field("cpu", pattern=r"^(cpu|cuda(:\d+)?)$")
@@ -83,12 +83,6 @@ class ProposerSettings(BaseSettings):
     threshold: float = Field(0.5, ge=0, le=1)
     max_width_m: float = Field(0.10, gt=0, le=0.2)  # Fetch gripper opening
 
-    def backend_kwargs(self) -> dict:
-        if self.backend != "contact-graspnet":
-            return {}
-        from grasp_proposer.contact_graspnet import CGNConfig
-        return {"config": CGNConfig(checkpoint=self.checkpoint, device=self.device, passes=self.passes,
-                                    threshold=self.threshold, max_width=self.max_width_m)}
 
 
 class OrchestratorSettings(BaseSettings):

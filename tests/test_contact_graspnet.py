@@ -138,3 +138,11 @@ def test_proposer_service_refuses_to_start_on_a_bad_checkpoint(tmp_path):
     p, port = _start_proposer({"OVALGRASP_PROPOSER_CHECKPOINT": str(tmp_path / "bad.pth")})
     assert port is None and p.wait(timeout=60) != 0
     assert "cannot read checkpoint" in p.stderr.read()
+
+
+def test_in_process_stages_honour_the_proposer_setting(monkeypatch):
+    from orchestrator.stages import LocalStages
+    monkeypatch.setenv("OVALGRASP_PROPOSER_BACKEND", "contact-graspnet")
+    assert LocalStages().backends["propose"] == "contact-graspnet"
+    monkeypatch.setenv("OVALGRASP_PROPOSER_BACKEND", "antipodal")
+    assert LocalStages().backends["propose"] == "antipodal"

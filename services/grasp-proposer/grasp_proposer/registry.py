@@ -1,4 +1,4 @@
-"""Proposer backends by name."""
+"""Proposer backends by name, and the one built from the settings (OVALGRASP_PROPOSER_*)."""
 from __future__ import annotations
 
 BACKENDS = {"antipodal": "grasp_proposer.antipodal:AntipodalSampler",
@@ -8,3 +8,16 @@ BACKENDS = {"antipodal": "grasp_proposer.antipodal:AntipodalSampler",
 def make_proposer(name: str, **kwargs):
     from ovalgrasp.registry import instantiate
     return instantiate("proposer", BACKENDS, name, **kwargs)
+
+
+def proposer_from_settings(settings=None):
+    """The backend `ProposerSettings` describe: the service and the in-process stages alike."""
+    if settings is None:
+        from ovalgrasp.settings import ProposerSettings
+        settings = ProposerSettings()
+    if settings.backend != "contact-graspnet":
+        return make_proposer(settings.backend)
+    from .contact_graspnet import CGNConfig
+    return make_proposer(settings.backend, config=CGNConfig(checkpoint=settings.checkpoint, device=settings.device,
+                                                            passes=settings.passes, threshold=settings.threshold,
+                                                            max_width=settings.max_width_m))

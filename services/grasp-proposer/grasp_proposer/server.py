@@ -8,7 +8,7 @@ from ovalgrasp.service import rpc, serve_main
 from ovalgrasp.v1 import proposer_pb2, proposer_pb2_grpc
 from ovalgrasp.wire import frame_from_pb, grasps_to_pb
 
-from .registry import make_proposer
+from .registry import proposer_from_settings
 
 FULL_NAME = proposer_pb2.DESCRIPTOR.services_by_name["GraspProposer"].full_name
 
@@ -25,16 +25,13 @@ class ProposerServicer(proposer_pb2_grpc.GraspProposerServicer):
         return proposer_pb2.ProposeResponse(grasps=grasps_to_pb(grasps), backend=self.backend.name)
 
 
-def make_servicers(backend_name: str = "antipodal", **backend_kwargs):
-    servicer = ProposerServicer(make_proposer(backend_name, **backend_kwargs))
+def make_servicers(backend=None):
+    servicer = ProposerServicer(backend if backend is not None else proposer_from_settings())
     return lambda server: proposer_pb2_grpc.add_GraspProposerServicer_to_server(servicer, server)
 
 
 def main(argv=None):
-    from ovalgrasp.settings import ProposerSettings
-    settings = ProposerSettings()
-    serve_main("grasp-proposer", [FULL_NAME],
-               lambda: make_servicers(settings.backend, **settings.backend_kwargs()), argv)
+    serve_main("grasp-proposer", [FULL_NAME], make_servicers, argv)
 
 
 if __name__ == "__main__":

@@ -55,10 +55,11 @@ class Deadlines:
 class LocalStages:
     """Every stage's core in this process; CPU-bound work runs in worker threads."""
 
-    def __init__(self, decomposer=None, segmenter=None, proposer="antipodal", decomposer_image: bool = False):
-        from grasp_proposer.registry import make_proposer
+    def __init__(self, decomposer=None, segmenter=None, proposer=None, decomposer_image: bool = False):
+        """Each stage: a backend object, a backend name, or None for what the settings (OVALGRASP_*) say."""
+        from grasp_proposer.registry import proposer_from_settings
         from llm_decomposer.registry import decomposer_from_settings
-        from ovalgrasp.settings import DecomposerSettings, SegmenterSettings
+        from ovalgrasp.settings import DecomposerSettings, ProposerSettings, SegmenterSettings
         from segmenter.registry import segmenter_from_settings
         if decomposer is None or isinstance(decomposer, str):
             decomposer = decomposer_from_settings(DecomposerSettings(**({"backend": decomposer} if decomposer else {})))
@@ -67,7 +68,9 @@ class LocalStages:
         if segmenter is None or isinstance(segmenter, str):
             segmenter = segmenter_from_settings(SegmenterSettings(**({"backend": segmenter} if segmenter else {})))
         self.segmenter = segmenter
-        self.proposer = make_proposer(proposer) if isinstance(proposer, str) else proposer
+        if proposer is None or isinstance(proposer, str):
+            proposer = proposer_from_settings(ProposerSettings(**({"backend": proposer} if proposer else {})))
+        self.proposer = proposer
         self.backends = {"decompose": self.decomposer.name, "segment": self.segmenter.name,
                          "propose": self.proposer.name, "score": "heatmap"}
 
