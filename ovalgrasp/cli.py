@@ -46,8 +46,9 @@ def _read(option: str, path: str) -> bytes:
 
 def _read_json(option: str, path: str):
     from ovalgrasp.camera import InvalidInput
+    data = _read(option, path)
     try:
-        return json.loads(_read(option, path))
+        return json.loads(data)
     except ValueError as exc:  # JSONDecodeError and UnicodeDecodeError both are
         raise InvalidInput(option, f"{path} is not valid JSON ({exc})") from None
 

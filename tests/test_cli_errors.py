@@ -53,11 +53,12 @@ def test_an_invalid_field_exits_2_naming_it(tmp_path):
     assert not (tmp_path / "overlay.png").exists()
 
 
-def test_a_missing_file_exits_2_naming_the_option(tmp_path):
+@pytest.mark.parametrize("option", ["--rgb", "--intrinsics"])
+def test_a_missing_file_exits_2_naming_the_option(tmp_path, option):
     args = frame_args(tmp_path)
-    args[args.index("--rgb") + 1] = tmp_path / "no-such.png"
+    args[args.index(option) + 1] = tmp_path / "no-such-file"
     proc = run_cli("grasp", *args, "--task", "pour the tea from the kettle")
-    assert_fails(proc, 2, "--rgb", "no-such.png")
+    assert_fails(proc, 2, option, "no-such-file", "No such file")
 
 
 def test_a_file_that_is_not_json_exits_2_naming_the_option(tmp_path):
@@ -68,8 +69,9 @@ def test_a_file_that_is_not_json_exits_2_naming_the_option(tmp_path):
 
 
 def test_a_task_naming_no_known_object_exits_2_naming_the_task(tmp_path):
-    assert_fails(run_cli("grasp", *frame_args(tmp_path), "--task", UNKNOWN_TASK), 2, "task:", "spectrometer")
-    assert_fails(run_cli("decompose", "--task", UNKNOWN_TASK), 2, "spectrometer")
+    env = {"OVALGRASP_DECOMPOSER_EMBEDDINGS": "false"}  # keywords only: MiniLM over every type takes a minute here
+    assert_fails(run_cli("grasp", *frame_args(tmp_path), "--task", UNKNOWN_TASK, env=env), 2, "task:", "spectrometer")
+    assert_fails(run_cli("decompose", "--task", UNKNOWN_TASK, env=env), 2, "task:", "spectrometer")
 
 
 def test_an_unknown_backend_exits_2_listing_the_valid_ones():
