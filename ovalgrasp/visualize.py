@@ -39,9 +39,8 @@ def heatmap_overlay(rgb: np.ndarray, heatmap: np.ndarray, alpha: float = 0.5) ->
 def draw_gripper(img: np.ndarray, T_cam_grasp: np.ndarray, width: float, intr: Intrinsics,
                  colour=(0, 255, 0), thickness: int = 2) -> np.ndarray:
     """Draw a parallel-jaw gripper (Contact-GraspNet frame) projected into the image."""
-    half = max(width, 0.02) / 2
-    pts = np.array([[0, 0, 0], [0, 0, 0.066], [-half, 0, 0.066], [half, 0, 0.066],
-                    [-half, 0, 0.112], [half, 0, 0.112]])
+    from .gripper import outline
+    pts = outline(width)
     cam = pts @ T_cam_grasp[:3, :3].T + T_cam_grasp[:3, 3]
     z = np.maximum(cam[:, 2], 1e-6)
     uv = np.stack([intr.fx * cam[:, 0] / z + intr.cx, intr.fy * cam[:, 1] / z + intr.cy], axis=1)

@@ -15,6 +15,7 @@ import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
 
 from ovalgrasp.camera import Intrinsics  # noqa: E402
+from ovalgrasp.gripper import CONTACT_Z, FINGER_THICKNESS, FINGERTIP_Z, MAX_OPENING, PALM_Z  # noqa: E402
 
 from .objects import OBJECT_BUILDERS, ObjectSpec  # noqa: E402
 from .objects_unseen import UNSEEN_BUILDERS  # noqa: E402
@@ -22,12 +23,6 @@ from .objects_unseen import UNSEEN_BUILDERS  # noqa: E402
 TABLE_TOP = 0.72
 WIDTH, HEIGHT = 640, 480
 FETCH_INTRINSICS = Intrinsics(fx=554.25, fy=554.25, cx=320.5, cy=240.5, width=WIDTH, height=HEIGHT)
-GRIPPER_MAX_OPENING = 0.10
-# Gripper geometry in Contact-GraspNet's gripper frame (ARCHITECTURE §2): z approach, x closing.
-PALM_FACE_Z = 0.066
-FINGERTIP_Z = 0.112
-CONTACT_Z = 0.1034
-FINGER_THICKNESS = 0.012
 GRIPPER_GROUP = 3  # geom group hidden from the camera
 OPTICAL_FROM_MJCAM = np.diag([1.0, -1.0, -1.0])  # MuJoCo cameras look along −z with y up
 
@@ -217,15 +212,15 @@ def _euler_to_quat(euler) -> np.ndarray:
 
 def _gripper_xml() -> str:
     t = FINGER_THICKNESS
-    pad_half = (FINGERTIP_Z - PALM_FACE_Z) / 2
-    pad_z = PALM_FACE_Z + pad_half
+    pad_half = (FINGERTIP_Z - PALM_Z) / 2
+    pad_z = PALM_Z + pad_half
     g = f'group="{GRIPPER_GROUP}" contype="2" conaffinity="1"'
     return f"""
     <body name="gripper_target" mocap="true" pos="0 0 3"/>
     <body name="gripper" pos="0 0 3" gravcomp="1">
       <freejoint name="gripper_free"/>
-      <geom name="g_palm" type="box" size="0.065 0.02 0.016" pos="0 0 {PALM_FACE_Z - 0.016}" mass="0.4" {g} rgba=".3 .3 .3 1"/>
-      <geom name="g_wrist" type="cylinder" size="0.03 0.04" pos="0 0 {PALM_FACE_Z - 0.032 - 0.04}" mass="0.3" {g} rgba=".3 .3 .3 1"/>
+      <geom name="g_palm" type="box" size="0.065 0.02 0.016" pos="0 0 {PALM_Z - 0.016}" mass="0.4" {g} rgba=".3 .3 .3 1"/>
+      <geom name="g_wrist" type="cylinder" size="0.03 0.04" pos="0 0 {PALM_Z - 0.032 - 0.04}" mass="0.3" {g} rgba=".3 .3 .3 1"/>
       <body name="finger_pos" gravcomp="1">
         <joint name="finger_pos" type="slide" axis="1 0 0" range="-0.005 0.05" damping="2"/>
         <geom name="g_finger_pos" type="box" size="{t / 2} 0.012 {pad_half}" pos="{t / 2} 0 {pad_z}" mass="0.15"
@@ -391,8 +386,8 @@ class World:
         self.data.mocap_pos[self._mocap] = [0, 0, 3]
         self.data.mocap_quat[self._mocap] = [1, 0, 0, 0]
         for q in self._finger_qadr:
-            self.data.qpos[q] = GRIPPER_MAX_OPENING / 2
-        self.data.ctrl[:] = GRIPPER_MAX_OPENING / 2
+            self.data.qpos[q] = MAX_OPENING / 2
+        self.data.ctrl[:] = MAX_OPENING / 2
 
     def settle(self, seconds: float = 1.5) -> None:
         mujoco.mj_resetData(self.model, self.data)
@@ -517,8 +512,8 @@ class World:
             raise InvalidGrasp("grasp rotation is not orthonormal and right-handed")
         if not np.allclose(T[3], [0, 0, 0, 1]):
             raise InvalidGrasp("grasp pose's last row must be [0, 0, 0, 1]")
-        if width is not None and (not np.isfinite(width) or width < 0 or width > GRIPPER_MAX_OPENING + 1e-6):
-            raise InvalidGrasp(f"width must be within [0, {GRIPPER_MAX_OPENING}] m, got {width}")
+        if width is not None and (not np.isfinite(width) or width < 0 or width > MAX_OPENING + 1e-6):
+            raise InvalidGrasp(f"width must be within [0, {MAX_OPENING}] m, got {width}")
         if not 0 <= target < len(self.specs):
             raise InvalidGrasp(f"target instance {target} not in the scene")
 

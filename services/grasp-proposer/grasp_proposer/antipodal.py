@@ -18,19 +18,16 @@ from ovalgrasp.camera import Intrinsics
 from ovalgrasp.geometry import cluster_objects, flat_floor, lift_tabletop
 from ovalgrasp.types import GraspSet
 
-PALM_Z = 0.066  # palm face along the approach axis
-TIP_Z = 0.112  # fingertips
-CONTACT_Z = 0.1034
-FINGER_HALF_Y = 0.012
-FINGER_THICKNESS = 0.012
-PALM_HALF = (0.065, 0.03)  # palm half extent along x (closing) and y
+from ovalgrasp.gripper import (CONTACT_Z, FINGER_HALF_Y, FINGER_THICKNESS, FINGERTIP_Z, MAX_OPENING, PALM_HALF,
+                               PALM_Z)
+
 APPROACH_TRAVEL = 0.10  # the executor starts this far back along the approach
 MIN_REACH = 0.003  # fingertips reach at least this far past the surface point they close around
 
 
 @dataclass(frozen=True)
 class AntipodalConfig:
-    max_width: float = 0.10  # Fetch gripper opening; the fingers open fully on the approach
+    max_width: float = MAX_OPENING  # the fingers open fully on the approach
     clearance: float = 0.01  # each open finger keeps this much free space beside what it holds
     extra_opening: float = 0.005  # reported width = held extent + this (Contact-GraspNet's convention)
     per_centre: int = 4  # best grasps kept per sampled surface point
@@ -156,7 +153,7 @@ class AntipodalSampler:
             if not ok.any():
                 continue
             X, Z, depth_in = sub["x"][ok], sub["z"][ok], sub["depth_in"][ok]
-            origins = p - (TIP_Z - depth_in)[:, None] * Z + centre[ok][:, None] * X  # fingers centred on the hold
+            origins = p - (FINGERTIP_Z - depth_in)[:, None] * Z + centre[ok][:, None] * X  # fingers centred on the hold
             X = np.where(flip[ok][:, None], -X, X)  # x points from the contact finger across the hold
             T = np.tile(np.eye(4), (int(ok.sum()), 1, 1))
             T[:, :3, 0], T[:, :3, 1], T[:, :3, 2], T[:, :3, 3] = X, np.cross(Z, X), Z, origins
@@ -219,9 +216,9 @@ class AntipodalSampler:
         """(F,) number of points inside each frame's closing region (fully open fingers)."""
         if len(pts) == 0:
             return np.zeros(len(frames["x"]), int)
-        origin = p - (TIP_Z - frames["depth_in"])[:, None] * frames["z"]
+        origin = p - (FINGERTIP_Z - frames["depth_in"])[:, None] * frames["z"]
         lx, ly, lz = self._local(pts, origin, frames)
-        return ((np.abs(ly) <= FINGER_HALF_Y) & (lz >= PALM_Z) & (lz <= TIP_Z) & (np.abs(lx) <= 0.05)).sum(axis=1)
+        return ((np.abs(ly) <= FINGER_HALF_Y) & (lz >= PALM_Z) & (lz <= FINGERTIP_Z) & (np.abs(lx) <= 0.05)).sum(axis=1)
 
     def _check(self, fine: np.ndarray, fine_seen: np.ndarray, coarse: np.ndarray, p: np.ndarray, frames: dict,
                table_z: float):
@@ -237,10 +234,10 @@ class AntipodalSampler:
         """
         cfg = self.config
         X, Y, Z, depth_in = frames["x"], frames["y"], frames["z"], frames["depth_in"]
-        origin = p - (TIP_Z - depth_in)[:, None] * Z  # (F,3): fingertips reach depth_in past p
+        origin = p - (FINGERTIP_Z - depth_in)[:, None] * Z  # (F,3): fingertips reach depth_in past p
         lx, ly, lz = self._local(fine, origin, frames)
         half = cfg.max_width / 2
-        in_slab = (np.abs(ly) <= FINGER_HALF_Y) & (lz >= PALM_Z) & (lz <= TIP_Z)
+        in_slab = (np.abs(ly) <= FINGER_HALF_Y) & (lz >= PALM_Z) & (lz <= FINGERTIP_Z)
         between = in_slab & (np.abs(lx) <= half)
         count = between.sum(axis=1)
         x_lo = np.where(between, lx, np.inf).min(axis=1)
@@ -254,10 +251,10 @@ class AntipodalSampler:
         fingers = in_slab & (np.abs(rel) >= half - 0.005) & (np.abs(rel) <= half + FINGER_THICKNESS)
         ok &= ~fingers.any(axis=1)
         # The grasp plane cuts through the object instead of grazing it: the object continues on both sides.
-        across = (lz >= PALM_Z) & (lz <= TIP_Z) & (lx >= x_lo[:, None]) & (lx <= x_hi[:, None])
+        across = (lz >= PALM_Z) & (lz <= FINGERTIP_Z) & (lx >= x_lo[:, None]) & (lx <= x_hi[:, None])
         for sign in (-1.0, 1.0):
             ok &= (across & (sign * ly > FINGER_HALF_Y) & (sign * ly < 2.5 * FINGER_HALF_Y)).any(axis=1)
-            tip = origin + (centre + sign * half)[:, None] * X + TIP_Z * Z
+            tip = origin + (centre + sign * half)[:, None] * X + FINGERTIP_Z * Z
             corner_drop = FINGER_HALF_Y * np.abs(Y[:, 2]) + FINGER_THICKNESS * np.abs(X[:, 2])  # lowest pad corner
             ok &= tip[:, 2] - corner_drop >= table_z + cfg.table_clearance
         if ok.any() and len(coarse):

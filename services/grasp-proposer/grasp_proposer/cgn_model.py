@@ -13,6 +13,8 @@ from __future__ import annotations
 import torch
 from torch import nn
 
+from ovalgrasp.gripper import CONTACT_Z
+
 # From the checkpoint's config.yaml.
 SA_RADII = ((0.02, 0.04, 0.08), (0.04, 0.08, 0.16), (0.08, 0.16, 0.32))
 SA_CENTRES = (2048, 512, 128)
@@ -24,7 +26,6 @@ FP_MLPS = ((256, 256), (256, 128), (128, 128, 128))
 HEAD_OUT = (1, 3, 3, 1)  # success logit, baseline (z1), approach (z2), width
 HEAD_DROPOUT = (0.5, 0.7, 0.7, 0.0)
 MAX_NEIGHBOURS = 64
-GRIPPER_DEPTH = 0.1034
 
 
 def mlp(channels) -> nn.Sequential:
@@ -303,6 +304,6 @@ class ContactGraspNet(nn.Module):
         y = torch.cross(z2, z1, dim=1)
         poses = torch.zeros((p.shape[0], 4, 4), dtype=p.dtype, device=p.device)
         poses[:, :3, 0], poses[:, :3, 1], poses[:, :3, 2] = z1, y / torch.linalg.norm(y, dim=1, keepdim=True), z2
-        poses[:, :3, 3] = p - GRIPPER_DEPTH * z2 + (w / 2)[:, None] * z1
+        poses[:, :3, 3] = p - CONTACT_Z * z2 + (w / 2)[:, None] * z1
         poses[:, 3, 3] = 1.0
         return {"contacts": p, "poses": poses, "logits": s[:, 0], "widths": torch.relu(w), "centres_idx": used}

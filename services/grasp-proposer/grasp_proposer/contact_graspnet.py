@@ -17,10 +17,10 @@ import numpy as np
 
 from ovalgrasp.camera import Intrinsics
 from ovalgrasp.geometry import cluster_objects, lift_tabletop
+from ovalgrasp.gripper import CONTACT_Z
 from ovalgrasp.types import GraspSet
 
 log = logging.getLogger(__name__)
-CONTACT_DEPTH = 0.1034
 
 
 class CheckpointError(RuntimeError):
@@ -138,7 +138,7 @@ class ContactGraspNetProposer:
         order = np.argsort(-score, kind="stable")[: cfg.max_grasps]
         T_world, contact_w, width, score = T_world[order], contact_w[order], width[order], score[order]
         # Re-anchor the origin on the opened width so origin = contact + (w/2)·x − 0.1034·z holds.
-        T_world[:, :3, 3] = contact_w + (width / 2)[:, None] * T_world[:, :3, 0] - CONTACT_DEPTH * T_world[:, :3, 2]
+        T_world[:, :3, 3] = contact_w + (width / 2)[:, None] * T_world[:, :3, 0] - CONTACT_Z * T_world[:, :3, 2]
         T_cam_world = np.linalg.inv(top.T_world_cam)
         poses_cam = T_cam_world @ T_world
         contacts_cam = contact_w @ T_cam_world[:3, :3].T + T_cam_world[:3, 3]

@@ -7,10 +7,7 @@ import cv2
 import numpy as np
 
 from ovalgrasp.camera import Intrinsics
-
-# Gripper closing box in Contact-GraspNet's frame: palm at z ≈ 0.066, fingertips at z ≈ 0.112.
-Z_SEGMENT = (0.0, 0.12)
-CLOSING_BOX_HALF = np.array([0.05, 0.012])  # |x| ≤ max half opening, |y| ≤ finger half-width
+from ovalgrasp.gripper import CLOSING_BOX_HALF, Z_SEGMENT  # the closing box the z-axis score reads
 
 
 @dataclass(frozen=True)

@@ -9,11 +9,10 @@ import numpy as np
 
 from ovalgrasp.geometry import CLUSTER_MIN_HEIGHT, cluster_objects, flat_floor, lift_tabletop, pixel_mask
 from ovalgrasp.knowledge import KnowledgeBase, ObjectInfo, load_knowledge_base
-from ovalgrasp.types import Candidate, Frame, PartMask, Segmentation, TargetHint
+from ovalgrasp.types import MIN_PART_PIXELS, Candidate, Frame, PartMask, Segmentation, TargetHint
 
 from .calibration import load_calibration
 
-MIN_PART_PIXELS = 12
 PROTRUSION_MARGIN = 0.006  # beyond the body's surface: part of a handle or spout
 ATTACHMENT_MARGIN = 0.002  # … and this far out it still belongs to one it touches
 RADIAL_FIT_TOLERANCE = 0.25  # fitted body radius vs half the body's width across the view

@@ -15,10 +15,9 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from ovalgrasp.types import Frame, PartMask, Segmentation, TargetHint
+from ovalgrasp.types import MIN_PART_PIXELS, Frame, PartMask, Segmentation, TargetHint
 
 log = logging.getLogger(__name__)
-MIN_PART_PIXELS = 12
 
 
 @dataclass(frozen=True)
