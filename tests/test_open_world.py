@@ -150,7 +150,7 @@ def test_http_ambiguity_has_no_selected_grasp_and_the_target_option_is_checked(t
 
 
 def test_cli_takes_a_target_and_names_a_bad_one(tmp_path, capsys, two_mugs):
-    from ovalgrasp.cli import main
+    from orchestrator.cli import main
     from ovalgrasp.codecs import encode_depth_png, encode_mask_png, encode_png
     frame, masks = two_mugs
     i = frame.intrinsics

@@ -134,7 +134,7 @@ def test_sim_eval_cli_writes_csv_report_and_json_last_line(suite_dir, tmp_path):
     import subprocess
     import sys
     out = tmp_path / "eval"
-    r = subprocess.run([sys.executable, "-m", "ovalgrasp.cli", "sim", "eval", "--suite", str(suite_dir), "--out",
+    r = subprocess.run([sys.executable, "-m", "orchestrator.cli", "sim", "eval", "--suite", str(suite_dir), "--out",
                         str(out), "--kinds", "single", "--limit", "3", "--ground-truth"],
                        capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr
