@@ -119,3 +119,35 @@ class GraspSet:
     @staticmethod
     def empty() -> "GraspSet":
         return GraspSet(np.zeros((0, 4, 4)), np.zeros((0, 3)), np.zeros(0), np.zeros(0))
+
+
+@dataclass(frozen=True)
+class SegmentRequest:
+    frame: Frame
+    object_name: str
+    desirable: tuple[str, ...]
+    undesirable: tuple[str, ...]
+    attributes: tuple[str, ...] = ()
+    known_type: str = ""  # the knowledge-base type whose priors apply (geometric backend)
+    target: TargetHint | None = None  # which object is meant
+
+    def hint_box(self) -> np.ndarray | None:
+        """(4,) x0, y0, x1, y1 pixels: the hint as a SAM box prompt (a click as a 64-px box around it)."""
+        t = self.target
+        if t is None:
+            return None
+        if t.box is not None:
+            return np.array(t.box, float)
+        if t.mask is not None:
+            ys, xs = np.nonzero(t.mask)
+            return np.array([xs.min(), ys.min(), xs.max(), ys.max()], float)
+        u, v = t.point
+        return np.array([u - 32, v - 32, u + 32, v + 32], float)
+
+    def phrases(self) -> list[str]:
+        """The object ("red mug"), then each part qualified by its object (detectors ground 'mug handle' better)."""
+        described = " ".join((*self.attributes, self.object_name))
+        return [described] + [f"{self.object_name} {p}" for p in (*self.desirable, *self.undesirable)]
+
+    def roles(self) -> list[tuple[str, str]]:
+        return [(p, "desirable") for p in self.desirable] + [(p, "undesirable") for p in self.undesirable]

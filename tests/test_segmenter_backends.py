@@ -16,7 +16,7 @@ import pytest
 
 from ovalgrasp.types import Frame
 from segmenter.batching import Batcher, QueueFull
-from segmenter.open_vocab import SegmentRequest
+from ovalgrasp.types import SegmentRequest
 from segmenter.plugins import PluginUnavailable, part_vocabulary
 from segmenter.registry import make_segmenter
 from segmenter.tiny_models import build_all

@@ -5,6 +5,7 @@ import asyncio
 
 import grpc
 
+from ovalgrasp.contracts import DecomposerWithCache
 from ovalgrasp.service import rpc, serve_main
 from ovalgrasp.v1 import decomposer_pb2, decomposer_pb2_grpc
 from ovalgrasp.wire import decomposition_to_pb
@@ -25,7 +26,7 @@ class DecomposerServicer(decomposer_pb2_grpc.DecomposerServicer):
                        LLMUnavailable: grpc.StatusCode.UNAVAILABLE})
     async def Decompose(self, request, context):
         image = request.image.png if request.HasField("image") and request.image.png else None
-        if hasattr(self.backend, "decompose_with_status"):
+        if isinstance(self.backend, DecomposerWithCache):
             d, hit = await asyncio.to_thread(self.backend.decompose_with_status, request.task, image)
         else:
             d, hit = await asyncio.to_thread(self.backend.decompose, request.task, image), False

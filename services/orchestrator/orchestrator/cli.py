@@ -141,6 +141,7 @@ def cmd_up(args) -> int:
 
 def cmd_decompose(args) -> int:
     from llm_decomposer.registry import decomposer_from_settings
+    from ovalgrasp.contracts import DecomposerWithCache
     from ovalgrasp.settings import DecomposerSettings
     settings = DecomposerSettings(backend=args.backend, **({"redis_url": args.redis_url} if args.redis_url else {}))
     backend = decomposer_from_settings(settings)
@@ -149,7 +150,7 @@ def cmd_decompose(args) -> int:
         from ovalgrasp.codecs import decode_rgb, encode_png
         image = encode_png(decode_rgb(_read("--image", args.image), "image"))  # checked, and always PNG
     start = time.perf_counter()
-    if hasattr(backend, "decompose_with_status"):
+    if isinstance(backend, DecomposerWithCache):
         d, hit = backend.decompose_with_status(args.task, image)
     else:
         d, hit = backend.decompose(args.task, image), False

@@ -16,9 +16,8 @@ import time
 
 from prometheus_client import Gauge, Histogram
 
-from ovalgrasp.types import Segmentation
-
-from .open_vocab import SegmentRequest
+from ovalgrasp.contracts import BatchSegmenter
+from ovalgrasp.types import Segmentation, SegmentRequest
 
 log = logging.getLogger(__name__)
 QUEUE_DEPTH = Gauge("ovalgrasp_segmenter_queue_depth", "Segment requests waiting for a batch")
@@ -32,7 +31,7 @@ class QueueFull(Exception):
 
 
 def run_batch(backend, requests: list[SegmentRequest]) -> list[Segmentation]:
-    if hasattr(backend, "segment_batch"):
+    if isinstance(backend, BatchSegmenter):
         return backend.segment_batch(requests)
     return [backend.segment(r.frame, r.object_name, list(r.desirable), list(r.undesirable), r.attributes,
                             known_type=r.known_type, target=r.target) for r in requests]
@@ -42,7 +41,7 @@ class Batcher:
     def __init__(self, backend, max_batch: int = 8, max_wait_s: float = 0.01, max_queue: int = 64,
                  concurrency: int | None = None):
         self.backend = backend
-        batched = hasattr(backend, "segment_batch")
+        batched = isinstance(backend, BatchSegmenter)
         self.concurrency = concurrency or (1 if batched else max(1, os.cpu_count() or 1))
         self.max_batch, self.max_wait_s = (max_batch, max_wait_s) if batched else (1, 0.0)
         self.queue: asyncio.Queue = asyncio.Queue(max_queue)

@@ -4,11 +4,11 @@ from __future__ import annotations
 import grpc
 
 from ovalgrasp.service import rpc, serve_main
+from ovalgrasp.types import SegmentRequest
 from ovalgrasp.v1 import segmenter_pb2, segmenter_pb2_grpc
 from ovalgrasp.wire import candidates_to_pb, decomposition_from_pb, frame_from_pb, part_to_pb, target_from_pb
 
 from .batching import Batcher, QueueFull
-from .open_vocab import SegmentRequest
 from .registry import segmenter_from_settings
 
 FULL_NAME = segmenter_pb2.DESCRIPTOR.services_by_name["Segmenter"].full_name

@@ -1,0 +1,71 @@
+"""Stage contracts: what a backend of each stage provides, and what each way of running the stages (in this
+process: `orchestrator.stages.LocalStages`; over gRPC: `GrpcStages`) provides. Backends are chosen by name from
+each service's registry; these Protocols are what the registries' products are checked against
+(tests/test_contracts.py), and the optional capabilities (batching, a cache's hit status) are tested with
+isinstance, not hasattr. Domain errors: ovalgrasp.camera.InvalidInput (bad input, naming the field) and the
+orchestrator's StageUnavailable / UnknownObject."""
+from __future__ import annotations
+
+from typing import Protocol, runtime_checkable
+
+import numpy as np
+
+from .camera import Intrinsics
+from .types import Decomposition, Frame, GraspSet, Segmentation, SegmentRequest, TargetHint
+
+
+@runtime_checkable
+class Decomposer(Protocol):
+    name: str
+    model: str
+
+    def decompose(self, task: str, image_png: bytes | None = None) -> Decomposition: ...
+
+
+@runtime_checkable
+class DecomposerWithCache(Decomposer, Protocol):
+    def decompose_with_status(self, task: str, image_png: bytes | None = None) -> tuple[Decomposition, bool]:
+        """The decomposition and whether it came from the cache."""
+
+
+@runtime_checkable
+class Segmenter(Protocol):
+    name: str
+
+    def segment(self, frame: Frame, object_name: str, desirable: list[str], undesirable: list[str],
+                attributes: tuple[str, ...] = (), *, known_type: str = "", target: TargetHint | None = None
+                ) -> Segmentation:
+        """known_type: the knowledge-base type whose priors apply when `object_name` is an analogy."""
+
+
+@runtime_checkable
+class BatchSegmenter(Segmenter, Protocol):
+    def segment_batch(self, requests: list[SegmentRequest]) -> list[Segmentation]:
+        """One forward pass for several requests (GPU backends); the answers in request order."""
+
+
+@runtime_checkable
+class Proposer(Protocol):
+    name: str
+
+    def propose(self, depth: np.ndarray, intr: Intrinsics, T_world_cam: np.ndarray | None = None,
+                object_mask: np.ndarray | None = None) -> GraspSet: ...
+
+
+@runtime_checkable
+class Stages(Protocol):
+    """The pipeline's view of the four stages; `rid` is the request id every log line carries."""
+    backends: dict[str, str]
+
+    async def decompose(self, rid: str, task: str, frame: Frame | None = None) -> Decomposition: ...
+
+    async def segment(self, rid: str, frame: Frame, d: Decomposition, target: TargetHint | None = None
+                      ) -> Segmentation: ...
+
+    async def propose(self, rid: str, frame: Frame) -> GraspSet: ...
+
+    async def score(self, rid: str, frame: Frame, seg: Segmentation, grasps: GraspSet): ...
+
+    async def health(self) -> dict[str, bool]: ...
+
+    async def close(self) -> None: ...
