@@ -11,7 +11,7 @@ from typing import Protocol, runtime_checkable
 import numpy as np
 
 from .camera import Intrinsics
-from .types import Decomposition, Frame, GraspSet, Segmentation, SegmentRequest, TargetHint
+from .types import Decomposition, Frame, GraspSet, ScoredGrasps, Segmentation, SegmentRequest, TargetHint
 
 
 @runtime_checkable
@@ -64,7 +64,8 @@ class Stages(Protocol):
 
     async def propose(self, rid: str, frame: Frame) -> GraspSet: ...
 
-    async def score(self, rid: str, frame: Frame, seg: Segmentation, grasps: GraspSet): ...
+    async def score(self, rid: str, frame: Frame, seg: Segmentation, grasps: GraspSet
+                    ) -> tuple[ScoredGrasps, np.ndarray]: ...
 
     async def health(self) -> dict[str, bool]: ...
 

@@ -151,3 +151,15 @@ class SegmentRequest:
 
     def roles(self) -> list[tuple[str, str]]:
         return [(p, "desirable") for p in self.desirable] + [(p, "undesirable") for p in self.undesirable]
+
+
+@dataclass
+class ScoredGrasps:
+    """The scorer's answer: scores in proposer order, and the ranking (best first)."""
+    order: np.ndarray  # (N,) indices into the input grasps, best first
+    total: np.ndarray  # (N,) S = S_c + S_z, input order
+    contact: np.ndarray  # (N,) S_c
+    z_axis: np.ndarray  # (N,) S_z
+    z_fallback: np.ndarray  # (N,) bool: no object point in the closing box, nearest overall used
+    z_points: np.ndarray | None = None  # (N,3) the object point that gave S_z (camera frame), NaN when none;
+    # None where the scores came over gRPC (the scorer sends scores, not points)

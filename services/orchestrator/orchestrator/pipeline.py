@@ -8,9 +8,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ovalgrasp.types import Decomposition, Frame, GraspSet, Segmentation, TargetHint
-
-from .stages import Ranked
+from ovalgrasp.types import Decomposition, Frame, GraspSet, ScoredGrasps, Segmentation, TargetHint
 
 
 @dataclass
@@ -20,7 +18,7 @@ class GraspResult:
     decomposition: Decomposition
     segmentation: Segmentation
     grasps: GraspSet
-    ranked: Ranked
+    ranked: ScoredGrasps
     heatmap: np.ndarray
     timings: dict[str, float]
     backends: dict[str, str]

@@ -11,7 +11,7 @@ import numpy as np
 from ovalgrasp.camera import InvalidInput
 from ovalgrasp.codecs import decode_png_gray
 from ovalgrasp.service import GRPC_OPTIONS
-from ovalgrasp.types import Decomposition, Frame, GraspSet, Segmentation, TargetHint
+from ovalgrasp.types import Decomposition, Frame, GraspSet, ScoredGrasps, Segmentation, TargetHint
 from ovalgrasp.v1 import (decomposer_pb2, decomposer_pb2_grpc, proposer_pb2, proposer_pb2_grpc, scorer_pb2,
                           scorer_pb2_grpc, segmenter_pb2, segmenter_pb2_grpc)
 from ovalgrasp.wire import (decomposition_from_pb, decomposition_to_pb, depth_to_pb, frame_to_pb, grasps_from_pb,
@@ -32,16 +32,6 @@ class UnknownObject(InvalidInput):
     def __init__(self, field: str, problem: str, candidates: list[tuple[str, float]] | None = None):
         super().__init__(field, problem)
         self.candidates = candidates or []
-
-
-@dataclass
-class Ranked:
-    """Scores in proposer order plus the ranking (best first)."""
-    order: np.ndarray
-    total: np.ndarray
-    contact: np.ndarray
-    z_axis: np.ndarray
-    z_fallback: np.ndarray
 
 
 @dataclass
@@ -95,10 +85,10 @@ class LocalStages:
     async def propose(self, rid: str, frame: Frame) -> GraspSet:
         return await asyncio.to_thread(self.proposer.propose, frame.depth, frame.intrinsics, frame.T_world_cam)
 
-    async def score(self, rid: str, frame: Frame, seg: Segmentation, grasps: GraspSet) -> tuple[Ranked, np.ndarray]:
+    async def score(self, rid: str, frame: Frame, seg: Segmentation, grasps: GraspSet
+                    ) -> tuple[ScoredGrasps, np.ndarray]:
         from scorer.core import score_segmented
-        s, heatmap = await asyncio.to_thread(score_segmented, seg, grasps, frame.depth, frame.intrinsics)
-        return Ranked(s.order, s.total, s.contact, s.z_axis, s.z_fallback), heatmap
+        return await asyncio.to_thread(score_segmented, seg, grasps, frame.depth, frame.intrinsics)
 
     async def health(self) -> dict[str, bool]:
         return {s: True for s in STAGES}
@@ -170,7 +160,8 @@ class GrpcStages:
         self.backends["propose"] = r.backend
         return grasps_from_pb(r.grasps)
 
-    async def score(self, rid: str, frame: Frame, seg: Segmentation, grasps: GraspSet) -> tuple[Ranked, np.ndarray]:
+    async def score(self, rid: str, frame: Frame, seg: Segmentation, grasps: GraspSet
+                    ) -> tuple[ScoredGrasps, np.ndarray]:
         r = await self._call("score", self._scorer.Score, scorer_pb2.ScoreRequest(
             request_id=rid, intrinsics=intrinsics_to_pb(frame.intrinsics), depth=depth_to_pb(frame.depth),
             object=part_to_pb(seg.object), parts=[part_to_pb(p) for p in seg.parts], grasps=grasps_to_pb(grasps)))
@@ -182,7 +173,7 @@ class GrpcStages:
             i = g.candidate_index
             total[i], contact[i], z[i], fb[i] = g.total_score, g.contact_score, g.z_axis_score, g.z_axis_fallback
         heatmap = decode_png_gray(r.heatmap_png).astype(np.float32)
-        return Ranked(order, total, contact, z, fb), heatmap
+        return ScoredGrasps(order, total, contact, z, fb), heatmap
 
     async def health(self) -> dict[str, bool]:
         from grpc_health.v1 import health_pb2, health_pb2_grpc

@@ -7,23 +7,14 @@ import cv2
 import numpy as np
 
 from ovalgrasp.camera import Intrinsics
-from ovalgrasp.gripper import CLOSING_BOX_HALF, Z_SEGMENT  # the closing box the z-axis score reads
+from ovalgrasp.gripper import CLOSING_BOX_HALF, Z_SEGMENT
+from ovalgrasp.types import ScoredGrasps  # the closing box the z-axis score reads
 
 
 @dataclass(frozen=True)
 class HeatmapConfig:
     object_weight: float = 1.0
     blur_kernel: int = 3  # odd; 0 or 1 disables the blur
-
-
-@dataclass
-class ScoredGrasps:
-    order: np.ndarray  # (N,) indices into the input grasps, best first
-    total: np.ndarray  # (N,) S = S_c + S_z, input order
-    contact: np.ndarray  # (N,) S_c
-    z_axis: np.ndarray  # (N,) S_z
-    z_fallback: np.ndarray  # (N,) bool: no object point in the closing box, nearest overall used
-    z_points: np.ndarray  # (N,3) the object point that gave S_z (camera frame), NaN when none
 
 
 def build_heatmap(shape: tuple[int, int], object_mask: np.ndarray | None,
