@@ -53,7 +53,29 @@ def test_vectorised_matches_reference(seed, n_grasps, n_points):
         total, fallback = reference_score(heatmap, INTR, poses[i], contacts[i], points)
         assert abs(scored.total[i] - total) < 1e-3
         assert scored.z_fallback[i] == fallback
-    assert np.all(np.diff(scored.total[scored.order]) <= 1e-6)
+    fb = scored.z_fallback[scored.order]
+    assert np.all(np.diff(fb.astype(int)) >= 0)  # grasps holding an object point first …
+    for group in (scored.order[~fb], scored.order[fb]):  # … each group by the paper's score
+        assert np.all(np.diff(scored.total[group]) <= 1e-6)
+    paper = score_grasps(heatmap, INTR, poses, contacts, points, chunk=5, holding_first=False)
+    assert np.all(np.diff(paper.total[paper.order]) <= 1e-6)
+
+
+def test_a_grasp_that_holds_nothing_of_the_object_ranks_after_one_that_does():
+    """The z-axis fallback reads the nearest object point's heat: a grasp beside the object, on its neighbour,
+    can score more than a grasp on it; it must not be the one executed."""
+    heatmap = np.zeros((INTR.height, INTR.width), np.float32)
+    heatmap[:, 32:] = 255.0  # the right half of the image is hot
+    points = np.array([[0.05, 0.0, 0.5]])  # the object: one point on the hot side
+    holding, beside = np.eye(4), np.eye(4)
+    holding[:3, 3] = [0.05, 0.0, 0.5 - 0.1034]  # closes on the point
+    beside[:3, 3] = [0.15, 0.0, 0.5 - 0.1034]  # 10 cm to the side: nothing of the object between its fingers
+    contacts = np.array([[-0.02, 0.0, 0.5], [0.15, 0.0, 0.5]])  # the holding grasp's contact on the cold side
+    scored = score_grasps(heatmap, INTR, np.stack([holding, beside]), contacts, points)
+    assert list(scored.z_fallback) == [False, True] and scored.total[1] > scored.total[0]
+    assert list(scored.order) == [0, 1]
+    assert list(score_grasps(heatmap, INTR, np.stack([holding, beside]), contacts, points,
+                             holding_first=False).order) == [1, 0]
 
 
 def test_heatmap_follows_the_paper():

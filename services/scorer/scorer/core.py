@@ -43,8 +43,12 @@ def _lookup(heatmap: np.ndarray, intr: Intrinsics, points: np.ndarray) -> np.nda
 
 
 def score_grasps(heatmap: np.ndarray, intr: Intrinsics, poses: np.ndarray, contacts: np.ndarray,
-                 object_points: np.ndarray, chunk: int = 256) -> ScoredGrasps:
+                 object_points: np.ndarray, chunk: int = 256, holding_first: bool = True) -> ScoredGrasps:
     """Score grasps on the heatmap.
+
+    holding_first: grasps whose closing box holds an object point rank before those that hold none (the z-axis
+    fallback), whatever their scores: the fallback reads the heat of the nearest object point, so a grasp on a
+    neighbouring object could otherwise win when the target has few candidates. False: the paper's order, S alone.
 
     heatmap (H,W) float; poses (N,4,4) camera-frame gripper poses (z approach, x closing);
     contacts (N,3) contact points, camera frame, metres; object_points (M,3) object mask ∩ valid
@@ -79,7 +83,7 @@ def score_grasps(heatmap: np.ndarray, intr: Intrinsics, poses: np.ndarray, conta
         s_z = np.full(n, float(heatmap.min()), np.float32)
         fallback[:] = True
     total = s_c + s_z
-    order = np.argsort(-total, kind="stable")
+    order = np.lexsort((-total, fallback)) if holding_first else np.argsort(-total, kind="stable")
     return ScoredGrasps(order, total, s_c, s_z, fallback, z_pts)
 
 
