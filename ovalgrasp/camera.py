@@ -48,11 +48,16 @@ class Intrinsics:
         missing = [k for k in ("fx", "fy", "cx", "cy", "width", "height") if k not in data]
         if missing:
             raise InvalidInput(field, f"missing {', '.join(missing)}")
+        for name in ("width", "height"):  # pixels: a whole number, not silently truncated (640.5 is no size)
+            value = data[name]
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or value != value or (
+                    isinstance(value, float) and not value.is_integer()):
+                raise InvalidInput(f"{field}.{name}", f"must be a whole number of pixels, got {value!r}")
         try:
             intr = cls(float(data["fx"]), float(data["fy"]), float(data["cx"]), float(data["cy"]),
                        int(data["width"]), int(data["height"]))
-        except (TypeError, ValueError) as exc:
-            raise InvalidInput(field, f"values must be numbers ({exc})") from None
+        except (TypeError, ValueError, OverflowError) as exc:  # OverflowError: 1e400 or an infinite size
+            raise InvalidInput(field, f"values must be finite numbers ({exc})") from None
         return intr.validate(field)
 
     def project(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

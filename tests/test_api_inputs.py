@@ -65,7 +65,7 @@ B64 = {"rgb_b64": base64.b64encode(RGB).decode(), "depth_b64": base64.b64encode(
     # Python's JSON reads Infinity and any integer: out of range numbers must name their field, not crash.
     ({**B64, "options": {"top_k": float("inf")}}, "options.top_k"),
     ({**B64, "options": {"depth_scale": 10 ** 400}}, "options.depth_scale"),
-    ({**B64, "intrinsics": {**json.loads(INTR), "width": float("inf")}}, "intrinsics"),
+    ({**B64, "intrinsics": {**json.loads(INTR), "width": float("inf")}}, "intrinsics.width"),
     ({**B64, "T_world_cam": [[10 ** 400] * 4] * 4}, "T_world_cam"),
     ({**B64, "options": {"target": [10 ** 400, 1]}}, "options.target"),
     ({**B64, "task": 7}, "task"),
@@ -110,3 +110,17 @@ def test_too_large_is_413_with_or_without_a_length(client):
 
 def test_unknown_request_artifacts_are_404(client):
     assert client.get("/v1/requests/nope/heatmap.png").status_code == 404
+
+
+@pytest.mark.parametrize("size,ok", [(640, True), (640.0, True), (640.5, False), ("640", False), (True, False),
+                                     (float("nan"), False)])
+def test_image_sizes_in_intrinsics_are_whole_pixels(size, ok):
+    from ovalgrasp.camera import Intrinsics, InvalidInput
+    data = {"fx": 500, "fy": 500, "cx": 320, "cy": 240, "width": size, "height": 480}
+    if ok:
+        assert Intrinsics.from_dict(data).width == 640
+    else:
+        with pytest.raises(InvalidInput, match="intrinsics.width"):
+            Intrinsics.from_dict(data)
+    with pytest.raises(InvalidInput, match="finite"):
+        Intrinsics.from_dict({**data, "width": 640, "fx": 10 ** 400})
