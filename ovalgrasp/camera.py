@@ -98,5 +98,6 @@ def backproject(depth: np.ndarray, intr: Intrinsics, mask: np.ndarray | None = N
 
 
 def transform_points(T: np.ndarray, points: np.ndarray) -> np.ndarray:
-    """Apply a 4×4 homogeneous transform to (N,3) points."""
-    return points @ T[:3, :3].T + T[:3, 3]
+    """Apply a 4×4 homogeneous transform to (N,3) points (einsum: it does not wait on BLAS threads, several times
+    faster than a matrix product on a busy machine)."""
+    return np.einsum("ij,nj->ni", T[:3, :3], points) + T[:3, 3]

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .camera import Intrinsics, backproject
+from .camera import Intrinsics, backproject, transform_points
 
 
 class NoSupportPlane(ValueError):
@@ -68,12 +68,6 @@ class Tabletop:
     background: np.ndarray | None = None  # (N,) bool: can be no object (the NaN heights)
     stride: int = 1  # pixel step of the grid the points were taken on (a point stands for stride × stride pixels)
     extent: np.ndarray | None = None  # (K,2) world xy, metres: the support's outline (convex, before the margin)
-
-
-def transform_points(T: np.ndarray, points: np.ndarray) -> np.ndarray:
-    """Apply a 4×4 homogeneous transform to (N,3) points (as camera.transform_points; einsum, which does not
-    wait on BLAS threads, several times faster on a busy machine)."""
-    return np.einsum("ij,nj->ni", T[:3, :3], points) + T[:3, 3]
 
 
 def _frame_from_normal(normal: np.ndarray, d: float) -> np.ndarray:

@@ -10,6 +10,7 @@ FINGERTIP_Z = 0.112
 FINGER_HALF_Y = 0.012  # a finger's half-width across the closing plane
 FINGER_THICKNESS = 0.012
 PALM_HALF = (0.065, 0.03)  # palm half extent along x (closing) and y
+APPROACH_TRAVEL = 0.10  # the executor's pre-grasp stands this far back along the approach
 # Where the scorer looks for the object along the approach: from the base to just past the fingertips, within
 # the open fingers (points behind the palm never count).
 Z_SEGMENT = (0.0, 0.12)

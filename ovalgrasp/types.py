@@ -83,6 +83,7 @@ class Candidate:
     box: tuple[int, int, int, int]
     cost: float
 
+
 MIN_PART_PIXELS = 12  # a part mask smaller than this is "not found", whichever backend made it
 
 

@@ -21,6 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from ovalgrasp.camera import backproject
+from ovalgrasp.gripper import MAX_OPENING
 
 from .suite import SceneOnDisk, Trial, load_scene, load_trials
 
@@ -229,7 +230,7 @@ def evaluate(suite_dir: Path, runner, out: Path, kinds=("single", "clutter", "vi
         lifted, touched, grasp_ok = False, [], False
         if sel and execute and trial.kind not in ("clutter", "lookalike"):
             world = scene.world()
-            outcome = world.execute_grasp(np.array(sel["T_cam_grasp"]), trial.target, min(sel["width_m"], 0.1))
+            outcome = world.execute_grasp(np.array(sel["T_cam_grasp"]), trial.target, min(sel["width_m"], MAX_OPENING))
             world.close()
             lifted, touched = outcome.lifted, outcome.touched_parts
             grasp_ok = lifted and bool(set(touched) & set(trial.desirable)) and not set(touched) & set(trial.undesirable)

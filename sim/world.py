@@ -15,7 +15,8 @@ import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
 
 from ovalgrasp.camera import Intrinsics  # noqa: E402
-from ovalgrasp.gripper import CONTACT_Z, FINGER_THICKNESS, FINGERTIP_Z, MAX_OPENING, PALM_Z  # noqa: E402
+from ovalgrasp.gripper import (APPROACH_TRAVEL, CONTACT_Z, FINGER_THICKNESS, FINGERTIP_Z, MAX_OPENING,  # noqa: E402
+                               PALM_Z)
 
 from .objects import OBJECT_BUILDERS, ObjectSpec  # noqa: E402
 from .objects_unseen import UNSEEN_BUILDERS  # noqa: E402
@@ -499,7 +500,7 @@ class World:
 
     def execute_grasp(self, T_cam_grasp: np.ndarray, target: int, width: float | None = None
                       ) -> GraspOutcome:
-        """Pre-grasp 0.10 m back along the approach, approach, close, lift 0.15 m, hold, shake.
+        """Pre-grasp APPROACH_TRAVEL (0.10 m) back along the approach, approach, close, lift 0.15 m, hold, shake.
 
         `T_cam_grasp` is the grasp in the optical camera frame (ARCHITECTURE §2). The gripper opens
         fully for the approach (as Fetch does); `width` is validated but only reported.
@@ -521,7 +522,7 @@ class World:
         T_wg = self.T_world_cam @ T
         approach = T_wg[:3, 2]
         T_pre = T_wg.copy()
-        T_pre[:3, 3] -= 0.10 * approach
+        T_pre[:3, 3] -= APPROACH_TRAVEL * approach
         a = self._grip_qadr
         quat = np.zeros(4)
         mujoco.mju_mat2Quat(quat, T_pre[:3, :3].flatten())

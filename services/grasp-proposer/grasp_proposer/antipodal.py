@@ -18,10 +18,9 @@ from ovalgrasp.camera import Intrinsics
 from ovalgrasp.geometry import cluster_objects, flat_floor, lift_tabletop
 from ovalgrasp.types import GraspSet
 
-from ovalgrasp.gripper import (CONTACT_Z, FINGER_HALF_Y, FINGER_THICKNESS, FINGERTIP_Z, MAX_OPENING, PALM_HALF,
+from ovalgrasp.gripper import (APPROACH_TRAVEL, CONTACT_Z, FINGER_HALF_Y, FINGER_THICKNESS, FINGERTIP_Z, MAX_OPENING, PALM_HALF,
                                PALM_Z)
 
-APPROACH_TRAVEL = 0.10  # the executor starts this far back along the approach
 MIN_REACH = 0.003  # fingertips reach at least this far past the surface point they close around
 
 

@@ -17,7 +17,7 @@ import numpy as np
 
 from ovalgrasp.camera import Intrinsics
 from ovalgrasp.geometry import cluster_objects, lift_tabletop
-from ovalgrasp.gripper import CONTACT_Z
+from ovalgrasp.gripper import CONTACT_Z, MAX_OPENING
 from ovalgrasp.types import GraspSet
 
 log = logging.getLogger(__name__)
@@ -36,7 +36,7 @@ class CGNConfig:
     z_range: tuple[float, float] = (0.2, 1.8)  # camera-frame depth kept, metres
     threshold: float = 0.5
     extra_opening: float = 0.005
-    max_width: float = 0.10  # Fetch gripper
+    max_width: float = MAX_OPENING
     max_grasps: int = 300
     seed: int = 0
 

@@ -13,6 +13,7 @@ import base64
 import json
 import logging
 import random
+import threading
 import time
 from dataclasses import dataclass, field
 from functools import lru_cache
@@ -139,7 +140,8 @@ class ChatDecomposer:
                                    timeout=httpx.Timeout(config.timeout_s, connect=min(5.0, config.timeout_s)),
                                    transport=transport)
         self.attempts = 0  # chat calls made by the last decompose (1, or 2 after a re-ask)
-        self._matcher = None  # the knowledge base's own decomposer, for analogies (loaded on first need)
+        self._matcher = None  # the knowledge base's own decomposer, for analogies (loaded on first need) …
+        self._matcher_lock = threading.Lock()  # … once, though the gRPC server calls from several threads
 
     def __repr__(self) -> str:
         return f"{type(self).__name__}(base_url={self.config.base_url!r}, model={self.model!r})"
@@ -211,9 +213,10 @@ class ChatDecomposer:
             return d
         from .core import KnowledgeBaseDecomposer
         from .embedding import EmbeddingsUnavailable
-        try:
+        with self._matcher_lock:
             if self._matcher is None:
                 self._matcher = KnowledgeBaseDecomposer(self.kb)
+        try:
             (name, similarity), = self._matcher.nearest_types(d.object, k=1)
         except EmbeddingsUnavailable as exc:
             log.info("no analogy for %r: %s", d.object, exc)

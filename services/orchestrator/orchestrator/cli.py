@@ -67,7 +67,7 @@ def _load_frame(rgb: str, depth: str, intrinsics: str, camera_pose: str | None):
     return build_frame(_read("--rgb", rgb), _read("--depth", depth), _read_json("--intrinsics", intrinsics), pose, None)
 
 
-def _run_local(frame, task: str, top_k: int, target=None):
+def _run_local(frame, task: str, target=None):
     from orchestrator.pipeline import run_pipeline
     from orchestrator.stages import LocalStages
     return asyncio.run(run_pipeline(LocalStages(), frame, task, target=target))
@@ -97,7 +97,7 @@ def cmd_grasp(args) -> int:
         from orchestrator.app import render_overlay
         from ovalgrasp.codecs import encode_png
         frame = _load_frame(args.rgb, args.depth, args.intrinsics, args.camera_pose)
-        result = _run_local(frame, args.task, args.top_k, _target(args, frame.depth.shape))
+        result = _run_local(frame, args.task, _target(args, frame.depth.shape))
         body = result.as_json(args.top_k)
         overlay = encode_png(render_overlay(result))
     _write("--out", args.out, overlay)

@@ -7,8 +7,8 @@ import cv2
 import numpy as np
 
 from ovalgrasp.camera import Intrinsics
-from ovalgrasp.gripper import CLOSING_BOX_HALF, Z_SEGMENT
-from ovalgrasp.types import ScoredGrasps  # the closing box the z-axis score reads
+from ovalgrasp.gripper import CLOSING_BOX_HALF, Z_SEGMENT  # the closing box the z-axis score reads
+from ovalgrasp.types import ScoredGrasps
 
 
 @dataclass(frozen=True)

@@ -91,20 +91,23 @@ def _attached(world: np.ndarray, part: np.ndarray, candidates: np.ndarray, reach
     return out
 
 
+def _grown(mask: np.ndarray, steps: int) -> np.ndarray:
+    """`mask` grown by `steps` pixels (8-connected)."""
+    return cv2.dilate(mask.astype(np.uint8), np.ones((3, 3), np.uint8), iterations=steps) > 0
+
+
 def complete_silhouette(mask: np.ndarray, lab: np.ndarray, table: np.ndarray,
                         others: np.ndarray) -> np.ndarray:
     """Grow the clustered object mask over the pixels clustering misses (edges without a depth reading, the
     low rim of flat objects near the table) where their colour is not the table's. Other objects stay out;
     so do shadows without depth that look like the table (a grasp there would be behind the object).
     lab: the frame in CIE Lab, float32 (`_lab`)."""
-    ring_kernel = np.ones((3, 3), np.uint8)
-    grown = lambda m, k: cv2.dilate(m.astype(np.uint8), ring_kernel, iterations=k) > 0  # noqa: E731
-    around = grown(mask, 12) & ~grown(mask, 4) & table
+    around = _grown(mask, 12) & ~_grown(mask, 4) & table
     not_table = (np.linalg.norm(lab - np.median(lab[around], axis=0), axis=2) > COMPLETION_TABLE_DISTANCE
                  if around.sum() > 20 else ~table)
     out = mask.copy()
     for _ in range(COMPLETION_STEPS):
-        ring = grown(out, 1) & ~out & ~others
+        ring = _grown(out, 1) & ~out & ~others
         add = ring & not_table
         if not add.any():
             break
@@ -116,9 +119,7 @@ def flat_extension(mask: np.ndarray, rgb: np.ndarray, table: np.ndarray, others:
     """Pixels on the support, joined to the object's mask, whose colour is not the table's even in shadow
     (parts lying flat). A region that would grow the object more than FLAT_MAX_GROWTH times is left out (the
     table's own pattern)."""
-    ring_kernel = np.ones((3, 3), np.uint8)
-    grown = lambda m, k: cv2.dilate(m.astype(np.uint8), ring_kernel, iterations=k) > 0  # noqa: E731
-    around = grown(mask, 40) & ~grown(mask, 4) & table
+    around = _grown(mask, 40) & ~_grown(mask, 4) & table
     if around.sum() < 50:
         return np.zeros_like(mask)
     colour = rgb.astype(np.float32) + 1.0
@@ -132,7 +133,7 @@ def flat_extension(mask: np.ndarray, rgb: np.ndarray, table: np.ndarray, others:
            & (brightness >= FLAT_MIN_BRIGHTNESS)) | (ratio < FLAT_BRIGHTNESS[0]) | (ratio > FLAT_BRIGHTNESS[1])
     candidates = (table & odd & ~others & ~mask).astype(np.uint8)
     n, comp, stats, _ = cv2.connectedComponentsWithStats(candidates, connectivity=8)
-    touching = np.unique(comp[grown(mask, 2) & (comp > 0)])
+    touching = np.unique(comp[_grown(mask, 2) & (comp > 0)])
     limit = FLAT_MAX_GROWTH * mask.sum()
     keep = [c for c in touching if MIN_PART_PIXELS <= stats[c, cv2.CC_STAT_AREA] <= limit]
     return np.isin(comp, keep) if keep else np.zeros_like(mask)
@@ -354,7 +355,7 @@ def _grow_by_colour(lab: np.ndarray, part: np.ndarray, core: np.ndarray) -> None
         return
     closer = np.linalg.norm(lab - part_colour, axis=2) < np.linalg.norm(lab - core_colour, axis=2)
     for _ in range(COLOUR_GROW_STEPS):
-        add = (cv2.dilate(part.astype(np.uint8), np.ones((3, 3), np.uint8)) > 0) & core & closer
+        add = _grown(part, 1) & core & closer
         if not add.any():
             break
         part |= add
@@ -524,7 +525,7 @@ class GeometricSegmenter:
         unassigned = obj_mask & ~np.any(list(out.values()), axis=0) if out else obj_mask.copy()
         for _ in range(COMPLETION_STEPS + 1):
             for part in order:  # each part grows into the added pixels it touches, in rule order
-                add = (cv2.dilate(out[part].astype(np.uint8), np.ones((3, 3), np.uint8)) > 0) & unassigned
+                add = _grown(out[part], 1) & unassigned
                 out[part] |= add
                 unassigned &= ~add
         core = next((p for p in order if _rule_kind(geometric[p]) == "core"), None)
