@@ -45,7 +45,7 @@ def main():
                 stub = proposer_pb2_grpc.GraspProposerStub(ch)
                 grpc.channel_ready_future(ch).result(timeout=60)
                 for _ in range(3):
-                    n = len(stub.Propose(proposer_pb2.ProposeRequest(request_id="mem", frame=frame), timeout=120).grasps)
+                    n = len(stub.Propose(proposer_pb2.ProposeRequest(request_id="mem", frame=frame), timeout=120).grasps.width_m)
             print(f"{backend:17s} peak RSS {vm(p.pid, 'VmHWM'):.0f} MiB (after start-up {idle:.0f} MiB), "
                   f"{n} grasps per request")
         finally:

@@ -1,8 +1,8 @@
 """Stage contracts: what a backend of each stage provides, and what each way of running the stages (in this
 process: `orchestrator.stages.LocalStages`; over gRPC: `GrpcStages`) provides. Backends are chosen by name from
 each service's registry; these Protocols are what the registries' products are checked against
-(tests/test_contracts.py), and the optional capabilities (batching, a cache's hit status) are tested with
-isinstance, not hasattr. Domain errors: ovalgrasp.camera.InvalidInput (bad input, naming the field) and the
+(tests/test_contracts.py), and the optional capabilities (batching, a cache's hit status, a warm-up) are tested
+with isinstance, not hasattr. Domain errors: ovalgrasp.camera.InvalidInput (bad input, naming the field) and the
 orchestrator's StageUnavailable / UnknownObject."""
 from __future__ import annotations
 
@@ -11,7 +11,19 @@ from typing import Protocol, runtime_checkable
 import numpy as np
 
 from .camera import Intrinsics
-from .types import Decomposition, Frame, GraspSet, ScoredGrasps, Segmentation, SegmentRequest, TargetHint
+from .types import Decomposition, Frame, GraspSet, Heatmap, ScoredGrasps, Segmentation, SegmentRequest, TargetHint
+
+
+@runtime_checkable
+class Warmable(Protocol):
+    def warm(self) -> None:
+        """Load weights, compile kernels, run one pass: a service calls it before it reports SERVING."""
+
+
+def warm(backend: object) -> None:
+    """Warm a backend of any stage when it can be warmed."""
+    if isinstance(backend, Warmable):
+        backend.warm()
 
 
 @runtime_checkable
@@ -65,7 +77,7 @@ class Stages(Protocol):
     async def propose(self, rid: str, frame: Frame) -> GraspSet: ...
 
     async def score(self, rid: str, frame: Frame, seg: Segmentation, grasps: GraspSet
-                    ) -> tuple[ScoredGrasps, np.ndarray]: ...
+                    ) -> tuple[ScoredGrasps, Heatmap]: ...
 
     async def health(self) -> dict[str, bool]: ...
 

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
@@ -14,6 +15,9 @@ class Frame:
     depth: np.ndarray  # (H,W) float32 metres, 0 = no reading
     intrinsics: Intrinsics
     T_world_cam: np.ndarray | None = None  # (4,4) optical camera → gravity-aligned world (z up)
+    # The colour image as the client sent it (PNG or JPEG bytes that decode to `rgb`): forwarded to the stages
+    # unchanged instead of being encoded again.
+    rgb_encoded: bytes | None = field(default=None, repr=False)
 
 
 @dataclass(frozen=True)
@@ -94,6 +98,13 @@ class PartMask:
     found: bool
     confidence: float  # [0,1]; 0 when not found
     mask: np.ndarray | None  # (H,W) bool, full image size; None when not found
+    png: bytes | None = field(default=None, repr=False)  # `mask` as it came off the wire: forwarded as is
+
+    @property
+    def mask_png(self) -> bytes:
+        """The mask as PNG: the bytes it arrived as, else encoded now."""
+        from .codecs import encode_mask_png
+        return self.png if self.png is not None else encode_mask_png(self.mask)
 
 
 @dataclass
@@ -164,3 +175,28 @@ class ScoredGrasps:
     z_fallback: np.ndarray  # (N,) bool: no object point in the closing box, nearest overall used
     z_points: np.ndarray | None = None  # (N,3) the object point that gave S_z (camera frame), NaN when none;
     # None where the scores came over gRPC (the scorer sends scores, not points)
+
+
+class Heatmap:
+    """The task heatmap (H,W) in [0, 255], held in the form it was made in (an array in process, PNG bytes off the
+    wire) and converted at most once, when the other form is asked for."""
+
+    def __init__(self, array: np.ndarray | None = None, png: bytes | None = None):
+        if (array is None) == (png is None):
+            raise ValueError("a heatmap is made from an array or from PNG bytes")
+        if array is not None:
+            self.array = array
+        else:
+            self.png = png
+
+    @cached_property
+    def array(self) -> np.ndarray:
+        """float32 (H,W)."""
+        from .codecs import decode_png_gray
+        return decode_png_gray(self.png).astype(np.float32)
+
+    @cached_property
+    def png(self) -> bytes:
+        """8-bit gray PNG."""
+        from .codecs import encode_png
+        return encode_png(np.clip(self.array, 0, 255).astype(np.uint8))

@@ -79,12 +79,16 @@ def depth_to_pb(depth: np.ndarray) -> pb.Image:
     return pb.Image(raw=pb.RawArray(dtype="float32", shape=list(d.shape), data=d.tobytes()))
 
 
-def rgb_to_pb(rgb: np.ndarray) -> pb.Image:
-    return pb.Image(png=encode_png(rgb))
+def rgb_to_pb(frame: Frame) -> pb.Image:
+    """The frame's colour image: the client's bytes when it has them, else encoded once as PNG."""
+    return pb.Image(png=frame.rgb_encoded if frame.rgb_encoded is not None else encode_png(frame.rgb))
 
 
-def frame_to_pb(frame: Frame) -> pb.Frame:
-    msg = pb.Frame(rgb=rgb_to_pb(frame.rgb), depth=depth_to_pb(frame.depth), intrinsics=intrinsics_to_pb(frame.intrinsics))
+def frame_to_pb(frame: Frame, rgb: bool = True) -> pb.Frame:
+    """rgb=False: depth, intrinsics and pose only (what the proposer reads)."""
+    msg = pb.Frame(depth=depth_to_pb(frame.depth), intrinsics=intrinsics_to_pb(frame.intrinsics))
+    if rgb:
+        msg.rgb.CopyFrom(rgb_to_pb(frame))
     if frame.T_world_cam is not None:
         msg.T_world_cam.CopyFrom(transform_to_pb(frame.T_world_cam))
         msg.has_T_world_cam = True
@@ -195,7 +199,7 @@ def candidates_from_pb(msgs) -> list[Candidate]:
 def part_to_pb(p: PartMask) -> pb.PartMask:
     msg = pb.PartMask(name=p.name, role=p.role, found=p.found, confidence=float(p.confidence))
     if p.found and p.mask is not None:
-        msg.mask_png = encode_mask_png(p.mask)
+        msg.mask_png = p.mask_png
     return msg
 
 
@@ -203,7 +207,7 @@ def part_from_pb(msg: pb.PartMask, shape: tuple[int, int], field: str = "part") 
     mask = decode_mask(msg.mask_png, shape, f"{field}.mask_png") if msg.found else None
     if not 0.0 <= msg.confidence <= 1.0:
         raise InvalidInput(f"{field}.confidence", f"must be in [0, 1], got {msg.confidence}")
-    return PartMask(msg.name, msg.role, msg.found, float(msg.confidence), mask)
+    return PartMask(msg.name, msg.role, msg.found, float(msg.confidence), mask, msg.mask_png if msg.found else None)
 
 
 def segmentation_from_pb(obj: pb.PartMask, parts, shape, ambiguous: bool = False, candidates=()) -> Segmentation:
@@ -212,17 +216,23 @@ def segmentation_from_pb(obj: pb.PartMask, parts, shape, ambiguous: bool = False
                         ambiguous, candidates_from_pb(candidates))
 
 
-def grasps_to_pb(g: GraspSet) -> list[pb.Grasp]:
-    return [pb.Grasp(T_cam_grasp=transform_to_pb(g.poses[k]), contact_m=[float(v) for v in g.contacts[k]],
-                     width_m=float(g.widths[k]), proposer_score=float(g.scores[k])) for k in range(len(g))]
+def grasps_to_pb(g: GraspSet) -> pb.Grasps:
+    return pb.Grasps(T_cam_grasp=np.asarray(g.poses, float).ravel().tolist(),
+                     contact_m=np.asarray(g.contacts, float).ravel().tolist(),
+                     width_m=np.asarray(g.widths, float).tolist(), proposer_score=np.asarray(g.scores, float).tolist())
 
 
-def grasps_from_pb(msgs) -> GraspSet:
-    if not msgs:
+def grasps_from_pb(msg: pb.Grasps, field: str = "grasps") -> GraspSet:
+    widths = np.array(msg.width_m, float)
+    n = len(widths)
+    columns = {"T_cam_grasp": (np.array(msg.T_cam_grasp, float), 16), "contact_m": (np.array(msg.contact_m, float), 3),
+               "width_m": (widths, 1), "proposer_score": (np.array(msg.proposer_score, float), 1)}
+    for name, (values, per_grasp) in columns.items():
+        if len(values) != per_grasp * n:
+            raise InvalidInput(f"{field}.{name}", f"needs {per_grasp} values per grasp for {n} grasps, got {len(values)}")
+        if not np.all(np.isfinite(values)):
+            raise InvalidInput(f"{field}.{name}", "contains NaN or inf")
+    if n == 0:
         return GraspSet.empty()
-    poses = np.stack([transform_from_pb(m.T_cam_grasp, f"grasps[{k}].T_cam_grasp") for k, m in enumerate(msgs)])
-    for k, m in enumerate(msgs):
-        if len(m.contact_m) != 3:
-            raise InvalidInput(f"grasps[{k}].contact_m", "needs 3 values")
-    contacts = np.array([list(m.contact_m) for m in msgs], float)
-    return GraspSet(poses, contacts, np.array([m.width_m for m in msgs]), np.array([m.proposer_score for m in msgs]))
+    return GraspSet(columns["T_cam_grasp"][0].reshape(n, 4, 4), columns["contact_m"][0].reshape(n, 3), widths,
+                    columns["proposer_score"][0])

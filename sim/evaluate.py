@@ -171,7 +171,7 @@ class InProcessRunner:
         body = r.as_json(top_k=1)
         body.setdefault("ambiguous", bool(getattr(r, "ambiguous", False)))
         masks = {p.name: p.mask for p in r.segmentation.parts if p.found and p.role == "desirable"}
-        return body, masks, r.heatmap
+        return body, masks, r.heatmap.array
 
 
 def _client_target(hint):

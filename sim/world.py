@@ -15,7 +15,7 @@ import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
 
 from ovalgrasp.camera import Intrinsics  # noqa: E402
-from ovalgrasp.gripper import (APPROACH_TRAVEL, CONTACT_Z, FINGER_THICKNESS, FINGERTIP_Z, MAX_OPENING,  # noqa: E402
+from ovalgrasp.gripper import (APPROACH_TRAVEL, FINGER_THICKNESS, FINGERTIP_Z, MAX_OPENING,  # noqa: E402
                                PALM_Z)
 
 from .objects import OBJECT_BUILDERS, ObjectSpec  # noqa: E402

@@ -127,7 +127,7 @@ def test_proposer_service_serves_contact_graspnet(suite_dir):
         frame = frame_to_pb(Frame(scene.rgb, scene.depth, scene.intrinsics, scene.T_world_cam))
         with grpc.insecure_channel(f"127.0.0.1:{port}") as ch:
             r = proposer_pb2_grpc.GraspProposerStub(ch).Propose(proposer_pb2.ProposeRequest(frame=frame), timeout=120)
-        assert r.backend == "contact-graspnet" and len(r.grasps) >= 1
+        assert r.backend == "contact-graspnet" and len(r.grasps.width_m) >= 1
     finally:
         p.terminate()
         p.wait()

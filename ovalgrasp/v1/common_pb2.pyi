@@ -130,27 +130,17 @@ class PartMask(_message.Message):
     mask_png: bytes
     def __init__(self, name: _Optional[str] = ..., role: _Optional[str] = ..., found: _Optional[bool] = ..., confidence: _Optional[float] = ..., mask_png: _Optional[bytes] = ...) -> None: ...
 
-class Grasp(_message.Message):
-    __slots__ = ("T_cam_grasp", "contact_m", "width_m", "proposer_score", "total_score", "contact_score", "z_axis_score", "z_axis_fallback", "candidate_index")
+class Grasps(_message.Message):
+    __slots__ = ("T_cam_grasp", "contact_m", "width_m", "proposer_score")
     T_CAM_GRASP_FIELD_NUMBER: _ClassVar[int]
     CONTACT_M_FIELD_NUMBER: _ClassVar[int]
     WIDTH_M_FIELD_NUMBER: _ClassVar[int]
     PROPOSER_SCORE_FIELD_NUMBER: _ClassVar[int]
-    TOTAL_SCORE_FIELD_NUMBER: _ClassVar[int]
-    CONTACT_SCORE_FIELD_NUMBER: _ClassVar[int]
-    Z_AXIS_SCORE_FIELD_NUMBER: _ClassVar[int]
-    Z_AXIS_FALLBACK_FIELD_NUMBER: _ClassVar[int]
-    CANDIDATE_INDEX_FIELD_NUMBER: _ClassVar[int]
-    T_cam_grasp: Transform
+    T_cam_grasp: _containers.RepeatedScalarFieldContainer[float]
     contact_m: _containers.RepeatedScalarFieldContainer[float]
-    width_m: float
-    proposer_score: float
-    total_score: float
-    contact_score: float
-    z_axis_score: float
-    z_axis_fallback: bool
-    candidate_index: int
-    def __init__(self, T_cam_grasp: _Optional[_Union[Transform, _Mapping]] = ..., contact_m: _Optional[_Iterable[float]] = ..., width_m: _Optional[float] = ..., proposer_score: _Optional[float] = ..., total_score: _Optional[float] = ..., contact_score: _Optional[float] = ..., z_axis_score: _Optional[float] = ..., z_axis_fallback: _Optional[bool] = ..., candidate_index: _Optional[int] = ...) -> None: ...
+    width_m: _containers.RepeatedScalarFieldContainer[float]
+    proposer_score: _containers.RepeatedScalarFieldContainer[float]
+    def __init__(self, T_cam_grasp: _Optional[_Iterable[float]] = ..., contact_m: _Optional[_Iterable[float]] = ..., width_m: _Optional[_Iterable[float]] = ..., proposer_score: _Optional[_Iterable[float]] = ...) -> None: ...
 
 class StageTiming(_message.Message):
     __slots__ = ("stage", "seconds")

@@ -25,7 +25,7 @@ _sym_db = _symbol_database.Default()
 from ovalgrasp.v1 import common_pb2 as ovalgrasp_dot_v1_dot_common__pb2
 
 
-DESCRIPTOR = _descriptor_pool.Default().AddSerializedFile(b'\n\x1bovalgrasp/v1/proposer.proto\x12\x0covalgrasp.v1\x1a\x19ovalgrasp/v1/common.proto\"a\n\x0eProposeRequest\x12\x12\n\nrequest_id\x18\x01 \x01(\t\x12\"\n\x05\x66rame\x18\x02 \x01(\x0b\x32\x13.ovalgrasp.v1.Frame\x12\x17\n\x0fobject_mask_png\x18\x03 \x01(\x0c\"G\n\x0fProposeResponse\x12#\n\x06grasps\x18\x01 \x03(\x0b\x32\x13.ovalgrasp.v1.Grasp\x12\x0f\n\x07\x62\x61\x63kend\x18\x02 \x01(\t2W\n\rGraspProposer\x12\x46\n\x07Propose\x12\x1c.ovalgrasp.v1.ProposeRequest\x1a\x1d.ovalgrasp.v1.ProposeResponseb\x06proto3')
+DESCRIPTOR = _descriptor_pool.Default().AddSerializedFile(b'\n\x1bovalgrasp/v1/proposer.proto\x12\x0covalgrasp.v1\x1a\x19ovalgrasp/v1/common.proto\"a\n\x0eProposeRequest\x12\x12\n\nrequest_id\x18\x01 \x01(\t\x12\"\n\x05\x66rame\x18\x02 \x01(\x0b\x32\x13.ovalgrasp.v1.Frame\x12\x17\n\x0fobject_mask_png\x18\x03 \x01(\x0c\"N\n\x0fProposeResponse\x12\x0f\n\x07\x62\x61\x63kend\x18\x02 \x01(\t\x12$\n\x06grasps\x18\x03 \x01(\x0b\x32\x14.ovalgrasp.v1.GraspsJ\x04\x08\x01\x10\x02\x32W\n\rGraspProposer\x12\x46\n\x07Propose\x12\x1c.ovalgrasp.v1.ProposeRequest\x1a\x1d.ovalgrasp.v1.ProposeResponseb\x06proto3')
 
 _globals = globals()
 _builder.BuildMessageAndEnumDescriptors(DESCRIPTOR, _globals)
@@ -35,7 +35,7 @@ if not _descriptor._USE_C_DESCRIPTORS:
   _globals['_PROPOSEREQUEST']._serialized_start=72
   _globals['_PROPOSEREQUEST']._serialized_end=169
   _globals['_PROPOSERESPONSE']._serialized_start=171
-  _globals['_PROPOSERESPONSE']._serialized_end=242
-  _globals['_GRASPPROPOSER']._serialized_start=244
-  _globals['_GRASPPROPOSER']._serialized_end=331
+  _globals['_PROPOSERESPONSE']._serialized_end=249
+  _globals['_GRASPPROPOSER']._serialized_start=251
+  _globals['_GRASPPROPOSER']._serialized_end=338
 # @@protoc_insertion_point(module_scope)

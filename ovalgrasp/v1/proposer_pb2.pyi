@@ -1,8 +1,7 @@
 from ovalgrasp.v1 import common_pb2 as _common_pb2
-from google.protobuf.internal import containers as _containers
 from google.protobuf import descriptor as _descriptor
 from google.protobuf import message as _message
-from collections.abc import Iterable as _Iterable, Mapping as _Mapping
+from collections.abc import Mapping as _Mapping
 from typing import ClassVar as _ClassVar, Optional as _Optional, Union as _Union
 
 DESCRIPTOR: _descriptor.FileDescriptor
@@ -18,9 +17,9 @@ class ProposeRequest(_message.Message):
     def __init__(self, request_id: _Optional[str] = ..., frame: _Optional[_Union[_common_pb2.Frame, _Mapping]] = ..., object_mask_png: _Optional[bytes] = ...) -> None: ...
 
 class ProposeResponse(_message.Message):
-    __slots__ = ("grasps", "backend")
-    GRASPS_FIELD_NUMBER: _ClassVar[int]
+    __slots__ = ("backend", "grasps")
     BACKEND_FIELD_NUMBER: _ClassVar[int]
-    grasps: _containers.RepeatedCompositeFieldContainer[_common_pb2.Grasp]
+    GRASPS_FIELD_NUMBER: _ClassVar[int]
     backend: str
-    def __init__(self, grasps: _Optional[_Iterable[_Union[_common_pb2.Grasp, _Mapping]]] = ..., backend: _Optional[str] = ...) -> None: ...
+    grasps: _common_pb2.Grasps
+    def __init__(self, backend: _Optional[str] = ..., grasps: _Optional[_Union[_common_pb2.Grasps, _Mapping]] = ...) -> None: ...

@@ -8,27 +8,35 @@ from typing import ClassVar as _ClassVar, Optional as _Optional, Union as _Union
 DESCRIPTOR: _descriptor.FileDescriptor
 
 class ScoreRequest(_message.Message):
-    __slots__ = ("request_id", "intrinsics", "depth", "object", "parts", "grasps", "top_k")
+    __slots__ = ("request_id", "intrinsics", "depth", "object", "parts", "top_k", "grasps")
     REQUEST_ID_FIELD_NUMBER: _ClassVar[int]
     INTRINSICS_FIELD_NUMBER: _ClassVar[int]
     DEPTH_FIELD_NUMBER: _ClassVar[int]
     OBJECT_FIELD_NUMBER: _ClassVar[int]
     PARTS_FIELD_NUMBER: _ClassVar[int]
-    GRASPS_FIELD_NUMBER: _ClassVar[int]
     TOP_K_FIELD_NUMBER: _ClassVar[int]
+    GRASPS_FIELD_NUMBER: _ClassVar[int]
     request_id: str
     intrinsics: _common_pb2.Intrinsics
     depth: _common_pb2.Image
     object: _common_pb2.PartMask
     parts: _containers.RepeatedCompositeFieldContainer[_common_pb2.PartMask]
-    grasps: _containers.RepeatedCompositeFieldContainer[_common_pb2.Grasp]
     top_k: int
-    def __init__(self, request_id: _Optional[str] = ..., intrinsics: _Optional[_Union[_common_pb2.Intrinsics, _Mapping]] = ..., depth: _Optional[_Union[_common_pb2.Image, _Mapping]] = ..., object: _Optional[_Union[_common_pb2.PartMask, _Mapping]] = ..., parts: _Optional[_Iterable[_Union[_common_pb2.PartMask, _Mapping]]] = ..., grasps: _Optional[_Iterable[_Union[_common_pb2.Grasp, _Mapping]]] = ..., top_k: _Optional[int] = ...) -> None: ...
+    grasps: _common_pb2.Grasps
+    def __init__(self, request_id: _Optional[str] = ..., intrinsics: _Optional[_Union[_common_pb2.Intrinsics, _Mapping]] = ..., depth: _Optional[_Union[_common_pb2.Image, _Mapping]] = ..., object: _Optional[_Union[_common_pb2.PartMask, _Mapping]] = ..., parts: _Optional[_Iterable[_Union[_common_pb2.PartMask, _Mapping]]] = ..., top_k: _Optional[int] = ..., grasps: _Optional[_Union[_common_pb2.Grasps, _Mapping]] = ...) -> None: ...
 
 class ScoreResponse(_message.Message):
-    __slots__ = ("grasps", "heatmap_png")
-    GRASPS_FIELD_NUMBER: _ClassVar[int]
+    __slots__ = ("heatmap_png", "order", "total_score", "contact_score", "z_axis_score", "z_axis_fallback")
     HEATMAP_PNG_FIELD_NUMBER: _ClassVar[int]
-    grasps: _containers.RepeatedCompositeFieldContainer[_common_pb2.Grasp]
+    ORDER_FIELD_NUMBER: _ClassVar[int]
+    TOTAL_SCORE_FIELD_NUMBER: _ClassVar[int]
+    CONTACT_SCORE_FIELD_NUMBER: _ClassVar[int]
+    Z_AXIS_SCORE_FIELD_NUMBER: _ClassVar[int]
+    Z_AXIS_FALLBACK_FIELD_NUMBER: _ClassVar[int]
     heatmap_png: bytes
-    def __init__(self, grasps: _Optional[_Iterable[_Union[_common_pb2.Grasp, _Mapping]]] = ..., heatmap_png: _Optional[bytes] = ...) -> None: ...
+    order: _containers.RepeatedScalarFieldContainer[int]
+    total_score: _containers.RepeatedScalarFieldContainer[float]
+    contact_score: _containers.RepeatedScalarFieldContainer[float]
+    z_axis_score: _containers.RepeatedScalarFieldContainer[float]
+    z_axis_fallback: _containers.RepeatedScalarFieldContainer[bool]
+    def __init__(self, heatmap_png: _Optional[bytes] = ..., order: _Optional[_Iterable[int]] = ..., total_score: _Optional[_Iterable[float]] = ..., contact_score: _Optional[_Iterable[float]] = ..., z_axis_score: _Optional[_Iterable[float]] = ..., z_axis_fallback: _Optional[_Iterable[bool]] = ...) -> None: ...

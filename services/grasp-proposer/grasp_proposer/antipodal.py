@@ -6,12 +6,17 @@ to the table, up to `occlusion_depth`). Then it samples gripper frames at surfac
 those whose closing region holds (seen or occluded) object points, whose fingers and palm are free
 along the whole approach, and whose fingertips clear the table. It works in the gravity frame from
 `ovalgrasp.geometry`; output is in the camera frame, Contact-GraspNet convention (ARCHITECTURE §2).
+
+Every candidate frame of every surface point is judged in one compiled pass (`_judge_frames`, numba): a frame
+stops at its first failed test, so most point-frame pairs cost a few multiplications instead of the ~50 dense
+(frames × points) array passes this took in numpy.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 from scipy.spatial import cKDTree
 
 from ovalgrasp.camera import Intrinsics
@@ -22,6 +27,7 @@ from ovalgrasp.gripper import (APPROACH_TRAVEL, CONTACT_Z, FINGER_HALF_Y, FINGER
                                PALM_Z)
 
 MIN_REACH = 0.003  # fingertips reach at least this far past the surface point they close around
+_GRIPPER = (PALM_Z, FINGERTIP_Z, FINGER_HALF_Y, FINGER_THICKNESS, PALM_HALF[0], PALM_HALF[1], APPROACH_TRAVEL)
 
 
 @dataclass(frozen=True)
@@ -87,21 +93,31 @@ def _frame_set(view_h: np.ndarray) -> dict[str, np.ndarray]:
     return {"x": x, "y": np.cross(z, x), "z": z, "depth_in": np.array(depths)}
 
 
-def _table_limited(frames: dict, p: np.ndarray, table_z: float, cfg: AntipodalConfig) -> dict:
-    """The frames at surface point p with each reach past p (`depth_in`) cut to what the table leaves
-    room for, so that objects lower than the deepest reach (scissors lying flat) are held as deep as
-    the fingertips may go. A cut reach that repeats a shallower one of the same direction is dropped."""
+def _table_limited(frames: dict, centres: np.ndarray, table_z: float, cfg: AntipodalConfig) -> dict:
+    """The frames at every surface point, flattened with `centre` (index into `centres`), each reach past the
+    point (`depth_in`) cut to what the table leaves room for, so that objects lower than the deepest reach
+    (scissors lying flat) are held as deep as the fingertips may go. A cut reach that repeats a shallower one of
+    the same direction is dropped."""
     Z, X, Y = frames["z"], frames["x"], frames["y"]
     drop = (cfg.max_width / 2 + FINGER_THICKNESS) * np.abs(X[:, 2]) + FINGER_HALF_Y * np.abs(Y[:, 2])
-    room = p[2] - table_z - cfg.table_clearance - drop  # how far the lowest fingertip corner may go below p
+    room = centres[:, None, 2] - table_z - cfg.table_clearance - drop[None, :]  # (C,F): lowest fingertip corner
     down = -Z[:, 2]
     allowed = np.where(down > 1e-6, room / np.maximum(down, 1e-6), np.inf)
-    depth = np.minimum(frames["depth_in"], allowed)
+    depth = np.minimum(frames["depth_in"][None, :], allowed)
     keep = depth >= MIN_REACH
     # _frame_set lists each direction's reaches consecutively, shallowest first.
     same_direction = np.r_[False, (X[1:] == X[:-1]).all(axis=1) & (Z[1:] == Z[:-1]).all(axis=1)]
-    keep &= ~(same_direction & np.r_[False, depth[1:] <= depth[:-1]])
-    return {**{k: v[keep] for k, v in frames.items()}, "depth_in": depth[keep]}
+    keep[:, 1:] &= ~(same_direction[None, 1:] & (depth[:, 1:] <= depth[:, :-1]))
+    centre, frame = np.nonzero(keep)
+    centre = np.ascontiguousarray(centre)  # one compiled signature: nonzero's outputs are strided views
+    return {"centre": centre, "x": X[frame], "y": Y[frame], "z": Z[frame], "depth_in": depth[centre, frame]}
+
+
+def _csr(neighbours) -> tuple[np.ndarray, np.ndarray]:
+    """cKDTree's list of index lists → (flat indices, offsets) for the compiled pass."""
+    offsets = np.zeros(len(neighbours) + 1, np.int64)
+    np.cumsum([len(n) for n in neighbours], out=offsets[1:])
+    return np.concatenate([np.asarray(n, np.int64) for n in neighbours]), offsets
 
 
 class AntipodalSampler:
@@ -109,6 +125,12 @@ class AntipodalSampler:
 
     def __init__(self, config: AntipodalConfig = AntipodalConfig()):
         self.config = config
+
+    def warm(self) -> None:
+        """Compile the frame judge (~10 s once; numba caches it beside this module) or load it from the cache."""
+        one, none = np.zeros((1, 3)), np.zeros(1, np.int64)
+        _judge_frames(one, none, one, one, one, np.zeros(1), one, np.ones(1, np.bool_), none, np.array([0, 1]),
+                      one, none, np.array([0, 1]), 0.0, 0.1, 0.01, 0.005, 0.004, _GRIPPER)
 
     def propose(self, depth: np.ndarray, intr: Intrinsics, T_world_cam: np.ndarray | None = None,
                 object_mask: np.ndarray | None = None) -> GraspSet:
@@ -132,52 +154,43 @@ class AntipodalSampler:
         solid = np.concatenate([seen_pts, _voxel_downsample(hidden_pts, 0.012)])
         solid_seen = np.arange(len(solid)) < len(seen_pts)
         coarse = _voxel_downsample(solid, 0.012)
-        tree, seen_tree, coarse_tree = cKDTree(solid), cKDTree(seen_pts), cKDTree(coarse)
-        frames = _frame_set(view_h)
         centres = _spread_centres(top.points_world, np.where(on_object, labels, -1), cfg.samples)
-        cluster_centre = {int(c): top.points_world[labels == c].mean(axis=0) for c in np.unique(labels[labels >= 0])}
-        found_T, found_w, found_s, found_c = [], [], [], []
-        for p in centres:
-            at_p = _table_limited(frames, p, top.table_z, cfg)
-            # Cheap pass on seen points near p: only frames whose closing region holds seen material go on.
-            held = self._held_count(seen_pts[seen_tree.query_ball_point(p, 0.07)], p, at_p)
-            keep = held >= 4
-            if not keep.any():
-                continue
-            sub = {k: v[keep] for k, v in at_p.items()}
-            near = tree.query_ball_point(p, 0.085)
-            fine = solid[near]  # every point: a dropped one is a missed collision
-            reach = coarse[coarse_tree.query_ball_point(p, 0.26)]
-            ok, width, fill, centre, touched, flip = self._check(fine, solid_seen[near], reach, p, sub, top.table_z)
-            if not ok.any():
-                continue
-            X, Z, depth_in = sub["x"][ok], sub["z"][ok], sub["depth_in"][ok]
-            origins = p - (FINGERTIP_Z - depth_in)[:, None] * Z + centre[ok][:, None] * X  # fingers centred on the hold
-            X = np.where(flip[ok][:, None], -X, X)  # x points from the contact finger across the hold
-            T = np.tile(np.eye(4), (int(ok.sum()), 1, 1))
-            T[:, :3, 0], T[:, :3, 1], T[:, :3, 2], T[:, :3, 3] = X, np.cross(Z, X), Z, origins
-            grip_point = origins + CONTACT_Z * Z
-            nearest = min(cluster_centre.values(), key=lambda c: np.linalg.norm(c[:2] - p[:2]))
-            centred = np.clip(1.0 - np.linalg.norm(grip_point[:, :2] - nearest[:2], axis=1) / 0.15, 0.2, 1.0)
-            top_down = 0.6 + 0.4 * np.maximum(0.0, -Z[:, 2])
-            level = 1.0 - 0.5 * np.abs(X[:, 2])  # closing across gravity holds upright shapes squarely
-            score = fill[ok] * top_down * centred * level
-            best = np.argsort(-score)[: cfg.per_centre]  # a few per centre keep the set spread over the scene
-            found_T.append(T[best])
-            found_w.append(width[ok][best])
-            found_s.append(score[best])
-            found_c.append(fine[touched[ok][best]])
-        if not found_T:
+        if len(centres) == 0:
             return GraspSet.empty()
-        all_s = np.concatenate(found_s)
-        order = np.argsort(-all_s, kind="stable")[: cfg.max_grasps]
-        T_world = np.concatenate(found_T)[order]
-        widths = np.concatenate(found_w)[order]
-        scores = all_s[order] / max(float(all_s.max()), 1e-9)
+        frames = _table_limited(_frame_set(view_h), centres, top.table_z, cfg)
+        # Every point: a dropped one is a missed collision. The coarse cloud covers the whole gripper's sweep.
+        fine_idx, fine_off = _csr(cKDTree(solid).query_ball_point(centres, 0.085))
+        reach_idx, reach_off = _csr(cKDTree(coarse).query_ball_point(centres, 0.26))
+        ok, width, fill, offset, touched, flip = _judge_frames(
+            centres, frames["centre"], frames["x"], frames["y"], frames["z"], frames["depth_in"],
+            solid, solid_seen, fine_idx, fine_off, coarse, reach_idx, reach_off, top.table_z,
+            cfg.max_width, cfg.clearance, cfg.extra_opening, cfg.table_clearance, _GRIPPER)
+        if not ok.any():
+            return GraspSet.empty()
+        at = frames["centre"][ok]
+        X, Z, depth_in = frames["x"][ok], frames["z"][ok], frames["depth_in"][ok]
+        p = centres[at]
+        origins = p - (FINGERTIP_Z - depth_in)[:, None] * Z + offset[ok][:, None] * X  # fingers centred on the hold
+        X = np.where(flip[ok][:, None], -X, X)  # x points from the contact finger across the hold
+        T_world = np.tile(np.eye(4), (len(X), 1, 1))
+        T_world[:, :3, 0], T_world[:, :3, 1], T_world[:, :3, 2], T_world[:, :3, 3] = X, np.cross(Z, X), Z, origins
+        grip_point = origins + CONTACT_Z * Z
+        cluster_centres = np.array([top.points_world[labels == c].mean(axis=0) for c in np.unique(labels[labels >= 0])])
+        to_cluster = np.linalg.norm(cluster_centres[None, :, :2] - centres[:, None, :2], axis=2)
+        nearest = cluster_centres[np.argmin(to_cluster, axis=1)][at]
+        centred = np.clip(1.0 - np.linalg.norm(grip_point[:, :2] - nearest[:, :2], axis=1) / 0.15, 0.2, 1.0)
+        top_down = 0.6 + 0.4 * np.maximum(0.0, -Z[:, 2])
+        level = 1.0 - 0.5 * np.abs(X[:, 2])  # closing across gravity holds upright shapes squarely
+        score = fill[ok] * top_down * centred * level
+        # A few per centre keep the set spread over the scene: best first within each centre, then the best overall.
+        by_centre = np.lexsort((-score, at))
+        rank = np.arange(len(at)) - np.searchsorted(at[by_centre], at[by_centre])
+        kept = by_centre[rank < cfg.per_centre]
+        order = kept[np.argsort(-score[kept], kind="stable")[: cfg.max_grasps]]
         T_cam_world = np.linalg.inv(top.T_world_cam)
-        poses = T_cam_world @ T_world
-        contacts = np.concatenate(found_c)[order] @ T_cam_world[:3, :3].T + T_cam_world[:3, 3]
-        return GraspSet(poses, contacts, widths, scores)
+        poses = T_cam_world @ T_world[order]
+        contacts = solid[touched[ok][order]] @ T_cam_world[:3, :3].T + T_cam_world[:3, 3]
+        return GraspSet(poses, contacts, width[ok][order], score[order] / max(float(score[order].max()), 1e-9))
 
     def _with_occluded(self, world: np.ndarray, labels: np.ndarray, camera: np.ndarray, view_h: np.ndarray,
                        table_z: float) -> np.ndarray:
@@ -201,79 +214,146 @@ class AntipodalSampler:
             hidden_all.append(hidden[hidden[:, 2] > table_z + 0.004])
         return np.concatenate(seen_all), np.concatenate(hidden_all)
 
-    @staticmethod
-    def _local(pts: np.ndarray, origin: np.ndarray, frames: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Point coordinates in every frame, each (F,K), from one matrix product."""
-        axes = np.concatenate([frames["x"], frames["y"], frames["z"]])  # (3F,3)
-        proj = (pts @ axes.T).T  # (3F,K)
-        offset = np.einsum("fc,fc->f", np.tile(origin, (3, 1)), axes)[:, None]
-        f = len(frames["x"])
-        local = proj - offset
-        return local[:f], local[f:2 * f], local[2 * f:]
 
-    def _held_count(self, pts: np.ndarray, p: np.ndarray, frames: dict) -> np.ndarray:
-        """(F,) number of points inside each frame's closing region (fully open fingers)."""
-        if len(pts) == 0:
-            return np.zeros(len(frames["x"]), int)
-        origin = p - (FINGERTIP_Z - frames["depth_in"])[:, None] * frames["z"]
-        lx, ly, lz = self._local(pts, origin, frames)
-        return ((np.abs(ly) <= FINGER_HALF_Y) & (lz >= PALM_Z) & (lz <= FINGERTIP_Z) & (np.abs(lx) <= 0.05)).sum(axis=1)
+@njit(cache=True, nogil=True)
+def _judge_frames(centres, frame_centre, X, Y, Z, depth_in, fine, fine_seen, fine_idx, fine_off, coarse, reach_idx,
+                  reach_off, table_z, max_width, clearance, extra_opening, table_clearance, gripper):
+    """Per candidate frame (its surface point p = centres[frame_centre], frames grouped by centre): (ok, width,
+    fill, offset of the hold's centre along x, index into `fine` of the contact, whether the contact finger is
+    the one at +x).
 
-    def _check(self, fine: np.ndarray, fine_seen: np.ndarray, coarse: np.ndarray, p: np.ndarray, frames: dict,
-               table_z: float):
-        """Vectorised over F candidate frames at surface point p: (ok, width, fill, centre offset along x,
-        index into `fine` of the contact, whether the contact finger is the one at +x).
-
-        The contact is a seen point the fingers hold, nearest either finger's pad (as Contact-GraspNet's
-        contacts are observed points): projected into the image it lands on the part that is held, where
-        the pad's ideal position can fall beside a thin object or on its hidden side.
-        fine: points near p (seen surfaces at 6 mm, then the assumed hidden volume; fine_seen marks the
-        seen) for what the fingers hold and touch at the grasp;
-        coarse: points in reach of the whole gripper for the sweep of palm and fingers along the approach.
-        """
-        cfg = self.config
-        X, Y, Z, depth_in = frames["x"], frames["y"], frames["z"], frames["depth_in"]
-        origin = p - (FINGERTIP_Z - depth_in)[:, None] * Z  # (F,3): fingertips reach depth_in past p
-        lx, ly, lz = self._local(fine, origin, frames)
-        half = cfg.max_width / 2
-        in_slab = (np.abs(ly) <= FINGER_HALF_Y) & (lz >= PALM_Z) & (lz <= FINGERTIP_Z)
-        between = in_slab & (np.abs(lx) <= half)
-        count = between.sum(axis=1)
-        x_lo = np.where(between, lx, np.inf).min(axis=1)
-        x_hi = np.where(between, lx, -np.inf).max(axis=1)
-        has = count > 0
-        x_lo, x_hi = np.where(has, x_lo, 0.0), np.where(has, x_hi, 0.0)
-        width = x_hi - x_lo + cfg.extra_opening
-        centre = (x_lo + x_hi) / 2
-        ok = (count >= 6) & (x_hi - x_lo + 2 * cfg.clearance <= cfg.max_width) & (x_hi - x_lo >= 0.008)
-        rel = lx - centre[:, None]
-        fingers = in_slab & (np.abs(rel) >= half - 0.005) & (np.abs(rel) <= half + FINGER_THICKNESS)
-        ok &= ~fingers.any(axis=1)
-        # The grasp plane cuts through the object instead of grazing it: the object continues on both sides.
-        across = (lz >= PALM_Z) & (lz <= FINGERTIP_Z) & (lx >= x_lo[:, None]) & (lx <= x_hi[:, None])
-        for sign in (-1.0, 1.0):
-            ok &= (across & (sign * ly > FINGER_HALF_Y) & (sign * ly < 2.5 * FINGER_HALF_Y)).any(axis=1)
-            tip = origin + (centre + sign * half)[:, None] * X + FINGERTIP_Z * Z
-            corner_drop = FINGER_HALF_Y * np.abs(Y[:, 2]) + FINGER_THICKNESS * np.abs(X[:, 2])  # lowest pad corner
-            ok &= tip[:, 2] - corner_drop >= table_z + cfg.table_clearance
-        if ok.any() and len(coarse):
-            idx = np.nonzero(ok)[0]
-            sub = {k: v[idx] for k, v in frames.items()}
-            cx, cy, cz = self._local(coarse, origin[idx], sub)
-            crel = cx - centre[idx, None]
-            # Palm and fingers must be free over the whole approach, not only at the grasp.
-            finger_sweep = ((cz >= PALM_Z - APPROACH_TRAVEL) & (cz < PALM_Z) & (np.abs(cy) <= FINGER_HALF_Y)
-                            & (np.abs(crel) >= half) & (np.abs(crel) <= half + FINGER_THICKNESS))
-            palm = ((cz < PALM_Z) & (cz > PALM_Z - 0.04 - APPROACH_TRAVEL) & (np.abs(cy) <= PALM_HALF[1])
-                    & (np.abs(crel) <= PALM_HALF[0]))
-            ok[idx] &= ~finger_sweep.any(axis=1) & ~palm.any(axis=1)
-        held_seen = between & fine_seen[None, :]
-        gap_lo = np.where(held_seen, lx - x_lo[:, None], np.inf)
-        gap_hi = np.where(held_seen, x_hi[:, None] - lx, np.inf)
-        flip = gap_hi.min(axis=1) < gap_lo.min(axis=1)
-        touched = np.where(flip, gap_hi.argmin(axis=1), gap_lo.argmin(axis=1))
-        ok &= held_seen.any(axis=1)
-        mean_z = np.where(between, lz, 0).sum(axis=1) / np.maximum(count, 1)
-        # More held material along the pads grips better; contact near the fingertips only is fragile.
-        fill = np.minimum(1.0, count / 120.0) * np.clip(1.0 - np.abs(mean_z - 0.092) / 0.05, 0.05, 1.0)
-        return ok, width, fill, centre, touched, flip
+    A frame is kept when its closing region holds ≥ 4 seen points within 7 cm of p and ≥ 6 points in all, at
+    most the opening less both clearances and at least 8 mm across; no point lies where an open finger would be;
+    the grasp plane cuts through the object (it continues on both sides of the fingers); both fingertips clear
+    the table; and palm and fingers are free over the whole approach (`coarse` points within reach of p).
+    The contact is the seen held point nearest either finger's pad (as Contact-GraspNet's contacts are
+    observed points): projected into the image it lands on the part that is held, where the pad's ideal
+    position can fall beside a thin object or on its hidden side.
+    fine: seen surfaces at 6 mm, then the assumed hidden volume (fine_seen marks the seen);
+    fine_idx/fine_off and reach_idx/reach_off: each centre's neighbours in `fine` and `coarse` (CSR);
+    gripper: `_GRIPPER` (an argument, not globals: numba's cache would keep stale constants of another module).
+    """
+    PALM_Z, FINGERTIP_Z, FINGER_HALF_Y, FINGER_THICKNESS, PALM_HALF_X, PALM_HALF_Y, APPROACH_TRAVEL = gripper
+    n = len(frame_centre)
+    ok = np.zeros(n, np.bool_)
+    width = np.zeros(n)
+    fill = np.zeros(n)
+    offset = np.zeros(n)
+    touched = np.zeros(n, np.int64)
+    flip = np.zeros(n, np.bool_)
+    half = max_width / 2
+    held_r2 = 0.07 * 0.07
+    slab = 2.5 * FINGER_HALF_Y  # the grasp plane's neighbourhood: where anything below can happen
+    palm_back = PALM_Z - 0.04 - APPROACH_TRAVEL
+    largest = int(np.max(np.diff(fine_off))) if len(fine_off) > 1 else 0
+    in_slab = np.empty(largest, np.int64)
+    slab_x, slab_y, slab_z = np.empty(largest), np.empty(largest), np.empty(largest)
+    f_end = 0
+    while f_end < n:
+        # One centre's frames share its neighbourhood, gathered once, relative to p.
+        c = frame_centre[f_end]
+        c_start = f_end
+        while f_end < n and frame_centre[f_end] == c:
+            f_end += 1
+        near = fine_idx[fine_off[c]:fine_off[c + 1]]
+        rel = fine[near] - centres[c]
+        seen = fine_seen[near]
+        close = (rel ** 2).sum(axis=1) <= held_r2
+        reach = coarse[reach_idx[reach_off[c]:reach_off[c + 1]]] - centres[c]
+        g_end = c_start
+        while g_end < f_end:
+            # Frames of one direction (its reaches) share the points' coordinates but for an offset along z.
+            g_start = g_end
+            g_end += 1
+            while (g_end < f_end and X[g_end, 0] == X[g_start, 0] and X[g_end, 1] == X[g_start, 1]
+                   and X[g_end, 2] == X[g_start, 2] and Z[g_end, 0] == Z[g_start, 0]
+                   and Z[g_end, 1] == Z[g_start, 1] and Z[g_end, 2] == Z[g_start, 2]):
+                g_end += 1
+            xx, xy, xz = X[g_start, 0], X[g_start, 1], X[g_start, 2]
+            yx, yy, yz = Y[g_start, 0], Y[g_start, 1], Y[g_start, 2]
+            zx, zy, zz = Z[g_start, 0], Z[g_start, 1], Z[g_start, 2]
+            m = 0
+            for k in range(len(near)):
+                ly = rel[k, 0] * yx + rel[k, 1] * yy + rel[k, 2] * yz
+                if abs(ly) < slab:
+                    in_slab[m] = k
+                    slab_y[m] = ly
+                    slab_x[m] = rel[k, 0] * xx + rel[k, 1] * xy + rel[k, 2] * xz
+                    slab_z[m] = rel[k, 0] * zx + rel[k, 1] * zy + rel[k, 2] * zz
+                    m += 1
+            for f in range(g_start, g_end):
+                back = FINGERTIP_Z - depth_in[f]  # the gripper's origin is p − back·z: fingertips reach depth_in past p
+                # Pass 1: what the open fingers enclose.
+                held = 0
+                count = 0
+                x_lo, x_hi, sum_z = np.inf, -np.inf, 0.0
+                for i in range(m):
+                    lz = slab_z[i] + back
+                    if abs(slab_y[i]) > FINGER_HALF_Y or lz < PALM_Z or lz > FINGERTIP_Z:
+                        continue
+                    lx = slab_x[i]
+                    k = in_slab[i]
+                    if seen[k] and close[k] and abs(lx) <= 0.05:
+                        held += 1
+                    if abs(lx) <= half:
+                        count += 1
+                        x_lo, x_hi, sum_z = min(x_lo, lx), max(x_hi, lx), sum_z + lz
+                span = x_hi - x_lo
+                if held < 4 or count < 6 or span + 2 * clearance > max_width or span < 0.008:
+                    continue
+                mid = (x_lo + x_hi) / 2
+                # Both fingertips above the table, the lowest pad corner included.
+                tip_z = centres[c, 2] - back * zz + FINGERTIP_Z * zz
+                corner_drop = FINGER_HALF_Y * abs(yz) + FINGER_THICKNESS * abs(xz)
+                if min(tip_z + (mid - half) * xz, tip_z + (mid + half) * xz) - corner_drop < table_z + table_clearance:
+                    continue
+                # Pass 2: nothing where an open finger is, the object on both sides of the grasp plane, the contact.
+                blocked = False
+                beyond_pos = beyond_neg = False
+                gap_lo_min, gap_hi_min = np.inf, np.inf
+                at_lo, at_hi = -1, -1
+                for i in range(m):
+                    lz = slab_z[i] + back
+                    if lz < PALM_Z or lz > FINGERTIP_Z:
+                        continue
+                    lx, ly = slab_x[i], slab_y[i]
+                    if abs(ly) <= FINGER_HALF_Y:
+                        from_mid = abs(lx - mid)
+                        if from_mid >= half - 0.005 and from_mid <= half + FINGER_THICKNESS:
+                            blocked = True
+                            break
+                        if seen[in_slab[i]] and abs(lx) <= half:
+                            if lx - x_lo < gap_lo_min:
+                                gap_lo_min, at_lo = lx - x_lo, near[in_slab[i]]
+                            if x_hi - lx < gap_hi_min:
+                                gap_hi_min, at_hi = x_hi - lx, near[in_slab[i]]
+                    elif lx >= x_lo and lx <= x_hi:
+                        if ly > 0:
+                            beyond_pos = True
+                        else:
+                            beyond_neg = True
+                if blocked or not (beyond_pos and beyond_neg) or at_lo < 0:
+                    continue
+                # Pass 3: palm and fingers free over the whole approach, not only at the grasp.
+                for k in range(len(reach)):
+                    cz = reach[k, 0] * zx + reach[k, 1] * zy + reach[k, 2] * zz + back
+                    if cz >= PALM_Z or cz <= palm_back:
+                        continue
+                    cy = reach[k, 0] * yx + reach[k, 1] * yy + reach[k, 2] * yz
+                    from_mid = abs(reach[k, 0] * xx + reach[k, 1] * xy + reach[k, 2] * xz - mid)
+                    in_palm = abs(cy) <= PALM_HALF_Y and from_mid <= PALM_HALF_X
+                    in_finger_sweep = (cz >= PALM_Z - APPROACH_TRAVEL and abs(cy) <= FINGER_HALF_Y
+                                       and from_mid >= half and from_mid <= half + FINGER_THICKNESS)
+                    if in_palm or in_finger_sweep:
+                        blocked = True
+                        break
+                if blocked:
+                    continue
+                ok[f] = True
+                width[f] = span + extra_opening
+                offset[f] = mid
+                flip[f] = gap_hi_min < gap_lo_min
+                touched[f] = at_hi if flip[f] else at_lo
+                # More held material along the pads grips better; contact near the fingertips only is fragile.
+                fill[f] = min(1.0, count / 120.0) * min(1.0, max(0.05, 1.0 - abs(sum_z / count - 0.092) / 0.05))
+    return ok, width, fill, offset, touched, flip

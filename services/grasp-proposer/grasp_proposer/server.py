@@ -4,6 +4,7 @@ from __future__ import annotations
 import asyncio
 
 from ovalgrasp.codecs import decode_mask
+from ovalgrasp.contracts import warm
 from ovalgrasp.service import rpc, serve_main
 from ovalgrasp.v1 import proposer_pb2, proposer_pb2_grpc
 from ovalgrasp.wire import frame_from_pb, grasps_to_pb
@@ -26,7 +27,9 @@ class ProposerServicer(proposer_pb2_grpc.GraspProposerServicer):
 
 
 def make_servicers(backend=None):
-    servicer = ProposerServicer(backend if backend is not None else proposer_from_settings())
+    backend = backend if backend is not None else proposer_from_settings()
+    warm(backend)  # kernels compiled (or loaded from numba's cache) before SERVING
+    servicer = ProposerServicer(backend)
     return lambda server: proposer_pb2_grpc.add_GraspProposerServicer_to_server(servicer, server)
 
 

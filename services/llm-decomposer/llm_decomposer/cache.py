@@ -5,6 +5,7 @@ import hashlib
 import json
 import logging
 
+from ovalgrasp.contracts import warm
 from ovalgrasp.knowledge import normalise
 from ovalgrasp.types import Decomposition
 
@@ -61,7 +62,7 @@ class CachedDecomposer:
         self.prompt_version = getattr(backend, "prompt_version", "-")
 
     def warm(self) -> None:
-        getattr(self.backend, "warm", lambda: None)()
+        warm(self.backend)
 
     def decompose(self, task: str, image_png: bytes | None = None) -> Decomposition:
         return self.decompose_with_status(task, image_png)[0]

@@ -5,7 +5,7 @@ import asyncio
 
 import grpc
 
-from ovalgrasp.contracts import DecomposerWithCache
+from ovalgrasp.contracts import DecomposerWithCache, warm
 from ovalgrasp.service import rpc, serve_main
 from ovalgrasp.v1 import decomposer_pb2, decomposer_pb2_grpc
 from ovalgrasp.wire import decomposition_to_pb
@@ -36,7 +36,7 @@ class DecomposerServicer(decomposer_pb2_grpc.DecomposerServicer):
 
 def make_servicers(settings=None):
     backend = decomposer_from_settings(settings)
-    getattr(backend, "warm", lambda: None)()  # load the encoder before the port reports SERVING
+    warm(backend)  # load the encoder before the port reports SERVING
     servicer = DecomposerServicer(backend)
     return lambda server: decomposer_pb2_grpc.add_DecomposerServicer_to_server(servicer, server)
 

@@ -137,7 +137,7 @@ def build_frame(rgb_bytes: bytes, depth_bytes: bytes, intrinsics, T_world_cam, d
             if isinstance(exc, InvalidInput):
                 raise
             raise InvalidInput("T_world_cam", "must be a 4×4 array of numbers") from None
-    return check_frame(Frame(rgb, depth, intr, T))
+    return check_frame(Frame(rgb, depth, intr, T, rgb_encoded=bytes(rgb_bytes)))
 
 
 def _body_schemas() -> dict:
@@ -286,7 +286,7 @@ def create_app(stages=None) -> FastAPI:
         r = _result(request_id)
         if isinstance(r, JSONResponse):
             return r
-        return Response(encode_png(np.clip(r.heatmap, 0, 255).astype(np.uint8)), media_type="image/png")
+        return Response(r.heatmap.png, media_type="image/png")
 
     @app.get("/v1/requests/{request_id}/overlay.png", summary="RGB with the heatmap and the selected gripper",
              **artifact)
@@ -301,7 +301,7 @@ def create_app(stages=None) -> FastAPI:
 
 def render_overlay(r: GraspResult) -> np.ndarray:
     from ovalgrasp.visualize import draw_gripper, heatmap_overlay
-    img = heatmap_overlay(r.frame.rgb, r.heatmap)
+    img = heatmap_overlay(r.frame.rgb, r.heatmap.array)
     if r.selected is not None:
         img = draw_gripper(img, r.grasps.poses[r.selected], float(r.grasps.widths[r.selected]), r.frame.intrinsics)
     return img

@@ -6,9 +6,7 @@ import time
 import uuid
 from dataclasses import dataclass, field
 
-import numpy as np
-
-from ovalgrasp.types import Decomposition, Frame, GraspSet, ScoredGrasps, Segmentation, TargetHint
+from ovalgrasp.types import Decomposition, Frame, GraspSet, Heatmap, ScoredGrasps, Segmentation, TargetHint
 
 
 @dataclass
@@ -19,7 +17,7 @@ class GraspResult:
     segmentation: Segmentation
     grasps: GraspSet
     ranked: ScoredGrasps
-    heatmap: np.ndarray
+    heatmap: Heatmap
     timings: dict[str, float]
     backends: dict[str, str]
     frame: Frame = field(repr=False)
@@ -50,14 +48,12 @@ class GraspResult:
     def as_json(self, top_k: int = 5, masks: bool = False) -> dict:
         """The response body; `masks` adds each found part's full-size mask as base64 PNG."""
         import base64
-
-        from ovalgrasp.codecs import encode_mask_png
         parts = []
         for p in [self.segmentation.object, *self.segmentation.parts]:
             entry = {"name": p.name, "role": p.role, "found": p.found, "confidence": round(p.confidence, 4),
                      "pixels": int(p.mask.sum()) if p.found else 0}
             if masks and p.found:
-                entry["mask_png_b64"] = base64.b64encode(encode_mask_png(p.mask)).decode()
+                entry["mask_png_b64"] = base64.b64encode(p.mask_png).decode()
             parts.append(entry)
         top = [] if self.ambiguous else [self.grasp_json(int(i)) for i in self.ranked.order[:top_k]]
         return {"request_id": self.request_id, "task": self.task, "decomposition": self.decomposition.as_dict(),

@@ -9,9 +9,8 @@ import grpc
 import numpy as np
 
 from ovalgrasp.camera import InvalidInput
-from ovalgrasp.codecs import decode_png_gray
 from ovalgrasp.service import GRPC_OPTIONS
-from ovalgrasp.types import Decomposition, Frame, GraspSet, ScoredGrasps, Segmentation, TargetHint
+from ovalgrasp.types import Decomposition, Frame, GraspSet, Heatmap, ScoredGrasps, Segmentation, TargetHint
 from ovalgrasp.v1 import (decomposer_pb2, decomposer_pb2_grpc, proposer_pb2, proposer_pb2_grpc, scorer_pb2,
                           scorer_pb2_grpc, segmenter_pb2, segmenter_pb2_grpc)
 from ovalgrasp.wire import (decomposition_from_pb, decomposition_to_pb, depth_to_pb, frame_to_pb, grasps_from_pb,
@@ -68,8 +67,8 @@ class LocalStages:
         from llm_decomposer.core import UnknownTask
         from llm_decomposer.llm import LLMUnavailable
         from llm_decomposer.validation import DecompositionRejected
-        from ovalgrasp.codecs import encode_png
-        image = encode_png(frame.rgb) if self.decomposer_image and frame is not None else None
+        from ovalgrasp.wire import rgb_to_pb
+        image = rgb_to_pb(frame).png if self.decomposer_image and frame is not None else None
         try:
             return await asyncio.to_thread(self.decomposer.decompose, task, image)
         except (UnknownTask, DecompositionRejected) as exc:
@@ -86,9 +85,10 @@ class LocalStages:
         return await asyncio.to_thread(self.proposer.propose, frame.depth, frame.intrinsics, frame.T_world_cam)
 
     async def score(self, rid: str, frame: Frame, seg: Segmentation, grasps: GraspSet
-                    ) -> tuple[ScoredGrasps, np.ndarray]:
+                    ) -> tuple[ScoredGrasps, Heatmap]:
         from scorer.core import score_segmented
-        return await asyncio.to_thread(score_segmented, seg, grasps, frame.depth, frame.intrinsics)
+        scored, heatmap = await asyncio.to_thread(score_segmented, seg, grasps, frame.depth, frame.intrinsics)
+        return scored, Heatmap(heatmap)
 
     async def health(self) -> dict[str, bool]:
         return {s: True for s in STAGES}
@@ -138,7 +138,7 @@ class GrpcStages:
     async def decompose(self, rid: str, task: str, frame: Frame | None = None) -> Decomposition:
         request = decomposer_pb2.DecomposeRequest(request_id=rid, task=task)
         if self.decomposer_image and frame is not None:
-            request.image.CopyFrom(rgb_to_pb(frame.rgb))
+            request.image.CopyFrom(rgb_to_pb(frame))
         r = await self._call("decompose", self._decomposer.Decompose, request)
         self.backends["decompose"] = r.backend
         return decomposition_from_pb(r.decomposition)
@@ -154,26 +154,23 @@ class GrpcStages:
         return segmentation_from_pb(r.object, r.parts, frame.depth.shape, r.ambiguous, r.candidates)
 
     async def propose(self, rid: str, frame: Frame) -> GraspSet:
-        msg = frame_to_pb(frame)
-        msg.ClearField("rgb")  # the proposer reads depth only
-        r = await self._call("propose", self._proposer.Propose, proposer_pb2.ProposeRequest(request_id=rid, frame=msg))
+        r = await self._call("propose", self._proposer.Propose,
+                             proposer_pb2.ProposeRequest(request_id=rid, frame=frame_to_pb(frame, rgb=False)))
         self.backends["propose"] = r.backend
         return grasps_from_pb(r.grasps)
 
     async def score(self, rid: str, frame: Frame, seg: Segmentation, grasps: GraspSet
-                    ) -> tuple[ScoredGrasps, np.ndarray]:
+                    ) -> tuple[ScoredGrasps, Heatmap]:
         r = await self._call("score", self._scorer.Score, scorer_pb2.ScoreRequest(
             request_id=rid, intrinsics=intrinsics_to_pb(frame.intrinsics), depth=depth_to_pb(frame.depth),
             object=part_to_pb(seg.object), parts=[part_to_pb(p) for p in seg.parts], grasps=grasps_to_pb(grasps)))
         self.backends["score"] = "heatmap"
         n = len(grasps)
-        total, contact, z, fb = np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n, bool)
-        order = np.array([g.candidate_index for g in r.grasps], int)
-        for g in r.grasps:
-            i = g.candidate_index
-            total[i], contact[i], z[i], fb[i] = g.total_score, g.contact_score, g.z_axis_score, g.z_axis_fallback
-        heatmap = decode_png_gray(r.heatmap_png).astype(np.float32)
-        return ScoredGrasps(order, total, contact, z, fb), heatmap
+        scores = [np.array(v, float) for v in (r.total_score, r.contact_score, r.z_axis_score)]
+        order = np.array(r.order, int)
+        if any(len(v) != n for v in scores) or len(r.z_axis_fallback) != n or ((order < 0) | (order >= n)).any():
+            raise StageUnavailable("score", f"answered {len(r.total_score)} scores for {n} grasps")
+        return ScoredGrasps(order, *scores, np.array(r.z_axis_fallback, bool)), Heatmap(png=r.heatmap_png)
 
     async def health(self) -> dict[str, bool]:
         from grpc_health.v1 import health_pb2, health_pb2_grpc

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import grpc
 
+from ovalgrasp.contracts import warm
 from ovalgrasp.service import rpc, serve_main
 from ovalgrasp.types import SegmentRequest
 from ovalgrasp.v1 import segmenter_pb2, segmenter_pb2_grpc
@@ -33,7 +34,7 @@ class SegmenterServicer(segmenter_pb2_grpc.SegmenterServicer):
 
 def make_servicers(settings):
     backend = segmenter_from_settings(settings)
-    getattr(backend, "warm", lambda: None)()  # weights loaded and one pass run before SERVING
+    warm(backend)  # weights loaded and one pass run before SERVING
     batcher = Batcher(backend, settings.max_batch, settings.max_wait_ms / 1000, settings.max_queue)
     servicer = SegmenterServicer(backend, batcher)
     return lambda server: segmenter_pb2_grpc.add_SegmenterServicer_to_server(servicer, server)

@@ -1,0 +1,97 @@
+"""One conversion per boundary: what a stage is sent is what the client sent or the previous stage answered,
+not a re-encoding of it; the scorer answers scores and order, not the grasps back."""
+import asyncio
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from ovalgrasp.codecs import decode_rgb, encode_mask_png
+from ovalgrasp.types import Frame, Heatmap, PartMask
+from ovalgrasp.wire import frame_to_pb, part_from_pb, part_to_pb
+from sim.suite import load_scene
+
+
+@pytest.fixture(scope="module")
+def scene(suite_dir):
+    return load_scene(suite_dir / "scenes" / "single-00-mug")
+
+
+def test_the_clients_image_is_forwarded_as_sent_and_the_proposer_gets_depth_only(scene):
+    import cv2
+    jpeg = cv2.imencode(".jpg", cv2.cvtColor(scene.rgb, cv2.COLOR_RGB2BGR))[1].tobytes()
+    frame = Frame(decode_rgb(jpeg), scene.depth, scene.intrinsics, scene.T_world_cam, rgb_encoded=jpeg)
+    assert frame_to_pb(frame).rgb.png == jpeg
+    depth_only = frame_to_pb(frame, rgb=False)
+    assert not depth_only.HasField("rgb") and depth_only.depth.raw.data and depth_only.has_T_world_cam
+    # A frame made in process (no client bytes) is encoded once, losslessly.
+    assert np.array_equal(decode_rgb(frame_to_pb(Frame(scene.rgb, scene.depth, scene.intrinsics)).rgb.png), scene.rgb)
+
+
+def test_a_mask_goes_on_as_it_came():
+    mask = np.zeros((48, 64), bool)
+    mask[10:20, 5:30] = True
+    import cv2
+    sent = cv2.imencode(".png", mask.astype(np.uint8) * 255, [cv2.IMWRITE_PNG_COMPRESSION, 0])[1].tobytes()
+    assert sent != encode_mask_png(mask)  # so that an encoding on the way would show
+    from ovalgrasp.v1 import common_pb2
+    received = part_from_pb(common_pb2.PartMask(name="handle", role="desirable", found=True, confidence=0.8,
+                                                mask_png=sent), mask.shape)
+    assert np.array_equal(received.mask, mask)
+    assert part_to_pb(received).mask_png == sent
+    made_here = PartMask("handle", "desirable", True, 0.8, mask)
+    assert part_to_pb(made_here).mask_png == encode_mask_png(mask)
+
+
+def test_a_heatmap_is_converted_at_most_once():
+    array = np.linspace(0, 255, 48 * 64, dtype=np.float32).reshape(48, 64)
+    made_here = Heatmap(array)
+    assert made_here.array is array and made_here.png is made_here.png  # encoded on first use, then kept
+    off_the_wire = Heatmap(png=made_here.png)
+    assert np.array_equal(off_the_wire.array, array.astype(np.uint8))
+    assert off_the_wire.png is made_here.png
+    with pytest.raises(ValueError):
+        Heatmap()
+
+
+def _serve(module: str):
+    proc = subprocess.Popen([sys.executable, "-m", module, "--port", "0"], stdout=subprocess.PIPE,
+                            stderr=subprocess.DEVNULL, text=True)
+    line = proc.stdout.readline()
+    assert line, f"{module} exited during start-up"
+    return proc, f"127.0.0.1:{json.loads(line)['port']}"
+
+
+def test_scores_over_grpc_are_the_in_process_scores(scene):
+    """The scorer answers order and per-grasp scores only; the orchestrator joins them to the grasps it holds."""
+    from orchestrator.stages import GrpcStages, LocalStages
+    from ovalgrasp.types import Decomposition
+    frame = Frame(scene.rgb, scene.depth, scene.intrinsics, scene.T_world_cam)
+    local = LocalStages()
+    d = Decomposition("mug", ("handle",), ("body",))
+    seg = asyncio.run(local.segment("t", frame, d))
+    grasps = asyncio.run(local.propose("t", frame))
+    want, want_heat = asyncio.run(local.score("t", frame, seg, grasps))
+    scorer, scorer_addr = _serve("scorer.server")
+    proposer, proposer_addr = _serve("grasp_proposer.server")
+    try:
+        async def remote():
+            stages = GrpcStages("127.0.0.1:1", "127.0.0.1:1", proposer_addr, scorer_addr)
+            try:
+                remote_grasps = await stages.propose("t", frame)
+                return remote_grasps, *await stages.score("t", frame, seg, grasps)
+            finally:
+                await stages.close()
+        remote_grasps, got, heat = asyncio.run(remote())
+    finally:
+        for p in (scorer, proposer):
+            p.terminate()
+            p.wait(10)
+    np.testing.assert_allclose(remote_grasps.poses, grasps.poses, atol=1e-9)  # the proposer read depth alone
+    assert list(got.order) == list(want.order) and len(got.order) == len(grasps) > 0
+    for name in ("total", "contact", "z_axis"):
+        np.testing.assert_allclose(getattr(got, name), getattr(want, name), atol=1e-9)
+    assert np.array_equal(got.z_fallback, want.z_fallback)
+    assert heat.png[:4] == b"\x89PNG" and np.array_equal(heat.array, np.clip(want_heat.array, 0, 255).astype(np.uint8))
