@@ -483,6 +483,26 @@ def flat_floor(height: np.ndarray) -> float:
     return max(FLAT_MIN_HEIGHT, 5 * noise)
 
 
+def voxel_groups(points: np.ndarray, voxel: float) -> tuple[np.ndarray, np.ndarray]:
+    """Points (N,3) binned on a grid of `voxel` metres: (index of each occupied voxel's first point, the voxel of
+    each point), voxels ordered by their (x, y, z) cell. One integer key per cell: a row-wise unique's result at a
+    fraction of its cost."""
+    if len(points) == 0:
+        return np.zeros(0, np.int64), np.zeros(0, np.int64)
+    keys = np.floor(points / voxel).astype(np.int64)
+    keys -= keys.min(axis=0)
+    dims = keys.max(axis=0) + 1
+    flat = (keys[:, 0] * dims[1] + keys[:, 1]) * dims[2] + keys[:, 2]
+    _, first, inverse = np.unique(flat, return_index=True, return_inverse=True)
+    return first, inverse.ravel()
+
+
+def voxel_downsample(points: np.ndarray, voxel: float) -> np.ndarray:
+    """One point per occupied voxel, the first of it in input order: observed positions stay exact (a thin handle
+    is not moved to a voxel centre)."""
+    return points[np.sort(voxel_groups(points, voxel)[0])]
+
+
 def cluster_objects(points_world: np.ndarray, height: np.ndarray, min_height: float = CLUSTER_MIN_HEIGHT,
                     max_height: float = 0.5, voxel: float = 0.006, eps: float = 0.014, min_points: int = 8,
                     candidate: np.ndarray | None = None, max_extent: float = MAX_OBJECT_EXTENT) -> np.ndarray:
@@ -499,14 +519,7 @@ def cluster_objects(points_world: np.ndarray, height: np.ndarray, min_height: fl
     above = np.nonzero(keep)[0]
     if len(above) < min_points:
         return labels
-    keys = np.floor(points_world[above] / voxel).astype(np.int64)
-    keys -= keys.min(axis=0)
-    dims = keys.max(axis=0) + 1
-    # One integer per voxel, ordered as the (x, y, z) triples are: the same voxels in the same order as a
-    # row-wise unique, at a fraction of its cost.
-    flat = (keys[:, 0] * dims[1] + keys[:, 1]) * dims[2] + keys[:, 2]
-    _, first, inverse = np.unique(flat, return_index=True, return_inverse=True)
-    inverse = inverse.ravel()
+    first, inverse = voxel_groups(points_world[above], voxel)
     centres = np.zeros((len(first), 3))
     np.add.at(centres, inverse, points_world[above])
     centres /= np.bincount(inverse, minlength=len(first))[:, None]

@@ -139,6 +139,8 @@ def serve_main(service: str, full_names: list[str], make_servicers: Callable[[],
     parser.add_argument("--metrics-port", type=int, default=0, help="Prometheus /metrics port (0 = off)")
     args = parser.parse_args(argv)
     configure_logging(service)
+    from .threads import pin_threads
+    logging.getLogger("ovalgrasp").info("%s: math-library threads pinned to %d", service, pin_threads())
     if args.metrics_port:
         start_http_server(args.metrics_port, addr=args.host)
 

@@ -269,7 +269,7 @@ def test_prompt_examples_pass_validation_and_the_version_keys_the_cache():
 
 
 def test_settings_read_the_key_from_the_environment(monkeypatch):
-    from ovalgrasp.settings import DecomposerSettings
+    from llm_decomposer.settings import DecomposerSettings
     monkeypatch.setenv("OPENAI_API_KEY", SECRET)
     s = DecomposerSettings(backend="openai")
     kwargs = s.backend_kwargs()

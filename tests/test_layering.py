@@ -33,3 +33,13 @@ def test_services_import_no_other_service_and_no_simulator():
             if bad:
                 offenders[str(p.relative_to(ROOT))] = sorted(bad)
     assert offenders == {}
+
+
+def test_each_service_owns_its_settings():
+    """A service's settings class lives in its own package, beside the registry that builds from it."""
+    import importlib
+    owners = {"llm_decomposer": "DecomposerSettings", "segmenter": "SegmenterSettings",
+              "grasp_proposer": "ProposerSettings", "orchestrator": "OrchestratorSettings"}
+    for package, name in owners.items():
+        assert getattr(importlib.import_module(f"{package}.settings"), name).__module__ == f"{package}.settings"
+    assert not (ROOT / "ovalgrasp" / "settings.py").exists()

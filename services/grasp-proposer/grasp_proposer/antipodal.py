@@ -20,7 +20,7 @@ from numba import njit
 from scipy.spatial import cKDTree
 
 from ovalgrasp.camera import Intrinsics
-from ovalgrasp.geometry import cluster_objects, flat_floor, lift_tabletop
+from ovalgrasp.geometry import cluster_objects, flat_floor, lift_tabletop, voxel_downsample
 from ovalgrasp.types import GraspSet
 
 from ovalgrasp.gripper import (APPROACH_TRAVEL, CONTACT_Z, FINGER_HALF_Y, FINGER_THICKNESS, FINGERTIP_Z, MAX_OPENING, PALM_HALF,
@@ -42,12 +42,6 @@ class AntipodalConfig:
     max_grasps: int = 300
 
 
-def _voxel_downsample(points: np.ndarray, voxel: float) -> np.ndarray:
-    keys = np.floor(points / voxel).astype(np.int64)
-    _, first = np.unique(keys, axis=0, return_index=True)
-    return points[np.sort(first)]
-
-
 def _spread_centres(world: np.ndarray, labels: np.ndarray, total: int) -> np.ndarray:
     """Surface points to grasp at: every cluster gets a share (at least 12), spread by farthest-point sampling."""
     ids = [int(c) for c in np.unique(labels) if c >= 0]
@@ -55,7 +49,7 @@ def _spread_centres(world: np.ndarray, labels: np.ndarray, total: int) -> np.nda
         return np.zeros((0, 3))
     out = []
     for c in ids:
-        pts = _voxel_downsample(world[labels == c], 0.008)
+        pts = voxel_downsample(world[labels == c], 0.008)
         k = min(len(pts), max(12, total // len(ids)))
         chosen = [int(np.argmin(pts[:, 2]))]  # deterministic start: the lowest point
         dist = np.linalg.norm(pts - pts[chosen[0]], axis=1)
@@ -150,10 +144,10 @@ class AntipodalSampler:
         view_h = np.array([view[0], view[1], 0.0]) / max(np.hypot(view[0], view[1]), 1e-9)
         seen_pts, hidden_pts = self._with_occluded(top.points_world, labels, camera, view_h, top.table_z)
         # Seen surfaces keep thin parts (handles); the hidden volume only needs to be coarse.
-        seen_pts = _voxel_downsample(seen_pts, 0.006)
-        solid = np.concatenate([seen_pts, _voxel_downsample(hidden_pts, 0.012)])
+        seen_pts = voxel_downsample(seen_pts, 0.006)
+        solid = np.concatenate([seen_pts, voxel_downsample(hidden_pts, 0.012)])
         solid_seen = np.arange(len(solid)) < len(seen_pts)
-        coarse = _voxel_downsample(solid, 0.012)
+        coarse = voxel_downsample(solid, 0.012)
         centres = _spread_centres(top.points_world, np.where(on_object, labels, -1), cfg.samples)
         if len(centres) == 0:
             return GraspSet.empty()
@@ -205,7 +199,7 @@ class AntipodalSampler:
             seen = world[labels == c]
             lo, hi = np.percentile(seen @ side, [2, 98])
             depth = float(np.clip(hi - lo, 0.02, self.config.occlusion_depth))
-            seen = _voxel_downsample(seen, 0.006)
+            seen = voxel_downsample(seen, 0.006)
             rays = seen - camera
             rays /= np.linalg.norm(rays, axis=1, keepdims=True)
             steps = np.arange(0.01, depth + 1e-9, 0.01)

@@ -13,7 +13,7 @@ def make_proposer(name: str, **kwargs):
 def proposer_from_settings(settings=None):
     """The backend `ProposerSettings` describe: the service and the in-process stages alike."""
     if settings is None:
-        from ovalgrasp.settings import ProposerSettings
+        from .settings import ProposerSettings
         settings = ProposerSettings()
     if settings.backend != "contact-graspnet":
         return make_proposer(settings.backend)

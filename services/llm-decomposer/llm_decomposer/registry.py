@@ -19,7 +19,7 @@ def make_decomposer(name: str, redis_url: str | None = None, cache_ttl_s: int = 
 def decomposer_from_settings(settings=None):
     """The backend `DecomposerSettings` (OVALGRASP_DECOMPOSER_*) describe: service, CLI and in-process stages."""
     if settings is None:
-        from ovalgrasp.settings import DecomposerSettings
+        from .settings import DecomposerSettings
         settings = DecomposerSettings()
     return make_decomposer(settings.backend, redis_url=settings.redis_url, cache_ttl_s=settings.cache_ttl_s,
                            **settings.backend_kwargs())

@@ -42,7 +42,7 @@ def make_servicers(settings=None):
 
 
 def main(argv=None):
-    from ovalgrasp.settings import DecomposerSettings
+    from .settings import DecomposerSettings
     settings = DecomposerSettings()
     serve_main("llm-decomposer", [FULL_NAME], lambda: make_servicers(settings), argv)
 

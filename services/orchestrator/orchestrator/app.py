@@ -365,7 +365,7 @@ async def _read_fields(request: Request) -> dict:
 
 
 def _stages_from_env():
-    from ovalgrasp.settings import OrchestratorSettings
+    from .settings import OrchestratorSettings
 
     from .stages import Deadlines
     s = OrchestratorSettings()
@@ -387,7 +387,7 @@ def main(argv=None):
     parser.add_argument("--port", type=int, default=8080)
     args = parser.parse_args(argv)
     configure_logging("orchestrator")
-    from ovalgrasp.settings import OrchestratorSettings
+    from .settings import OrchestratorSettings
     OrchestratorSettings()  # a bad or partial configuration fails here, not at the first request
     uvicorn.run(create_app(), host=args.host, port=args.port, log_config=None)
 

@@ -142,7 +142,7 @@ def cmd_up(args) -> int:
 def cmd_decompose(args) -> int:
     from llm_decomposer.registry import decomposer_from_settings
     from ovalgrasp.contracts import DecomposerWithCache
-    from ovalgrasp.settings import DecomposerSettings
+    from llm_decomposer.settings import DecomposerSettings
     settings = DecomposerSettings(backend=args.backend, **({"redis_url": args.redis_url} if args.redis_url else {}))
     backend = decomposer_from_settings(settings)
     image = None

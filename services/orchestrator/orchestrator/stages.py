@@ -45,11 +45,16 @@ class LocalStages:
     """Every stage's core in this process; CPU-bound work runs in worker threads."""
 
     def __init__(self, decomposer=None, segmenter=None, proposer=None, decomposer_image: bool = False):
-        """Each stage: a backend object, a backend name, or None for what the settings (OVALGRASP_*) say."""
+        """Each stage: a backend object, a backend name, or None for what the settings (OVALGRASP_*) say.
+        Pins this process's math-library threads (ovalgrasp.threads): the segmenter and proposer share its cores."""
+        from ovalgrasp.threads import pin_threads
+        pin_threads()
         from grasp_proposer.registry import proposer_from_settings
         from llm_decomposer.registry import decomposer_from_settings
-        from ovalgrasp.settings import DecomposerSettings, ProposerSettings, SegmenterSettings
+        from grasp_proposer.settings import ProposerSettings
+        from llm_decomposer.settings import DecomposerSettings
         from segmenter.registry import segmenter_from_settings
+        from segmenter.settings import SegmenterSettings
         if decomposer is None or isinstance(decomposer, str):
             decomposer = decomposer_from_settings(DecomposerSettings(**({"backend": decomposer} if decomposer else {})))
         self.decomposer = decomposer

@@ -41,7 +41,7 @@ def make_servicers(settings):
 
 
 def main(argv=None):
-    from ovalgrasp.settings import SegmenterSettings
+    from .settings import SegmenterSettings
     settings = SegmenterSettings()
     serve_main("segmenter", [FULL_NAME], lambda: make_servicers(settings), argv)
 

@@ -1,0 +1,31 @@
+"""The orchestrator's settings (pydantic-settings, env prefix OVALGRASP_), validated at start-up."""
+from __future__ import annotations
+
+from pydantic import Field, model_validator
+from pydantic_settings import BaseSettings, SettingsConfigDict
+
+
+class OrchestratorSettings(BaseSettings):
+    """Stage addresses (host:port): all four for gRPC, none for the in-process pipeline."""
+    model_config = SettingsConfigDict(env_prefix="OVALGRASP_")
+    decomposer_addr: str | None = None
+    segmenter_addr: str | None = None
+    proposer_addr: str | None = None
+    scorer_addr: str | None = None
+    decomposer_image: bool = False  # send the RGB image to the decomposer (vision-capable LLMs)
+    deadline_decompose_s: float = Field(5.0, gt=0)  # raise it for a remote LLM (GPT-4o takes seconds)
+    deadline_segment_s: float = Field(10.0, gt=0)
+    deadline_propose_s: float = Field(15.0, gt=0)
+    deadline_score_s: float = Field(5.0, gt=0)
+
+    @model_validator(mode="after")
+    def all_or_none(self):
+        addrs = [self.decomposer_addr, self.segmenter_addr, self.proposer_addr, self.scorer_addr]
+        if any(addrs) and not all(addrs):
+            missing = [n for n, a in zip(("DECOMPOSER", "SEGMENTER", "PROPOSER", "SCORER"), addrs) if not a]
+            raise ValueError(f"set all stage addresses or none; missing OVALGRASP_{missing[0]}_ADDR")
+        return self
+
+    @property
+    def remote(self) -> bool:
+        return bool(self.decomposer_addr)
