@@ -1,5 +1,10 @@
 # docker compose -f deploy/docker-compose.yml up --build   (build context: the repository root)
 name: ovalgrasp
+x-probe: &probe  # grpc.health.v1: SERVING only once models are loaded and warm
+  interval: 10s
+  timeout: 3s
+  retries: 3
+  start_period: 120s
 x-stage: &stage
   restart: unless-stopped
   environment:
@@ -9,10 +14,16 @@ services:
     <<: *stage
     build: {context: .., dockerfile: services/llm-decomposer/Dockerfile}
     image: ovalgrasp/llm-decomposer:0.1.0
+    healthcheck:
+      test: ["CMD", "python", "-m", "ovalgrasp.health_probe", "127.0.0.1:50051"]
+      <<: *probe
   segmenter:
     <<: *stage
     build: {context: .., dockerfile: services/segmenter/Dockerfile}
     image: ovalgrasp/segmenter:0.1.0
+    healthcheck:
+      test: ["CMD", "python", "-m", "ovalgrasp.health_probe", "127.0.0.1:50052"]
+      <<: *probe
     deploy:
       replicas: 2
       resources:
@@ -22,6 +33,9 @@ services:
     <<: *stage
     build: {context: .., dockerfile: services/grasp-proposer/Dockerfile}
     image: ovalgrasp/grasp-proposer:0.1.0
+    healthcheck:
+      test: ["CMD", "python", "-m", "ovalgrasp.health_probe", "127.0.0.1:50053"]
+      <<: *probe
     deploy:
       resources:
         reservations:
@@ -30,6 +44,9 @@ services:
     <<: *stage
     build: {context: .., dockerfile: services/scorer/Dockerfile}
     image: ovalgrasp/scorer:0.1.0
+    healthcheck:
+      test: ["CMD", "python", "-m", "ovalgrasp.health_probe", "127.0.0.1:50054"]
+      <<: *probe
   orchestrator:
     <<: *stage
     build: {context: .., dockerfile: services/orchestrator/Dockerfile}
@@ -41,7 +58,14 @@ services:
       OVALGRASP_PROPOSER_ADDR: grasp-proposer:50053
       OVALGRASP_SCORER_ADDR: scorer:50054
     ports: ["8080:8080"]
-    depends_on: [llm-decomposer, segmenter, grasp-proposer, scorer]
+    depends_on:
+      llm-decomposer: {condition: service_healthy}
+      segmenter: {condition: service_healthy}
+      grasp-proposer: {condition: service_healthy}
+      scorer: {condition: service_healthy}
+    healthcheck:
+      test: ["CMD", "python", "-c", "import urllib.request; urllib.request.urlopen('http://127.0.0.1:8080/readyz', timeout=3)"]
+      <<: *probe
   prometheus:
     image: prom/prometheus:v3.1.0
     volumes: ["./prometheus.yml:/etc/prometheus/prometheus.yml:ro"]

@@ -121,6 +121,9 @@ class TargetOut(BaseModel):
     mask_pixels: int | SkipJsonSchema[None] = _absent()
 
 
+NoGraspReason = Literal["ambiguous", "object_not_found", "no_candidates", "none_holds_the_object"]
+
+
 class GraspResponse(BaseModel):
     """200 of POST /v1/grasp. `selected_grasp` is the one to execute; null when none was found or the request is
     ambiguous (several look-alikes fit and nothing told them apart: send options.target)."""
@@ -130,6 +133,10 @@ class GraspResponse(BaseModel):
     parts: list[PartOut] = Field(description="the object first, then its parts")
     grasps: list[GraspOut] = Field(description="top_k, best first; empty when ambiguous")
     selected_grasp: GraspOut | None
+    no_grasp_reason: NoGraspReason | None = Field(description=(
+        "why selected_grasp is null: ambiguous (look-alikes, send options.target), object_not_found, no_candidates "
+        "(no grasp fits the depth), none_holds_the_object (no candidate's closing box holds a point of the object: "
+        "`grasps` still lists them, each with z_axis_fallback true)"))
     ambiguous: bool
     ambiguous_objects: list[AmbiguousObject] = Field(description="the look-alikes, best first")
     target: TargetOut | None
@@ -160,6 +167,12 @@ class StageError(BaseModel):
     """503: a pipeline stage is down or past its deadline."""
     detail: str
     stage: str = Field(description="decompose | segment | propose | score")
+
+
+class Busy(BaseModel):
+    """429: every pipeline slot is taken and the queue is full; nothing was started. Header Retry-After."""
+    detail: str
+    retry_after_s: int = Field(ge=1, description="the expected wait, also the Retry-After header")
 
 
 class NotFound(BaseModel):
@@ -204,6 +217,14 @@ class StageUnavailableError(ApiError):
     """503: `stage` is down; retrying later may help."""
 
 
+class BusyError(ApiError):
+    """429: the service is at capacity and started nothing; retry after `retry_after_s`."""
+
+    def __init__(self, response: httpx.Response):
+        super().__init__(response)
+        self.retry_after_s = int(self.body.get("retry_after_s") or response.headers.get("Retry-After") or 1)
+
+
 def _raise_for(r: httpx.Response) -> None:
     if r.status_code < 400:
         return
@@ -211,6 +232,8 @@ def _raise_for(r: httpx.Response) -> None:
         raise InvalidRequest(r)
     if r.status_code == 503:
         raise StageUnavailableError(r)
+    if r.status_code == 429:
+        raise BusyError(r)
     raise ApiError(r)
 
 
@@ -222,7 +245,8 @@ class OvalGraspClient:
     def grasp(self, rgb: bytes, depth: bytes, intrinsics: dict, task: str, T_world_cam=None,
               options: dict | None = None, target=None) -> dict:
         """POST /v1/grasp → the GraspResponse body as the server sent it (a dict; grasp_result() parses it).
-        Raises InvalidRequest (.field) on 413/415/422, StageUnavailableError (.stage) on 503, ApiError otherwise.
+        Raises InvalidRequest (.field) on 413/415/422, BusyError (.retry_after_s) on 429, StageUnavailableError
+        (.stage) on 503, ApiError otherwise.
         target: which object is meant: (u, v) pixel, (x0, y0, x1, y1) box, or a mask as PNG bytes or an (H,W)
         array."""
         return self._post_grasp(rgb, depth, intrinsics, task, T_world_cam, options, target)

@@ -1,7 +1,8 @@
-"""Start every service as its own process on loopback ports; stop them all cleanly."""
+"""Start every service as its own process on loopback ports, restart one that dies, stop them all cleanly."""
 from __future__ import annotations
 
 import json
+import logging
 import os
 import signal
 import subprocess
@@ -15,11 +16,46 @@ STAGE_MODULES = {"decomposer": "llm_decomposer.server", "segmenter": "segmenter.
                  "proposer": "grasp_proposer.server", "scorer": "scorer.server"}
 
 
+log = logging.getLogger("ovalgrasp.launcher")
+RESTART_BACKOFF_S = (0.5, 10.0)  # first delay, cap; doubled per restart in a row
+STABLE_S = 30.0  # a process up this long has recovered: its next failure starts the backoff again
+
+
 @dataclass
 class Cluster:
     processes: dict[str, subprocess.Popen] = field(default_factory=dict)
     addresses: dict[str, str] = field(default_factory=dict)
     url: str = ""
+    commands: dict[str, list[str]] = field(default_factory=dict)  # how each process is restarted, on its port
+    env: dict[str, str] = field(default_factory=dict)
+    log_to: int | None = subprocess.DEVNULL
+    restarts: dict[str, int] = field(default_factory=dict)  # total, per process
+    _streak: dict[str, int] = field(default_factory=dict)
+    _started: dict[str, float] = field(default_factory=dict)
+    _due: dict[str, float] = field(default_factory=dict)
+
+    def supervise(self) -> None:
+        """Restart any process that has exited, after a backoff, on the port it had (its clients keep their
+        addresses; gRPC channels reconnect). Call it periodically; /readyz reports the gap meanwhile."""
+        now = time.monotonic()
+        for name, p in self.processes.items():
+            if p.poll() is None:
+                if now - self._started.get(name, now) > STABLE_S:
+                    self._streak[name] = 0
+                continue
+            if name not in self._due:
+                streak = self._streak.get(name, 0)
+                delay = min(RESTART_BACKOFF_S[1], RESTART_BACKOFF_S[0] * 2 ** streak)
+                self._due[name] = now + delay
+                log.warning("%s exited with code %s; restarting in %.1f s", name, p.returncode, delay)
+            if now >= self._due[name]:
+                del self._due[name]
+                self._streak[name] = self._streak.get(name, 0) + 1
+                self.restarts[name] = self.restarts.get(name, 0) + 1
+                self.processes[name] = subprocess.Popen(self.commands[name], stdout=subprocess.DEVNULL,
+                                                        stderr=self.log_to, env=self.env)
+                self._started[name] = now
+                log.warning("%s restarted (restart %d)", name, self.restarts[name])
 
     def stop(self, timeout: float = 10.0) -> None:
         for p in self.processes.values():
@@ -44,7 +80,7 @@ def start_cluster(http_port: int = 0, host: str = "127.0.0.1", startup_timeout: 
     """Four stage servers on free ports, then the orchestrator pointing at them; waits for /readyz."""
     import socket
     env = dict(os.environ)
-    cluster = Cluster()
+    cluster = Cluster(env=env, log_to=log_to)
     try:
         for name, module in STAGE_MODULES.items():
             p = subprocess.Popen([sys.executable, "-m", module, "--port", "0", "--host", host],
@@ -54,15 +90,20 @@ def start_cluster(http_port: int = 0, host: str = "127.0.0.1", startup_timeout: 
             line = p.stdout.readline()
             if not line:
                 raise RuntimeError(f"stage {name} exited during start-up (code {p.wait()})")
-            cluster.addresses[name] = f"{host}:{json.loads(line)['port']}"
+            port = json.loads(line)["port"]
+            cluster.addresses[name] = f"{host}:{port}"
+            cluster.commands[name] = [sys.executable, "-m", STAGE_MODULES[name], "--port", str(port), "--host", host]
+            cluster._started[name] = time.monotonic()
         if http_port == 0:
             with socket.socket() as s:
                 s.bind((host, 0))
                 http_port = s.getsockname()[1]
         env.update({f"OVALGRASP_{k.upper()}_ADDR": v for k, v in cluster.addresses.items()})
-        cluster.processes["orchestrator"] = subprocess.Popen(
-            [sys.executable, "-m", "orchestrator.app", "--host", host, "--port", str(http_port)],
-            stdout=log_to, stderr=log_to, env=env)
+        cluster.commands["orchestrator"] = [sys.executable, "-m", "orchestrator.app", "--host", host,
+                                            "--port", str(http_port)]
+        cluster.processes["orchestrator"] = subprocess.Popen(cluster.commands["orchestrator"], stdout=log_to,
+                                                             stderr=log_to, env=env)
+        cluster._started["orchestrator"] = time.monotonic()
         cluster.url = f"http://{host}:{http_port}"
         deadline = time.time() + startup_timeout
         while time.time() < deadline:

@@ -236,7 +236,7 @@ def evaluate(suite_dir: Path, runner, out: Path, kinds=("single", "clutter", "vi
             grasp_ok = lifted and bool(set(touched) & set(trial.desirable)) and not set(touched) & set(trial.undesirable)
             failure = failure or outcome.reason
         elif not sel and not failure and trial.kind != "lookalike":
-            failure = "no grasp selected (ambiguous)" if ambiguous else "no grasp selected"
+            failure = f"no grasp selected ({(body or {}).get('no_grasp_reason') or ('ambiguous' if ambiguous else '?')})"
         t = (body or {}).get("timings_s", {})
         results.append(TrialResult(trial.id, trial.kind, trial.task, d.get("object", ""), "|".join(d.get("desirable", [])),
                                    round(cov, 3), cpart, part_ok, lifted, "|".join(touched), grasp_ok, failure,

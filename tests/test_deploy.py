@@ -45,6 +45,24 @@ def test_compose_builds_every_service_and_reserves_gpus():
     assert {k for k in env if k.endswith("_ADDR")} == {f"OVALGRASP_{s}_ADDR" for s in ("DECOMPOSER", "SEGMENTER", "PROPOSER", "SCORER")}
 
 
+def test_compose_restarts_stages_and_probes_their_grpc_health():
+    compose = yaml.safe_load((ROOT / "deploy/docker-compose.yml").read_text())
+    services = compose["services"]
+    dockerfile_port = {}
+    for name in SERVICES:
+        assert services[name]["restart"] == "unless-stopped", name
+        if name == "orchestrator":
+            continue
+        cmd = json.loads(re.search(r"^CMD (\[.*\])$", (ROOT / "services" / name / "Dockerfile").read_text(),
+                                   re.M).group(1))
+        dockerfile_port[name] = cmd[cmd.index("--port") + 1]
+        test = services[name]["healthcheck"]["test"]
+        assert test[:4] == ["CMD", "python", "-m", "ovalgrasp.health_probe"], name
+        assert test[4] == f"127.0.0.1:{dockerfile_port[name]}", name  # the port the stage listens on
+    assert all(c["condition"] == "service_healthy" for c in services["orchestrator"]["depends_on"].values())
+    assert set(services["orchestrator"]["depends_on"]) == set(dockerfile_port)
+
+
 def test_kubernetes_manifests():
     docs = [d for f in sorted((ROOT / "deploy/k8s").glob("*.yaml")) for d in yaml.safe_load_all(f.read_text())]
     deployments = {d["metadata"]["name"]: d for d in docs if d["kind"] == "Deployment"}

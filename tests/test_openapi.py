@@ -58,15 +58,16 @@ def test_grasp_documents_both_bodies_and_every_status(doc):
     assert body["additionalProperties"] is False  # an unknown field is a 422 naming it
 
     responses = op["responses"]
-    assert set(responses) == {"200", "413", "415", "422", "503"}
+    assert set(responses) == {"200", "413", "415", "422", "429", "503"}
     schema = {s: _resolve(doc, r["content"]["application/json"]["schema"]) for s, r in responses.items()}
     assert schema["200"]["title"] == "GraspResponse" and "X-Request-ID" in responses["200"]["headers"]
-    assert {"request_id", "decomposition", "parts", "grasps", "selected_grasp", "ambiguous", "ambiguous_objects",
-            "target", "timings_s", "backends"} <= set(schema["200"]["required"])
+    assert {"request_id", "decomposition", "parts", "grasps", "selected_grasp", "no_grasp_reason", "ambiguous",
+            "ambiguous_objects", "target", "timings_s", "backends"} <= set(schema["200"]["required"])
     for s in ("413", "415", "422"):
         problem = _resolve(doc, schema[s]["properties"]["detail"]["items"])
         assert "field" in problem["required"], s
     assert "stage" in schema["503"]["required"]
+    assert "retry_after_s" in schema["429"]["required"] and "Retry-After" in responses["429"]["headers"]
 
 
 def test_options_are_documented_as_parsed(doc):

@@ -78,6 +78,37 @@ def test_a_grasp_that_holds_nothing_of_the_object_ranks_after_one_that_does():
                              holding_first=False).order) == [1, 0]
 
 
+def test_when_no_candidate_holds_the_object_none_is_selected():
+    """The answer names why instead of selecting a grasp that would close on air or a neighbour."""
+    from orchestrator.pipeline import GraspResult
+    from ovalgrasp.types import Decomposition, Frame, GraspSet, PartMask, Segmentation
+    heatmap = np.zeros((INTR.height, INTR.width), np.float32)
+    points = np.array([[0.05, 0.0, 0.5]])
+    holding, beside = np.eye(4), np.eye(4)
+    holding[:3, 3] = [0.05, 0.0, 0.5 - 0.1034]
+    beside[:3, 3] = [0.15, 0.0, 0.5 - 0.1034]
+    mask = np.ones((INTR.height, INTR.width), bool)
+    frame = Frame(np.zeros((INTR.height, INTR.width, 3), np.uint8), np.ones((INTR.height, INTR.width), np.float32), INTR)
+
+    def answer(poses, object_found=True):
+        contacts = poses[:, :3, 3] + [0, 0, 0.1034]
+        grasps = GraspSet(poses, contacts, np.full(len(poses), 0.05), np.ones(len(poses)))
+        seg = Segmentation(PartMask("mug", "object", object_found, 0.9 if object_found else 0.0,
+                                    mask if object_found else None))
+        ranked = score_grasps(heatmap, INTR, poses, contacts, points if object_found else np.zeros((0, 3)))
+        return GraspResult("r", "t", Decomposition("mug", ("handle",), ()), seg, grasps, ranked, None, {}, {}, frame)
+
+    held = answer(np.stack([beside, holding]))
+    assert held.no_grasp_reason is None and held.selected == 1
+    air = answer(np.stack([beside]))
+    assert air.no_grasp_reason == "none_holds_the_object" and air.selected is None
+    body = air.as_json()
+    assert body["selected_grasp"] is None and body["no_grasp_reason"] == "none_holds_the_object"
+    assert len(body["grasps"]) == 1 and body["grasps"][0]["z_axis_fallback"]
+    assert answer(np.zeros((0, 4, 4))).no_grasp_reason == "no_candidates"
+    assert answer(np.stack([holding]), object_found=False).no_grasp_reason == "object_not_found"
+
+
 def test_heatmap_follows_the_paper():
     shape = (48, 64)
     obj = np.zeros(shape, bool)

@@ -8,6 +8,7 @@ from __future__ import annotations
 import base64
 import json
 import logging
+import time
 import uuid
 from collections import OrderedDict
 from contextlib import asynccontextmanager, contextmanager
@@ -21,16 +22,18 @@ from starlette.exceptions import HTTPException
 from starlette.formparsers import MultiPartException
 
 from ovalgrasp.camera import Intrinsics, InvalidInput
-from ovalgrasp.client import (FieldError, GraspJSONRequest, GraspMultipartRequest, GraspResponse, Health, NotFound,
-                              Readiness, StageError)
+from ovalgrasp.client import (Busy, FieldError, GraspJSONRequest, GraspMultipartRequest, GraspResponse, Health,
+                              NotFound, Readiness, StageError)
 from ovalgrasp.codecs import decode_depth, decode_rgb, encode_png
 from ovalgrasp.geometry import NoSupportPlane
 from ovalgrasp.service import STAGE_SECONDS, request_id_var
 from ovalgrasp.types import Frame
 from ovalgrasp.wire import check_frame, target_from, validate_camera_pose
 
+from .admission import Admission, Overloaded
 from .pipeline import GraspResult, run_pipeline
-from .stages import STAGES, GrpcStages, LocalStages, StageUnavailable, UnknownObject
+from .settings import OrchestratorSettings
+from .stages import STAGES, GrpcStages, LocalStages, StageUnavailable, UnknownObject, request_deadline
 
 MAX_PAYLOAD_BYTES = 32 * 1024 * 1024
 OPTIONS = {"top_k": (int, 1, 100), "depth_scale": (float, 1e-6, 1.0), "return_masks": (bool, None, None),
@@ -174,12 +177,16 @@ GRASP_RESPONSES = {
     415: _json(FieldError, "neither multipart/form-data nor application/json (`field`: content-type)"),
     422: _json(FieldError, "bad input, `detail[0].field` names it (a task naming no known object: "
                            "`closest_known_types`)"),
+    429: {**_json(Busy, "at capacity: every pipeline slot taken and the queue full; nothing was started"),
+          "headers": {"Retry-After": {"description": "seconds", "schema": {"type": "integer"}}}},
     503: _json(StageError, "a stage is down or past its deadline; `stage` names it"),
 }
 
 
-def create_app(stages=None) -> FastAPI:
+def create_app(stages=None, settings: OrchestratorSettings | None = None) -> FastAPI:
     results: OrderedDict[str, GraspResult] = OrderedDict()
+    settings = settings or OrchestratorSettings()
+    admission = Admission(settings.concurrency, settings.queue)
 
     @asynccontextmanager
     async def lifespan(app: FastAPI):
@@ -233,6 +240,16 @@ def create_app(stages=None) -> FastAPI:
                           "or target_mask to choose. A task naming no object the decomposer knows or can liken to one "
                           "is 422 on `task` with the closest known types.")
     async def grasp(request: Request):
+        request_deadline.set(time.monotonic() + settings.request_deadline_s)  # the wait for a turn counts
+        try:
+            async with admission.turn():
+                return await _grasp(request)
+        except Overloaded as exc:
+            REQUESTS.labels("429").inc()
+            return JSONResponse(status_code=429, content={"detail": str(exc), "retry_after_s": exc.retry_after_s},
+                                headers={"Retry-After": str(exc.retry_after_s)})
+
+    async def _grasp(request: Request):
         try:
             fields = await _read_fields(request)
             unknown = set(fields) - set(FIELDS)
@@ -365,8 +382,6 @@ async def _read_fields(request: Request) -> dict:
 
 
 def _stages_from_env():
-    from .settings import OrchestratorSettings
-
     from .stages import Deadlines
     s = OrchestratorSettings()
     if not s.remote:
@@ -387,9 +402,8 @@ def main(argv=None):
     parser.add_argument("--port", type=int, default=8080)
     args = parser.parse_args(argv)
     configure_logging("orchestrator")
-    from .settings import OrchestratorSettings
-    OrchestratorSettings()  # a bad or partial configuration fails here, not at the first request
-    uvicorn.run(create_app(), host=args.host, port=args.port, log_config=None)
+    settings = OrchestratorSettings()  # a bad or partial configuration fails here, not at the first request
+    uvicorn.run(create_app(settings=settings), host=args.host, port=args.port, log_config=None)
 
 
 if __name__ == "__main__":

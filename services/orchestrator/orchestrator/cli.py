@@ -124,14 +124,18 @@ def cmd_up(args) -> int:
     import signal
 
     from ovalgrasp.launcher import start_cluster
+    from ovalgrasp.service import configure_logging
+    configure_logging("launcher")  # its restarts are logged as the services log, one JSON line each
     cluster = start_cluster(http_port=args.port, log_to=None)
     print(json.dumps({"url": cluster.url, "stages": cluster.addresses}), flush=True)
-    print(f"OVAL-Grasp is up: {cluster.url}/docs (Ctrl-C stops every service)", file=sys.stderr)
+    print(f"OVAL-Grasp is up: {cluster.url}/docs (Ctrl-C stops every service; one that dies is restarted)",
+          file=sys.stderr)
     stop = []
     signal.signal(signal.SIGTERM, lambda *a: stop.append(1))
     try:
-        while not stop and all(p.poll() is None for p in cluster.processes.values()):
-            time.sleep(0.5)
+        while not stop:
+            cluster.supervise()
+            time.sleep(0.2)
     except KeyboardInterrupt:
         pass
     finally:

@@ -29,8 +29,23 @@ class GraspResult:
         return self.segmentation.ambiguous
 
     @property
+    def no_grasp_reason(self) -> str | None:
+        """Why no grasp is selected, or None when one is. The best-ranked grasp must close on the object: one whose
+        closing box holds no point of it (the z-axis fallback; holding grasps rank first) would grasp air or a
+        neighbour, so the answer is no grasp rather than a confident wrong one."""
+        if self.ambiguous:
+            return "ambiguous"
+        if not self.segmentation.object.found:
+            return "object_not_found"
+        if not len(self.ranked.order):
+            return "no_candidates"
+        if self.ranked.z_fallback[self.ranked.order[0]]:
+            return "none_holds_the_object"
+        return None
+
+    @property
     def selected(self) -> int | None:
-        return int(self.ranked.order[0]) if len(self.ranked.order) and not self.ambiguous else None
+        return int(self.ranked.order[0]) if self.no_grasp_reason is None else None
 
     def grasp_json(self, i: int) -> dict:
         from scipy.spatial.transform import Rotation
@@ -57,8 +72,8 @@ class GraspResult:
             parts.append(entry)
         top = [] if self.ambiguous else [self.grasp_json(int(i)) for i in self.ranked.order[:top_k]]
         return {"request_id": self.request_id, "task": self.task, "decomposition": self.decomposition.as_dict(),
-                "parts": parts, "grasps": top, "selected_grasp": top[0] if top else None,
-                "ambiguous": self.ambiguous,
+                "parts": parts, "grasps": top, "selected_grasp": top[0] if self.selected is not None else None,
+                "no_grasp_reason": self.no_grasp_reason, "ambiguous": self.ambiguous,
                 "ambiguous_objects": [{"box": list(c.box), "cost": c.cost} for c in self.segmentation.candidates],
                 "target": self.target.as_dict() if self.target is not None else None,
                 "candidates": len(self.grasps), "timings_s": {k: round(v, 4) for k, v in self.timings.items()},

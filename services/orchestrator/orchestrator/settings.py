@@ -1,6 +1,8 @@
 """The orchestrator's settings (pydantic-settings, env prefix OVALGRASP_), validated at start-up."""
 from __future__ import annotations
 
+import os
+
 from pydantic import Field, model_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
@@ -17,6 +19,11 @@ class OrchestratorSettings(BaseSettings):
     deadline_segment_s: float = Field(10.0, gt=0)
     deadline_propose_s: float = Field(15.0, gt=0)
     deadline_score_s: float = Field(5.0, gt=0)
+    request_deadline_s: float = Field(30.0, gt=0)  # end to end; each stage call gets what is left of it
+    # Backpressure: requests in the pipeline at once (default half the cores: segment ∥ propose take one each
+    # per request) and waiting for a turn (default twice that); one more is answered 429 at once.
+    max_concurrent: int | None = Field(None, ge=1, le=1024)
+    max_queue: int | None = Field(None, ge=0, le=10_000)
 
     @model_validator(mode="after")
     def all_or_none(self):
@@ -29,3 +36,11 @@ class OrchestratorSettings(BaseSettings):
     @property
     def remote(self) -> bool:
         return bool(self.decomposer_addr)
+
+    @property
+    def concurrency(self) -> int:
+        return self.max_concurrent or max(1, (os.cpu_count() or 1) // 2)
+
+    @property
+    def queue(self) -> int:
+        return self.max_queue if self.max_queue is not None else 2 * self.concurrency

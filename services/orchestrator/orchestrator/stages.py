@@ -3,6 +3,8 @@ from __future__ import annotations
 
 import asyncio
 import json
+import time
+from contextvars import ContextVar
 from dataclasses import dataclass
 
 import grpc
@@ -17,6 +19,8 @@ from ovalgrasp.wire import (decomposition_from_pb, decomposition_to_pb, depth_to
                             grasps_to_pb, intrinsics_to_pb, part_to_pb, rgb_to_pb, segmentation_from_pb, target_to_pb)
 
 STAGES = ("decompose", "segment", "propose", "score")
+# time.monotonic() by which the current request must be answered; every stage call gets what is left of it.
+request_deadline: ContextVar[float | None] = ContextVar("request_deadline", default=None)
 
 
 class StageUnavailable(Exception):
@@ -129,8 +133,15 @@ class GrpcStages:
         self.backends = {s: "" for s in STAGES}
 
     async def _call(self, stage: str, method, request):
+        timeout = getattr(self.deadlines, stage)
+        deadline = request_deadline.get()
+        if deadline is not None:
+            left = deadline - time.monotonic()
+            if left <= 0:
+                raise StageUnavailable(stage, "the request's deadline passed before this stage was called")
+            timeout = min(timeout, left)
         try:
-            return await method(request, timeout=getattr(self.deadlines, stage))
+            return await method(request, timeout=timeout)
         except grpc.aio.AioRpcError as exc:
             code = exc.code()
             if code == grpc.StatusCode.INVALID_ARGUMENT:

@@ -1,0 +1,57 @@
+"""`ovalgrasp up` supervises its processes: a stage killed outright comes back on its port after a backoff, and
+requests succeed again without the orchestrator being restarted."""
+import json
+import time
+from importlib import resources
+from pathlib import Path
+
+import httpx
+import pytest
+
+from ovalgrasp.launcher import start_cluster
+
+SAMPLE = Path(str(resources.files("ovalgrasp").joinpath("data/sample")))
+
+
+def _post(url):
+    meta = json.loads((SAMPLE / "task.json").read_text())
+    files = {"rgb": ("rgb.png", (SAMPLE / "rgb.png").read_bytes(), "image/png"),
+             "depth": ("depth.png", (SAMPLE / "depth.png").read_bytes(), "image/png")}
+    data = {"intrinsics": (SAMPLE / "intrinsics.json").read_text(), "task": meta["task"],
+            "T_world_cam": json.dumps(json.loads((SAMPLE / "camera_pose.json").read_text())["T_world_cam"])}
+    return httpx.post(f"{url}/v1/grasp", data=data, files=files, timeout=60)
+
+
+@pytest.mark.slow
+def test_a_killed_stage_is_restarted_on_its_port_and_serves_again():
+    cluster = start_cluster()
+    try:
+        before = cluster.addresses["segmenter"]
+        cluster.kill_stage("segmenter")
+        down = _post(cluster.url)
+        assert down.status_code == 503 and down.json()["stage"] == "segment"
+        ready, deadline = False, time.monotonic() + 60
+        while time.monotonic() < deadline and not ready:
+            cluster.supervise()
+            ready = httpx.get(f"{cluster.url}/readyz", timeout=2).status_code == 200
+            time.sleep(0.2)
+        assert ready and cluster.restarts == {"segmenter": 1} and cluster.addresses["segmenter"] == before
+        assert _post(cluster.url).status_code == 200
+    finally:
+        cluster.stop()
+
+
+def test_the_health_probe_tells_serving_from_gone():
+    import subprocess
+    import sys
+
+    from ovalgrasp.health_probe import main
+    proc = subprocess.Popen([sys.executable, "-m", "scorer.server", "--port", "0"], stdout=subprocess.PIPE,
+                            stderr=subprocess.DEVNULL, text=True)
+    address = f"127.0.0.1:{json.loads(proc.stdout.readline())['port']}"
+    try:
+        assert main([address]) == 0
+    finally:
+        proc.kill()
+        proc.wait()
+    assert main([address]) == 1 and main([]) == 2
