@@ -5,6 +5,7 @@ response, are declared from the models in `ovalgrasp.client` so that OpenAPI doc
 """
 from __future__ import annotations
 
+import asyncio
 import base64
 import json
 import logging
@@ -261,8 +262,9 @@ def create_app(stages=None, settings: OrchestratorSettings | None = None) -> Fas
                     raise InvalidInput(name, "is required")
             from llm_decomposer.core import validate_task
             task = validate_task(fields.get("task") if isinstance(fields.get("task"), str) else "")
-            frame = build_frame(fields["rgb"], fields["depth"], fields.get("intrinsics"), fields.get("T_world_cam"),
-                                options.get("depth_scale"))
+            # Decoding takes tens of ms: in a worker thread, so that the event loop keeps answering (a 429 included).
+            frame = await asyncio.to_thread(build_frame, fields["rgb"], fields["depth"], fields.get("intrinsics"),
+                                            fields.get("T_world_cam"), options.get("depth_scale"))
             request_id = uuid.uuid4().hex[:16]
             request_id_var.set(request_id)  # every log line from here on carries it
             with _blame("options.target"):

@@ -21,7 +21,8 @@ class OrchestratorSettings(BaseSettings):
     deadline_score_s: float = Field(5.0, gt=0)
     request_deadline_s: float = Field(30.0, gt=0)  # end to end; each stage call gets what is left of it
     # Backpressure: requests in the pipeline at once (default half the cores: segment ∥ propose take one each
-    # per request) and waiting for a turn (default twice that); one more is answered 429 at once.
+    # per request) and waiting for a turn (default as many: a slot never idles, and a wait is at most about one
+    # request's time); one more is answered 429 at once.
     max_concurrent: int | None = Field(None, ge=1, le=1024)
     max_queue: int | None = Field(None, ge=0, le=10_000)
 
@@ -43,4 +44,4 @@ class OrchestratorSettings(BaseSettings):
 
     @property
     def queue(self) -> int:
-        return self.max_queue if self.max_queue is not None else 2 * self.concurrency
+        return self.max_queue if self.max_queue is not None else self.concurrency
