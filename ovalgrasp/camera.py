@@ -15,6 +15,9 @@ class InvalidInput(ValueError):
         self.problem = problem
 
 
+FOCAL_PER_SIDE = (0.05, 50.0)
+
+
 @dataclass(frozen=True)
 class Intrinsics:
     fx: float
@@ -35,6 +38,17 @@ class Intrinsics:
         for name in ("width", "height"):
             if int(getattr(self, name)) <= 0:
                 raise InvalidInput(f"{field}.{name}", f"must be a positive integer, got {getattr(self, name)}")
+        # Bounded by the image: a focal length of 1e308 px passes as finite but sends every point to the optical
+        # axis. 0.05–50 × the longer side spans fields of view from ≈ 170° down to ≈ 1°.
+        side = max(int(self.width), int(self.height))
+        for name in ("fx", "fy"):
+            if not FOCAL_PER_SIDE[0] * side <= getattr(self, name) <= FOCAL_PER_SIDE[1] * side:
+                raise InvalidInput(f"{field}.{name}", f"must be within {FOCAL_PER_SIDE[0]}–{FOCAL_PER_SIDE[1]} × the "
+                                                      f"image's longer side ({side} px), got {getattr(self, name)}")
+        for name, extent in (("cx", int(self.width)), ("cy", int(self.height))):
+            if not -extent <= getattr(self, name) <= 2 * extent:
+                raise InvalidInput(f"{field}.{name}", f"must be within [-{extent}, {2 * extent}] px (the image "
+                                                      f"and as much again each side), got {getattr(self, name)}")
         return self
 
     def as_dict(self) -> dict:

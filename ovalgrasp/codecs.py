@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import io
+import struct
 
 import cv2
 import numpy as np
@@ -18,6 +19,60 @@ def _check_size(field: str, shape) -> None:
         raise InvalidInput(field, f"image size {w}×{h} outside the accepted {MIN_IMAGE_SIDE}–{MAX_IMAGE_SIDE} px per side")
 
 
+PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+JPEG_SOF = {0xC0, 0xC1, 0xC2, 0xC3, 0xC5, 0xC6, 0xC7, 0xC9, 0xCA, 0xCB, 0xCD, 0xCE, 0xCF}  # frame headers: size
+
+
+def image_size(data: bytes) -> tuple[int, int] | None:
+    """(width, height) read from a PNG's IHDR or a JPEG's frame header, without decoding; None for neither."""
+    if data[:8] == PNG_SIGNATURE and data[12:16] == b"IHDR" and len(data) >= 24:
+        return struct.unpack(">II", data[16:24])
+    if data[:2] != b"\xff\xd8":
+        return None
+    i = 2
+    while i + 4 <= len(data) and data[i] == 0xFF:
+        marker = data[i + 1]
+        if marker == 0xFF:  # fill byte
+            i += 1
+            continue
+        if marker == 0x01 or 0xD0 <= marker <= 0xD8:  # markers without a length
+            i += 2
+            continue
+        (length,) = struct.unpack(">H", data[i + 2:i + 4])
+        if marker in JPEG_SOF and i + 9 <= len(data):
+            height, width = struct.unpack(">HH", data[i + 5:i + 9])
+            return width, height
+        i += 2 + length
+    return None
+
+
+def _check_header(field: str, data: bytes, what: str) -> None:
+    """Refuse an image too large before decoding it: a small compressed file can claim 20000×20000 pixels."""
+    size = image_size(data)
+    if size is None:
+        raise InvalidInput(field, f"could not be decoded as {what}")
+    _check_size(field, (size[1], size[0]))
+
+
+def _npy_header(data: bytes, field: str) -> tuple[tuple[int, ...], np.dtype]:
+    """Shape and dtype from a .npy header, checked against the data's length before anything is allocated."""
+    f = io.BytesIO(data)
+    try:
+        version = np.lib.format.read_magic(f)
+        read = {(1, 0): np.lib.format.read_array_header_1_0, (2, 0): np.lib.format.read_array_header_2_0}.get(version)
+        if read is None:
+            raise ValueError(f"unsupported .npy version {version[0]}.{version[1]}")
+        shape, fortran_order, dtype = read(f)
+    except (ValueError, OSError, SyntaxError) as exc:
+        raise InvalidInput(field, f"not a readable .npy array ({exc})") from None
+    if len(shape) != 2:
+        raise InvalidInput(field, f".npy depth must be 2-D (H,W), got shape {shape}")
+    _check_size(field, shape)
+    if dtype.hasobject or len(data) - f.tell() < shape[0] * shape[1] * dtype.itemsize:
+        raise InvalidInput(field, f".npy data shorter than its header's {shape} {dtype} (or holds objects)")
+    return shape, dtype
+
+
 def encode_png(array: np.ndarray) -> bytes:
     """uint8 RGB (H,W,3), uint8/uint16 single channel (H,W) → PNG bytes."""
     if array.ndim == 3:
@@ -32,6 +87,7 @@ def decode_rgb(data: bytes, field: str = "rgb") -> np.ndarray:
     """PNG or JPEG bytes → (H,W,3) uint8 RGB."""
     if not data:
         raise InvalidInput(field, "is empty")
+    _check_header(field, data, "PNG or JPEG")
     img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED)
     if img is None:
         raise InvalidInput(field, "could not be decoded as PNG or JPEG")
@@ -62,6 +118,7 @@ def decode_depth(data: bytes, field: str = "depth", depth_scale: float | None = 
     if not data:
         raise InvalidInput(field, "is empty")
     if data[:6] == b"\x93NUMPY":
+        _npy_header(data, field)
         try:
             arr = np.load(io.BytesIO(data), allow_pickle=False)
         except (ValueError, OSError) as exc:
@@ -75,6 +132,7 @@ def decode_depth(data: bytes, field: str = "depth", depth_scale: float | None = 
         else:
             raise InvalidInput(field, f".npy depth must be float32 metres or uint16 millimetres, got {arr.dtype}")
     else:
+        _check_header(field, data, "a 16-bit PNG or a .npy array")
         img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED)
         if img is None:
             raise InvalidInput(field, "could not be decoded as a 16-bit PNG or a .npy array")
@@ -91,6 +149,11 @@ def encode_mask_png(mask: np.ndarray) -> bytes:
 
 
 def decode_mask(data: bytes, shape: tuple[int, int], field: str = "mask") -> np.ndarray:
+    size = image_size(data)
+    if size is None:
+        raise InvalidInput(field, "could not be decoded as a PNG mask")
+    if size != (shape[1], shape[0]):
+        raise InvalidInput(field, f"mask is {size[0]}×{size[1]}, image is {shape[1]}×{shape[0]}")
     img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED)
     if img is None:
         raise InvalidInput(field, "could not be decoded as a PNG mask")

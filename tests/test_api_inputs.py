@@ -124,3 +124,53 @@ def test_image_sizes_in_intrinsics_are_whole_pixels(size, ok):
             Intrinsics.from_dict(data)
     with pytest.raises(InvalidInput, match="finite"):
         Intrinsics.from_dict({**data, "width": 640, "fx": 10 ** 400})
+
+
+def _png_claiming(width, height):
+    """A valid PNG header that claims width × height, with a tiny body: decoding it would allocate them all."""
+    import struct
+    import zlib
+
+    def chunk(kind, data):
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0))
+            + chunk(b"IDAT", zlib.compress(b"\x00" * 64)) + chunk(b"IEND", b""))
+
+
+def _npy_claiming(shape, payload=b""):
+    buf = io.BytesIO()
+    np.lib.format.write_array_header_1_0(buf, {"descr": "<f4", "fortran_order": False, "shape": shape})
+    return buf.getvalue() + payload
+
+
+@pytest.mark.parametrize("name, files, data, field", [
+    ("a 20000² PNG", {"rgb": _png_claiming(20000, 20000)}, {}, "rgb"),
+    ("a depth PNG claiming 10⁶ × 10", {"depth": _png_claiming(1_000_000, 10)}, {}, "depth"),
+    (".npy header (10⁷, 10⁷)", {"depth": _npy_claiming((10**7, 10**7))}, {}, "depth"),
+    (".npy shorter than its header", {"depth": _npy_claiming((48, 64), b"\x00" * 100)}, {}, "depth"),
+    ("top_k 1e400", {}, {"options": '{"top_k": 1e400}'}, "options.top_k"),
+    ("top_k 2.7", {}, {"options": '{"top_k": 2.7}'}, "options.top_k"),
+    ("fx 1e308", {}, {"intrinsics": json.dumps({**json.loads(INTR), "fx": 1e308})}, "intrinsics.fx"),
+    ("cx far outside", {}, {"intrinsics": json.dumps({**json.loads(INTR), "cx": 1e6})}, "intrinsics.cx"),
+    ("rgb as a text field", {"rgb": None}, {"rgb": "not an image"}, "rgb"),
+    ("task as a file with invalid UTF-8", {"task": b"\xff\xfe pour"}, {"task": None}, "task"),
+])
+def test_hostile_input_is_refused_before_it_costs_anything(client, name, files, data, field):
+    parts = {"rgb": RGB, "depth": DEPTH, **files}
+    fields = {"intrinsics": INTR, "task": "drink from the mug", **data}
+    r = client.post("/v1/grasp", files={k: (k, v) for k, v in parts.items() if v is not None},
+                    data={k: v for k, v in fields.items() if v is not None})
+    assert r.status_code == 422, (name, r.text)
+    assert r.json()["detail"][0]["field"] == field, (name, r.text)
+
+
+def test_image_sizes_are_read_from_the_headers():
+    import cv2
+
+    from ovalgrasp.codecs import image_size
+    img = np.zeros((37, 53, 3), np.uint8)
+    for ext in (".png", ".jpg"):
+        assert image_size(cv2.imencode(ext, img)[1].tobytes()) == (53, 37), ext
+    progressive = cv2.imencode(".jpg", img, [cv2.IMWRITE_JPEG_PROGRESSIVE, 1])[1].tobytes()
+    assert image_size(progressive) == (53, 37)
+    assert image_size(b"GIF89a....") is None and image_size(b"\xff\xd8\xff") is None

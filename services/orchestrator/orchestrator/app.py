@@ -100,10 +100,12 @@ def _parse_options(raw) -> dict:
                 raise InvalidInput(f"options.{key}", "must be true or false")
             out[key] = value
             continue
+        if kind is int and not (isinstance(value, int) or (isinstance(value, float) and value.is_integer())):
+            raise InvalidInput(f"options.{key}", f"must be an integer, got {value!r}")
         try:
             v = kind(value)
         except (TypeError, ValueError, OverflowError):
-            raise InvalidInput(f"options.{key}", f"must be a {kind.__name__}") from None
+            raise InvalidInput(f"options.{key}", f"must be {'an integer' if kind is int else 'a number'}") from None
         if isinstance(value, bool) or not lo <= v <= hi:
             raise InvalidInput(f"options.{key}", f"must be within [{lo}, {hi}]")
         out[key] = v
