@@ -5,15 +5,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-
-class InvalidInput(ValueError):
-    """Bad input, naming the offending field: becomes HTTP 422 / gRPC INVALID_ARGUMENT."""
-
-    def __init__(self, field: str, problem: str):
-        super().__init__(f"{field}: {problem}")
-        self.field = field
-        self.problem = problem
-
+from .errors import InvalidInput
 
 FOCAL_PER_SIDE = (0.05, 50.0)
 

@@ -7,7 +7,7 @@ import struct
 import cv2
 import numpy as np
 
-from .camera import InvalidInput
+from .errors import InvalidInput
 
 MAX_IMAGE_SIDE = 4096
 MIN_IMAGE_SIDE = 16

@@ -2,8 +2,7 @@
 process: `orchestrator.stages.LocalStages`; over gRPC: `GrpcStages`) provides. Backends are chosen by name from
 each service's registry; these Protocols are what the registries' products are checked against
 (tests/test_contracts.py), and the optional capabilities (batching, a cache's hit status, a warm-up) are tested
-with isinstance, not hasattr. Domain errors: ovalgrasp.camera.InvalidInput (bad input, naming the field) and the
-orchestrator's StageUnavailable / UnknownObject."""
+with isinstance, not hasattr. Domain errors, shared by every layer: ovalgrasp.errors."""
 from __future__ import annotations
 
 from typing import Protocol, runtime_checkable

@@ -22,10 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .camera import Intrinsics, backproject, transform_points
-
-
-class NoSupportPlane(ValueError):
-    pass
+from .errors import NoSupportPlane
 
 
 POINT_BUDGET = 640 * 480  # pixels lifted per frame at stride 1: larger frames take a larger stride

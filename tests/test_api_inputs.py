@@ -115,7 +115,8 @@ def test_unknown_request_artifacts_are_404(client):
 @pytest.mark.parametrize("size,ok", [(640, True), (640.0, True), (640.5, False), ("640", False), (True, False),
                                      (float("nan"), False)])
 def test_image_sizes_in_intrinsics_are_whole_pixels(size, ok):
-    from ovalgrasp.camera import Intrinsics, InvalidInput
+    from ovalgrasp.camera import Intrinsics
+    from ovalgrasp.errors import InvalidInput
     data = {"fx": 500, "fy": 500, "cx": 320, "cy": 240, "width": size, "height": 480}
     if ok:
         assert Intrinsics.from_dict(data).width == 640

@@ -13,7 +13,8 @@ from fastapi.testclient import TestClient
 from orchestrator.admission import Admission, Overloaded
 from orchestrator.app import create_app
 from orchestrator.settings import OrchestratorSettings
-from orchestrator.stages import GrpcStages, LocalStages, StageUnavailable, request_deadline
+from orchestrator.stages import GrpcStages, LocalStages, request_deadline
+from ovalgrasp.errors import StageUnavailable
 from ovalgrasp.client import Busy, BusyError, OvalGraspClient
 
 SAMPLE = Path(str(resources.files("ovalgrasp").joinpath("data/sample")))

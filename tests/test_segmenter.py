@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from ovalgrasp.camera import InvalidInput
+from ovalgrasp.errors import InvalidInput
 from ovalgrasp.codecs import decode_rgb, encode_png
 from ovalgrasp.types import Frame
 from segmenter.geometric import GeometricSegmenter

@@ -22,11 +22,11 @@ from pydantic.json_schema import models_json_schema
 from starlette.exceptions import HTTPException
 from starlette.formparsers import MultiPartException
 
-from ovalgrasp.camera import Intrinsics, InvalidInput
+from ovalgrasp.camera import Intrinsics
 from ovalgrasp.client import (Busy, FieldError, GraspJSONRequest, GraspMultipartRequest, GraspResponse, Health,
                               NotFound, Readiness, StageError)
 from ovalgrasp.codecs import decode_depth, decode_rgb, encode_png
-from ovalgrasp.geometry import NoSupportPlane
+from ovalgrasp.errors import InvalidInput, NoSupportPlane, StageUnavailable, UnknownObject
 from ovalgrasp.service import STAGE_SECONDS, request_id_var
 from ovalgrasp.types import Frame
 from ovalgrasp.wire import check_frame, target_from, validate_camera_pose
@@ -34,7 +34,7 @@ from ovalgrasp.wire import check_frame, target_from, validate_camera_pose
 from .admission import Admission, Overloaded
 from .pipeline import GraspResult, run_pipeline
 from .settings import OrchestratorSettings
-from .stages import STAGES, GrpcStages, LocalStages, StageUnavailable, UnknownObject, request_deadline
+from .stages import STAGES, GrpcStages, LocalStages, request_deadline
 
 MAX_PAYLOAD_BYTES = 32 * 1024 * 1024
 OPTIONS = {"top_k": (int, 1, 100), "depth_scale": (float, 1e-6, 1.0), "return_masks": (bool, None, None),

@@ -22,11 +22,11 @@ EXIT_UNAVAILABLE = 3
 # Domain errors, as "module:Class", looked up in sys.modules rather than imported: an error can only have been
 # raised once its module is loaded, and the commands keep their heavy imports lazy. Bad input maps to the field
 # it is about (None: its message names the field already, as InvalidInput's "field: problem" does).
-BAD_INPUT = {"ovalgrasp.camera:InvalidInput": None,  # UnknownObject (orchestrator.stages) derives from it
-             "ovalgrasp.geometry:NoSupportPlane": "depth",  # the field the HTTP API names for it
+BAD_INPUT = {"ovalgrasp.errors:InvalidInput": None,  # UnknownObject derives from it
+             "ovalgrasp.errors:NoSupportPlane": "depth",  # the field the HTTP API names for it
              "ovalgrasp.registry:UnknownBackend": None,
              "llm_decomposer.core:UnknownTask": "task", "llm_decomposer.validation:DecompositionRejected": "task"}
-STAGE_UNAVAILABLE = ("orchestrator.stages:StageUnavailable",)  # "stage <name> unavailable: <why>"
+STAGE_UNAVAILABLE = ("ovalgrasp.errors:StageUnavailable",)  # "stage <name> unavailable: <why>"
 DECOMPOSER_UNAVAILABLE = ("llm_decomposer.llm:LLMUnavailable",  # its LLM server, or its embedding model
                           "llm_decomposer.embedding:EmbeddingsUnavailable")
 
@@ -37,7 +37,7 @@ def _sample_dir() -> Path:
 
 def _read(option: str, path: str) -> bytes:
     """The bytes of an input file; a missing or unreadable one is bad input naming the option."""
-    from ovalgrasp.camera import InvalidInput
+    from ovalgrasp.errors import InvalidInput
     try:
         return Path(path).read_bytes()
     except OSError as exc:
@@ -45,7 +45,7 @@ def _read(option: str, path: str) -> bytes:
 
 
 def _read_json(option: str, path: str):
-    from ovalgrasp.camera import InvalidInput
+    from ovalgrasp.errors import InvalidInput
     data = _read(option, path)
     try:
         return json.loads(data)
@@ -54,7 +54,7 @@ def _read_json(option: str, path: str):
 
 
 def _write(option: str, path: str, data: bytes) -> None:
-    from ovalgrasp.camera import InvalidInput
+    from ovalgrasp.errors import InvalidInput
     try:
         Path(path).write_bytes(data)
     except OSError as exc:

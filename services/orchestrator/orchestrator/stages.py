@@ -10,7 +10,7 @@ from dataclasses import dataclass
 import grpc
 import numpy as np
 
-from ovalgrasp.camera import InvalidInput
+from ovalgrasp.errors import InvalidInput, StageUnavailable, UnknownObject
 from ovalgrasp.service import GRPC_OPTIONS
 from ovalgrasp.types import Decomposition, Frame, GraspSet, Heatmap, ScoredGrasps, Segmentation, TargetHint
 from ovalgrasp.v1 import (decomposer_pb2, decomposer_pb2_grpc, proposer_pb2, proposer_pb2_grpc, scorer_pb2,
@@ -21,20 +21,6 @@ from ovalgrasp.wire import (decomposition_from_pb, decomposition_to_pb, depth_to
 STAGES = ("decompose", "segment", "propose", "score")
 # time.monotonic() by which the current request must be answered; every stage call gets what is left of it.
 request_deadline: ContextVar[float | None] = ContextVar("request_deadline", default=None)
-
-
-class StageUnavailable(Exception):
-    def __init__(self, stage: str, why: str):
-        super().__init__(f"stage {stage} unavailable: {why}")
-        self.stage = stage
-
-
-class UnknownObject(InvalidInput):
-    """The task names no object the decomposer knows or can liken to one. candidates: closest known types."""
-
-    def __init__(self, field: str, problem: str, candidates: list[tuple[str, float]] | None = None):
-        super().__init__(field, problem)
-        self.candidates = candidates or []
 
 
 @dataclass
