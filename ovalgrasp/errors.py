@@ -11,8 +11,12 @@ class InvalidInput(ValueError):
         self.problem = problem
 
 
-class NoSupportPlane(ValueError):
-    """The depth holds no plane to take as the support: bad input on `depth` (422 / INVALID_ARGUMENT)."""
+class NoSupportPlane(InvalidInput):
+    """The depth holds no plane to take as the support: bad input on `depth` (422 / INVALID_ARGUMENT), named so
+    over gRPC too ("depth: <why>")."""
+
+    def __init__(self, problem: str):
+        super().__init__("depth", problem)
 
 
 class UnknownObject(InvalidInput):

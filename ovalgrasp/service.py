@@ -17,7 +17,7 @@ from grpc_health.v1 import health, health_pb2, health_pb2_grpc
 from grpc_reflection.v1alpha import reflection
 from prometheus_client import Counter, Histogram, start_http_server
 
-from .errors import InvalidInput, NoSupportPlane
+from .errors import InvalidInput
 
 MAX_MESSAGE_BYTES = 64 * 1024 * 1024
 GRPC_OPTIONS = [("grpc.max_receive_message_length", MAX_MESSAGE_BYTES),
@@ -61,7 +61,7 @@ class StageError(Exception):
 
 def rpc(stage: str, domain_errors: dict[type, grpc.StatusCode] | None = None):
     """Wrap an async servicer method: request id, deadline check, metrics, errors → status codes."""
-    mapping = {InvalidInput: grpc.StatusCode.INVALID_ARGUMENT, NoSupportPlane: grpc.StatusCode.INVALID_ARGUMENT,
+    mapping = {InvalidInput: grpc.StatusCode.INVALID_ARGUMENT,  # NoSupportPlane and UnknownObject included
                **(domain_errors or {})}
     log = logging.getLogger(f"ovalgrasp.{stage}")
 

@@ -75,10 +75,16 @@ def _npy(arr):
     return buf.getvalue()
 
 
+def _sparse_depth():
+    depth = np.zeros((480, 640), np.float32)
+    depth[240, 300:305] = 0.8  # five readings: valid, but no plane to find
+    return depth
+
+
 @pytest.mark.parametrize("case,field", [
     ("mismatched", "depth"), ("no_valid_depth", "depth"), ("bad_fx", "intrinsics.fx"), ("no_intrinsics", "intrinsics"),
     ("empty_task", "task"), ("long_task", "task"), ("bad_image", "rgb"), ("unknown_option", "options.speed"),
-    ("bad_pose", "T_world_cam"), ("unknown_object", "task"),
+    ("bad_pose", "T_world_cam"), ("unknown_object", "task"), ("sparse_depth", "depth"),
 ])
 def test_bad_input_is_422_naming_the_field(cluster, suite_dir, case, field):
     scene = load_scene(suite_dir / "scenes" / SCENE)
@@ -94,6 +100,7 @@ def test_bad_input_is_422_naming_the_field(cluster, suite_dir, case, field):
         "unknown_option": {"options": json.dumps({"speed": 3})},
         "bad_pose": {"T_world_cam": json.dumps(np.diag([2.0, 1, 1, 1]).tolist())},
         "unknown_object": {"task": "recalibrate the spectrometer"},
+        "sparse_depth": {"depth": _npy(_sparse_depth())},  # a stage finds no support plane: still `depth`
     }[case]
     task = overrides.pop("task", "drink coffee from the mug")
     r = _post(cluster.url, scene, task, **overrides)

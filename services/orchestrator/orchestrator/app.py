@@ -26,7 +26,7 @@ from ovalgrasp.camera import Intrinsics
 from ovalgrasp.client import (Busy, FieldError, GraspJSONRequest, GraspMultipartRequest, GraspResponse, Health,
                               NotFound, Readiness, StageError)
 from ovalgrasp.codecs import decode_depth, decode_rgb, encode_png
-from ovalgrasp.errors import InvalidInput, NoSupportPlane, StageUnavailable, UnknownObject
+from ovalgrasp.errors import InvalidInput, StageUnavailable, UnknownObject
 from ovalgrasp.service import STAGE_SECONDS, request_id_var
 from ovalgrasp.types import Frame
 from ovalgrasp.wire import check_frame, target_from, validate_camera_pose
@@ -278,8 +278,6 @@ def create_app(stages=None, settings: OrchestratorSettings | None = None) -> Fas
                 {"object": n, "similarity": round(s, 4)} for n, s in exc.candidates])
         except InvalidInput as exc:
             return _refused(exc)
-        except NoSupportPlane as exc:
-            return _refused(InvalidInput("depth", str(exc)))
         except StageUnavailable as exc:
             REQUESTS.labels("503").inc()
             return JSONResponse(status_code=503, content={"detail": str(exc), "stage": exc.stage})

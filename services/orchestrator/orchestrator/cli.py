@@ -23,7 +23,6 @@ EXIT_UNAVAILABLE = 3
 # raised once its module is loaded, and the commands keep their heavy imports lazy. Bad input maps to the field
 # it is about (None: its message names the field already, as InvalidInput's "field: problem" does).
 BAD_INPUT = {"ovalgrasp.errors:InvalidInput": None,  # UnknownObject derives from it
-             "ovalgrasp.errors:NoSupportPlane": "depth",  # the field the HTTP API names for it
              "ovalgrasp.registry:UnknownBackend": None,
              "llm_decomposer.core:UnknownTask": "task", "llm_decomposer.validation:DecompositionRejected": "task"}
 STAGE_UNAVAILABLE = ("ovalgrasp.errors:StageUnavailable",)  # "stage <name> unavailable: <why>"
