@@ -1,7 +1,7 @@
 import pytest
 
 from llm_decomposer.core import KnowledgeBaseDecomposer, UnknownTask
-from ovalgrasp.camera import InvalidInput
+from ovalgrasp.errors import InvalidInput
 from sim.tasks import TASKS, VISUAL_TASKS
 
 
@@ -83,3 +83,37 @@ def test_bad_task_names_the_field(task):
     with pytest.raises(InvalidInput) as e:
         KnowledgeBaseDecomposer().decompose(task)
     assert e.value.field == "task"
+
+
+@pytest.mark.parametrize("text,obj", [
+    ("throw the sponge into the bucket", "sponge"),  # where it goes is not what is grasped
+    ("tip the dustpan into the trash can", "dustpan"),
+    ("ladle the soup into the bowls", "ladle"),  # the verb names the tool
+    ("shovel the sand into the flower pot", "shovel"),
+    ("file my nails", "nail file"),  # verb + noun make the tool's name
+    ("stir a spoonful of honey into the porridge", "spoon"),  # a measure names its object
+    ("give me the scissors, blades first", "scissors"),  # "blades" is a part here, not a knife
+    ("undo the screw behind the battery cover", "screwdriver"),  # "battery"/"batteries" count once
+])
+def test_grammar_picks_the_grasped_object(text, obj):
+    assert KnowledgeBaseDecomposer(embeddings=False).decompose(text).object == obj
+
+
+@pytest.mark.parametrize("text,part", [
+    ("pick up the mug by its body", "body"),
+    ("hold the knife by the blade", "blade"),
+    ("grab the lid of the cooking pot", "lid"),
+])
+def test_the_part_to_hold_when_the_task_says_it(text, part):
+    assert KnowledgeBaseDecomposer(embeddings=False).decompose(text).desirable == (part,)
+
+
+def test_hanging_by_the_handle_keeps_the_handle_free():
+    assert "handle" not in KnowledgeBaseDecomposer(embeddings=False).decompose(
+        "hang the mug on a hook by its handle").desirable
+
+
+def test_moving_a_fixture_is_no_grasp(with_embeddings):
+    for task in ("carry the kitchen wall", "lift the ceiling"):
+        with pytest.raises(UnknownTask):
+            with_embeddings.decompose(task)

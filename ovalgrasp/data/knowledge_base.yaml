@@ -186,7 +186,7 @@ objects:
     height_m: [0.015, 0.04]
     parts: {handle: {kind: handle, synonyms: [handle, grip], rule: {end: [taller, 0.5]}}, shaft: {kind: tip, synonyms: [shaft, tip, bit, blade], rule: core}}
     tasks:
-      use: {desirable: [handle], undesirable: [shaft], keywords: [screw, tighten, loosen, pry, turn]}
+      use: {desirable: [handle], undesirable: [shaft], keywords: [screw, tighten, loosen, undo, pry, turn]}
       handover: {desirable: [shaft], undesirable: [handle]}
   scissors:
     description: a cutting tool with two finger loops and two sharp blades
@@ -214,7 +214,7 @@ objects:
       handover: {desirable: [body], undesirable: [cap]}
   soda can:
     description: a small aluminium drink can with a pull tab on top
-    synonyms: [soda can, can of soda, coke can, beer can, drink can, soda]
+    synonyms: [soda can, can of soda, coke can, beer can, drink can, soda, cola, cola can, can of cola, can of coke, can of beer, pop can, can of pop, soft drink, energy drink, fizzy drink]
     shape: upright
     footprint_m: [0.08, 0.12]
     height_m: [0.1, 0.14]
@@ -300,7 +300,7 @@ objects:
       handover: {desirable: [head], undesirable: [barrel]}
   spray bottle:
     description: a plastic bottle with a trigger and a spray nozzle for misting liquid
-    synonyms: [spray bottle, sprayer, mister, spritzer]
+    synonyms: [spray bottle, sprayer, mister, spritzer, cleaning spray, spray cleaner, surface spray, trigger spray, plant mister]
     shape: upright
     footprint_m: [0.08, 0.18]
     height_m: [0.2, 0.32]
@@ -373,7 +373,7 @@ objects:
     height_m: [0.005, 0.025]
     parts: {handle: {kind: handle, synonyms: [handle, shaft, grip], rule: core}, head: {kind: head, synonyms: [head, jaw, jaws], rule: {end: [wider, 0.3]}}}
     tasks:
-      use: {desirable: [handle], undesirable: [head], keywords: [tighten, loosen, bolt, nut, turn]}
+      use: {desirable: [handle], undesirable: [head], keywords: [tighten, loosen, undo, bolt, nut, turn]}
       handover: {desirable: [head], undesirable: [handle]}
   paintbrush:
     description: a brush with a handle and bristles for painting

@@ -777,6 +777,17 @@ objects:
     tasks:
       use: {desirable: [handles], undesirable: [chamber], keywords: [crush, garlic, mince, cloves]}
       press: {desirable: [handles], undesirable: [chamber], keywords: [press the garlic, squeeze the handles, garlic press]}
+  nutcracker:
+    synonyms: [nutcracker, nut cracker]
+    description: a hinged metal kitchen tool with two long handles and toothed jaws near the hinge for cracking nut shells
+    shape: elongated
+    footprint_m: [0.12, 0.22]
+    height_m: [0.01, 0.04]
+    parts:
+      jaws: {kind: head, synonyms: [jaws, jaw, teeth, head, hinge], rule: {end: [wider, 0.3]}}
+      handles: {kind: handle, synonyms: [handles, arms, grips, levers], rule: core}
+    tasks:
+      use: {desirable: [handles], undesirable: [jaws], keywords: [crack, nut, nuts, walnut, hazelnut, pecan, shell, lobster]}
   citrus juicer:
     synonyms: [citrus juicer, lemon squeezer, citrus press, reamer, juicer]
     description: a dish with a ribbed cone in the middle, a pouring lip and a handle for squeezing juice from citrus fruit
@@ -1745,6 +1756,21 @@ objects:
       body: {kind: body, synonyms: [body, magazine, base, grip], rule: core}
     tasks:
       use: {desirable: [lever, body], undesirable: [nose], keywords: [staple, upholstery, tack, fasten]}
+  nail gun:
+    synonyms: [nail gun, nailer, brad nailer, framing nailer, finish nailer, nailgun]
+    description: a pistol-shaped power tool that fires nails into wood from a magazine when its nose is pressed and the trigger pulled
+    shape: elongated
+    footprint_m: [0.25, 0.45]
+    height_m: [0.1, 0.3]
+    parts:
+      nose: {kind: tip, synonyms: [nose, muzzle, tip, safety tip, front], rule: {end: [narrower, 0.15]}}
+      magazine: {kind: shaft, synonyms: [magazine, nail strip, clip], rule: {bottom: 0.3}}
+      trigger: {kind: trigger, synonyms: [trigger], rule: {bottom: 0.55}}
+      handle: {kind: handle, synonyms: [handle, grip, pistol grip], rule: {end: [wider, 0.45]}}
+      body: {kind: body, synonyms: [body, housing, motor], rule: core}
+    tasks:
+      use: {desirable: [handle], undesirable: [nose], keywords: [framing, brads, fasten, skirting board, fire a nail]}
+      handover: {desirable: [body], undesirable: [handle, nose]}
   axe:
     synonyms: [axe, ax, hatchet, splitting axe, tomahawk]
     description: a chopping tool with a heavy wedge-shaped steel head and sharp edge on a long wooden handle
@@ -2024,6 +2050,19 @@ objects:
     tasks:
       use: {desirable: [body], undesirable: [cutter], keywords: [tape, tear, stick, wrap]}
       handover: {desirable: [body], undesirable: [cutter]}
+  rubber stamp:
+    synonyms: [rubber stamp, stamp, ink stamp, date stamp, self-inking stamp, hand stamp]
+    description: an office tool with a wooden or plastic knob handle on top and a rubber die below that prints when pressed on paper
+    shape: upright
+    footprint_m: [0.03, 0.1]
+    height_m: [0.05, 0.1]
+    parts:
+      die: {kind: head, synonyms: [die, rubber, stamp face, face, text plate], rule: {bottom: 0.25}}
+      handle: {kind: handle, synonyms: [handle, knob, grip, top], rule: {top: 0.55}}
+      body: {kind: body, synonyms: [body, mount, block], rule: core}
+    tasks:
+      use: {desirable: [handle], undesirable: [die], keywords: [stamp, ink, invoice, letter, document, date, postmark, ink pad]}
+      handover: {desirable: [body], undesirable: [die]}
   stapler:
     synonyms: [stapler, desk stapler, paper stapler]
     description: a desk device with a hinged top arm that is pressed down to drive a staple through papers onto a base
@@ -2659,6 +2698,30 @@ objects:
       stem: {kind: body, synonyms: [stem, arm, neck, pole, body], rule: core}
     tasks:
       use: {desirable: [stem], undesirable: [shade], keywords: [adjust, angle, lampshade, reading light]}
+  light bulb:
+    synonyms: [light bulb, lightbulb, bulb, led bulb, lamp bulb]
+    description: a fragile glass bulb that gives light, with a metal screw or bayonet base that fits into a lamp socket
+    shape: upright
+    footprint_m: [0.05, 0.12]
+    height_m: [0.08, 0.14]
+    parts:
+      base: {kind: base, synonyms: [base, screw base, metal base, cap, thread], rule: {bottom: 0.3}}
+      glass: {kind: body, synonyms: [glass, bulb, globe, body], rule: core}
+    tasks:
+      use: {desirable: [glass], undesirable: [base], keywords: [screw in, unscrew, change, replace, socket, fitting, blown]}
+      handover: {desirable: [glass], undesirable: []}
+  cool box:
+    synonyms: [cool box, cooler, cooler box, cool bag, ice chest, esky]
+    description: an insulated plastic box with a hinged or lift-off lid and a carry handle for keeping food and drinks cold
+    shape: box
+    footprint_m: [0.35, 0.7]
+    height_m: [0.25, 0.45]
+    parts:
+      handle: {kind: handle, synonyms: [handle, carry handle, handles, grip], rule: {top: 0.15}}
+      lid: {kind: lid, synonyms: [lid, top, cover], rule: {top: 0.2}}
+      box: {kind: body, synonyms: [box, body, side, sides], rule: core}
+    tasks:
+      use: {desirable: [handle], undesirable: [lid], keywords: [picnic, ice packs, cold drinks, beach]}
   lantern:
     synonyms: [lantern, camping lantern, camping light, storm lantern, oil lamp]
     description: a portable lamp with a glass or plastic globe around the light, a base and a carrying bail handle on top

@@ -15,7 +15,7 @@ import threading
 
 import numpy as np
 
-from ovalgrasp.knowledge import KnowledgeBase, ObjectInfo, load_knowledge_base, normalise
+from ovalgrasp.knowledge import Intent, KnowledgeBase, ObjectInfo, load_knowledge_base, normalise
 from ovalgrasp.types import Decomposition
 
 MAX_TASK_CHARS = 500
@@ -53,6 +53,23 @@ DETERMINERS = {"a", "an", "the", "my", "your", "his", "her", "our", "their", "th
 # "can" after a subject or before one is the modal verb ("so they can hold it", "can you pass …"), not a tin can.
 MODAL_NAMES = {"can"}
 SUBJECTS = {"i", "you", "we", "they", "he", "she", "it", "who", "that", "which", "one", "someone", "everyone", "so"}
+# A name after these is where something goes ("empty the dustpan into the bin"), not what is grasped.
+DESTINATIONS = {"into", "onto", "to"}
+# Score of a tool named by the imperative verb ("shovel the soil", "ladle the broth"): above a plain or source name,
+# below an instrument named after "with"/"using".
+TOOL_VERB_SCORE = 4.25
+# Where the robot is told to hold the object: an imperative grasp verb with "by its handle", or "the handle of the
+# pan" (normalised text; the phrase must name one of its parts). Not "hang it by its handle", "so I can hold it by".
+GRASP_VERB = r"^(?:please |could you |can you |would you )?(?:hold|grab|grasp|take hold of|pick up|lift|carry)\b"
+HOLD_BY = re.compile(GRASP_VERB + r"[a-z ]*? by (?:the|its|their) ((?:[a-z]+ ){0,2}?[a-z]+)(?= (?:and|to|so|then|while|"
+                     r"please|with|on|in|into|onto|from|for|when|because)\b|$)")
+HOLD_PART_OF = re.compile(GRASP_VERB + r" (?:the|its) ((?:[a-z]+ )?[a-z]+) of (?:the|that|this|my|your|its)\b")
+WORKING_ENDS = ("blade", "tip", "head", "bristles", "bowl", "nozzle", "spout")
+# Things no hand lifts: as what a move verb acts on, the task has no graspable object ("lift the kitchen floor").
+FIXTURES = set("""
+floor wall ceiling roof room house home building ground earth world stair stairs staircase garden yard street road
+sky sun moon star cloud wind air rain weather sunset sunrise ocean sea river lake mountain hill
+""".split())
 
 
 class UnknownTask(ValueError):
@@ -65,7 +82,7 @@ class UnknownTask(ValueError):
 
 
 def validate_task(task: str) -> str:
-    from ovalgrasp.camera import InvalidInput
+    from ovalgrasp.errors import InvalidInput
     if not isinstance(task, str) or not task.strip():
         raise InvalidInput("task", "must be a non-empty sentence")
     if len(task) > MAX_TASK_CHARS:
@@ -130,10 +147,17 @@ class KnowledgeBaseDecomposer:
         # keep it what it is before one of its names ("soup tin", "tea kettle").
         self._stop = stop_words(self.kb)
         self._names = [normalise(s) for o in self.kb.objects.values() for s in o.synonyms]
+        self._type_of = {normalise(s): o.name for o in self.kb.objects.values() for s in o.synonyms}
+        self._single_names = {n for n in self._names if " " not in n}
+        # Implements: a handle and a working end (a book's spine is a handle-kind part, yet "book a flight" is no tool)
+        self._tools = {o.name for o in self.kb.objects.values() if o.parts_of_kind("handle") and any(
+            o.parts_of_kind(k) for k in WORKING_ENDS)}
+        self._carry_words = {normalise(k) for i in ("move", "handover") for k in self.kb.intents[i].keywords}
         self._lexicon = {}
         for o in self.kb.objects.values():
             synonyms = [normalise(s) for s in o.synonyms]
-            keywords = [normalise(k) for i in o.intents.values() for k in i.keywords]
+            # once each: "battery" and "batteries" are one keyword, not two hits
+            keywords = list(dict.fromkeys(normalise(k) for i in o.intents.values() for k in i.keywords))
             own = {w for s in synonyms for w in s.split()} | {
                 normalise(k) for i in self.kb.intent_names(o.name) for k in self.kb.keywords(o.name, i)}
             self._lexicon[o.name] = (synonyms, keywords, own)
@@ -203,24 +227,36 @@ class KnowledgeBaseDecomposer:
                 best = (phrase, near[0][0], near[0][1], near)
         return best
 
-    def _object_scores(self, text: str, raw: list[str] | None = None) -> tuple[dict[str, float], dict[str, str]]:
-        """Name hits score 2 per word (+2.5 after 'with'/'using', +1 after 'from'); each of the type's own task
-        keywords 0.4. Also, per type, the compound the task names when an unknown modifier stands before one of
-        its names ("hedge shears", "carving knife"): another kind of object, named as an analogy.
+    def _object_scores(self, text: str, raw: list[str] | None = None
+                       ) -> tuple[dict[str, float], dict[str, str], set[str]]:
+        """Name hits score 2 per word (+2.5 after 'with'/'using', +1 after 'from'; a tool named by the imperative
+        verb TOOL_VERB_SCORE); each of the type's own task keywords 0.4. Also, per type, the compound the task names
+        when an unknown modifier stands before one of its names ("hedge shears", "carving knife"): another kind of
+        object, named as an analogy; and the types named only as a destination ("into the bin").
         raw: the task's words as written, aligned with `text`'s."""
         scores: dict[str, float] = {}
         compounds: dict[str, str] = {}
+        destinations: set[str] = set()
         names = self._names
         words = text.split()
         raw = raw if raw is not None and len(raw) == len(words) else words
+        # "file my nails", "brush my teeth": the verb and a later noun make a tool's name ("nail file")
+        verb_compound = {self._type_of.get(f"{w} {words[0]}") for w in words[1:]} - {None} if words else set()
+        for name in verb_compound:
+            scores[name] = TOOL_VERB_SCORE
         for obj in self.kb.objects.values():
-            score = 0.0
+            score, away = scores.get(obj.name, 0.0), 0.0
             synonyms, keywords, own_words = self._lexicon[obj.name]
             for syn in synonyms:
                 for pos in _phrase_hits(text, syn):
                     following = " ".join(words[pos + len(syn.split()):])
-                    if any(following == n or following.startswith(n + " ") for n in names):
-                        continue  # a modifier of the next name ("hammer drill"): the head noun is the object
+                    if any((following == n or following.startswith(n + " "))
+                           and not self.kb.canonical_part(obj.name, n) for n in names):
+                        continue  # a modifier of the next name ("hammer drill"), not of its own part ("scissors blades")
+                    if (pos == 0 and len(syn.split()) == 1 and syn not in self._verbs and obj.name in self._tools
+                            and not verb_compound):
+                        score = max(score, TOOL_VERB_SCORE)  # "ladle the broth": the verb names the tool it takes
+                        continue
                     if pos == 0 and len(syn.split()) == 1 and (syn in self._verbs or (
                             len(words) > 1 and words[1] in DETERMINERS)):
                         continue  # the imperative verb ("brush my teeth", "book a flight"), not the brush or book
@@ -237,11 +273,53 @@ class KnowledgeBaseDecomposer:
                         s += 2.5  # the instrument of the task is what gets grasped, however short its name
                     elif re.search(r"\bfrom\b", before):
                         s += 1.0  # … and the source of what is poured or taken
+                    elif DESTINATIONS & set(words[max(0, pos - 3):pos]):
+                        away = max(away, s)
+                        continue
                     score = max(score, s)
+            if not score and away:
+                score = away
+                destinations.add(obj.name)
             score += 0.4 * sum(1 for k in keywords if _phrase_hits(text, k))
             if score > 0:
                 scores[obj.name] = score
-        return scores, compounds
+        return scores, compounds, destinations
+
+    def _part_to_hold(self, obj: str, text: str) -> str | None:
+        """A part the task says to hold it by: "by its handle", "hold the handle of the pan"; else None."""
+        for m in (*HOLD_BY.finditer(text), *HOLD_PART_OF.finditer(text)):  # at most one each
+            phrase = m.group(1).split()
+            for i in range(len(phrase)):  # "the long handle": the longest ending that names a part
+                part = self.kb.canonical_part(obj, " ".join(phrase[i:]))
+                if part:
+                    return part
+        return None
+
+    def _part_of_earlier(self, obj: str, named: dict[str, float], text: str) -> bool:
+        """Every name of `obj` in the task also names a part of a type named before it ("the scissors, blades
+        first": blades of the scissors, not a knife)."""
+        def first(o):
+            return min((p for n in self._lexicon[o][0] for p in _phrase_hits(text, n)), default=None)
+        hits = [n for n in self._lexicon[obj][0] if _phrase_hits(text, n)]
+        start = first(obj)
+        return bool(hits) and start is not None and any(
+            o != obj and (first(o) is not None and first(o) < start)
+            and all(self.kb.canonical_part(o, n) in self.kb.objects[o].parts and any(
+                normalise(x) == n for p in self.kb.objects[o].parts.values() for x in (p.name, *p.synonyms))
+                for n in hits) for o in named)
+
+    def _measure_word(self, word: str) -> str:
+        """'spoonful' → 'spoon': a measure named after a known object names that object."""
+        stem = word[:-3] if word.endswith("ful") else ""
+        return stem if stem in self._single_names else word
+
+    def _moves_a_fixture(self, task: str) -> bool:
+        """A move or hand-over verb whose every candidate object is a fixture or scenery ("lift the floor")."""
+        text = normalise(task)
+        if not any(_phrase_hits(text, k) for k in self._carry_words):
+            return False
+        heads = {p.split()[-1] for p in object_words(task, self._stop)}
+        return bool(heads) and all(normalise(h) in FIXTURES for h in heads)
 
     def _is_modifier(self, word: str) -> bool:
         """A word before an object's name that makes it another kind of object: not a function, descriptive,
@@ -278,9 +356,16 @@ class KnowledgeBaseDecomposer:
     def decompose(self, task: str, image_png: bytes | None = None) -> Decomposition:
         """`image_png` is accepted for interface parity with vision LLMs; the knowledge base does not look."""
         task = validate_task(task)
-        text = normalise(task)
-        scores, compounds = self._object_scores(text, re.findall(r"[a-z0-9]+", re.sub(r"'s\b", "", task.lower())))
+        words = normalise(task).split()
+        text = " ".join(self._measure_word(w) for w in words)
+        measures = {self._type_of[w] for w in set(text.split()) - set(words)}
+        scores, compounds, destinations = self._object_scores(
+            text, re.findall(r"[a-z0-9]+", re.sub(r"'s\b", "", task.lower())))
         named = {o: s for o, s in scores.items() if s >= 2.0}
+        # what is moved or used, before where it goes ("into the bin") or a measure of it ("a cupful of rice")
+        named = ({o: s for o, s in named.items() if o not in destinations | measures}
+                 or {o: s for o, s in named.items() if o not in destinations} or named)
+        named = {o: s for o, s in named.items() if not self._part_of_earlier(o, named, text)} or named
         sims, word, similarity = None, "", 0.0
         if named:
             obj = self.kb.objects[max(named, key=named.get)]
@@ -289,6 +374,8 @@ class KnowledgeBaseDecomposer:
                 similarity = self._similarity_to(word, obj.name) if self.embeddings else 0.0
         elif scores and max(scores.values()) >= 0.75:  # two task words of one object
             obj = self.kb.objects[max(scores, key=scores.get)]
+        elif self._moves_a_fixture(task):
+            raise UnknownTask(f"no graspable object in task {task!r}: what it moves is part of the surroundings")
         elif self.embeddings:
             implied, implied_s, sims = self._implied_object(task, scores)
             word, analogy, similarity, near = self._analogy(task)
@@ -303,6 +390,9 @@ class KnowledgeBaseDecomposer:
         else:
             raise UnknownTask(f"no known object in task {task!r}")
         intent = self.kb.resolve(obj.name, self._choose_intent(obj, text, task, sims))
+        held = self._part_to_hold(obj.name, text)
+        if held:  # the task says where to hold it: that part, whatever the intent would grasp
+            intent = Intent(intent.name, (held,), tuple(p for p in intent.undesirable if p != held), intent.keywords)
         from .validation import validate  # the same checks every backend's answer passes
         answer = Decomposition(word or obj.name, intent.desirable, intent.undesirable,
                                analogy_of=obj.name if word else "", similarity=similarity if word else 0.0)
