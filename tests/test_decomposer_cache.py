@@ -1,5 +1,6 @@
 """The decomposition cache against the real Redis server (127.0.0.1:6379), and its outage."""
 import socket
+import time
 import uuid
 
 import pytest
@@ -56,4 +57,17 @@ def test_redis_outage_degrades_to_no_cache():
     d = make_decomposer("knowledge-base", redis_url=dead)
     result, hit = d.decompose_with_status("cut the bread with the knife")
     assert result.object == "knife" and not hit
-    assert d.cache.errors == 2  # the failed read and the failed write, both swallowed
+    assert (d.cache.errors, d.cache.skipped) == (1, 1)  # the failed read opens the breaker: the write is skipped
+
+
+def test_a_down_cache_is_skipped_for_its_cooldown_then_tried_again():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        dead = f"redis://127.0.0.1:{s.getsockname()[1]}/0"
+    cache = DecompositionCache(dead, cooldown_s=0.3)
+    assert cache.get("k") is None and (cache.errors, cache.skipped) == (1, 0)
+    for _ in range(5):  # within the cooldown: no connection attempt, no warning
+        assert cache.get("k") is None
+    assert (cache.errors, cache.skipped) == (1, 5)
+    time.sleep(0.35)
+    assert cache.get("k") is None and cache.errors == 2  # tried again after the cooldown

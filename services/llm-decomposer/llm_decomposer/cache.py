@@ -1,9 +1,12 @@
-"""Decompositions cached in Redis. A cache outage degrades to no cache, never to a failed request."""
+"""Decompositions cached in Redis. A cache outage degrades to no cache, never to a failed request: after a failure
+the cache is skipped for `cooldown_s` (a circuit breaker), so a frozen or down Redis costs one timeout and one
+warning per cooldown instead of one each per request."""
 from __future__ import annotations
 
 import hashlib
 import json
 import logging
+import time
 
 from ovalgrasp.contracts import warm
 from ovalgrasp.knowledge import normalise
@@ -20,19 +23,34 @@ def cache_key(backend: str, model: str, prompt_version: str, task: str, object_h
 
 
 class DecompositionCache:
-    def __init__(self, url: str, ttl_s: int = 86_400, timeout_s: float = 0.2):
+    def __init__(self, url: str, ttl_s: int = 86_400, timeout_s: float = 0.2, cooldown_s: float = 30.0):
         import redis
         self.ttl_s = ttl_s
         self.client = redis.Redis.from_url(url, socket_timeout=timeout_s, socket_connect_timeout=timeout_s)
-        self.errors = 0
+        self.cooldown_s = cooldown_s
+        self.errors = 0  # failed calls to Redis
+        self.skipped = 0  # calls not made while the breaker was open
+        self._open_until = 0.0
+
+    def _available(self) -> bool:
+        if time.monotonic() < self._open_until:
+            self.skipped += 1
+            return False
+        return True
+
+    def _failed(self, exc: Exception, what: str) -> None:
+        self.errors += 1
+        self._open_until = time.monotonic() + self.cooldown_s
+        log.warning("decomposition cache unavailable (%s), skipped for %.0f s: %s", what, self.cooldown_s, exc)
 
     def get(self, key: str) -> Decomposition | None:
         import redis
+        if not self._available():
+            return None
         try:
             raw = self.client.get(key)
         except redis.RedisError as exc:
-            self.errors += 1
-            log.warning("decomposition cache unavailable, continuing without it: %s", exc)
+            self._failed(exc, "read")
             return None
         if raw is None:
             return None
@@ -44,11 +62,12 @@ class DecompositionCache:
 
     def put(self, key: str, value: Decomposition) -> None:
         import redis
+        if not self._available():
+            return
         try:
             self.client.set(key, json.dumps(value.as_dict()), ex=self.ttl_s)
         except redis.RedisError as exc:
-            self.errors += 1
-            log.warning("decomposition cache unavailable, not stored: %s", exc)
+            self._failed(exc, "write")
 
 
 class CachedDecomposer:
