@@ -54,8 +54,8 @@ def _check_header(field: str, data: bytes, what: str) -> None:
     _check_size(field, (size[1], size[0]))
 
 
-def _npy_header(data: bytes, field: str) -> tuple[tuple[int, ...], np.dtype]:
-    """Shape and dtype from a .npy header, checked against the data's length before anything is allocated."""
+def _check_npy_header(data: bytes, field: str) -> None:
+    """A .npy header's shape and dtype, checked (and against the data's length) before anything is allocated."""
     f = io.BytesIO(data)
     try:
         version = np.lib.format.read_magic(f)
@@ -70,7 +70,6 @@ def _npy_header(data: bytes, field: str) -> tuple[tuple[int, ...], np.dtype]:
     _check_size(field, shape)
     if dtype.hasobject or len(data) - f.tell() < shape[0] * shape[1] * dtype.itemsize:
         raise InvalidInput(field, f".npy data shorter than its header's {shape} {dtype} (or holds objects)")
-    return shape, dtype
 
 
 def encode_png(array: np.ndarray) -> bytes:
@@ -99,7 +98,6 @@ def decode_rgb(data: bytes, field: str = "rgb") -> np.ndarray:
         img = cv2.cvtColor(img, cv2.COLOR_BGRA2RGB)
     else:
         img = cv2.cvtColor(img, cv2.COLOR_BGR2RGB)
-    _check_size(field, img.shape)
     return img
 
 
@@ -118,13 +116,11 @@ def decode_depth(data: bytes, field: str = "depth", depth_scale: float | None = 
     if not data:
         raise InvalidInput(field, "is empty")
     if data[:6] == b"\x93NUMPY":
-        _npy_header(data, field)
+        _check_npy_header(data, field)  # 2-D, sides within bounds
         try:
             arr = np.load(io.BytesIO(data), allow_pickle=False)
         except (ValueError, OSError) as exc:
             raise InvalidInput(field, f"not a readable .npy array ({exc})") from None
-        if arr.ndim != 2:
-            raise InvalidInput(field, f".npy depth must be 2-D (H,W), got shape {arr.shape}")
         if arr.dtype == np.uint16:
             depth = arr.astype(np.float32) * (depth_scale or 0.001)
         elif arr.dtype.kind == "f":
@@ -139,7 +135,6 @@ def decode_depth(data: bytes, field: str = "depth", depth_scale: float | None = 
         if img.ndim != 2 or img.dtype != np.uint16:
             raise InvalidInput(field, "PNG depth must be single-channel 16-bit (millimetres)")
         depth = img.astype(np.float32) * (depth_scale or 0.001)
-    _check_size(field, depth.shape)
     depth[~np.isfinite(depth) | (depth < 0)] = 0.0
     return depth
 
@@ -159,8 +154,6 @@ def decode_mask(data: bytes, shape: tuple[int, int], field: str = "mask") -> np.
         raise InvalidInput(field, "could not be decoded as a PNG mask")
     if img.ndim == 3:
         img = img[..., 0]
-    if img.shape != tuple(shape):
-        raise InvalidInput(field, f"mask is {img.shape[1]}×{img.shape[0]}, image is {shape[1]}×{shape[0]}")
     return img > 0
 
 

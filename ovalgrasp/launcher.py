@@ -75,6 +75,20 @@ class Cluster:
         p.wait()
 
 
+def stage_command(module: str, port: int = 0, host: str = "127.0.0.1") -> list[str]:
+    return [sys.executable, "-m", module, "--port", str(port), "--host", host]
+
+
+def start_stage(module: str, env: dict[str, str] | None = None, host: str = "127.0.0.1",
+                log_to: int | None = subprocess.DEVNULL) -> tuple[subprocess.Popen, str]:
+    """One stage server on a free port: (its process, host:port), once it reports the port (models loaded)."""
+    p = subprocess.Popen(stage_command(module, 0, host), stdout=subprocess.PIPE, stderr=log_to, env=env, text=True)
+    line = p.stdout.readline()
+    if not line:
+        raise RuntimeError(f"{module} exited during start-up (code {p.wait()})")
+    return p, f"{host}:{json.loads(line)['port']}"
+
+
 def start_cluster(http_port: int = 0, host: str = "127.0.0.1", startup_timeout: float = 60.0,
                   log_to: int | None = subprocess.DEVNULL) -> Cluster:
     """Four stage servers on free ports, then the orchestrator pointing at them; waits for /readyz."""
@@ -83,8 +97,8 @@ def start_cluster(http_port: int = 0, host: str = "127.0.0.1", startup_timeout: 
     cluster = Cluster(env=env, log_to=log_to)
     try:
         for name, module in STAGE_MODULES.items():
-            p = subprocess.Popen([sys.executable, "-m", module, "--port", "0", "--host", host],
-                                 stdout=subprocess.PIPE, stderr=log_to, env=env, text=True)
+            p = subprocess.Popen(stage_command(module, 0, host), stdout=subprocess.PIPE, stderr=log_to, env=env,
+                                 text=True)  # all four start side by side; their ports are read below
             cluster.processes[name] = p
         for name, p in cluster.processes.items():
             line = p.stdout.readline()
@@ -92,7 +106,7 @@ def start_cluster(http_port: int = 0, host: str = "127.0.0.1", startup_timeout: 
                 raise RuntimeError(f"stage {name} exited during start-up (code {p.wait()})")
             port = json.loads(line)["port"]
             cluster.addresses[name] = f"{host}:{port}"
-            cluster.commands[name] = [sys.executable, "-m", STAGE_MODULES[name], "--port", str(port), "--host", host]
+            cluster.commands[name] = stage_command(STAGE_MODULES[name], port, host)
             cluster._started[name] = time.monotonic()
         if http_port == 0:
             with socket.socket() as s:

@@ -4,8 +4,8 @@ from __future__ import annotations
 import numpy as np
 
 from .camera import Intrinsics
-from .errors import InvalidInput
 from .codecs import decode_depth, decode_mask, decode_rgb, encode_mask_png, encode_png
+from .errors import InvalidInput
 from .types import Candidate, Decomposition, Frame, GraspSet, PartMask, Segmentation, TargetHint
 from .v1 import common_pb2 as pb
 

@@ -8,7 +8,7 @@ from pathlib import Path
 import httpx
 import pytest
 
-from ovalgrasp.launcher import start_cluster
+from ovalgrasp.launcher import start_cluster, start_stage
 
 SAMPLE = Path(str(resources.files("ovalgrasp").joinpath("data/sample")))
 
@@ -42,13 +42,8 @@ def test_a_killed_stage_is_restarted_on_its_port_and_serves_again():
 
 
 def test_the_health_probe_tells_serving_from_gone():
-    import subprocess
-    import sys
-
     from ovalgrasp.health_probe import main
-    proc = subprocess.Popen([sys.executable, "-m", "scorer.server", "--port", "0"], stdout=subprocess.PIPE,
-                            stderr=subprocess.DEVNULL, text=True)
-    address = f"127.0.0.1:{json.loads(proc.stdout.readline())['port']}"
+    proc, address = start_stage("scorer.server")
     try:
         assert main([address]) == 0
     finally:

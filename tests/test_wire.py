@@ -1,14 +1,12 @@
 """One conversion per boundary: what a stage is sent is what the client sent or the previous stage answered,
 not a re-encoding of it; the scorer answers scores and order, not the grasps back."""
 import asyncio
-import json
-import subprocess
-import sys
 
 import numpy as np
 import pytest
 
 from ovalgrasp.codecs import decode_rgb, encode_mask_png
+from ovalgrasp.launcher import start_stage
 from ovalgrasp.types import Frame, Heatmap, PartMask
 from ovalgrasp.wire import frame_to_pb, part_from_pb, part_to_pb
 from sim.suite import load_scene
@@ -56,14 +54,6 @@ def test_a_heatmap_is_converted_at_most_once():
         Heatmap()
 
 
-def _serve(module: str):
-    proc = subprocess.Popen([sys.executable, "-m", module, "--port", "0"], stdout=subprocess.PIPE,
-                            stderr=subprocess.DEVNULL, text=True)
-    line = proc.stdout.readline()
-    assert line, f"{module} exited during start-up"
-    return proc, f"127.0.0.1:{json.loads(line)['port']}"
-
-
 def test_scores_over_grpc_are_the_in_process_scores(scene):
     """The scorer answers order and per-grasp scores only; the orchestrator joins them to the grasps it holds."""
     from orchestrator.stages import GrpcStages, LocalStages
@@ -74,8 +64,8 @@ def test_scores_over_grpc_are_the_in_process_scores(scene):
     seg = asyncio.run(local.segment("t", frame, d))
     grasps = asyncio.run(local.propose("t", frame))
     want, want_heat = asyncio.run(local.score("t", frame, seg, grasps))
-    scorer, scorer_addr = _serve("scorer.server")
-    proposer, proposer_addr = _serve("grasp_proposer.server")
+    scorer, scorer_addr = start_stage("scorer.server")
+    proposer, proposer_addr = start_stage("grasp_proposer.server")
     try:
         async def remote():
             stages = GrpcStages("127.0.0.1:1", "127.0.0.1:1", proposer_addr, scorer_addr)

@@ -171,7 +171,7 @@ class GrpcStages:
         scores = [np.array(v, float) for v in (r.total_score, r.contact_score, r.z_axis_score)]
         order = np.array(r.order, int)
         if any(len(v) != n for v in scores) or len(r.z_axis_fallback) != n or ((order < 0) | (order >= n)).any():
-            raise StageUnavailable("score", f"answered {len(r.total_score)} scores for {n} grasps")
+            raise StageUnavailable("score", f"its scores or order do not fit the {n} grasps sent")
         return ScoredGrasps(order, *scores, np.array(r.z_axis_fallback, bool)), Heatmap(png=r.heatmap_png)
 
     async def health(self) -> dict[str, bool]:
