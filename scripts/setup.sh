@@ -11,6 +11,11 @@ case "${1:-}" in
   *) echo "usage: $0 [--test]" >&2; exit 2 ;;
 esac
 DEBS="libegl1 libgl1-mesa-dri libusb-1.0-0"
+# The test set also runs a real roscore for the robot bridge: Debian's ROS1, built for the system Python 3.11
+# (services/robot-bridge/robot_bridge/ros_env.py puts it at the end of the venv's sys.path).
+TEST_DEBS="ros-core python3-rospy python3-tf2-ros python3-sensor-msgs python3-geometry-msgs
+  python3-visualization-msgs python3-std-msgs python3-std-srvs"
+if [ "$TEST" = 1 ]; then DEBS="$DEBS $TEST_DEBS"; fi
 missing=$(for p in $DEBS; do dpkg -s "$p" >/dev/null 2>&1 || echo "$p"; done)
 if [ -n "$missing" ]; then
   SUDO=$([ "$(id -u)" = 0 ] || echo sudo)
