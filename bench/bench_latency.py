@@ -2,7 +2,9 @@
 Fetch-head frame (mug) and a 1280×720 top-down RealSense-like frame sent without a camera pose.
 
 Run: .venv/bin/python bench/bench_latency.py [--runs 10] [--baseline main]
-Prints the median of each configuration's total time and of each stage. `--baseline REF` measures that git ref
+Prints the median of each configuration's total time and of each stage. In one process the segmenter and the
+proposer share the frame's tabletop lift (`ovalgrasp.geometry.shared_tabletop`); the rows "serial, tabletop
+not shared" do the same work as the gRPC stages (each its own), so gRPC serial over them is what transport costs. `--baseline REF` measures that git ref
 too, in the same run (a temporary worktree whose packages this script imports in a child process), and adds
 its p50 and the ratio baseline / now.
 """
@@ -56,6 +58,7 @@ async def measure(stages, frame, parallel, runs):
 def measure_all(runs: int) -> list[dict]:
     """One row per (frame, transport, fan-out): p50 total and per stage, seconds."""
     from orchestrator.stages import GrpcStages, LocalStages
+    from ovalgrasp import geometry
     from ovalgrasp.launcher import start_cluster
     frames = sample_frames()
     rows = []
@@ -65,6 +68,16 @@ def measure_all(runs: int) -> list[dict]:
             med, stages = asyncio.run(measure(local, frame, parallel, runs))
             rows.append({"frame": frame_name, "transport": "in-process", "mode": "parallel" if parallel else "serial",
                          "p50": med, "stages": stages})
+    memo = getattr(geometry, "_MEMO", None)
+    if memo is not None:  # the same work as over gRPC: each stage lifts the tabletop itself (what transport costs)
+        size, memo.size = memo.size, 0
+        try:
+            for frame_name, frame in frames.items():
+                med, stages = asyncio.run(measure(local, frame, False, runs))
+                rows.append({"frame": frame_name, "transport": "in-process", "mode": "serial, tabletop not shared",
+                             "p50": med, "stages": stages})
+        finally:
+            memo.size = size
     cluster = start_cluster()
     try:
         a = cluster.addresses
@@ -118,13 +131,24 @@ def main():
         baseline = {(r["frame"], r["transport"], r["mode"]): r for r in measure_ref(args.baseline, args.runs)}
     print(f"runs per configuration: {args.runs} (median)" + (f"; baseline: {args.baseline}" if baseline else ""))
     for r in rows:
-        line = f"{r['frame']:31s} {r['transport']:10s} {r['mode']:8s} p50 {r['p50']:.3f} s"
+        line = f"{r['frame']:31s} {r['transport']:10s} {r['mode']:28s} p50 {r['p50']:.3f} s"
         base = baseline.get((r["frame"], r["transport"], r["mode"]))
         if base:
             line += f"   baseline {base['p50']:.3f} s ({base['p50'] / r['p50']:.2f}x)"
         print(line + f"   stages {json.dumps(r['stages'])}")
         if base:
-            print(f"{'':31s} {'':10s} {'':8s} baseline stages {json.dumps(base['stages'])}")
+            print(f"{'':31s} {'':10s} {'':28s} baseline stages {json.dumps(base['stages'])}")
+    p50 = {(r["frame"], r["transport"], r["mode"]): r["p50"] for r in rows}
+    for frame in dict.fromkeys(r["frame"] for r in rows):
+        grpc_serial, grpc_parallel = p50.get((frame, "gRPC", "serial")), p50.get((frame, "gRPC", "parallel"))
+        local_serial, local_parallel = p50.get((frame, "in-process", "serial")), p50.get((frame, "in-process", "parallel"))
+        unshared = p50.get((frame, "in-process", "serial, tabletop not shared"))
+        if grpc_serial and local_serial and grpc_parallel and local_parallel:
+            line = (f"{frame}: gRPC over in-process {100 * (grpc_serial / local_serial - 1):+.0f}% serial, "
+                    f"{100 * (grpc_parallel / local_parallel - 1):+.0f}% parallel")
+            if unshared:
+                line += f"; transport alone (gRPC serial over in-process not shared) {100 * (grpc_serial / unshared - 1):+.0f}%"
+            print(line)
 
 
 if __name__ == "__main__":

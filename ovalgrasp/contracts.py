@@ -25,6 +25,23 @@ def warm(backend: object) -> None:
         backend.warm()
 
 
+def warm_up_frame() -> Frame:
+    """A small synthetic tabletop (320×240, looking straight down from 0.8 m at a 6 × 4 × 5 cm box) that a
+    backend's warm-up runs through its stage: the first request then finds every library imported and every
+    kernel compiled (a cold segmenter once took longer than its deadline on a loaded machine)."""
+    H, W, f = 240, 320, 280.0
+    intr = Intrinsics(f, f, W / 2, H / 2, W, H)
+    depth = np.full((H, W), 0.8, np.float32)
+    v, u = np.mgrid[0:H, 0:W]
+    box = (np.abs(u - W / 2) < 0.03 * f / 0.75) & (np.abs(v - H / 2) < 0.02 * f / 0.75)
+    depth[box] = 0.75
+    rgb = np.full((H, W, 3), 180, np.uint8)
+    rgb[box] = (200, 40, 40)
+    T_world_cam = np.diag([1.0, -1.0, -1.0, 1.0])  # optical z (forward) is world −z: looking down
+    T_world_cam[2, 3] = 0.8
+    return Frame(rgb, depth, intr, T_world_cam)
+
+
 @runtime_checkable
 class Decomposer(Protocol):
     name: str

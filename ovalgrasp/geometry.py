@@ -17,7 +17,11 @@ masks from such points).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+import threading
+import weakref
+from collections import OrderedDict
+from concurrent.futures import Future
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -65,6 +69,15 @@ class Tabletop:
     background: np.ndarray | None = None  # (N,) bool: can be no object (the NaN heights)
     stride: int = 1  # pixel step of the grid the points were taken on (a point stands for stride × stride pixels)
     extent: np.ndarray | None = None  # (K,2) world xy, metres: the support's outline (convex, before the margin)
+
+    def coarser(self, factor: int) -> tuple["Tabletop", np.ndarray]:
+        """The same analysis on a grid `factor` times coarser (the points whose pixels lie on it), and which
+        points those are (indices into this one's arrays)."""
+        keep = np.nonzero((self.pixels % (self.stride * factor) == 0).all(axis=1))[0]
+        background = None if self.background is None else self.background[keep]
+        return replace(self, pixels=self.pixels[keep], points_cam=self.points_cam[keep],
+                       points_world=self.points_world[keep], height=self.height[keep], background=background,
+                       stride=self.stride * factor), keep
 
 
 def _frame_from_normal(normal: np.ndarray, d: float) -> np.ndarray:
@@ -539,6 +552,63 @@ def cluster_objects(points_world: np.ndarray, height: np.ndarray, min_height: fl
     rank[order] = np.arange(len(order))
     labels[above[ok]] = rank[inv.ravel()]
     return labels
+
+
+MEMO_FRAMES = 2  # frames whose analyses are kept (~15 MB each at 640×480): the requests in flight
+
+
+class _FrameMemo:
+    """Tabletop analyses of the last MEMO_FRAMES depth arrays, keyed by the array object itself (not its bytes):
+    stages that share a process are handed the same array and compute its analysis once; a second caller that
+    comes while the first computes waits for that result. An entry goes when its array is freed or is pushed
+    out. Arrays handed to the stages are never written to, so the object stands for its contents."""
+
+    def __init__(self, size: int = MEMO_FRAMES):
+        self.size = size
+        self.lock = threading.Lock()
+        self.entries: OrderedDict[int, tuple] = OrderedDict()  # id(depth) → (weakref, intrinsics, pose, Future)
+
+    def get(self, depth: np.ndarray, intr: Intrinsics, T_world_cam: np.ndarray | None, compute):
+        pose = None if T_world_cam is None else np.asarray(T_world_cam, float).copy()
+        with self.lock:
+            entry = self.entries.get(id(depth))
+            if (entry is not None and entry[0]() is depth and entry[1] == intr
+                    and (pose is None if entry[2] is None else pose is not None and np.array_equal(entry[2], pose))):
+                future, owner = entry[3], False
+            else:
+                future, owner = Future(), True
+                key = id(depth)
+                self.entries[key] = (weakref.ref(depth, lambda _, key=key: self._drop(key)), intr, pose, future)
+                while len(self.entries) > self.size:
+                    self.entries.popitem(last=False)
+        if owner:
+            try:
+                future.set_result(compute())
+            except BaseException as exc:  # the waiters get the same error (NoSupportPlane: bad depth)
+                future.set_exception(exc)
+        return future.result()
+
+    def _drop(self, key: int) -> None:
+        with self.lock:
+            entry = self.entries.get(key)
+            if entry is not None and entry[0]() is None:
+                del self.entries[key]
+
+
+_MEMO = _FrameMemo()
+
+
+def shared_tabletop(depth: np.ndarray, intr: Intrinsics, T_world_cam: np.ndarray | None = None) -> Tabletop:
+    """`lift_tabletop` at stride 1, computed once per depth array in a process: the segmenter and the proposer share
+    it when they run in one (the proposer takes `coarser(2)` of it and clusters those points itself, as it did on
+    its own stride-2 lift). The result is shared: its arrays are read-only."""
+    def compute():
+        top = lift_tabletop(depth, intr, T_world_cam)
+        for a in (top.pixels, top.points_cam, top.points_world, top.height, top.background):
+            if a is not None:
+                a.flags.writeable = False  # shared between stages: a write would change the other's input
+        return top
+    return _MEMO.get(depth, intr, T_world_cam, compute)
 
 
 def pixel_mask(shape: tuple[int, int], pixels: np.ndarray, stride: int = 1) -> np.ndarray:

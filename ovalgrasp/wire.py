@@ -28,7 +28,8 @@ def validate_camera_pose(T: np.ndarray, field: str = "T_world_cam") -> np.ndarra
     if T.shape != (4, 4) or not np.all(np.isfinite(T)):
         raise InvalidInput(field, "must be a finite 4×4 matrix")
     R = T[:3, :3]
-    if not np.allclose(R.T @ R, np.eye(3), atol=1e-3) or np.linalg.det(R) <= 0:
+    # A rotation's entries lie in [−1, 1]: checked first, so that huge ones never overflow the product.
+    if np.abs(R).max() > 1.001 or not np.allclose(R.T @ R, np.eye(3), atol=1e-3) or np.linalg.det(R) <= 0:
         raise InvalidInput(field, "rotation part must be orthonormal and right-handed")
     if not np.allclose(T[3], [0, 0, 0, 1], atol=1e-6):
         raise InvalidInput(field, "last row must be [0, 0, 0, 1]")

@@ -75,3 +75,19 @@ def test_capabilities_are_recognised_by_the_contract_not_by_name():
     assert isinstance(cached, contracts.DecomposerWithCache)
     geometric = GeometricSegmenter()
     assert isinstance(geometric, contracts.Segmenter) and not isinstance(geometric, contracts.BatchSegmenter)
+
+
+def test_the_warm_up_frame_runs_through_the_embedded_segmenter_and_proposer():
+    """What the services run before SERVING reaches the stages' real work: an object, its mask, grasps on it."""
+    import numpy as np
+
+    from grasp_proposer.antipodal import AntipodalSampler
+    from segmenter.geometric import GeometricSegmenter
+    frame = contracts.warm_up_frame()
+    seg = GeometricSegmenter().segment(frame, "mug", ["handle"], ["rim"])
+    assert seg.object.found and seg.object.mask[frame.depth < 0.79].mean() > 0.2
+    grasps = AntipodalSampler().propose(frame.depth, frame.intrinsics, frame.T_world_cam)
+    assert len(grasps) > 0
+    # Contacts on the box: its top is 5 cm above the table, and it lies under the camera.
+    assert (np.abs(grasps.contacts[:, :2]).max(axis=1) < 0.05).all()
+    assert isinstance(GeometricSegmenter(), contracts.Warmable) and isinstance(AntipodalSampler(), contracts.Warmable)

@@ -135,3 +135,33 @@ def test_an_explicit_candidate_mask_and_tiny_frames():
     intr = Intrinsics(40.0, 40.0, 31.5, 23.5, 64, 48)
     tiny = lift_tabletop(small, intr, frame.T_world_cam)
     assert len(tiny.pixels) == len(tiny.height) == len(tiny.background)
+
+
+def test_the_tabletop_is_lifted_once_per_depth_array_and_read_only(frames):
+    from concurrent.futures import ThreadPoolExecutor
+
+    from ovalgrasp.geometry import shared_tabletop
+    frame = frames[("oblique", 640)]
+    with ThreadPoolExecutor(2) as pool:  # the segmenter and the proposer, at once
+        first, second = pool.map(lambda _: shared_tabletop(frame.depth, frame.intrinsics, frame.T_world_cam), [0, 1])
+    assert first is second
+    expected = lift_tabletop(frame.depth, frame.intrinsics, frame.T_world_cam)
+    assert np.array_equal(first.points_world, expected.points_world)
+    assert np.array_equal(first.height, expected.height, equal_nan=True)
+    with pytest.raises(ValueError):
+        first.height[0] = 1.0  # a stage writing into it would change the other's input
+    # Another array (equal bytes), another pose or none: lifted for itself.
+    assert shared_tabletop(frame.depth.copy(), frame.intrinsics, frame.T_world_cam) is not first
+    assert shared_tabletop(frame.depth, frame.intrinsics, None).estimated_gravity
+
+
+def test_a_coarser_tabletop_keeps_the_points_on_the_coarser_grid(frames):
+    frame = frames[("oblique", 1280)]
+    top, labels, _ = _lift(frame, posed=True)
+    coarse, kept = top.coarser(2)
+    assert coarse.stride == 2 * top.stride and len(coarse.pixels) == len(kept) < len(top.pixels)
+    assert (coarse.pixels % coarse.stride == 0).all()
+    on_grid = (top.pixels % coarse.stride == 0).all(axis=1)
+    assert np.array_equal(coarse.pixels, top.pixels[on_grid])
+    assert np.array_equal(coarse.height, top.height[on_grid], equal_nan=True)
+    assert np.array_equal(coarse.background, top.background[on_grid]) and len(labels[kept]) == len(kept)

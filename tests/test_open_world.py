@@ -74,6 +74,11 @@ def test_no_graspable_object_abstains_with_the_closest_types(core_decomposer):
     with pytest.raises(UnknownTask) as info:
         core_decomposer.decompose("tell me a joke about the weather")
     assert len(info.value.candidates) == 3 and all(0 <= s < 0.5 for _, s in info.value.candidates)
+    # No object word at all (the fuzzer's "🇺🇸" once listed `None`): the types nearest the whole task.
+    with pytest.raises(UnknownTask) as info:
+        core_decomposer.decompose("\U0001f1fa\U0001f1f8")
+    assert len(info.value.candidates) == 3
+    assert all(name in core_decomposer.kb.objects for name, _ in info.value.candidates)
 
 
 def test_open_opens_the_cap_and_shared_intents_reach_types_without_their_own():

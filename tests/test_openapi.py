@@ -145,6 +145,6 @@ def test_the_client_follows_the_models(client):
 
 
 def test_schema_driven_fuzz_meets_only_documented_statuses(client):
-    report = fuzz(client.app, cases=120, seed=1)
-    assert report.cases >= 120
+    report = fuzz(client.app, cases=120, seed=1, frame_cases=30)  # and 30 on a real frame, which reach 200
+    assert report.cases >= 150 and report.statuses_of(200) > 0
     assert report.ok, (report.server_errors, report.undocumented, dict(report.failures), report.examples)

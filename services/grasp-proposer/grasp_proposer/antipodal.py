@@ -20,7 +20,7 @@ from numba import njit
 from scipy.spatial import cKDTree
 
 from ovalgrasp.camera import Intrinsics
-from ovalgrasp.geometry import cluster_objects, flat_floor, lift_tabletop, voxel_downsample
+from ovalgrasp.geometry import cluster_objects, flat_floor, shared_tabletop, voxel_downsample
 from ovalgrasp.types import GraspSet
 
 from ovalgrasp.gripper import (APPROACH_TRAVEL, CONTACT_Z, FINGER_HALF_Y, FINGER_THICKNESS, FINGERTIP_Z, MAX_OPENING, PALM_HALF,
@@ -121,17 +121,23 @@ class AntipodalSampler:
         self.config = config
 
     def warm(self) -> None:
-        """Compile the frame judge (~10 s once; numba caches it beside this module) or load it from the cache."""
+        """Compile the frame judge (~10 s once; numba caches it beside this module) or load it from the cache, then
+        one pass over a synthetic tabletop (open3d and SciPy's KD-tree loaded)."""
+        from ovalgrasp.contracts import warm_up_frame
         one, none = np.zeros((1, 3)), np.zeros(1, np.int64)
         _judge_frames(one, none, one, one, one, np.zeros(1), one, np.ones(1, np.bool_), none, np.array([0, 1]),
                       one, none, np.array([0, 1]), 0.0, 0.1, 0.01, 0.005, 0.004, _GRIPPER)
+        frame = warm_up_frame()
+        self.propose(frame.depth, frame.intrinsics, frame.T_world_cam)
 
     def propose(self, depth: np.ndarray, intr: Intrinsics, T_world_cam: np.ndarray | None = None,
                 object_mask: np.ndarray | None = None) -> GraspSet:
         """depth (H,W) metres → grasps (camera frame). `object_mask` restricts where grasps may be centred."""
         cfg = self.config
-        top = lift_tabletop(depth, intr, T_world_cam, stride=2)
-        # Down to the plane's noise floor, so that flat objects (scissors lying down) are graspable too.
+        # The segmenter's lift when it runs in this process (computed once), on every other pixel: the gripper
+        # needs no finer. Clusters down to the plane's noise floor, so that flat objects (scissors lying down) are
+        # graspable too.
+        top, _ = shared_tabletop(depth, intr, T_world_cam).coarser(2)
         labels = cluster_objects(top.points_world, top.height, min_height=flat_floor(top.height))
         on_object = labels >= 0
         if object_mask is not None:

@@ -194,13 +194,23 @@ class KnowledgeBaseDecomposer:
     def _implied_object(self, task: str, keyword_scores: dict[str, float]) -> tuple[str | None, float, dict]:
         """The type the whole task is closest to, if close enough (else None), its similarity and all of them."""
         sims = self._similarities(task)
-        per_object: dict[str, float] = {}
-        for (obj, _), s in sims.items():
-            per_object[obj] = max(per_object.get(obj, -1.0), s)
+        per_object = self._per_object(sims)
         best = max(per_object, key=lambda o: per_object[o] + KEYWORD_BONUS * (o in keyword_scores))
         s = per_object[best]
         ok = s >= ACCEPT_SIMILARITY or (best in keyword_scores and s >= ACCEPT_SIMILARITY_WITH_KEYWORD)
         return (best if ok else None), s, sims
+
+    @staticmethod
+    def _per_object(sims: dict[tuple[str, str], float]) -> dict[str, float]:
+        """Each known type's closeness to the task: the best of its intents'."""
+        per_object: dict[str, float] = {}
+        for (obj, _), s in sims.items():
+            per_object[obj] = max(per_object.get(obj, -1.0), s)
+        return per_object
+
+    def _nearest_to_task(self, sims: dict[tuple[str, str], float], k: int = CANDIDATES_LISTED) -> list[tuple[str, float]]:
+        """The k known types the whole task is closest to, best first."""
+        return sorted(self._per_object(sims).items(), key=lambda kv: -kv[1])[:k]
 
     def _type_similarities(self, phrase: str) -> tuple[list[str], np.ndarray]:
         """Every known type's closeness to an object phrase: mean of the similarity to its names and to its
@@ -384,7 +394,7 @@ class KnowledgeBaseDecomposer:
             elif similarity >= ANALOGY_SIMILARITY:
                 obj = self.kb.objects[analogy]
             else:
-                closest = near or [(implied, implied_s)]
+                closest = near or self._nearest_to_task(sims)  # no object word at all ("🇺🇸"): the whole task's
                 listed = ", ".join(f"{n} ({s:.2f})" for n, s in closest)
                 raise UnknownTask(f"no known object in task {task!r}; closest known types: {listed}", closest)
         else:

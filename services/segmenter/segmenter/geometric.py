@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from ovalgrasp.geometry import CLUSTER_MIN_HEIGHT, cluster_objects, flat_floor, lift_tabletop, pixel_mask
+from ovalgrasp.geometry import CLUSTER_MIN_HEIGHT, cluster_objects, flat_floor, pixel_mask, shared_tabletop
 from ovalgrasp.knowledge import KnowledgeBase, ObjectInfo, load_knowledge_base
 from ovalgrasp.types import MIN_PART_PIXELS, Candidate, Frame, PartMask, Segmentation, TargetHint
 
@@ -376,6 +376,11 @@ class GeometricSegmenter:
     def __init__(self, kb: KnowledgeBase | None = None):
         self.kb = kb or load_knowledge_base()
 
+    def warm(self) -> None:
+        """One pass over a synthetic tabletop: open3d, OpenCV's kernels and the calibration loaded."""
+        from ovalgrasp.contracts import warm_up_frame
+        self.segment(warm_up_frame(), "mug", ["handle"], ["rim"])
+
     def segment(self, frame: Frame, object_name: str, desirable: list[str], undesirable: list[str],
                 attributes: tuple[str, ...] = (), *, known_type: str = "", target: TargetHint | None = None
                 ) -> Segmentation:
@@ -393,7 +398,7 @@ class GeometricSegmenter:
         info = self.kb.objects.get(known_type or object_name)
         calibration = load_calibration()
         evidence: dict = {"object_margin": None, "parts": {}}
-        top = lift_tabletop(frame.depth, frame.intrinsics, frame.T_world_cam)
+        top = shared_tabletop(frame.depth, frame.intrinsics, frame.T_world_cam)
         # Down to the plane's noise floor: flat objects and flat parts (a spatula's blade) are clusters too.
         labels = cluster_objects(top.points_world, top.height, min_height=flat_floor(top.height))
         requested = [(p, "desirable") for p in desirable] + [(p, "undesirable") for p in undesirable]
