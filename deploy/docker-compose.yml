@@ -66,6 +66,20 @@ services:
     healthcheck:
       test: ["CMD", "python", "-c", "import urllib.request; urllib.request.urlopen('http://127.0.0.1:8080/readyz', timeout=3)"]
       <<: *probe
+  robot-bridge:  # beside the robot, on its ROS network: `docker compose --profile robot up`
+    <<: *stage
+    profiles: [robot]
+    build: {context: .., dockerfile: services/robot-bridge/Dockerfile}
+    image: ovalgrasp/robot-bridge:0.1.0
+    environment:
+      OVALGRASP_BRIDGE_ORCHESTRATOR_URL: http://orchestrator:8080
+      OVALGRASP_BRIDGE_BACKEND: fetch
+      OVALGRASP_BRIDGE_DRY_RUN: "true"  # nothing moves until this is false and the service is armed
+      ROS_MASTER_URI: ${ROS_MASTER_URI:-http://fetch:11311}
+    network_mode: host  # ROS1 peers connect back to the node's own address
+    healthcheck:
+      test: ["CMD", "python", "-m", "ovalgrasp.health_probe", "127.0.0.1:50060"]
+      <<: *probe
   prometheus:
     image: prom/prometheus:v3.1.0
     volumes: ["./prometheus.yml:/etc/prometheus/prometheus.yml:ro"]

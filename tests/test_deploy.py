@@ -7,7 +7,8 @@ from pathlib import Path
 import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
-SERVICES = ["llm-decomposer", "segmenter", "grasp-proposer", "scorer", "orchestrator"]
+SERVICES = ["llm-decomposer", "segmenter", "grasp-proposer", "scorer", "orchestrator"]  # the request path
+IMAGES = SERVICES + ["robot-bridge"]  # robot-bridge runs beside the robot: compose profile `robot`, not in k8s
 
 
 def _canonical(name: str) -> str:
@@ -24,7 +25,7 @@ def _cmd_module(dockerfile: str) -> str:
 
 
 def test_every_service_has_a_dockerfile_whose_command_exists():
-    for name in SERVICES:
+    for name in IMAGES:
         text = (ROOT / "services" / name / "Dockerfile").read_text()
         assert re.search(r"^FROM python:3\.11\.\d+-slim-bookworm$", text, re.M), name  # pinned base
         assert "USER 10001" in text, f"{name} runs as root"
@@ -43,6 +44,16 @@ def test_compose_builds_every_service_and_reserves_gpus():
         assert devices[0]["capabilities"] == ["gpu"]
     env = services["orchestrator"]["environment"]
     assert {k for k in env if k.endswith("_ADDR")} == {f"OVALGRASP_{s}_ADDR" for s in ("DECOMPOSER", "SEGMENTER", "PROPOSER", "SCORER")}
+
+
+def test_compose_runs_the_robot_bridge_only_in_its_profile():
+    bridge = yaml.safe_load((ROOT / "deploy/docker-compose.yml").read_text())["services"]["robot-bridge"]
+    assert bridge["profiles"] == ["robot"] and bridge["restart"] == "unless-stopped"
+    assert (ROOT / "deploy" / bridge["build"]["context"] / bridge["build"]["dockerfile"]).exists()
+    assert bridge["environment"]["OVALGRASP_BRIDGE_ORCHESTRATOR_URL"] == "http://orchestrator:8080"
+    assert bridge["environment"]["OVALGRASP_BRIDGE_DRY_RUN"] == "true"  # moving is a deliberate change
+    test = bridge["healthcheck"]["test"]
+    assert test[:4] == ["CMD", "python", "-m", "ovalgrasp.health_probe"] and test[4] == "127.0.0.1:50060"
 
 
 def test_compose_restarts_stages_and_probes_their_grpc_health():
@@ -92,16 +103,21 @@ def test_dashboard_queries_name_real_metrics():
 DISTRIBUTIONS = {"grpc": "grpcio", "grpc_health": "grpcio-health-checking", "grpc_reflection": "grpcio-reflection",
                  "google": "protobuf", "yaml": "pyyaml", "cv2": "opencv-python-headless",
                  "prometheus_client": "prometheus-client", "pydantic_settings": "pydantic-settings"}
-OURS = {"ovalgrasp", "sim", "llm_decomposer", "segmenter", "grasp_proposer", "scorer", "orchestrator"}
+OURS = {"ovalgrasp", "sim", "llm_decomposer", "segmenter", "grasp_proposer", "scorer", "orchestrator", "robot_bridge"}
+# Debian's ROS1 Python packages, which the robot-bridge image installs with apt (and the robot's own ROS provides).
+ROS_MODULES = {"rospy", "tf2_ros", "sensor_msgs", "geometry_msgs", "visualization_msgs", "std_msgs", "std_srvs",
+               "moveit_msgs", "control_msgs", "actionlib", "actionlib_msgs", "trajectory_msgs", "genpy", "rosgraph"}
 
 
 def test_every_service_requirement_covers_its_imports():
     import sys
-    for name in SERVICES:
+    for name in IMAGES:
         wanted = {_canonical(p) for p in (ROOT / "services" / name / "requirements.in").read_text().split()}
         for path in (ROOT / "services" / name).rglob("*.py"):
             for module in re.findall(r"^\s*(?:import|from) ([A-Za-z_][A-Za-z_0-9]*)", path.read_text(), re.M):
                 if module in sys.stdlib_module_names or module in OURS or module == "__future__":
+                    continue
+                if name == "robot-bridge" and module in ROS_MODULES:
                     continue
                 assert _canonical(DISTRIBUTIONS.get(module, module)) in wanted, \
                     f"{path.relative_to(ROOT)} imports {module}, missing from {name}/requirements.in"
