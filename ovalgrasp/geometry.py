@@ -97,18 +97,28 @@ def _frame_from_normal(normal: np.ndarray, d: float) -> np.ndarray:
 
 def fit_plane(points: np.ndarray, distance: float = 0.008, iterations: int = 200, seed: int = 0
               ) -> tuple[np.ndarray, float, np.ndarray]:
-    """RANSAC plane via open3d: (normal (3,), d, inlier mask) with n·p + d = 0."""
-    import open3d as o3d
+    """RANSAC plane: (unit normal (3,), d, inlier mask) with n·p + d = 0. Every hypothesis from 3 points drawn with
+    `seed`, scored at once; the best one's inliers refitted by least squares. The same points give the same plane
+    on every run (open3d's segment_plane, seeded, did not: 6 of 40 frames lifted without a pose differed)."""
+    points = np.asarray(points, np.float64)
     if len(points) < 50:
         raise NoSupportPlane("too few valid depth points to find the support plane")
-    o3d.utility.random.seed(seed)
-    pcd = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(points))
-    model, inliers = pcd.segment_plane(distance_threshold=distance, ransac_n=3, num_iterations=iterations)
-    n = np.array(model[:3])
-    d = float(model[3])
-    mask = np.zeros(len(points), bool)
-    mask[np.asarray(inliers, int)] = True
-    return n, d, mask
+    rng = np.random.default_rng(seed)
+    a, b, c = (points[rng.integers(0, len(points), iterations)] for _ in range(3))
+    normals = np.cross(b - a, c - a)
+    length = np.linalg.norm(normals, axis=1)
+    proper = length > 1e-12  # three distinct, non-collinear points
+    if not proper.any():
+        raise NoSupportPlane("the depth points span no plane")
+    normals = normals[proper] / length[proper, None]
+    offsets = -np.einsum("ij,ij->i", normals, a[proper])
+    inliers = np.abs(points @ normals.T + offsets) < distance  # (N, hypotheses)
+    best = inliers[:, int(inliers.sum(axis=0).argmax())]
+    support = points[best]
+    centre = support.mean(axis=0)
+    n = np.linalg.svd(support - centre, full_matrices=False)[2][2]
+    d = float(-n @ centre)
+    return n, d, np.abs(points @ n + d) < distance
 
 
 def frame_stride(height: int, width: int, stride: int = 1) -> int:
@@ -181,12 +191,19 @@ def flying_pixels(depth: np.ndarray, step: int = 1, edges: np.ndarray | None = N
     return out
 
 
+def _cells(xy: np.ndarray, origin: np.ndarray, cell: float) -> tuple[np.ndarray, np.ndarray]:
+    """Cell indices (ix, iy) of xy points (N,2) on a grid starting at `origin`. Column by column: numpy's
+    arithmetic on an (N,2) array runs a two-element inner loop per row, 10–20× slower."""
+    return (np.floor((xy[:, 0] - origin[0]) / cell).astype(np.int64),
+            np.floor((xy[:, 1] - origin[1]) / cell).astype(np.int64))
+
+
 def _grid(xy: np.ndarray, cell: float) -> tuple[np.ndarray, np.ndarray, tuple[int, int]]:
     """Cell indices (N,2) int (ix, iy) of xy points, the grid origin, and its shape (ny, nx)."""
-    origin = xy.min(axis=0) - 2 * cell
-    idx = np.floor((xy - origin) / cell).astype(np.int64)
-    shape = (int(idx[:, 1].max()) + 3, int(idx[:, 0].max()) + 3)
-    return idx, origin, shape
+    origin = np.array([xy[:, 0].min(), xy[:, 1].min()]) - 2 * cell
+    ix, iy = _cells(xy, origin, cell)
+    shape = (int(iy.max()) + 3, int(ix.max()) + 3)
+    return np.column_stack([ix, iy]), origin, shape
 
 
 def _support_region(xy: np.ndarray, on_plane: np.ndarray, cell: float = SUPPORT_CELL, margin: float = 0.0,
@@ -220,14 +237,14 @@ def _support_region(xy: np.ndarray, on_plane: np.ndarray, cell: float = SUPPORT_
     r = int(np.ceil(margin / cell))
     grown = cv2.dilate(core, cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * r + 1, 2 * r + 1))) if r > 0 else core
     outline = (hull.reshape(-1, 2) + 0.5) * cell + origin
-    if xy_eval is not None:
-        idx = np.floor((xy_eval - origin) / cell).astype(np.int64)
-    ok = (idx[:, 0] >= 0) & (idx[:, 0] < shape[1]) & (idx[:, 1] >= 0) & (idx[:, 1] < shape[0])
-    inside, within = np.zeros(len(idx), bool), np.zeros(len(idx), bool)
-    inside[ok] = grown[idx[ok, 1], idx[ok, 0]] > 0
+    ix, iy = _cells(xy_eval, origin, cell) if xy_eval is not None else (idx[:, 0], idx[:, 1])
+    ok = np.nonzero((ix >= 0) & (ix < shape[1]) & (iy >= 0) & (iy < shape[0]))[0]
     core = cv2.erode(core, np.ones((3, 3), np.uint8))  # the outline's cells reach up to a cell beyond the edge
-    within[ok] = core[idx[ok, 1], idx[ok, 0]] > 0
-    return inside, within, outline, float(area[keep].sum()) * cell * cell
+    # One look-up for both: bit 0 inside the grown outline, bit 1 within the outline itself.
+    code = ((grown > 0) | ((core > 0) << 1)).astype(np.uint8)
+    found = np.zeros(len(ix), np.uint8)
+    found[ok] = code[iy[ok], ix[ok]]
+    return (found & 1) > 0, (found & 2) > 0, outline, float(area[keep].sum()) * cell * cell
 
 
 def _supported(xy: np.ndarray, h: np.ndarray, over: np.ndarray) -> float:

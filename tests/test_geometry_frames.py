@@ -165,3 +165,19 @@ def test_a_coarser_tabletop_keeps_the_points_on_the_coarser_grid(frames):
     assert np.array_equal(coarse.pixels, top.pixels[on_grid])
     assert np.array_equal(coarse.height, top.height[on_grid], equal_nan=True)
     assert np.array_equal(coarse.background, top.background[on_grid]) and len(labels[kept]) == len(kept)
+
+
+def test_the_support_plane_is_the_same_on_every_run(frames):
+    """Frames sent without a pose are lifted by RANSAC: the same frame must give the same tabletop (open3d's seeded
+    segment_plane did not), or no figure measured on such frames is reproducible."""
+    from ovalgrasp.geometry import fit_plane
+    frame = frames[("topdown", 1280)]
+    first = lift_tabletop(frame.depth, frame.intrinsics, None)
+    again = lift_tabletop(frame.depth.copy(), frame.intrinsics, None)
+    assert np.array_equal(first.T_world_cam, again.T_world_cam)
+    assert np.array_equal(first.height, again.height, equal_nan=True)
+    rng = np.random.default_rng(3)
+    plane = np.c_[rng.uniform(-1, 1, (3000, 2)), 0.002 * rng.standard_normal(3000)]  # z ≈ 0, 2 mm noise
+    clutter = rng.uniform(-1, 1, (1000, 3))
+    n, d, inliers = fit_plane(np.r_[plane, clutter])
+    assert abs(abs(n[2]) - 1) < 1e-3 and abs(d) < 2e-3 and inliers[:3000].mean() > 0.99
