@@ -5,6 +5,8 @@ Frames and units as in ARCHITECTURE §2: metres, the optical camera frame, Conta
 from __future__ import annotations
 
 import json
+import time
+from datetime import datetime
 from typing import Annotated, Literal
 
 import httpx
@@ -166,7 +168,7 @@ class FieldError(BaseModel):
 class StageError(BaseModel):
     """503: a pipeline stage is down or past its deadline."""
     detail: str
-    stage: str = Field(description="decompose | segment | propose | score")
+    stage: str = Field(description="decompose | segment | propose | score | jobs (the job queue)")
 
 
 class Busy(BaseModel):
@@ -177,6 +179,26 @@ class Busy(BaseModel):
 
 class NotFound(BaseModel):
     detail: str
+
+
+class JobError(BaseModel):
+    """Why a job failed: the status and body POST /v1/grasp would have answered (4xx naming the field, 503 naming
+    the stage), or a 503 on stage `jobs` when every attempt's worker stopped before finishing it."""
+    status: int = Field(ge=400, le=599)
+    detail: list[FieldProblem] | str
+    stage: str | SkipJsonSchema[None] = _absent("with 503: the stage")
+
+
+class Job(BaseModel):
+    """An async job (POST /v1/jobs, GET /v1/jobs/{id}); times are UTC, ISO 8601."""
+    job_id: str
+    status: Literal["queued", "running", "done", "failed"]
+    attempts: int = Field(ge=0, description="runs started so far: 2 when the first worker died mid-job")
+    created: datetime
+    started: datetime | None = Field(description="the latest attempt's start")
+    finished: datetime | None
+    result: GraspResponse | None = Field(description="when done: the body POST /v1/grasp answers")
+    error: JobError | None = Field(description="when failed")
 
 
 class Health(BaseModel):
@@ -210,7 +232,8 @@ class ApiError(httpx.HTTPStatusError):
 
 
 class InvalidRequest(ApiError):
-    """413, 415, 422: the request is at fault; `field` names what to fix, `problem` says why."""
+    """409 (an Idempotency-Key reused with another body), 413, 415, 422: the request is at fault; `field` names
+    what to fix, `problem` says why."""
 
 
 class StageUnavailableError(ApiError):
@@ -228,7 +251,7 @@ class BusyError(ApiError):
 def _raise_for(r: httpx.Response) -> None:
     if r.status_code < 400:
         return
-    if r.status_code in (413, 415, 422):
+    if r.status_code in (409, 413, 415, 422):
         raise InvalidRequest(r)
     if r.status_code == 503:
         raise StageUnavailableError(r)
@@ -257,7 +280,42 @@ class OvalGraspClient:
         return GraspResponse.model_validate(self._post_grasp(rgb, depth, intrinsics, task, T_world_cam, options,
                                                              target))
 
+    def submit_job(self, rgb: bytes, depth: bytes, intrinsics: dict | CameraIntrinsics, task: str, T_world_cam=None,
+                   options: dict | GraspOptions | None = None, target=None, idempotency_key: str | None = None) -> Job:
+        """POST /v1/jobs: the inputs of grasp() queued → the Job (queued, or the one `idempotency_key` names).
+        Raises as grasp() does: InvalidRequest (409 too: the key names another body), BusyError, and
+        StageUnavailableError with stage `jobs` when the queue is down."""
+        data, files = self._grasp_form(rgb, depth, intrinsics, task, T_world_cam, options, target)
+        headers = {"Idempotency-Key": idempotency_key} if idempotency_key is not None else {}
+        r = self.http.post(f"{self.url}/v1/jobs", data=data, files=files, headers=headers)
+        _raise_for(r)
+        return Job.model_validate(r.json())
+
+    def job(self, job_id: str) -> Job:
+        """GET /v1/jobs/{id}; ApiError (404) for an unknown or expired id."""
+        r = self.http.get(f"{self.url}/v1/jobs/{job_id}")
+        _raise_for(r)
+        return Job.model_validate(r.json())
+
+    def wait_job(self, job_id: str, timeout: float = 300.0, poll_s: float = 0.5) -> Job:
+        """Poll until the job is done or failed; TimeoutError after `timeout` seconds."""
+        end = time.monotonic() + timeout
+        while True:
+            job = self.job(job_id)
+            if job.status in ("done", "failed"):
+                return job
+            if time.monotonic() > end:
+                raise TimeoutError(f"job {job_id} still {job.status} after {timeout} s")
+            time.sleep(poll_s)
+
     def _post_grasp(self, rgb, depth, intrinsics, task, T_world_cam, options, target) -> dict:
+        data, files = self._grasp_form(rgb, depth, intrinsics, task, T_world_cam, options, target)
+        r = self.http.post(f"{self.url}/v1/grasp", data=data, files=files)
+        _raise_for(r)
+        return r.json()
+
+    @staticmethod
+    def _grasp_form(rgb, depth, intrinsics, task, T_world_cam, options, target) -> tuple[dict, dict]:
         if isinstance(intrinsics, CameraIntrinsics):
             intrinsics = intrinsics.model_dump()
         if isinstance(options, GraspOptions):
@@ -279,9 +337,7 @@ class OvalGraspClient:
         files = {"rgb": ("rgb.png", rgb, "image/png"), "depth": ("depth.png", depth, "application/octet-stream")}
         if mask_png is not None:
             files["target_mask"] = ("target_mask.png", mask_png, "image/png")
-        r = self.http.post(f"{self.url}/v1/grasp", data=data, files=files)
-        _raise_for(r)
-        return r.json()
+        return data, files
 
     def artifact(self, request_id: str, name: str = "overlay.png") -> bytes:
         """GET /v1/requests/{id}/{heatmap,overlay}.png → PNG bytes; ApiError (404) for an unknown or expired id."""

@@ -106,7 +106,8 @@ DISTRIBUTIONS = {"grpc": "grpcio", "grpc_health": "grpcio-health-checking", "grp
 OURS = {"ovalgrasp", "sim", "llm_decomposer", "segmenter", "grasp_proposer", "scorer", "orchestrator", "robot_bridge"}
 # Debian's ROS1 Python packages, which the robot-bridge image installs with apt (and the robot's own ROS provides).
 ROS_MODULES = {"rospy", "tf2_ros", "sensor_msgs", "geometry_msgs", "visualization_msgs", "std_msgs", "std_srvs",
-               "moveit_msgs", "control_msgs", "actionlib", "actionlib_msgs", "trajectory_msgs", "genpy", "rosgraph"}
+               "moveit_msgs", "control_msgs", "actionlib", "actionlib_msgs", "trajectory_msgs", "shape_msgs", "genpy",
+               "rosgraph"}
 
 
 def test_every_service_requirement_covers_its_imports():

@@ -1,4 +1,5 @@
-"""The HTTP API: POST /v1/grasp (multipart or JSON), artifacts, health, readiness, metrics.
+"""The HTTP API: POST /v1/grasp (multipart or JSON), async jobs (POST /v1/jobs, GET /v1/jobs/{id}), artifacts,
+health, readiness, metrics.
 
 The bodies are parsed by hand (every problem a 4xx naming the field, never a 500); their schemas, and every
 response, are declared from the models in `ovalgrasp.client` so that OpenAPI documents the real contract.
@@ -9,10 +10,13 @@ import asyncio
 import base64
 import json
 import logging
+import math
 import time
 import uuid
 from collections import OrderedDict
 from contextlib import asynccontextmanager, contextmanager
+from dataclasses import dataclass
+from functools import partial
 
 import numpy as np
 from fastapi import FastAPI, Request
@@ -23,15 +27,16 @@ from starlette.exceptions import HTTPException
 from starlette.formparsers import MultiPartException
 
 from ovalgrasp.camera import Intrinsics
-from ovalgrasp.client import (Busy, FieldError, GraspJSONRequest, GraspMultipartRequest, GraspResponse, Health,
+from ovalgrasp.client import (Busy, FieldError, GraspJSONRequest, GraspMultipartRequest, GraspResponse, Health, Job,
                               NotFound, Readiness, StageError)
 from ovalgrasp.codecs import decode_depth, decode_rgb, encode_png
 from ovalgrasp.errors import InvalidInput, StageUnavailable, UnknownObject
 from ovalgrasp.service import STAGE_SECONDS, request_id_var
-from ovalgrasp.types import Frame
+from ovalgrasp.types import Frame, TargetHint
 from ovalgrasp.wire import check_frame, target_from, validate_camera_pose
 
 from .admission import Admission, Overloaded
+from .jobs import BacklogFull, IdempotencyConflict, JobStore, JobsUnavailable, start_workers, stop_workers
 from .pipeline import GraspResult, run_pipeline
 from .settings import OrchestratorSettings
 from .stages import STAGES, GrpcStages, LocalStages, request_deadline
@@ -56,11 +61,80 @@ class UnsupportedMediaType(InvalidInput):
     """415."""
 
 
-def _refused(exc: InvalidInput, **extra) -> JSONResponse:
+def _error(exc: InvalidInput | StageUnavailable) -> tuple[int, dict]:
+    """(status, body) of a refused request: 4xx naming the field, 503 naming the stage."""
+    if isinstance(exc, StageUnavailable):
+        return 503, {"detail": str(exc), "stage": exc.stage}
     status = 413 if isinstance(exc, PayloadTooLarge) else 415 if isinstance(exc, UnsupportedMediaType) else 422
+    extra = {}
+    if isinstance(exc, UnknownObject):
+        extra["closest_known_types"] = [{"object": n, "similarity": round(s, 4)} for n, s in exc.candidates]
+    return status, {"detail": [{"loc": exc.field.split("."), "field": exc.field, "msg": exc.problem, **extra}]}
+
+
+def _refused(exc: InvalidInput | StageUnavailable, status: int | None = None) -> JSONResponse:
+    """`status` overrides the one the exception maps to (a 409 naming a field)."""
+    mapped, body = _error(exc)
+    status = status or mapped
     REQUESTS.labels(str(status)).inc()
-    return JSONResponse(status_code=status, content={"detail": [{"loc": exc.field.split("."), "field": exc.field,
-                                                                 "msg": exc.problem, **extra}]})
+    return JSONResponse(status_code=status, content=body)
+
+
+@dataclass
+class GraspInput:
+    """A request's fields, checked: what the pipeline runs on."""
+    frame: Frame
+    task: str
+    options: dict
+    target: TargetHint | None
+
+
+@dataclass
+class Outcome:
+    """One request's answer: 200 with `result`, or a 4xx/503 `body` (see _error)."""
+    status: int
+    body: dict
+    result: GraspResult | None = None
+
+    def artifacts(self) -> dict[str, bytes]:
+        """The PNGs GET /v1/requests/{id}/… serves, rendered now (a job keeps them in Redis)."""
+        return {"heatmap.png": self.result.heatmap.png, "overlay.png": encode_png(render_overlay(self.result))}
+
+
+async def parse_grasp(fields: dict) -> GraspInput:
+    """The fields of either body (see _read_fields) checked and decoded; InvalidInput names the field at fault."""
+    unknown = set(fields) - set(FIELDS)
+    if unknown:
+        raise InvalidInput(sorted(unknown)[0], f"unknown field; valid: {', '.join(FIELDS)}")
+    options = _parse_options(fields.get("options"))
+    for name in ("rgb", "depth"):
+        if not fields.get(name):
+            raise InvalidInput(name, "is required")
+    from llm_decomposer.core import validate_task
+    task = validate_task(fields.get("task") if isinstance(fields.get("task"), str) else "")
+    # Decoding takes tens of ms: in a worker thread, so that the event loop keeps answering (a 429 included).
+    frame = await asyncio.to_thread(build_frame, fields["rgb"], fields["depth"], fields.get("intrinsics"),
+                                    fields.get("T_world_cam"), options.get("depth_scale"))
+    with _blame("options.target"):
+        target = target_from(options.get("target"), fields.get("target_mask"), frame.depth.shape, "options.target")
+    return GraspInput(frame, task, options, target)
+
+
+async def answer(stages, fields: dict) -> Outcome:
+    """Check `fields`, run the pipeline: the one path of POST /v1/grasp and of a job's worker."""
+    try:
+        inp = await parse_grasp(fields)
+        request_id = uuid.uuid4().hex[:16]
+        request_id_var.set(request_id)  # every log line from here on carries it
+        result = await run_pipeline(stages, inp.frame, inp.task, request_id, target=inp.target)
+    except (InvalidInput, StageUnavailable) as exc:
+        return Outcome(*_error(exc))
+    for stage in STAGES:
+        if stage in result.timings:
+            STAGE_SECONDS.labels(stage).observe(result.timings[stage])
+    log.info("grasp for %r: %d candidates in %.3f s", inp.task, len(result.grasps), result.timings["total"])
+    return Outcome(200, result.as_json(inp.options.get("top_k", 5), masks=inp.options.get("return_masks", False)),
+                   result)
 
 
 @contextmanager
@@ -184,17 +258,37 @@ GRASP_RESPONSES = {
           "headers": {"Retry-After": {"description": "seconds", "schema": {"type": "integer"}}}},
     503: _json(StageError, "a stage is down or past its deadline; `stage` names it"),
 }
+JOB_HEADER = {"parameters": [{"name": "Idempotency-Key", "in": "header", "required": False, "schema": {
+    "type": "string", "minLength": 1, "maxLength": 200}, "description": (
+    "the same key with the same body within the job TTL answers the same job (no new one); with another body, 409")}]}
+JOB_RESPONSES = {
+    202: {"model": Job, "description": "accepted (queued), or the job an Idempotency-Key already named "
+                                       "(header Idempotent-Replayed: true)",
+          "headers": {"Location": {"description": "the job's URL", "schema": {"type": "string"}}}},
+    409: _json(FieldError, "the Idempotency-Key names a job with another body (`field`: Idempotency-Key)"),
+    413: GRASP_RESPONSES[413], 415: GRASP_RESPONSES[415],
+    422: _json(FieldError, "bad input, `detail[0].field` names it, as POST /v1/grasp answers it"),
+    429: {**_json(Busy, "the job backlog is full; nothing was queued"),
+          "headers": GRASP_RESPONSES[429]["headers"]},
+    503: _json(StageError, "the job queue (Redis) is unavailable or not configured; `stage`: jobs"),
+}
 
 
 def create_app(stages=None, settings: OrchestratorSettings | None = None) -> FastAPI:
     results: OrderedDict[str, GraspResult] = OrderedDict()
     settings = settings or OrchestratorSettings()
     admission = Admission(settings.concurrency, settings.queue)
+    jobs = JobStore.from_settings(settings) if settings.jobs_redis_url else None
 
     @asynccontextmanager
     async def lifespan(app: FastAPI):
         app.state.stages = stages or _stages_from_env()
+        # Workers share this replica's admission control with POST /v1/grasp (see jobs.py).
+        workers = start_workers(jobs, partial(answer, app.state.stages), admission, settings) if jobs else []
         yield
+        await stop_workers(workers)
+        if jobs:
+            await jobs.close()
         await app.state.stages.close()
 
     app = FastAPI(title="OVAL-Grasp", version="0.1.0", lifespan=lifespan,
@@ -248,74 +342,105 @@ def create_app(stages=None, settings: OrchestratorSettings | None = None) -> Fas
             async with admission.turn():
                 return await _grasp(request)
         except Overloaded as exc:
-            REQUESTS.labels("429").inc()
-            return JSONResponse(status_code=429, content={"detail": str(exc), "retry_after_s": exc.retry_after_s},
-                                headers={"Retry-After": str(exc.retry_after_s)})
+            return _busy(exc.retry_after_s, str(exc))
 
     async def _grasp(request: Request):
         try:
             fields = await _read_fields(request)
-            unknown = set(fields) - set(FIELDS)
-            if unknown:
-                raise InvalidInput(sorted(unknown)[0], f"unknown field; valid: {', '.join(FIELDS)}")
-            options = _parse_options(fields.get("options"))
-            for name in ("rgb", "depth"):
-                if not fields.get(name):
-                    raise InvalidInput(name, "is required")
-            from llm_decomposer.core import validate_task
-            task = validate_task(fields.get("task") if isinstance(fields.get("task"), str) else "")
-            # Decoding takes tens of ms: in a worker thread, so that the event loop keeps answering (a 429 included).
-            frame = await asyncio.to_thread(build_frame, fields["rgb"], fields["depth"], fields.get("intrinsics"),
-                                            fields.get("T_world_cam"), options.get("depth_scale"))
-            request_id = uuid.uuid4().hex[:16]
-            request_id_var.set(request_id)  # every log line from here on carries it
-            with _blame("options.target"):
-                target = target_from(options.get("target"), fields.get("target_mask"), frame.depth.shape,
-                                     "options.target")
-            result = await run_pipeline(request.app.state.stages, frame, task, request_id, target=target)
-        except UnknownObject as exc:
-            return _refused(exc, closest_known_types=[
-                {"object": n, "similarity": round(s, 4)} for n, s in exc.candidates])
         except InvalidInput as exc:
             return _refused(exc)
-        except StageUnavailable as exc:
-            REQUESTS.labels("503").inc()
-            return JSONResponse(status_code=503, content={"detail": str(exc), "stage": exc.stage})
-        for stage in STAGES:
-            if stage in result.timings:
-                STAGE_SECONDS.labels(stage).observe(result.timings[stage])
-        results[result.request_id] = result
+        outcome = await answer(request.app.state.stages, fields)
+        REQUESTS.labels(str(outcome.status)).inc()
+        if outcome.result is None:
+            return JSONResponse(status_code=outcome.status, content=outcome.body)
+        results[outcome.result.request_id] = outcome.result
         while len(results) > KEEP_RESULTS:
             results.popitem(last=False)
-        REQUESTS.labels("200").inc()
-        log.info("grasp for %r: %d candidates in %.3f s", task, len(result.grasps), result.timings["total"])
-        return JSONResponse(result.as_json(options.get("top_k", 5), masks=options.get("return_masks", False)),
-                            headers={"X-Request-ID": result.request_id})
+        return JSONResponse(outcome.body, headers={"X-Request-ID": outcome.result.request_id})
 
-    def _result(request_id: str) -> GraspResult | JSONResponse:
-        if request_id not in results:
+    @app.post("/v1/jobs", summary="Queue a grasp request as an async job", status_code=202, response_model=Job,
+              responses=JOB_RESPONSES, openapi_extra={**GRASP_BODY, **JOB_HEADER},
+              description="The same bodies as POST /v1/grasp, checked the same way before anything is queued (a "
+                          "bad one is the same 413/415/422); answered 202 with the job (poll GET /v1/jobs/{id}, "
+                          "the Location header). Workers on any replica run it at least once; its result and "
+                          "artifacts are kept for the job TTL.")
+    async def submit_job(request: Request):
+        try:
+            if jobs is None:
+                raise JobsUnavailable("no job queue configured (set OVALGRASP_JOBS_REDIS_URL)")
+            key = _idempotency_key(request.headers.get("idempotency-key"))
+            fields = await _read_fields(request)
+            await parse_grasp(fields)  # bad input is refused now, not found by a worker later
+            job, replayed = await jobs.submit(fields, key)
+        except (InvalidInput, JobsUnavailable) as exc:
+            return _refused(StageUnavailable("jobs", str(exc)) if isinstance(exc, JobsUnavailable) else exc)
+        except IdempotencyConflict as exc:
+            return _refused(InvalidInput("Idempotency-Key", str(exc)), status=409)
+        except BacklogFull as exc:
+            wait = max(1, math.ceil(exc.backlog * admission.service_s / max(1, settings.job_workers)))
+            return _busy(wait, str(exc))
+        headers = {"Location": f"/v1/jobs/{job['job_id']}", **({"Idempotent-Replayed": "true"} if replayed else {})}
+        return JSONResponse(status_code=202, content=job, headers=headers)
+
+    @app.get("/v1/jobs/{job_id}", summary="A job's status, and its result when done", response_model=Job,
+             responses={404: _json(NotFound, "no such job, or its TTL passed"),
+                        503: _json(StageError, "the job queue (Redis) is unavailable; `stage`: jobs")})
+    async def get_job(job_id: str):
+        try:
+            if jobs is None:
+                raise JobsUnavailable("no job queue configured (set OVALGRASP_JOBS_REDIS_URL)")
+            job = await jobs.get(job_id)
+        except JobsUnavailable as exc:
+            return _refused(StageUnavailable("jobs", str(exc)))
+        if job is None:
+            return JSONResponse(status_code=404, content={"detail": f"no job {job_id}"})
+        return JSONResponse(job)
+
+    async def _artifact(request_id: str, name: str) -> Response:
+        """From this replica's recent synchronous requests, else a job's artifacts in Redis (any replica's)."""
+        r = results.get(request_id)
+        if r is not None:
+            png = r.heatmap.png if name == "heatmap.png" else encode_png(render_overlay(r))
+            return Response(png, media_type="image/png")
+        png = None
+        if jobs is not None:
+            try:
+                png = await jobs.artifact(request_id, name)
+            except JobsUnavailable as exc:
+                return _refused(StageUnavailable("jobs", str(exc)))
+        if png is None:
             return JSONResponse(status_code=404, content={"detail": f"no recent request {request_id}"})
-        return results[request_id]
+        return Response(png, media_type="image/png")
 
     artifact = {"response_class": Response,
-                "responses": {200: PNG, 404: _json(NotFound, f"not among the last {KEEP_RESULTS} requests")}}
+                "responses": {200: PNG, 404: _json(NotFound, f"not among the last {KEEP_RESULTS} requests nor a "
+                                                             "job's within the job TTL"),
+                              503: _json(StageError, "not here, and the job store (Redis) is unavailable")}}
 
     @app.get("/v1/requests/{request_id}/heatmap.png", summary="The task heatmap (8-bit gray)", **artifact)
     async def heatmap_png(request_id: str):
-        r = _result(request_id)
-        if isinstance(r, JSONResponse):
-            return r
-        return Response(r.heatmap.png, media_type="image/png")
+        return await _artifact(request_id, "heatmap.png")
 
     @app.get("/v1/requests/{request_id}/overlay.png", summary="RGB with the heatmap and the selected gripper",
              **artifact)
     async def overlay_png(request_id: str):
-        r = _result(request_id)
-        if isinstance(r, JSONResponse):
-            return r
-        return Response(encode_png(render_overlay(r)), media_type="image/png")
+        return await _artifact(request_id, "overlay.png")
 
     return app
+
+
+def _busy(retry_after_s: int, why: str) -> JSONResponse:
+    REQUESTS.labels("429").inc()
+    return JSONResponse(status_code=429, content={"detail": why, "retry_after_s": retry_after_s},
+                        headers={"Retry-After": str(retry_after_s)})
+
+
+def _idempotency_key(raw: str | None) -> str | None:
+    if raw is None:
+        return None
+    if not 1 <= len(raw) <= 200 or not raw.isprintable():
+        raise InvalidInput("Idempotency-Key", "must be 1 to 200 printable characters")
+    return raw
 
 
 def render_overlay(r: GraspResult) -> np.ndarray:

@@ -1,4 +1,4 @@
-"""The `ovalgrasp` command: up, grasp, demo, decompose, sim build-suite, sim eval.
+"""The `ovalgrasp` command: up, grasp, demo, decompose, worker, sim build-suite, sim eval.
 
 Exit codes: 0 done; 2 bad input (an invalid field, a task naming no known object, a file that cannot be read;
 argparse's usage errors are 2 as well); 3 a stage unavailable (a stage or the HTTP API behind --url cannot be
@@ -142,6 +142,14 @@ def cmd_up(args) -> int:
     return 0
 
 
+def cmd_worker(args) -> int:
+    from orchestrator.jobs import serve_workers
+    from ovalgrasp.service import configure_logging
+    configure_logging("job-worker")
+    asyncio.run(serve_workers())
+    return 0
+
+
 def cmd_decompose(args) -> int:
     from llm_decomposer.registry import decomposer_from_settings
     from ovalgrasp.contracts import DecomposerWithCache
@@ -221,6 +229,10 @@ def main(argv=None) -> int:
     p = sub.add_parser("up", help="start every service as its own process on loopback")
     p.add_argument("--port", type=int, default=8080)
     p.set_defaults(func=cmd_up)
+
+    p = sub.add_parser("worker", help="run async jobs (POST /v1/jobs) from the Redis queue, without HTTP "
+                       "(settings as the orchestrator's: OVALGRASP_JOBS_REDIS_URL, OVALGRASP_JOB_WORKERS, …)")
+    p.set_defaults(func=cmd_worker)
 
     p = sub.add_parser("decompose", help="task → object, desirable and undesirable parts")
     p.add_argument("--task", required=True)

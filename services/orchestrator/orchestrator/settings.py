@@ -25,6 +25,15 @@ class OrchestratorSettings(BaseSettings):
     # request's time); one more is answered 429 at once.
     max_concurrent: int | None = Field(None, ge=1, le=1024)
     max_queue: int | None = Field(None, ge=0, le=10_000)
+    # Async jobs (orchestrator/jobs.py): a Redis Stream and a consumer group; unset URL = POST /v1/jobs is 503.
+    jobs_redis_url: str | None = None  # e.g. redis://127.0.0.1:6379/0
+    jobs_prefix: str = "ovalgrasp:jobs:v1:"  # every key of the job queue starts with it
+    job_workers: int = Field(1, ge=0, le=64)  # workers in this process; 0 = this replica only accepts jobs
+    job_min_idle_s: float = Field(10.0, gt=0)  # a job pending this long without a heartbeat is reclaimed
+    job_max_attempts: int = Field(3, ge=1, le=100)  # deliveries before a job is failed for good
+    job_ttl_s: int = Field(86_400, ge=1)  # payload, status, result and artifacts are kept this long
+    max_backlog: int = Field(100, ge=1)  # unfinished jobs (queued + running); one more is answered 429
+    jobs_redis_timeout_s: float = Field(0.5, gt=0)  # per Redis call: a down Redis is a 503 this fast
 
     @model_validator(mode="after")
     def all_or_none(self):

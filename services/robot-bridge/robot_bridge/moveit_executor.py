@@ -3,8 +3,8 @@
 moveit_msgs, control_msgs and actionlib come with the robot's ROS Noetic install (and the ROS Noetic container
 image), not with Debian: they are imported when the executor is made, never at import time, and a missing one is
 an ImportError that says so. Phases: pre-grasp (MoveGroup to the wrist_roll_link pose), open, approach and lift
-(Cartesian paths through compute_cartesian_path, run by execute_trajectory), close (gripper_action); success
-from the gripper's reported position (finger gap). Every wait polls the e-stop flag each control cycle and
+(Cartesian paths through compute_cartesian_path, run by execute_trajectory), close (gripper_action); success is
+read off the gripper's reported position (finger gap). Every wait polls the e-stop flag each control cycle and
 cancels the running goal when it is set."""
 from __future__ import annotations
 
