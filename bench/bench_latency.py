@@ -10,6 +10,7 @@ its p50 and the ratio baseline / now.
 """
 import argparse
 import asyncio
+import dataclasses
 import json
 import os
 import subprocess
@@ -48,7 +49,10 @@ async def measure(stages, frame, parallel, runs):
     totals, per_stage = [], {}
     await run_pipeline(stages, frame, TASK, parallel=parallel)  # warm-up
     for _ in range(runs):
-        r = await run_pipeline(stages, frame, TASK, parallel=parallel)
+        # A new depth array per request, as the API decodes one: the in-process tabletop memo is keyed by the array,
+        # and the same array every run would serve every run's lift from the first (it did: 2× too fast).
+        request = dataclasses.replace(frame, depth=frame.depth.copy())
+        r = await run_pipeline(stages, request, TASK, parallel=parallel)
         totals.append(r.timings["total"])
         for k, v in r.timings.items():
             per_stage.setdefault(k, []).append(v)
