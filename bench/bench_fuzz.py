@@ -22,13 +22,6 @@ from dataclasses import dataclass, field
 OPERATION = ("/v1/grasp", "POST")
 
 
-class _RealFrameMode:
-    value = "on-frame"
-
-
-REAL_FRAME = _RealFrameMode()  # the generation-mode label of the cases on a real frame
-
-
 @dataclass
 class Report:
     statuses: Counter = field(default_factory=Counter)  # (generation mode, media type, status) → cases
@@ -111,10 +104,10 @@ def fuzz(app, cases: int, seed: int = 0, frame_cases: int = 0) -> Report:
     report = Report()
     start = time.perf_counter()
 
-    def one(case, mode: GenerationMode) -> None:
+    def one(case, mode: str) -> None:
         response = case.call(timeout=60)  # a real frame through the embedded stages: ~0.2–2 s on 2 cores
         status = response.status_code
-        report.statuses[(mode.value, case.media_type, status)] += 1
+        report.statuses[(mode, case.media_type, status)] += 1
         report.server_errors += status >= 500 and status != 503
         report.undocumented += status not in documented
         if 400 <= status < 500:
@@ -140,7 +133,7 @@ def fuzz(app, cases: int, seed: int = 0, frame_cases: int = 0) -> Report:
                       suppress_health_check=list(HealthCheck))
             @given(case=operation.as_strategy(generation_mode=mode))
             def round_(case):
-                one(case, mode)
+                one(case, mode.value)
 
             round_()
             attempt += 1
@@ -157,7 +150,7 @@ def fuzz(app, cases: int, seed: int = 0, frame_cases: int = 0) -> Report:
                       suppress_health_check=list(HealthCheck))
             @given(case=on_frame)
             def frame_round(case):
-                one(case, REAL_FRAME)
+                one(case, "on-frame")
 
             frame_round()
             attempt += 1

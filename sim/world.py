@@ -327,6 +327,17 @@ def scene_xml(scene: SceneSpec) -> tuple[str, dict[str, bytes], list[ObjectSpec]
     return xml, assets, specs
 
 
+def tug_path(T_up: np.ndarray):
+    """s ∈ [0,1] → gripper pose: a sideways tug and back around a lifted pose (as VGN and GraspGen's data
+    generator test a hold), 2 cm, two turns, the second along x only."""
+    def at(s):
+        T = T_up.copy()
+        T[0, 3] += 0.02 * math.sin(2 * math.pi * 2 * s)
+        T[1, 3] += 0.02 * math.sin(2 * math.pi * 2 * s + math.pi / 2) * (s < 0.5)
+        return T
+    return at
+
+
 class World:
     """One scene, compiled once: settle, render, and execute any number of grasps from the same state."""
 
@@ -477,6 +488,16 @@ class World:
             elif g2 in self._gripper_geoms and g1 not in self._gripper_geoms:
                 yield g2, g1
 
+    def place_gripper(self, T_world_grip: np.ndarray) -> None:
+        """Put the gripper body at a pose at once (its free joint and its mocap target), contacts computed."""
+        quat = np.zeros(4)
+        mujoco.mju_mat2Quat(quat, T_world_grip[:3, :3].flatten())
+        a = self._grip_qadr
+        self.data.qpos[a:a + 3] = T_world_grip[:3, 3]
+        self.data.qpos[a + 3:a + 7] = quat
+        self._set_gripper(T_world_grip)
+        mujoco.mj_forward(self.model, self.data)
+
     def _set_gripper(self, T_world_grip: np.ndarray) -> None:
         quat = np.zeros(4)
         mujoco.mju_mat2Quat(quat, T_world_grip[:3, :3].flatten())
@@ -523,13 +544,7 @@ class World:
         approach = T_wg[:3, 2]
         T_pre = T_wg.copy()
         T_pre[:3, 3] -= APPROACH_TRAVEL * approach
-        a = self._grip_qadr
-        quat = np.zeros(4)
-        mujoco.mju_mat2Quat(quat, T_pre[:3, :3].flatten())
-        self.data.qpos[a:a + 3] = T_pre[:3, 3]
-        self.data.qpos[a + 3:a + 7] = quat
-        self._set_gripper(T_pre)
-        mujoco.mj_forward(self.model, self.data)
+        self.place_gripper(T_pre)
         rest_z = self.object_pose(target)[2, 3]
 
         def outcome(lifted, reason, touched=(), other=False):
@@ -567,13 +582,8 @@ class World:
         T_up = T_wg.copy()
         T_up[2, 3] += 0.15
         reason = self._run(1.0, lerp(T_wg, T_up)) or self._run(0.4)
-        if not reason:  # tug sideways and back (as VGN and GraspGen's data generator do)
-            def shake(s):
-                Ts = T_up.copy()
-                Ts[0, 3] += 0.02 * math.sin(2 * math.pi * 2 * s)
-                Ts[1, 3] += 0.02 * math.sin(2 * math.pi * 2 * s + math.pi / 2) * (s < 0.5)
-                return Ts
-            reason = self._run(0.8, shake) or self._run(0.2)
+        if not reason:
+            reason = self._run(0.8, tug_path(T_up)) or self._run(0.2)
         if reason:
             return outcome(False, reason, touched, other)
         height = self.object_pose(target)[2, 3] - rest_z

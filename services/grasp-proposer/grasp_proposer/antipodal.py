@@ -121,12 +121,9 @@ class AntipodalSampler:
         self.config = config
 
     def warm(self) -> None:
-        """Compile the frame judge (~10 s once; numba caches it beside this module) or load it from the cache, then
-        one pass over a synthetic tabletop (open3d and SciPy's KD-tree loaded)."""
+        """One pass over a synthetic tabletop: the frame judge compiled (~10 s once; numba caches it beside this
+        module) or loaded from the cache, open3d and SciPy's KD-tree loaded."""
         from ovalgrasp.contracts import warm_up_frame
-        one, none = np.zeros((1, 3)), np.zeros(1, np.int64)
-        _judge_frames(one, none, one, one, one, np.zeros(1), one, np.ones(1, np.bool_), none, np.array([0, 1]),
-                      one, none, np.array([0, 1]), 0.0, 0.1, 0.01, 0.005, 0.004, _GRIPPER)
         frame = warm_up_frame()
         self.propose(frame.depth, frame.intrinsics, frame.T_world_cam)
 

@@ -9,7 +9,6 @@ The world persists between attempts: after each execution the gripper is parked 
 the attempt left it, and the next capture renders that state (a failed grasp may have moved the object)."""
 from __future__ import annotations
 
-import math
 import threading
 import time
 from typing import Callable
@@ -77,7 +76,7 @@ class MujocoExecutor:
     realtime: pace the simulation to the wall clock (1.0) as a real arm would take, or run as fast as it can (0).
     observer(phase, world): called after each phase (the bench reads ground truth through it).
     The gripper opens fully for the approach (as the Fetch and sim/world.py's executor do); `width_m` is not used.
-    It steps World's own primitives (_restore, _run, _set_gripper …): World.execute_grasp has no stop hook."""
+    It steps World's primitives (place_gripper, tug_path; _restore, _run): World.execute_grasp has no stop hook."""
 
     name = "mujoco"
 
@@ -129,18 +128,12 @@ class MujocoExecutor:
         return ""
 
     def _execute(self, T_g: np.ndarray, pre_grasp_m: float) -> ExecutionResult:
-        import mujoco
+        from sim.world import tug_path
         w = self.sim.world
         w._restore()
         T_pre = T_g.copy()
         T_pre[:3, 3] -= pre_grasp_m * T_g[:3, 2]
-        quat = np.zeros(4)
-        mujoco.mju_mat2Quat(quat, T_pre[:3, :3].flatten())
-        a = w._grip_qadr
-        w.data.qpos[a:a + 3] = T_pre[:3, 3]
-        w.data.qpos[a + 3:a + 7] = quat
-        w._set_gripper(T_pre)
-        mujoco.mj_forward(w.model, w.data)
+        w.place_gripper(T_pre)
 
         def result(ok, phase, reason, aborted=False):
             return ExecutionResult(ok, self.finger_gap(), phase, reason, aborted)
@@ -180,7 +173,7 @@ class MujocoExecutor:
         self._observe("lift")
         # Hold, tug sideways and back, hold (as sim/world.py's executor does): a slipping object shows as the gap
         # closing.
-        reason = self._cycle(0.4) or self._cycle(0.8, self._tug(T_up)) or self._cycle(0.2)
+        reason = self._cycle(0.4) or self._cycle(0.8, tug_path(T_up)) or self._cycle(0.2)
         if reason:
             return ended("hold", reason)
         self._observe("hold")
@@ -188,15 +181,6 @@ class MujocoExecutor:
         if gap < self.min_gap_m:
             return result(False, "hold", f"object slipped out (gap {gap:.4f} m)")
         return result(True, "done", "")
-
-    @staticmethod
-    def _tug(T_up: np.ndarray):
-        def at(s):
-            T = T_up.copy()
-            T[0, 3] += 0.02 * math.sin(2 * math.pi * 2 * s)
-            T[1, 3] += 0.02 * math.sin(2 * math.pi * 2 * s + math.pi / 2) * (s < 0.5)
-            return T
-        return at
 
     def _observe(self, phase: str) -> None:
         if self.observer is not None:
