@@ -117,3 +117,14 @@ def test_moving_a_fixture_is_no_grasp(with_embeddings):
     for task in ("carry the kitchen wall", "lift the ceiling"):
         with pytest.raises(UnknownTask):
             with_embeddings.decompose(task)
+
+
+@pytest.mark.parametrize("text,obj,desirable", [
+    ("flip open the cap of the ketchup bottle", "ketchup bottle", {"cap"}),  # the part named decides the verb's intent
+    ("squeeze the ketchup bottle over the fries", "ketchup bottle", {"body"}),  # the object's name is no intent
+    ("lift the lid of the teapot to add more leaves", "teapot", {"knob"}),  # a lid is lifted by its knob
+    ("grab the lid of the cooking pot", "cooking pot", {"lid"}),  # … but held where the task says
+])
+def test_the_part_named_and_the_objects_name_in_choosing_the_intent(text, obj, desirable):
+    r = KnowledgeBaseDecomposer(embeddings=False).decompose(text)
+    assert r.object == obj and set(r.desirable) == desirable

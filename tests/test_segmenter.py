@@ -171,3 +171,41 @@ def test_a_part_lying_flat_joins_the_object_and_its_shadow_does_not():
     rgb[76:120, 95:100] = (90, 60, 160)  # the arm's colour runs on into a cloth that covers the table's edge:
     rgb[100:120, :] = (90, 60, 160)  # a region many times the object is the table's pattern, not a part
     assert not flat_extension(mask, rgb, table, np.zeros_like(mask)).any()
+
+
+def test_the_thick_part_of_a_silhouette_drops_a_handle_and_keeps_the_body():
+    from segmenter.geometric import _thick
+    mask = np.zeros((200, 200), bool)
+    mask[40:160, 60:120] = True  # a body 60 px wide
+    mask[70:130, 120:150] = False
+    mask[70:75, 120:150] = mask[125:130, 120:150] = mask[70:130, 145:150] = True  # a loop handle 5 px thick
+    thick = _thick(mask)
+    assert thick[45:155, 65:115].all() and not thick[:, 121:].any()
+
+
+@pytest.mark.parametrize("upside_down", [False, True])
+def test_a_cap_is_found_on_the_narrow_end_even_when_the_bottle_stands_on_it(upside_down):
+    from ovalgrasp.knowledge import load_knowledge_base
+    seg = GeometricSegmenter()
+    info = load_knowledge_base().objects["ketchup bottle"]
+    # a squeeze bottle: 6 cm wide body, a 3 cm cap at the top (or, upside down, at the bottom)
+    z = np.linspace(0.0, 0.2, 400)
+    zf = z / 0.2
+    cap_end = zf <= 0.15 if upside_down else zf >= 0.85
+    across = np.where(cap_end, 0.015, 0.03)
+    lateral = np.concatenate([-across, across])
+    zf2 = np.concatenate([zf, zf])
+    assert seg._bottom_narrower(lateral, zf2, 0.15) == upside_down
+    assert info.parts["cap"].rule == {"narrow_end": 0.15}
+
+
+def test_an_occluder_beside_a_region_is_seen_in_the_depth():
+    from segmenter.geometric import _occluded
+    depth = np.full((100, 100), 1.0, np.float32)
+    obj = np.zeros((100, 100), bool)
+    obj[20:80, 40:60] = True
+    depth[obj] = 0.8
+    bottom = obj & (np.arange(100)[:, None] >= 65)
+    assert not _occluded(depth, bottom, obj)  # the table behind, farther than the object
+    depth[60:100, 25:40] = 0.6  # a mug in front, beside the bottom
+    assert _occluded(depth, bottom, obj)

@@ -21,6 +21,7 @@
 #   part rules (segmenter priors, in the object's gravity-aligned frame):
 #   core                       what no other rule claims (the main body)
 #   top: f                     the top f of the height          bottom: f   the bottom f
+#   narrow_end: f              the top f, or the bottom f where the bottom is clearly the narrower end (a cap)
 #   band: [lo, hi]             a height band, fractions of the height
 #   protrusion: sel            points outside the core's radius; sel = largest | smallest | highest | lowest |
 #                              farthest | looped (returns to the body at its top) | all; optional tip: f keeps the outer f of it,
@@ -41,7 +42,7 @@ part_kinds:
   spout: {synonyms: [spout, lip, snout], rules: {upright: {protrusion: largest}, elongated: {end: [narrower, 0.2]}, box: {top: 0.1}}}
   nozzle: {synonyms: [nozzle, outlet, sprayer], rules: {upright: {top: 0.12}, elongated: {end: [narrower, 0.2]}, box: {top: 0.1}}}
   lid: {synonyms: [lid, cover], rules: {upright: {top: 0.12}, elongated: {end: [wider, 0.2]}, box: {top: 0.1}}}
-  cap: {synonyms: [cap, stopper, cork, screw cap], rules: {upright: {top: 0.1}, elongated: {end: [wider, 0.2]}, box: {top: 0.1}}}
+  cap: {synonyms: [cap, stopper, cork, screw cap], rules: {upright: {narrow_end: 0.1}, elongated: {end: [wider, 0.2]}, box: {top: 0.1}}}
   knob: {synonyms: [knob, dial], rules: {upright: {top: 0.1, inner: 0.3}, elongated: {end: [taller, 0.15]}, box: {top: 0.1}}}
   tab: {synonyms: [tab, pull tab, ring pull], rules: {upright: {top: 0.04}, elongated: {end: [narrower, 0.1]}, box: {top: 0.05}}}
   trigger: {synonyms: [trigger, button, switch, lever], rules: {upright: {protrusion: smallest}, elongated: {end: [taller, 0.2]}, box: {top: 0.15}}}
@@ -64,7 +65,7 @@ intents:
     desirable: [handle, body]
     undesirable: [spout, nozzle, lid, cap, rim]
   open:
-    keywords: [open, uncap, unscrew, unseal, uncork, take the lid off, lid off, remove the lid, take off the cap, cap off, twist off, screw off]
+    keywords: [open, uncap, unscrew, unseal, uncork, lift the lid, take the lid off, lid off, remove the lid, take off the cap, cap off, twist off, screw off]
     desirable: [knob, cap, lid, tab]
     undesirable: [spout, nozzle]
   handover:
@@ -205,7 +206,7 @@ objects:
     footprint_m: [0.06, 0.12]
     height_m: [0.15, 0.32]
     parts:
-      cap: {kind: cap, synonyms: [cap, lid, top, cork], rule: {top: 0.1}}
+      cap: {kind: cap, synonyms: [cap, lid, top, cork], rule: {narrow_end: 0.1}}
       body: {kind: body, synonyms: [body, side, bottle body], rule: core}
       label: {kind: label, synonyms: [label, sticker, tag], rule: {texture: label}}
     tasks:

@@ -10,6 +10,7 @@ objects:
     parts:
       handle: {kind: handle, synonyms: [handle, loop], rule: {protrusion: looped}}
       spout: {kind: spout, synonyms: [spout, snout], rule: {protrusion: largest}}
+      knob: {kind: knob, synonyms: [knob, lid knob, finial], rule: {top: 0.08, inner: 0.3}}
       lid: {kind: lid, synonyms: [lid, cover, top], rule: {top: 0.2}}
       body: {kind: body, synonyms: [body, pot, belly], rule: core}
     tasks:
@@ -57,7 +58,7 @@ objects:
     footprint_m: [0.07, 0.13]
     height_m: [0.2, 0.35]
     parts:
-      cap: {kind: cap, synonyms: [cap, cup, lid, stopper, top], rule: {top: 0.2}}
+      cap: {kind: cap, synonyms: [cap, cup, lid, stopper, top], rule: {narrow_end: 0.2}}
       base: {kind: base, synonyms: [base, bottom], rule: {bottom: 0.08}}
       body: {kind: body, synonyms: [body, flask, side], rule: core}
   travel mug:
@@ -113,7 +114,7 @@ objects:
     height_m: [0.12, 0.22]
     parts:
       teat: {kind: nozzle, synonyms: [teat, nipple, tip], rule: {top: 0.18}}
-      cap: {kind: cap, synonyms: [cap, cover, screw ring, collar], rule: {top: 0.28}}
+      cap: {kind: cap, synonyms: [cap, cover, screw ring, collar], rule: {narrow_end: 0.28}}
       body: {kind: body, synonyms: [body, bottle], rule: core}
     tasks:
       use: {desirable: [body], undesirable: [teat], keywords: [feed, baby, formula, burp]}
@@ -136,7 +137,7 @@ objects:
     footprint_m: [0.15, 0.35]
     height_m: [0.2, 0.4]
     parts:
-      cap: {kind: cap, synonyms: [cap, lid, spout cap], rule: {top: 0.08}}
+      cap: {kind: cap, synonyms: [cap, lid, spout cap], rule: {narrow_end: 0.08}}
       handle: {kind: handle, synonyms: [handle, grip, carry handle], rule: {top: 0.35}}
       body: {kind: body, synonyms: [body, side], rule: core}
     tasks:
@@ -218,7 +219,7 @@ objects:
     footprint_m: [0.1, 0.25]
     height_m: [0.2, 0.35]
     parts:
-      stopper: {kind: cap, synonyms: [stopper, cork, cap], rule: {top: 0.15}}
+      stopper: {kind: cap, synonyms: [stopper, cork, cap], rule: {narrow_end: 0.15}}
       neck: {kind: shaft, synonyms: [neck], rule: {band: [0.55, 0.85]}}
       body: {kind: body, synonyms: [body, bowl, base], rule: core}
     tasks:
@@ -230,7 +231,7 @@ objects:
     footprint_m: [0.08, 0.12]
     height_m: [0.18, 0.28]
     parts:
-      cap: {kind: cap, synonyms: [cap, top cap], rule: {top: 0.12}}
+      cap: {kind: cap, synonyms: [cap, top cap], rule: {narrow_end: 0.12}}
       strainer: {kind: lid, synonyms: [strainer, strainer top, lid], rule: {top: 0.35}}
       body: {kind: body, synonyms: [body, tin, cup], rule: core}
     tasks:
@@ -405,7 +406,7 @@ objects:
     footprint_m: [0.03, 0.07]
     height_m: [0.06, 0.12]
     parts:
-      cap: {kind: cap, synonyms: [cap, top, holes, lid], rule: {top: 0.25}}
+      cap: {kind: cap, synonyms: [cap, top, holes, lid], rule: {narrow_end: 0.25}}
       body: {kind: body, synonyms: [body, side], rule: core}
     tasks:
       use: {desirable: [body], undesirable: [cap], keywords: [sprinkle, season, salt, pepper]}
@@ -428,7 +429,7 @@ objects:
     footprint_m: [0.04, 0.07]
     height_m: [0.07, 0.13]
     parts:
-      cap: {kind: cap, synonyms: [cap, lid, top], rule: {top: 0.2}}
+      cap: {kind: cap, synonyms: [cap, lid, top], rule: {narrow_end: 0.2}}
       body: {kind: body, synonyms: [body, side], rule: core}
       label: {kind: label, synonyms: [label, sticker], rule: {texture: label}}
   oil bottle:
@@ -438,7 +439,7 @@ objects:
     footprint_m: [0.06, 0.12]
     height_m: [0.2, 0.35]
     parts:
-      cap: {kind: cap, synonyms: [cap, pourer, stopper, top], rule: {top: 0.1}}
+      cap: {kind: cap, synonyms: [cap, pourer, stopper, top], rule: {narrow_end: 0.1}}
       neck: {kind: shaft, synonyms: [neck], rule: {band: [0.62, 0.9]}}
       body: {kind: body, synonyms: [body, side], rule: core}
       label: {kind: label, synonyms: [label], rule: {texture: label}}
@@ -836,12 +837,12 @@ objects:
       use: {desirable: [body], undesirable: [straw], keywords: [straw, poke the straw, juice]}
   ketchup bottle:
     synonyms: [ketchup bottle, ketchup, sauce bottle, squeeze bottle, mayonnaise bottle, mayo]
-    description: a plastic squeeze bottle of ketchup or sauce standing on its flip-top cap, with a label
+    description: a plastic squeeze bottle of ketchup or sauce with a flip-top cap, often standing on it, and a label
     shape: upright
     footprint_m: [0.06, 0.11]
     height_m: [0.15, 0.25]
     parts:
-      cap: {kind: cap, synonyms: [cap, flip top, lid, nozzle], rule: {bottom: 0.15}}
+      cap: {kind: cap, synonyms: [cap, flip top, lid, nozzle], rule: {narrow_end: 0.15}}
       body: {kind: body, synonyms: [body, side, bottle], rule: core}
       label: {kind: label, synonyms: [label, sticker], rule: {texture: label}}
     tasks:
@@ -1202,7 +1203,7 @@ objects:
     height_m: [0.2, 0.32]
     parts:
       grip: {kind: handle, synonyms: [grip, handle, waist], rule: {protrusion: looped}}
-      cap: {kind: cap, synonyms: [cap, lid, top, nozzle], rule: {top: 0.1}}
+      cap: {kind: cap, synonyms: [cap, lid, top, nozzle], rule: {narrow_end: 0.1}}
       body: {kind: body, synonyms: [body, side, bottle], rule: core}
       label: {kind: label, synonyms: [label, warning label], rule: {texture: label}}
     tasks:
@@ -1214,7 +1215,7 @@ objects:
     footprint_m: [0.06, 0.12]
     height_m: [0.18, 0.3]
     parts:
-      cap: {kind: cap, synonyms: [cap, flip cap, nozzle, top], rule: {top: 0.12}}
+      cap: {kind: cap, synonyms: [cap, flip cap, nozzle, top], rule: {narrow_end: 0.12}}
       body: {kind: body, synonyms: [body, side, bottle], rule: core}
       label: {kind: label, synonyms: [label], rule: {texture: label}}
     tasks:
@@ -1240,7 +1241,7 @@ objects:
     footprint_m: [0.05, 0.11]
     height_m: [0.12, 0.25]
     parts:
-      cap: {kind: cap, synonyms: [cap, flip top, lid, top], rule: {top: 0.12}}
+      cap: {kind: cap, synonyms: [cap, flip top, lid, top], rule: {narrow_end: 0.12}}
       body: {kind: body, synonyms: [body, side, bottle], rule: core}
       label: {kind: label, synonyms: [label], rule: {texture: label}}
     tasks:
@@ -1388,7 +1389,7 @@ objects:
     footprint_m: [0.03, 0.07]
     height_m: [0.05, 0.12]
     parts:
-      cap: {kind: cap, synonyms: [cap, lid, child-proof cap, top], rule: {top: 0.22}}
+      cap: {kind: cap, synonyms: [cap, lid, child-proof cap, top], rule: {narrow_end: 0.22}}
       body: {kind: body, synonyms: [body, side, bottle], rule: core}
       label: {kind: label, synonyms: [label, prescription], rule: {texture: label}}
   nail polish:
@@ -1398,7 +1399,7 @@ objects:
     footprint_m: [0.03, 0.06]
     height_m: [0.06, 0.11]
     parts:
-      cap: {kind: cap, synonyms: [cap, lid, brush, top], rule: {top: 0.45}}
+      cap: {kind: cap, synonyms: [cap, lid, brush, top], rule: {narrow_end: 0.45}}
       body: {kind: body, synonyms: [body, bottle, glass], rule: core}
     tasks:
       use: {desirable: [cap], undesirable: [body], keywords: [paint nails, manicure, polish]}
@@ -1421,7 +1422,7 @@ objects:
     footprint_m: [0.04, 0.08]
     height_m: [0.1, 0.16]
     parts:
-      cap: {kind: cap, synonyms: [cap, lid, top], rule: {top: 0.25}}
+      cap: {kind: cap, synonyms: [cap, lid, top], rule: {narrow_end: 0.25}}
       wheel: {kind: knob, synonyms: [wheel, twist wheel, dial, bottom], rule: {bottom: 0.1}}
       body: {kind: body, synonyms: [body, side, stick], rule: core}
     tasks:
@@ -1433,7 +1434,7 @@ objects:
     footprint_m: [0.04, 0.1]
     height_m: [0.07, 0.15]
     parts:
-      cap: {kind: cap, synonyms: [cap, lid, top], rule: {top: 0.3}}
+      cap: {kind: cap, synonyms: [cap, lid, top], rule: {narrow_end: 0.3}}
       nozzle: {kind: nozzle, synonyms: [nozzle, atomiser, atomizer, sprayer, pump], rule: {top: 0.42}}
       body: {kind: body, synonyms: [body, bottle, glass], rule: core}
   aerosol can:
@@ -1443,7 +1444,7 @@ objects:
     footprint_m: [0.05, 0.09]
     height_m: [0.12, 0.3]
     parts:
-      cap: {kind: cap, synonyms: [cap, lid, top], rule: {top: 0.18}}
+      cap: {kind: cap, synonyms: [cap, lid, top], rule: {narrow_end: 0.18}}
       nozzle: {kind: nozzle, synonyms: [nozzle, actuator, button, sprayer, valve], rule: {top: 0.22}}
       body: {kind: body, synonyms: [body, can, side], rule: core}
       label: {kind: label, synonyms: [label, print], rule: {texture: label}}

@@ -64,6 +64,7 @@ GRASP_VERB = r"^(?:please |could you |can you |would you )?(?:hold|grab|grasp|ta
 HOLD_BY = re.compile(GRASP_VERB + r"[a-z ]*? by (?:the|its|their) ((?:[a-z]+ ){0,2}?[a-z]+)(?= (?:and|to|so|then|while|"
                      r"please|with|on|in|into|onto|from|for|when|because)\b|$)")
 HOLD_PART_OF = re.compile(GRASP_VERB + r" (?:the|its) ((?:[a-z]+ )?[a-z]+) of (?:the|that|this|my|your|its)\b")
+NAMED_PART_BONUS = 1.0  # an intent that would grasp the part the task names, over one that only shares a verb
 WORKING_ENDS = ("blade", "tip", "head", "bristles", "bowl", "nozzle", "spout")
 # Things no hand lifts: as what a move verb acts on, the task has no graspable object ("lift the kitchen floor").
 FIXTURES = set("""
@@ -346,12 +347,22 @@ class KnowledgeBaseDecomposer:
                 score += (1.0 + 0.5 * (len(phrase.split()) - 1)) * (1.5 if pos < 2 else 1.0)
         return score
 
+    def _named_parts(self, obj: ObjectInfo, text: str) -> set[str]:
+        """The object's parts that the task names, canonical."""
+        return {part.name for part in obj.parts.values()
+                if any(_phrase_hits(text, normalise(n)) for n in (part.name, *part.synonyms))}
+
     def _choose_intent(self, obj: ObjectInfo, text: str, task: str, sims: dict | None) -> str:
         """The intent whose keywords the task uses most (the object's own win ties); 'use' when none occurs."""
         own = set(obj.intents)
+        for n in sorted(self._lexicon[obj.name][0], key=len, reverse=True):  # its name says which object, not what to do
+            text = re.sub(rf"\b{re.escape(n)}\b", lambda m: " ".join("_" * len(m.group().split())), text)
+        named_parts = self._named_parts(obj, text)
         best, best_score = "use", 0.0
         for name in self.kb.intent_names(obj.name):
             s = self._intent_score(text, self.kb.keywords(obj.name, name))
+            # "flip open the cap": the part the task names is the one this intent grasps
+            s += NAMED_PART_BONUS * (s > 0 and bool(set(self.kb.resolve(obj.name, name).desirable[:1]) & named_parts))
             s += 0.01 * (s > 0 and name in own)
             if s > best_score:
                 best, best_score = name, s
@@ -401,6 +412,8 @@ class KnowledgeBaseDecomposer:
             raise UnknownTask(f"no known object in task {task!r}")
         intent = self.kb.resolve(obj.name, self._choose_intent(obj, text, task, sims))
         held = self._part_to_hold(obj.name, text)
+        if held and intent.name == "open" and obj.parts[held].kind == "lid" and obj.parts_of_kind("knob"):
+            held = None  # "lift the lid of the teapot": opened by its knob, as the open intent grasps it
         if held:  # the task says where to hold it: that part, whatever the intent would grasp
             intent = Intent(intent.name, (held,), tuple(p for p in intent.undesirable if p != held), intent.keywords)
         from .validation import validate  # the same checks every backend's answer passes

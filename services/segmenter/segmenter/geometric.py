@@ -16,6 +16,11 @@ from .calibration import load_calibration
 PROTRUSION_MARGIN = 0.006  # beyond the body's surface: part of a handle or spout
 ATTACHMENT_MARGIN = 0.002  # … and this far out it still belongs to one it touches
 RADIAL_FIT_TOLERANCE = 0.25  # fitted body radius vs half the body's width across the view
+SURFACE_BANDS = 10  # bands of height in which the body's width across the view is measured on its own
+NARROW_END_RATIO = 0.7  # a bottom this much narrower than the top holds the cap (the top otherwise) …
+OCCLUDER_GAP_M = 0.02  # … unless beside it, in the image, lies something this much nearer the camera
+OCCLUDED_SHARE = 0.15  # … on this share of the pixels just beside it
+THICK_SHARE = 0.45  # opening disc, share of the largest inscribed radius: keeps a body, drops handles and spouts
 TABLE_HEIGHT = CLUSTER_MIN_HEIGHT  # points this close to the support plane count as table for its colour
 COMPLETION_STEPS = 2  # pixels grown around the clustered silhouette (tuned on a seed-1 suite)
 COMPLETION_TABLE_DISTANCE = 30.0  # Lab distance from the table's colour that marks a pixel as not-table
@@ -362,6 +367,33 @@ def _grow_by_colour(lab: np.ndarray, part: np.ndarray, core: np.ndarray) -> None
         core &= ~add
 
 
+def _thick(mask: np.ndarray) -> np.ndarray:
+    """The mask's thick part: what an opening with a disc of THICK_SHARE of its largest inscribed radius keeps
+    (handles, spouts and knobs are thin beside a body)."""
+    m = mask.astype(np.uint8)
+    inscribed = float(cv2.distanceTransform(m, cv2.DIST_L2, 5).max())
+    r = int(round(THICK_SHARE * inscribed))
+    if r < 1:
+        return mask.copy()
+    disc = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * r + 1, 2 * r + 1))
+    return cv2.morphologyEx(m, cv2.MORPH_OPEN, disc) > 0
+
+
+def _occluded(depth: np.ndarray, region: np.ndarray, obj_mask: np.ndarray) -> bool:
+    """Whether something nearer the camera borders `region` (part of the object's mask) in the image: the
+    object goes on behind it."""
+    if not region.any():
+        return False
+    beside = cv2.dilate(region.astype(np.uint8), np.ones((3, 11), np.uint8)) > 0
+    beside &= ~obj_mask
+    near = depth[beside]
+    if near.size == 0:
+        return False
+    own = float(np.median(depth[region & (depth > 0)])) if (region & (depth > 0)).any() else 0.0
+    nearer = (near > 0) & (near < own - OCCLUDER_GAP_M)
+    return bool(nearer.mean() >= OCCLUDED_SHARE)
+
+
 def _largest_component(mask: np.ndarray) -> np.ndarray:
     n, lab, stats, _ = cv2.connectedComponentsWithStats(mask.astype(np.uint8), connectivity=8)
     if n <= 1:
@@ -489,8 +521,14 @@ class GeometricSegmenter:
         if info.shape == "upright":
             # Sticking out of the body's cylinder, whichever way it points relative to the camera, when the
             # fitted cylinder agrees with the body's width across the view; else across the view only.
-            if abs(body_r - core_r) <= RADIAL_FIT_TOLERANCE * core_r:
+            # The body's width across the view measured on its thick part only: a handle and a spout beside it,
+            # in most heights of a side view, would otherwise widen every slice.
+            centre, half = self._thick_lateral(lateral, zf, _thick(clustered)[pix[:, 1], pix[:, 0]])
+            body_half = float(np.median(half)) if half is not None else core_r
+            if abs(body_r - body_half) <= RADIAL_FIT_TOLERANCE * body_half:
                 surface = body_r
+            elif half is not None:
+                radial, surface = np.abs(lateral - centre), half
             else:
                 radial, surface = np.abs(lateral - core_c), core_r
             protruding = radial > surface + PROTRUSION_MARGIN
@@ -508,6 +546,12 @@ class GeometricSegmenter:
                     sel &= np.abs(lateral - core_c) <= rule["inner"] * core_r
             elif kind == "bottom":
                 sel = zf <= rule["bottom"]
+            elif kind == "narrow_end":  # a cap sits on a neck, and a squeeze bottle may stand on it
+                frac = rule["narrow_end"]
+                low = zf <= frac
+                bottom = (self._bottom_narrower(lateral, zf, frac)  # and not narrow only because something hides it
+                          and not _occluded(frame.depth, pixel_mask((H, W), pix[low]), obj_mask))
+                sel = low if bottom else zf >= 1 - frac
             elif kind == "band":
                 lo, hi = rule["band"]
                 sel = (zf >= lo) & (zf <= hi) & ~protruding
@@ -565,6 +609,33 @@ class GeometricSegmenter:
         # The body is the narrowest consistent width: protrusions only widen slices.
         k = np.argsort(widths)[len(widths) // 3]
         return lateral, float(centres[k]), float(widths[k]) / 2
+
+    @staticmethod
+    def _bottom_narrower(lateral: np.ndarray, zf: np.ndarray, frac: float) -> bool:
+        """Whether the bottom `frac` of the height is clearly narrower across the view than the top `frac`."""
+        top, bottom = zf >= 1 - frac, zf <= frac
+        if top.sum() < 5 or bottom.sum() < 5:
+            return False
+        width = lambda sel: float(np.subtract(*np.percentile(lateral[sel], [97, 3])))
+        return width(bottom) < NARROW_END_RATIO * width(top)
+
+    @staticmethod
+    def _thick_lateral(lateral: np.ndarray, zf: np.ndarray, thick: np.ndarray):
+        """Per point, the centre and half-width across the view of the body's thick part at the point's height
+        (bands of height; a band without thick points takes its nearest band's); (None, None) without any."""
+        edges = np.linspace(0.0, 1.0, SURFACE_BANDS + 1)
+        band = np.clip(np.digitize(zf, edges) - 1, 0, SURFACE_BANDS - 1)
+        lo, hi = np.full(SURFACE_BANDS, np.nan), np.full(SURFACE_BANDS, np.nan)
+        for b in range(SURFACE_BANDS):
+            inside = thick & (band == b)
+            if inside.sum() >= 8:
+                lo[b], hi[b] = np.percentile(lateral[inside], [2, 98])
+        valid = np.nonzero(~np.isnan(lo))[0]
+        if len(valid) == 0:
+            return None, None
+        nearest = valid[np.abs(np.arange(SURFACE_BANDS)[:, None] - valid[None]).argmin(axis=1)]
+        lo, hi = lo[nearest], hi[nearest]
+        return ((lo + hi) / 2)[band], ((hi - lo) / 2)[band]
 
     @staticmethod
     def _radial_profile(world: np.ndarray, zf: np.ndarray, rounds: int = 4):
