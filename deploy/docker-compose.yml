@@ -14,6 +14,9 @@ services:
     <<: *stage
     build: {context: .., dockerfile: services/llm-decomposer/Dockerfile}
     image: ovalgrasp/llm-decomposer:0.1.0
+    environment:
+      PYTHONUNBUFFERED: "1"
+      OVALGRASP_DECOMPOSER_REDIS_URL: redis://redis:6379/1  # the decomposition cache
     healthcheck:
       test: ["CMD", "python", "-m", "ovalgrasp.health_probe", "127.0.0.1:50051"]
       <<: *probe
@@ -53,10 +56,13 @@ services:
     image: ovalgrasp/orchestrator:0.1.0
     command: ["python", "-m", "orchestrator.app", "--host", "0.0.0.0", "--port", "8080"]
     environment:
+      # a name resolves to every replica of its service (segmenter: 2): the orchestrator balances round-robin
       OVALGRASP_DECOMPOSER_ADDR: llm-decomposer:50051
       OVALGRASP_SEGMENTER_ADDR: segmenter:50052
       OVALGRASP_PROPOSER_ADDR: grasp-proposer:50053
       OVALGRASP_SCORER_ADDR: scorer:50054
+      OVALGRASP_JOBS_REDIS_URL: redis://redis:6379/0  # async jobs; the synchronous path needs no Redis
+      OVALGRASP_API_KEYS: ${OVALGRASP_API_KEYS:-}  # key hashes (`ovalgrasp api-key`), comma-separated; empty = open
     ports: ["8080:8080"]
     depends_on:
       llm-decomposer: {condition: service_healthy}
@@ -80,11 +86,27 @@ services:
     healthcheck:
       test: ["CMD", "python", "-m", "ovalgrasp.health_probe", "127.0.0.1:50060"]
       <<: *probe
-  prometheus:
+  redis:  # the job queue (a stream; kept across restarts: append-only file) and the decomposer's cache
+    image: redis:7.2.7-alpine
+    command: ["redis-server", "--appendonly", "yes"]
+    restart: unless-stopped
+    volumes: ["redis-data:/data"]
+    healthcheck:
+      test: ["CMD", "redis-cli", "ping"]
+      interval: 10s
+      timeout: 3s
+      retries: 3
+  prometheus:  # deploy/prometheus: the scrape config and alert rules (checked by promtool in tests/test_deploy.py)
     image: prom/prometheus:v3.1.0
-    volumes: ["./prometheus.yml:/etc/prometheus/prometheus.yml:ro"]
+    restart: unless-stopped
+    volumes: ["./prometheus:/etc/prometheus:ro", "prometheus-data:/prometheus"]
     ports: ["9090:9090"]
-  grafana:
+  grafana:  # the OVAL-Grasp dashboard and its Prometheus datasource, provisioned at start
     image: grafana/grafana:11.4.0
-    volumes: ["./grafana:/var/lib/grafana/dashboards:ro"]
+    restart: unless-stopped
+    volumes: ["./grafana/provisioning:/etc/grafana/provisioning:ro", "./grafana/dashboards:/var/lib/grafana/dashboards:ro"]
     ports: ["3000:3000"]
+    depends_on: [prometheus]
+volumes:
+  redis-data:
+  prometheus-data:

@@ -5,6 +5,7 @@ Frames and units as in ARCHITECTURE §2: metres, the optical camera frame, Conta
 from __future__ import annotations
 
 import json
+import os
 import time
 from datetime import datetime
 from typing import Annotated, Literal
@@ -181,6 +182,11 @@ class NotFound(BaseModel):
     detail: str
 
 
+class Unauthorized(BaseModel):
+    """401: no API key, or one the server does not hold (when the server has keys configured)."""
+    detail: str
+
+
 class JobError(BaseModel):
     """Why a job failed: the status and body POST /v1/grasp would have answered (4xx naming the field, 503 naming
     the stage), or a 503 on stage `jobs` when every attempt's worker stopped before finishing it."""
@@ -261,9 +267,12 @@ def _raise_for(r: httpx.Response) -> None:
 
 
 class OvalGraspClient:
-    def __init__(self, url: str, timeout: float = 60.0):
+    def __init__(self, url: str, timeout: float = 60.0, api_key: str | None = None):
+        """api_key: sent as `Authorization: Bearer <key>`; None takes OVALGRASP_API_KEY from the environment (how
+        the CLI, `sim eval --url` and the robot bridge authenticate). A server without keys ignores it."""
         self.url = url.rstrip("/")
-        self.http = httpx.Client(timeout=timeout)
+        key = api_key if api_key is not None else os.environ.get("OVALGRASP_API_KEY")
+        self.http = httpx.Client(timeout=timeout, headers={"Authorization": f"Bearer {key}"} if key else None)
 
     def grasp(self, rgb: bytes, depth: bytes, intrinsics: dict, task: str, T_world_cam=None,
               options: dict | None = None, target=None) -> dict:

@@ -29,8 +29,12 @@ class UnknownObject(InvalidInput):
 
 
 class StageUnavailable(Exception):
-    """A stage is down, past its deadline or failing: HTTP 503 naming `stage`."""
+    """A stage is down, past its deadline or failing: HTTP 503 naming `stage`.
 
-    def __init__(self, stage: str, why: str):
-        super().__init__(f"stage {stage} unavailable: {why}")
+    `why` is what a client may read; `detail` is what the transport said (it names addresses, ports, URLs): it is
+    kept for logs and the local CLI, and never goes into an HTTP body (`public`)."""
+
+    def __init__(self, stage: str, why: str, detail: str = ""):
+        super().__init__(f"stage {stage} unavailable: {why}" + (f" ({detail})" if detail else ""))
         self.stage = stage
+        self.public = f"stage {stage} unavailable: {why}"

@@ -1,4 +1,5 @@
-"""Start every service as its own process on loopback ports, restart one that dies, stop them all cleanly."""
+"""Start every service as its own process on loopback ports (a stage as several replicas, if asked), restart one
+that dies, stop them all cleanly."""
 from __future__ import annotations
 
 import json
@@ -23,8 +24,11 @@ STABLE_S = 30.0  # a process up this long has recovered: its next failure starts
 
 @dataclass
 class Cluster:
+    """Processes by name: a stage's name (`segmenter`), or `segmenter-1`, `segmenter-2`, … for its replicas."""
     processes: dict[str, subprocess.Popen] = field(default_factory=dict)
-    addresses: dict[str, str] = field(default_factory=dict)
+    addresses: dict[str, str] = field(default_factory=dict)  # stage → its address setting (replicas: comma list)
+    replicas: dict[str, str] = field(default_factory=dict)  # stage process → host:port
+    metrics: dict[str, str] = field(default_factory=dict)  # stage process → host:port of its Prometheus /metrics
     url: str = ""
     commands: dict[str, list[str]] = field(default_factory=dict)  # how each process is restarted, on its port
     env: dict[str, str] = field(default_factory=dict)
@@ -75,8 +79,16 @@ class Cluster:
         p.wait()
 
 
-def stage_command(module: str, port: int = 0, host: str = "127.0.0.1") -> list[str]:
-    return [sys.executable, "-m", module, "--port", str(port), "--host", host]
+def stage_command(module: str, port: int = 0, host: str = "127.0.0.1", metrics_port: int = 0) -> list[str]:
+    return [sys.executable, "-m", module, "--port", str(port), "--host", host,
+            *(["--metrics-port", str(metrics_port)] if metrics_port else [])]
+
+
+def _free_port(host: str) -> int:
+    import socket
+    with socket.socket() as s:
+        s.bind((host, 0))
+        return s.getsockname()[1]
 
 
 def start_stage(module: str, env: dict[str, str] | None = None, host: str = "127.0.0.1",
@@ -90,28 +102,44 @@ def start_stage(module: str, env: dict[str, str] | None = None, host: str = "127
 
 
 def start_cluster(http_port: int = 0, host: str = "127.0.0.1", startup_timeout: float = 60.0,
-                  log_to: int | None = subprocess.DEVNULL) -> Cluster:
-    """Four stage servers on free ports, then the orchestrator pointing at them; waits for /readyz."""
-    import socket
-    env = dict(os.environ)
+                  log_to: int | None = subprocess.DEVNULL, replicas: dict[str, int] | None = None,
+                  env: dict[str, str] | None = None) -> Cluster:
+    """The stage servers on free ports (`replicas`: how many of a stage, e.g. {"segmenter": 2}; one otherwise),
+    each with its Prometheus /metrics on another, then the orchestrator pointing at them, balancing over a stage's
+    replicas; waits for /readyz. `env`: added to this process's environment for all of them."""
+    replicas = replicas or {}
+    for stage, n in replicas.items():
+        if stage not in STAGE_MODULES:
+            raise ValueError(f"unknown stage {stage!r}; valid: {', '.join(STAGE_MODULES)}")
+        if not isinstance(n, int) or not 1 <= n <= 16:
+            raise ValueError(f"replicas of {stage} must be an integer from 1 to 16, got {n!r}")
+    env = {**os.environ, **(env or {})}
     cluster = Cluster(env=env, log_to=log_to)
     try:
-        for name, module in STAGE_MODULES.items():
-            p = subprocess.Popen(stage_command(module, 0, host), stdout=subprocess.PIPE, stderr=log_to, env=env,
-                                 text=True)  # all four start side by side; their ports are read below
-            cluster.processes[name] = p
+        of_stage = {}  # process name → (stage, module, metrics port)
+        for stage, module in STAGE_MODULES.items():
+            n = replicas.get(stage, 1)
+            for i in range(1, n + 1):
+                name = stage if n == 1 else f"{stage}-{i}"
+                metrics_port = _free_port(host)
+                of_stage[name] = stage, module, metrics_port
+                # all start side by side; their ports are read below
+                cluster.processes[name] = subprocess.Popen(stage_command(module, 0, host, metrics_port),
+                                                           stdout=subprocess.PIPE, stderr=log_to, env=env, text=True)
         for name, p in cluster.processes.items():
             line = p.stdout.readline()
             if not line:
                 raise RuntimeError(f"stage {name} exited during start-up (code {p.wait()})")
+            stage, module, metrics_port = of_stage[name]
             port = json.loads(line)["port"]
-            cluster.addresses[name] = f"{host}:{port}"
-            cluster.commands[name] = stage_command(STAGE_MODULES[name], port, host)
+            cluster.replicas[name] = f"{host}:{port}"
+            cluster.metrics[name] = f"{host}:{metrics_port}"
+            cluster.commands[name] = stage_command(module, port, host, metrics_port)
             cluster._started[name] = time.monotonic()
+        for name, (stage, _, _) in of_stage.items():
+            cluster.addresses[stage] = ",".join(filter(None, [cluster.addresses.get(stage), cluster.replicas[name]]))
         if http_port == 0:
-            with socket.socket() as s:
-                s.bind((host, 0))
-                http_port = s.getsockname()[1]
+            http_port = _free_port(host)
         env.update({f"OVALGRASP_{k.upper()}_ADDR": v for k, v in cluster.addresses.items()})
         cluster.commands["orchestrator"] = [sys.executable, "-m", "orchestrator.app", "--host", host,
                                             "--port", str(http_port)]

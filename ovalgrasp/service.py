@@ -90,21 +90,32 @@ def rpc(stage: str, domain_errors: dict[type, grpc.StatusCode] | None = None):
     return decorate
 
 
+# Connections are closed (gracefully) after a while so that clients resolve the stage's name again and spread
+# onto replicas added since (a headless Service scaled up); the grace outlasts the longest stage deadline.
+SERVER_OPTIONS = [*GRPC_OPTIONS, ("grpc.max_connection_age_ms", 300_000), ("grpc.max_connection_age_grace_ms", 60_000)]
+
+
 def create_server(service_name: str, full_names: list[str], add_servicers: Callable[[grpc.aio.Server], None],
-                  port: int = 0, host: str = "127.0.0.1") -> tuple[grpc.aio.Server, int, health.HealthServicer]:
-    """An aio server with health (NOT_SERVING until `mark_serving`), reflection and message limits.
+                  port: int = 0, host: str = "127.0.0.1",
+                  tls=None) -> tuple[grpc.aio.Server, int, health.HealthServicer]:
+    """An aio server with health (NOT_SERVING until `mark_serving`), reflection and message limits; TLS on its
+    port when `tls` (ovalgrasp.tls.TlsSettings) holds a certificate.
 
     Binds port 0 by default so tests start servers side by side.
     """
-    server = grpc.aio.server(options=GRPC_OPTIONS)
+    server = grpc.aio.server(options=SERVER_OPTIONS)
     add_servicers(server)
     health_servicer = health.HealthServicer()
     health_pb2_grpc.add_HealthServicer_to_server(health_servicer, server)
     for name in ("", *full_names):
         health_servicer.set(name, health_pb2.HealthCheckResponse.NOT_SERVING)
     reflection.enable_server_reflection((*full_names, reflection.SERVICE_NAME, health.SERVICE_NAME), server)
-    bound = server.add_insecure_port(f"{host}:{port}")
-    logging.getLogger("ovalgrasp").info("%s listening on %s:%d", service_name, host, bound)
+    if tls is not None and tls.serving:
+        bound = server.add_secure_port(f"{host}:{port}", tls.server_credentials())
+    else:
+        bound = server.add_insecure_port(f"{host}:{port}")
+    logging.getLogger("ovalgrasp").info("%s listening on %s:%d (%s)", service_name, host, bound,
+                                        "TLS" if tls is not None and tls.serving else "plaintext")
     return server, bound, health_servicer
 
 
@@ -138,6 +149,8 @@ def serve_main(service: str, full_names: list[str], make_servicers: Callable[[],
     parser.add_argument("--metrics-port", type=int, default=0, help="Prometheus /metrics port (0 = off)")
     args = parser.parse_args(argv)
     configure_logging(service)
+    from .tls import TlsSettings
+    tls = TlsSettings()  # a bad TLS configuration fails here, before any model loads
     from .threads import pin_threads
     logging.getLogger("ovalgrasp").info("%s: math-library threads pinned to %d", service, pin_threads())
     if args.metrics_port:
@@ -145,7 +158,7 @@ def serve_main(service: str, full_names: list[str], make_servicers: Callable[[],
 
     async def main():
         adders = make_servicers()  # loads models before the port reports SERVING
-        server, port, hs = create_server(service, full_names, adders, args.port, args.host)
+        server, port, hs = create_server(service, full_names, adders, args.port, args.host, tls)
         print(json.dumps({"service": service, "port": port}), flush=True)
         await run_until_signalled(server, hs, full_names)
 

@@ -12,15 +12,17 @@ case "${1:-}" in
 esac
 DEBS="libegl1 libgl1-mesa-dri libusb-1.0-0"
 # The test set also runs a real roscore for the robot bridge: Debian's ROS1, built for the system Python 3.11
-# (services/robot-bridge/robot_bridge/ros_env.py puts it at the end of the venv's sys.path).
+# (services/robot-bridge/robot_bridge/ros_env.py puts it at the end of the venv's sys.path); a real headless
+# chromium for the dashboard (tests/test_dashboard.py); promtool (Debian `prometheus`) to check deploy/prometheus.
 TEST_DEBS="ros-core python3-rospy python3-tf2-ros python3-sensor-msgs python3-geometry-msgs
-  python3-visualization-msgs python3-std-msgs python3-std-srvs"
+  python3-visualization-msgs python3-std-msgs python3-std-srvs chromium prometheus"
 if [ "$TEST" = 1 ]; then DEBS="$DEBS $TEST_DEBS"; fi
 missing=$(for p in $DEBS; do dpkg -s "$p" >/dev/null 2>&1 || echo "$p"; done)
 if [ -n "$missing" ]; then
   SUDO=$([ "$(id -u)" = 0 ] || echo sudo)
   $SUDO apt-get update -qq
-  $SUDO apt-get install -y -qq $missing
+  # Recommends left out: chromium's and prometheus' (the suid sandbox, node-exporter) are not needed here.
+  $SUDO apt-get install -y -qq --no-install-recommends $missing
 fi
 PYTHON=${PYTHON:-python3}
 [ -x .venv/bin/python ] || "$PYTHON" -m venv .venv

@@ -71,3 +71,47 @@ def test_a_down_cache_is_skipped_for_its_cooldown_then_tried_again():
     assert (cache.errors, cache.skipped) == (1, 5)
     time.sleep(0.35)
     assert cache.get("k") is None and cache.errors == 2  # tried again after the cooldown
+
+
+def test_a_frozen_redis_costs_one_timeout_and_one_warning_per_cooldown(caplog):
+    """A real redis-server of the test's own, stopped with SIGSTOP: connections open, nothing answers."""
+    import signal
+    import subprocess
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    proc = subprocess.Popen(["redis-server", "--port", str(port), "--bind", "127.0.0.1", "--save", "",
+                             "--appendonly", "no"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        url = f"redis://127.0.0.1:{port}/0"
+        deadline = time.monotonic() + 10
+        while True:
+            try:
+                redis.Redis.from_url(url).ping()
+                break
+            except redis.ConnectionError:
+                assert time.monotonic() < deadline, "redis-server did not start"
+                time.sleep(0.05)
+        d = make_decomposer("knowledge-base", redis_url=url)
+        d.cache.cooldown_s = 1.0
+        d.decompose_with_status("cut the bread with the knife")  # connected and warm
+        proc.send_signal(signal.SIGSTOP)
+        caplog.set_level("WARNING", logger="llm_decomposer.cache")
+        took = []
+        for _ in range(10):
+            start = time.perf_counter()
+            result, hit = d.decompose_with_status("pour the tea from the kettle")
+            took.append(time.perf_counter() - start)
+            assert result.object == "kettle" and not hit
+        warnings = [r for r in caplog.records if r.name == "llm_decomposer.cache"]
+        assert took[0] >= d.cache.client.connection_pool.connection_kwargs["socket_timeout"]  # the one timeout
+        assert max(took[1:]) < 0.05, took  # the breaker is open: Redis is not asked
+        assert len(warnings) == 1 and d.cache.errors == 1
+        time.sleep(1.05)
+        d.decompose_with_status("pour the tea from the kettle")  # the cooldown is over: tried, and warned, again
+        assert d.cache.errors == 2 and len([r for r in caplog.records if r.name == "llm_decomposer.cache"]) == 2
+        print(f"\nfrozen Redis: first request {took[0] * 1000:.0f} ms, then max {max(took[1:]) * 1000:.1f} ms")
+    finally:
+        proc.send_signal(signal.SIGCONT)
+        proc.kill()
+        proc.wait()

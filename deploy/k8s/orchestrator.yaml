@@ -17,6 +17,10 @@ spec:
             - {name: OVALGRASP_SEGMENTER_ADDR, value: "segmenter:50052"}
             - {name: OVALGRASP_PROPOSER_ADDR, value: "grasp-proposer:50053"}
             - {name: OVALGRASP_SCORER_ADDR, value: "scorer:50054"}
+            # API keys, as hashes (`ovalgrasp api-key`): kubectl create secret generic ovalgrasp-api-keys
+            #   --from-literal=entries='sha256:<hex> robot-1,sha256:<hex> eval'; absent = no authentication
+            - name: OVALGRASP_API_KEYS
+              valueFrom: {secretKeyRef: {name: ovalgrasp-api-keys, key: entries, optional: true}}
           ports: [{containerPort: 8080, name: http}]
           readinessProbe: {httpGet: {path: /readyz, port: 8080}, periodSeconds: 5}
           livenessProbe: {httpGet: {path: /healthz, port: 8080}, periodSeconds: 10}

@@ -23,5 +23,8 @@ apiVersion: v1
 kind: Service
 metadata: {name: scorer}
 spec:
+  # Headless: DNS answers every ready pod's address, and the orchestrator balances round-robin over them per call
+  # (a ClusterIP would pin each long-lived gRPC connection, so all calls, to one pod).
+  clusterIP: None
   selector: {app: scorer}
   ports: [{name: grpc, port: 50054, targetPort: 50054}, {name: metrics, port: 9090, targetPort: 9090}]

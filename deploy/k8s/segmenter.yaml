@@ -23,5 +23,8 @@ apiVersion: v1
 kind: Service
 metadata: {name: segmenter}
 spec:
+  # Headless: DNS answers every ready pod's address, and the orchestrator balances round-robin over them per call
+  # (a ClusterIP would pin each long-lived gRPC connection, so all calls, to one pod).
+  clusterIP: None
   selector: {app: segmenter}
   ports: [{name: grpc, port: 50052, targetPort: 50052}, {name: metrics, port: 9090, targetPort: 9090}]

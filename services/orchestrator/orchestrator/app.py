@@ -31,15 +31,17 @@ from ovalgrasp.client import (Busy, FieldError, GraspJSONRequest, GraspMultipart
                               NotFound, Readiness, StageError)
 from ovalgrasp.codecs import decode_depth, decode_rgb, encode_png
 from ovalgrasp.errors import InvalidInput, StageUnavailable, UnknownObject
-from ovalgrasp.service import STAGE_SECONDS, request_id_var
+from ovalgrasp.service import request_id_var
 from ovalgrasp.types import Frame, TargetHint
 from ovalgrasp.wire import check_frame, target_from, validate_camera_pose
 
+from . import dashboard, telemetry
 from .admission import Admission, Overloaded
+from .auth import ApiKeys, protect
 from .jobs import BacklogFull, IdempotencyConflict, JobStore, JobsUnavailable, start_workers, stop_workers
 from .pipeline import GraspResult, run_pipeline
 from .settings import OrchestratorSettings
-from .stages import STAGES, GrpcStages, LocalStages, request_deadline
+from .stages import GrpcStages, LocalStages, request_deadline
 
 MAX_PAYLOAD_BYTES = 32 * 1024 * 1024
 OPTIONS = {"top_k": (int, 1, 100), "depth_scale": (float, 1e-6, 1.0), "return_masks": (bool, None, None),
@@ -64,7 +66,8 @@ class UnsupportedMediaType(InvalidInput):
 def _error(exc: InvalidInput | StageUnavailable) -> tuple[int, dict]:
     """(status, body) of a refused request: 4xx naming the field, 503 naming the stage."""
     if isinstance(exc, StageUnavailable):
-        return 503, {"detail": str(exc), "stage": exc.stage}
+        log.warning("%s", exc)  # with what the transport said (addresses, ports): the log's, not the body's
+        return 503, {"detail": exc.public, "stage": exc.stage}
     status = 413 if isinstance(exc, PayloadTooLarge) else 415 if isinstance(exc, UnsupportedMediaType) else 422
     extra = {}
     if isinstance(exc, UnknownObject):
@@ -128,13 +131,11 @@ async def answer(stages, fields: dict) -> Outcome:
         request_id_var.set(request_id)  # every log line from here on carries it
         result = await run_pipeline(stages, inp.frame, inp.task, request_id, target=inp.target)
     except (InvalidInput, StageUnavailable) as exc:
-        return Outcome(*_error(exc))
-    for stage in STAGES:
-        if stage in result.timings:
-            STAGE_SECONDS.labels(stage).observe(result.timings[stage])
+        return telemetry.observe(Outcome(*_error(exc)), fields.get("task"))
     log.info("grasp for %r: %d candidates in %.3f s", inp.task, len(result.grasps), result.timings["total"])
-    return Outcome(200, result.as_json(inp.options.get("top_k", 5), masks=inp.options.get("return_masks", False)),
-                   result)
+    return telemetry.observe(Outcome(200, result.as_json(inp.options.get("top_k", 5),
+                                                         masks=inp.options.get("return_masks", False)), result),
+                             inp.task)
 
 
 @contextmanager
@@ -285,7 +286,10 @@ def create_app(stages=None, settings: OrchestratorSettings | None = None) -> Fas
         app.state.stages = stages or _stages_from_env()
         # Workers share this replica's admission control with POST /v1/grasp (see jobs.py).
         workers = start_workers(jobs, partial(answer, app.state.stages), admission, settings) if jobs else []
+        app.state.monitor = monitor = telemetry.Monitor(admission, jobs, settings.grpc_tls)  # read by the dashboard
+        monitor.start(app.state.stages)
         yield
+        await monitor.stop()
         await stop_workers(workers)
         if jobs:
             await jobs.close()
@@ -293,6 +297,7 @@ def create_app(stages=None, settings: OrchestratorSettings | None = None) -> Fas
 
     app = FastAPI(title="OVAL-Grasp", version="0.1.0", lifespan=lifespan,
                   description="Task-oriented 6-DoF grasps from an RGB-D frame and a task sentence.")
+    dashboard.install(app)
 
     base_openapi = app.openapi
 
@@ -310,6 +315,10 @@ def create_app(stages=None, settings: OrchestratorSettings | None = None) -> Fas
             return _refused(PayloadTooLarge(
                 "body", f"payload of {int(length)} bytes exceeds the {MAX_PAYLOAD_BYTES}-byte limit"))
         return await call_next(request)
+
+    keys = ApiKeys.from_settings(settings)
+    if keys is not None:  # added last, so it runs first: nothing is read for a request without a valid key
+        protect(app, keys)
 
     @app.get("/healthz", response_model=Health, summary="Liveness")
     async def healthz():
@@ -515,7 +524,7 @@ def _stages_from_env():
         return LocalStages(decomposer_image=s.decomposer_image)
     deadlines = Deadlines(s.deadline_decompose_s, s.deadline_segment_s, s.deadline_propose_s, s.deadline_score_s)
     return GrpcStages(s.decomposer_addr, s.segmenter_addr, s.proposer_addr, s.scorer_addr, deadlines,
-                      decomposer_image=s.decomposer_image)
+                      decomposer_image=s.decomposer_image, tls=s.grpc_tls)
 
 
 def main(argv=None):

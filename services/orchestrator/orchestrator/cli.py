@@ -1,4 +1,4 @@
-"""The `ovalgrasp` command: up, grasp, demo, decompose, worker, sim build-suite, sim eval.
+"""The `ovalgrasp` command: up, grasp, demo, decompose, worker, api-key, sim build-suite, sim eval.
 
 Exit codes: 0 done; 2 bad input (an invalid field, a task naming no known object, a file that cannot be read;
 argparse's usage errors are 2 as well); 3 a stage unavailable (a stage or the HTTP API behind --url cannot be
@@ -125,8 +125,8 @@ def cmd_up(args) -> int:
     from ovalgrasp.launcher import start_cluster
     from ovalgrasp.service import configure_logging
     configure_logging("launcher")  # its restarts are logged as the services log, one JSON line each
-    cluster = start_cluster(http_port=args.port, log_to=None)
-    print(json.dumps({"url": cluster.url, "stages": cluster.addresses}), flush=True)
+    cluster = start_cluster(http_port=args.port, log_to=None, replicas=dict(args.replicas or []))
+    print(json.dumps({"url": cluster.url, "stages": cluster.addresses, "metrics": cluster.metrics}), flush=True)
     print(f"OVAL-Grasp is up: {cluster.url}/docs (Ctrl-C stops every service; one that dies is restarted)",
           file=sys.stderr)
     stop = []
@@ -140,6 +140,41 @@ def cmd_up(args) -> int:
     finally:
         cluster.stop()
     return 0
+
+
+def cmd_api_key(args) -> int:
+    """A new key and the entry to configure for it (OVALGRASP_API_KEYS or a line of OVALGRASP_API_KEYS_FILE);
+    with --hash, the entry for a key read from stdin. The orchestrator stores only the entry."""
+    from orchestrator.auth import hash_key, new_key
+    if args.hash:
+        key = sys.stdin.readline().strip()
+        if not key:
+            from ovalgrasp.errors import InvalidInput
+            raise InvalidInput("stdin", "no key to hash (one line expected)")
+        print(f"{hash_key(key)} {args.name or ''}".strip())
+        return 0
+    key = new_key()
+    print(json.dumps({"key": key, "entry": f"{hash_key(key)} {args.name or ''}".strip()}))
+    print("give `key` to the client (OVALGRASP_API_KEY); configure `entry` on the orchestrator "
+          "(OVALGRASP_API_KEYS, comma-separated, or a line of OVALGRASP_API_KEYS_FILE)", file=sys.stderr)
+    return 0
+
+
+def _key_name(text: str) -> str:
+    import re
+    if not re.fullmatch(r"[A-Za-z0-9._-]{1,64}", text):
+        raise argparse.ArgumentTypeError(f"{text!r}: 1 to 64 letters, digits, '.', '_' or '-'")
+    return text
+
+
+def _replicas(text: str) -> tuple[str, int]:
+    """`--replicas segmenter=2` → ("segmenter", 2)."""
+    from ovalgrasp.launcher import STAGE_MODULES
+    stage, _, n = text.partition("=")
+    if stage not in STAGE_MODULES or not n.isdigit() or not 1 <= int(n) <= 16:
+        raise argparse.ArgumentTypeError(f"{text!r}: expected STAGE=N, STAGE one of {', '.join(STAGE_MODULES)} "
+                                         "and N from 1 to 16")
+    return stage, int(n)
 
 
 def cmd_worker(args) -> int:
@@ -228,7 +263,15 @@ def main(argv=None) -> int:
 
     p = sub.add_parser("up", help="start every service as its own process on loopback")
     p.add_argument("--port", type=int, default=8080)
+    p.add_argument("--replicas", type=_replicas, nargs="+", metavar="STAGE=N",
+                   help="run N replicas of a stage on their own ports, balanced round-robin, e.g. segmenter=2")
     p.set_defaults(func=cmd_up)
+
+    p = sub.add_parser("api-key", help="make an API key and print it with the hash entry the orchestrator stores")
+    p.add_argument("--name", type=_key_name, help="a name for the key, shown in logs and 429s instead "
+                   "of it (letters, digits, . _ -)")
+    p.add_argument("--hash", action="store_true", help="print the entry of a key read from stdin instead")
+    p.set_defaults(func=cmd_api_key)
 
     p = sub.add_parser("worker", help="run async jobs (POST /v1/jobs) from the Redis queue, without HTTP "
                        "(settings as the orchestrator's: OVALGRASP_JOBS_REDIS_URL, OVALGRASP_JOB_WORKERS, …)")

@@ -165,6 +165,13 @@ class JobStore:
                 "result": json.loads(v["result"]) if v["result"] else None,
                 "error": json.loads(v["error"]) if v["error"] else None}
 
+    async def backlog(self) -> int:
+        """Unfinished jobs (queued + running): the stream's length, since an entry is deleted when its job ends."""
+        try:
+            return await self.redis.xlen(self.stream)
+        except redis.RedisError as exc:
+            raise JobsUnavailable(f"the job queue (Redis) is unavailable: {type(exc).__name__}") from None
+
     async def artifact(self, request_id: str, name: str) -> bytes | None:
         try:
             return await self.redis.hget(self.artifacts_key(request_id), name)

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import asyncio
+import ipaddress
 import json
 import time
 from contextvars import ContextVar
@@ -11,7 +12,7 @@ import grpc
 import numpy as np
 
 from ovalgrasp.errors import InvalidInput, StageUnavailable, UnknownObject
-from ovalgrasp.service import GRPC_OPTIONS
+from ovalgrasp.service import GRPC_OPTIONS, MAX_MESSAGE_BYTES
 from ovalgrasp.types import Decomposition, Frame, GraspSet, Heatmap, ScoredGrasps, Segmentation, TargetHint
 from ovalgrasp.v1 import (decomposer_pb2, decomposer_pb2_grpc, proposer_pb2, proposer_pb2_grpc, scorer_pb2,
                           scorer_pb2_grpc, segmenter_pb2, segmenter_pb2_grpc)
@@ -68,8 +69,8 @@ class LocalStages:
             return await asyncio.to_thread(self.decomposer.decompose, task, image)
         except (UnknownTask, DecompositionRejected) as exc:
             raise UnknownObject("task", str(exc), getattr(exc, "candidates", None)) from None
-        except LLMUnavailable as exc:
-            raise StageUnavailable("decompose", str(exc)) from None
+        except LLMUnavailable as exc:  # its message names the LLM server's URL: detail, not for HTTP bodies
+            raise StageUnavailable("decompose", "its LLM server is unavailable", detail=str(exc)) from None
 
     async def segment(self, rid: str, frame: Frame, d: Decomposition, target: TargetHint | None = None
                       ) -> Segmentation:
@@ -92,25 +93,70 @@ class LocalStages:
         pass
 
 
+def stage_target(addresses: str) -> str:
+    """The gRPC target of a stage's replicas, from its address setting:
+    - `host:port`: resolved by DNS, every address the name holds is a replica (a Kubernetes headless Service, a
+      compose service with replicas);
+    - `ip:port,ip:port,…`: the replicas listed (all IPv4 or all IPv6, `[v6]:port`).
+    ValueError says what is wrong."""
+    entries = [a.strip() for a in addresses.split(",")]
+    hosts = []
+    for entry in entries:
+        host, sep, port = entry.rpartition(":")
+        if not sep or not host or not port.isdigit() or not 0 < int(port) < 65536:
+            raise ValueError(f"{entry!r} is not host:port")
+        hosts.append(host)
+    if len(entries) == 1:
+        return f"dns:///{entries[0]}"
+    try:
+        versions = {ipaddress.ip_address(h.strip("[]")).version for h in hosts}
+    except ValueError:
+        raise ValueError(f"{addresses!r}: a list of replicas must be ip:port entries; for names give one DNS name "
+                         "that resolves to every replica") from None
+    if len(versions) > 1:
+        raise ValueError(f"{addresses!r}: mixes IPv4 and IPv6 replicas")
+    return f"ipv{versions.pop()}:{','.join(entries)}"
+
+
 def _service_config(service: str) -> str:
-    # Retries only on UNAVAILABLE, with backoff, declared in the channel (not hand-written loops).
-    return json.dumps({"methodConfig": [{"name": [{"service": service}], "retryPolicy": {
-        "maxAttempts": 3, "initialBackoff": "0.05s", "maxBackoff": "0.5s", "backoffMultiplier": 2,
-        "retryableStatusCodes": ["UNAVAILABLE"]}}]})
+    # Round robin over every replica the target resolves to. UNAVAILABLE (a replica killed mid-call, refusing,
+    # restarting) is retried with backoff, declared here rather than in a hand-written loop: the retry is picked
+    # afresh, so it lands on another ready replica, and it stays within the call's deadline (what is left of the
+    # request's).
+    return json.dumps({"loadBalancingConfig": [{"round_robin": {}}], "methodConfig": [{
+        "name": [{"service": service}], "retryPolicy": {
+            "maxAttempts": 4, "initialBackoff": "0.05s", "maxBackoff": "0.5s", "backoffMultiplier": 2,
+            "retryableStatusCodes": ["UNAVAILABLE"]}}]})
+
+
+CHANNEL_OPTIONS = [*GRPC_OPTIONS, ("grpc.enable_retries", 1),
+                   # a call is retried only while its request is buffered (256 KiB by default): frames are larger
+                   ("grpc.per_rpc_retry_buffer_size", MAX_MESSAGE_BYTES),
+                   # a restarted replica is reconnected within ~2 s, not after an exponential backoff of minutes
+                   ("grpc.initial_reconnect_backoff_ms", 200), ("grpc.max_reconnect_backoff_ms", 2000)]
 
 
 class GrpcStages:
-    """Each stage a separate service; addresses are host:port."""
+    """Each stage a separate service, balanced over its replicas; addresses as `stage_target` takes them. `tls`: an
+    ovalgrasp.tls.TlsSettings (TLS when it names a CA)."""
 
     def __init__(self, decomposer: str, segmenter: str, proposer: str, scorer: str, deadlines: Deadlines = Deadlines(),
-                 decomposer_image: bool = False):
+                 decomposer_image: bool = False, tls=None):
         self.decomposer_image = decomposer_image
         self.addresses = {"decompose": decomposer, "segment": segmenter, "propose": proposer, "score": scorer}
         names = {"decompose": "ovalgrasp.v1.Decomposer", "segment": "ovalgrasp.v1.Segmenter",
                  "propose": "ovalgrasp.v1.GraspProposer", "score": "ovalgrasp.v1.Scorer"}
-        self.channels = {s: grpc.aio.insecure_channel(a, options=[*GRPC_OPTIONS, ("grpc.enable_retries", 1),
-                                                                   ("grpc.service_config", _service_config(names[s]))])
-                         for s, a in self.addresses.items()}
+        credentials = tls.channel_credentials() if tls is not None else None
+        self.channels = {}
+        for s, a in self.addresses.items():
+            options = [*CHANNEL_OPTIONS, ("grpc.service_config", _service_config(names[s]))]
+            if "," in a:  # the authority (and TLS name) of a list: its first replica's, not the whole list
+                options.append(("grpc.default_authority", a.split(",")[0].strip()))
+            if credentials is None:
+                self.channels[s] = grpc.aio.insecure_channel(stage_target(a), options=options)
+            else:
+                self.channels[s] = grpc.aio.secure_channel(stage_target(a), credentials,
+                                                           options=[*options, *tls.channel_options()])
         self.deadlines = deadlines
         self._decomposer = decomposer_pb2_grpc.DecomposerStub(self.channels["decompose"])
         self._segmenter = segmenter_pb2_grpc.SegmenterStub(self.channels["segment"])
@@ -135,7 +181,10 @@ class GrpcStages:
                 raise InvalidInput(field or stage, problem or exc.details()) from None
             if code == grpc.StatusCode.NOT_FOUND and stage == "decompose":
                 raise UnknownObject("task", exc.details()) from None
-            raise StageUnavailable(stage, f"{code.name}: {exc.details()}") from None
+            # The transport's details name addresses and ports: logged (app._error), never sent to the client.
+            why = {grpc.StatusCode.DEADLINE_EXCEEDED: f"no answer within {timeout:.1f} s",
+                   grpc.StatusCode.UNAVAILABLE: "no replica reachable, or its own backend is down"}.get(code, "failed")
+            raise StageUnavailable(stage, f"{code.name}: {why}", detail=exc.details() or "") from None
 
     async def decompose(self, rid: str, task: str, frame: Frame | None = None) -> Decomposition:
         request = decomposer_pb2.DecomposeRequest(request_id=rid, task=task)
