@@ -1,10 +1,11 @@
 """The operators' dashboard in a real browser: headless Debian chromium, driven over the DevTools protocol, shows
 /dashboard of a real cluster (every stage its own process, the segmenter as two replicas, jobs on the local
 Redis) while requests run; the numbers it shows follow them, its gallery shows each request, a killed replica and
-a killed stage show as down. Saves docs/dashboard.png (the README shows it)."""
+a killed stage show as down. Saves a screenshot (runs/dashboard.png; the README's docs/dashboard.png with OVALGRASP_SCREENSHOT)."""
 import base64
 import itertools
 import json
+import os
 import shutil
 import socket
 import subprocess
@@ -28,7 +29,9 @@ from ovalgrasp.launcher import start_cluster
 ROOT = Path(__file__).resolve().parents[1]
 SAMPLE = Path(str(resources.files("ovalgrasp").joinpath("data/sample")))
 REDIS = "redis://127.0.0.1:6379/15"
-SCREENSHOT = ROOT / "docs" / "dashboard.png"
+# The README's picture is refreshed on request (OVALGRASP_SCREENSHOT=docs/dashboard.png); by default the screenshot
+# goes under runs/, so that a test run leaves the tracked tree as it was.
+SCREENSHOT = ROOT / os.environ.get("OVALGRASP_SCREENSHOT", "runs/dashboard.png")
 STAGES = ("decompose", "segment", "propose", "score")
 META = json.loads((SAMPLE / "task.json").read_text())
 FILES = {"rgb": ("rgb.png", (SAMPLE / "rgb.png").read_bytes(), "image/png"),
@@ -242,6 +245,7 @@ def test_the_dashboard_follows_requests_replicas_and_stages_in_a_real_browser(cl
     browser.call("Emulation.setDeviceMetricsOverride", width=1400, height=height, deviceScaleFactor=1, mobile=False)
     png = base64.b64decode(browser.call("Page.captureScreenshot", format="png", captureBeyondViewport=True)["data"])
     assert png[:8] == b"\x89PNG\r\n\x1a\n" and int.from_bytes(png[16:20], "big") == 1400
+    SCREENSHOT.parent.mkdir(parents=True, exist_ok=True)
     SCREENSHOT.write_bytes(png)
 
     # A segmenter replica killed: shown down, the stage still serving; the scorer killed: the stage down.
