@@ -209,3 +209,11 @@ def test_an_occluder_beside_a_region_is_seen_in_the_depth():
     assert not _occluded(depth, bottom, obj)  # the table behind, farther than the object
     depth[60:100, 25:40] = 0.6  # a mug in front, beside the bottom
     assert _occluded(depth, bottom, obj)
+
+
+def test_the_thick_section_of_a_rolling_pin_is_its_roller():
+    from segmenter.geometric import _thick_section
+    tf = np.linspace(0, 1, 600)
+    height = np.where((tf > 0.25) & (tf < 0.75), 0.06, 0.03)  # the roller between two thinner handles
+    thick = _thick_section(tf, height)
+    assert thick[(tf > 0.27) & (tf < 0.73)].all() and not thick[(tf < 0.2) | (tf > 0.8)].any()

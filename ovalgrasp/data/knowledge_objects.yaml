@@ -589,7 +589,7 @@ objects:
     footprint_m: [0.3, 0.5]
     height_m: [0.04, 0.07]
     parts:
-      roller: {kind: head, synonyms: [roller, barrel, cylinder, middle], rule: {top: 0.4}}
+      roller: {kind: head, synonyms: [roller, barrel, cylinder, middle], rule: {section: thick}}
       handles: {kind: handle, synonyms: [handles, ends, grips], rule: core}
     tasks:
       use: {desirable: [handles], undesirable: [roller], keywords: [roll, dough, pastry, flatten]}
@@ -2657,12 +2657,13 @@ objects:
     parts:
       handle: {kind: handle, synonyms: [handle, grip, crook, hook], rule: {end: [wider, 0.25]}}
       tip: {kind: tip, synonyms: [tip, ferrule, point, end], rule: {end: [narrower, 0.1]}}
-      canopy: {kind: cover, synonyms: [canopy, fabric, cover, ribs], rule: {top: 0.5}}
+      canopy: {kind: cover, synonyms: [canopy, fabric, cover, ribs], rule: {section: thick}}
       button: {kind: trigger, synonyms: [button, catch, runner, release], rule: {end: [wider, 0.25]}}
       shaft: {kind: shaft, synonyms: [shaft, pole, stick], rule: core}
     tasks:
       open: {desirable: [handle], undesirable: [canopy, tip], keywords: [unfold, rain, shelter, put up]}
       hang: {desirable: [shaft], undesirable: [canopy], keywords: [umbrella stand, hang it up, coat hook]}
+      handover: {desirable: [canopy], undesirable: [handle, tip], keywords: [hand, pass, give, offer, lend, to our guest]}
   candle:
     synonyms: [candle, pillar candle, taper candle, tealight, scented candle, candle jar]
     description: a cylinder of wax with a central wick on top that is lit to give light or scent

@@ -379,6 +379,22 @@ def _thick(mask: np.ndarray) -> np.ndarray:
     return cv2.morphologyEx(m, cv2.MORPH_OPEN, disc) > 0
 
 
+def _thick_section(tf: np.ndarray, height: np.ndarray, bins: int = 20) -> np.ndarray:
+    """Points of the longest run along the long axis whose thickness (height above the support, 90th percentile
+    per bin) is above the middle of the profile's range: a rolling pin's roller, a folded umbrella's canopy."""
+    edges = np.linspace(0, 1, bins + 1)
+    which = np.clip(np.digitize(tf, edges) - 1, 0, bins - 1)
+    profile = np.full(bins, np.nan)
+    for b in range(bins):
+        if (which == b).sum() >= 3:
+            profile[b] = np.percentile(height[which == b], 90)
+    if np.isnan(profile).all():
+        return np.zeros(len(tf), bool)
+    lo, hi = np.nanmin(profile), np.nanmax(profile)
+    run = _longest_run(np.nan_to_num(profile, nan=lo) > lo + 0.5 * (hi - lo), max_gap=1)
+    return run[which]
+
+
 def _occluded(depth: np.ndarray, region: np.ndarray, obj_mask: np.ndarray) -> bool:
     """Whether something nearer the camera borders `region` (part of the object's mask) in the image: the
     object goes on behind it."""
@@ -558,6 +574,9 @@ class GeometricSegmenter:
             elif kind == "end":
                 by, frac = rule["end"]
                 sel = end_sel(by, frac)
+            elif kind == "section":
+                thick = _thick_section(axis_t, z)
+                sel = thick if rule["section"] == "thick" else ~thick
             else:  # protrusion
                 sel = self._protrusion(rule["protrusion"], world, zf, radial,
                                        protruding & ~claimed, rule.get("tip"), rule.get("split"))
