@@ -217,3 +217,15 @@ def test_the_thick_section_of_a_rolling_pin_is_its_roller():
     height = np.where((tf > 0.25) & (tf < 0.75), 0.06, 0.03)  # the roller between two thinner handles
     thick = _thick_section(tf, height)
     assert thick[(tf > 0.27) & (tf < 0.73)].all() and not thick[(tf < 0.2) | (tf > 0.8)].any()
+
+
+def test_an_object_cut_in_two_by_a_nearer_one_is_joined_across_it():
+    from segmenter.geometric import _hidden_between
+    # a row of points: cluster 0 (u 0-39), an occluder 2 (u 40-79), cluster 1 (u 80-119)
+    u = np.arange(120)
+    pixels = np.c_[u, np.full(120, 50)]
+    labels = np.where(u < 40, 0, np.where(u < 80, 2, 1))
+    far = np.where(labels == 2, 0.6, 1.0)  # the occluder nearer the camera
+    assert _hidden_between(0, 1, labels, pixels, far)
+    behind = np.where(labels == 2, 1.4, 1.0)  # the same cluster behind them hides nothing
+    assert not _hidden_between(0, 1, labels, pixels, behind)

@@ -36,6 +36,8 @@ FLAT_MAX_GROWTH = 4.0  # a region larger than this many times the clustered obje
 STEP_PRIOR_WEIGHT = 1.0  # how strongly an end's cut stays near the knowledge base's fraction
 REJOIN_GAP_M = 0.06  # clusters this close on the table may be one object cut by an occluder …
 REJOIN_GAIN = 0.05  # … and are joined when that lowers the prior cost by at least this
+OCCLUDED_GAP_M = 0.15  # clusters this far apart are neighbours too where a nearer object hides what lies between …
+HIDDEN_SHARE = 0.7  # … on this share of the image between them
 TYPICAL_WEIGHT = 0.3  # pull towards the middle of the size ranges (tuned on seed 0 and seed 1 suites)
 COLOUR_WEIGHT = 2.0  # a colour the task names outweighs any size prior
 MIN_COLOUR_SHARE = 0.1  # below this share of pixels no cluster is "the red one"
@@ -180,8 +182,8 @@ class TargetChoice:
 
 
 def choose_target(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray, rgb: np.ndarray,
-                  pixels: np.ndarray, colours: tuple[str, ...] = (), hint: np.ndarray | None = None
-                  ) -> TargetChoice | None:
+                  pixels: np.ndarray, colours: tuple[str, ...] = (), hint: np.ndarray | None = None,
+                  range_m: np.ndarray | None = None) -> TargetChoice | None:
     """The clusters that make up the requested object, the cost gap to the runner-up and the disjoint
     candidates; None when the task names a colour no cluster has (that object is not here), or when a hint
     covers no cluster.
@@ -193,7 +195,9 @@ def choose_target(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray
     Cost: how badly a cluster misses the object's footprint and height priors, plus the colour the task
     names. An object cut in pieces by an occluder comes out as nearby clusters (within REJOIN_GAP_M): each
     cluster is tried as the seed of a candidate that takes in neighbours while that lowers the cost by
-    REJOIN_GAIN, so that fragments compete as the object they belong to, not piece by piece.
+    REJOIN_GAIN, so that fragments compete as the object they belong to, not piece by piece. With `range_m` (N,)
+    (each point's distance along the camera's axis) clusters farther apart, up to OCCLUDED_GAP_M, are neighbours
+    too where what lies between them in the image is another cluster nearer the camera (the occluder).
     (Whether parts stick out, e.g. a handle, was tried as a further cue: occlusion made it noisier than useful.)"""
     from scipy.spatial import cKDTree
 
@@ -240,7 +244,9 @@ def choose_target(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray
     near = {i: set() for i in ids}
     for k, i in enumerate(ids):
         for j in ids[k + 1:]:  # the gap is symmetric: each pair once
-            if trees[i].query(points[j][::4, :2], distance_upper_bound=REJOIN_GAP_M)[0].min() <= REJOIN_GAP_M:
+            gap = trees[i].query(points[j][::4, :2], distance_upper_bound=OCCLUDED_GAP_M)[0].min()
+            if gap <= REJOIN_GAP_M or (gap <= OCCLUDED_GAP_M and range_m is not None
+                                       and _hidden_between(i, j, labels, pixels, range_m)):
                 near[i].add(j)
                 near[j].add(i)
     candidates = []
@@ -264,6 +270,24 @@ def choose_target(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray
         if not any(set(m) & set(k) for _, k in disjoint):
             disjoint.append((c, m))
     return TargetChoice(chosen, (disjoint[1][0] - best_cost) if len(disjoint) > 1 else 3.0, disjoint)
+
+
+def _hidden_between(i: int, j: int, labels: np.ndarray, pixels: np.ndarray, range_m: np.ndarray) -> bool:
+    """Whether, in the image, the stretch between clusters i and j (from their closest pixels) lies mostly on
+    points of other clusters nearer the camera than both: one object seen on either side of an occluder."""
+    from scipy.spatial import cKDTree
+    pi, pj = pixels[labels == i].astype(np.float32), pixels[labels == j].astype(np.float32)
+    d, k = cKDTree(pi[::2]).query(pj[::2])
+    a, b = pi[::2][k[np.argmin(d)]], pj[::2][np.argmin(d)]
+    steps = int(np.linalg.norm(b - a))
+    if steps < 4:
+        return False
+    between = a + (b - a) * np.linspace(0.15, 0.85, max(steps // 2, 3))[:, None]
+    tree = cKDTree(pixels.astype(np.float32))
+    dist, idx = tree.query(between)
+    ends = min(float(np.median(range_m[labels == i])), float(np.median(range_m[labels == j])))
+    occluding = (dist <= 3) & (labels[idx] >= 0) & (labels[idx] != i) & (labels[idx] != j) & (range_m[idx] < ends)
+    return bool(occluding.mean() >= HIDDEN_SHARE)
 
 
 def _extent(points: np.ndarray) -> np.ndarray:
@@ -459,8 +483,9 @@ class GeometricSegmenter:
         # x, y on the table and z = height above the support: an object's height is where its top is, also
         # seen from above, where only the top is visible.
         standing = np.c_[top.points_world[:, :2], top.height]
+        range_m = frame.depth[top.pixels[:, 1], top.pixels[:, 0]]
         choice = None if (labels < 0).all() else choose_target(info, labels, standing, frame.rgb,
-                                                                  top.pixels, tuple(attributes), hint)
+                                                                  top.pixels, tuple(attributes), hint, range_m)
         if choice is None:  # nothing on the table, nothing of the colour the task names, nothing at the hint
             missing = PartMask(object_name, "object", False, 0.0, None)
             return Segmentation(missing, [PartMask(p, r, False, 0.0, None) for p, r in requested]), evidence
