@@ -300,10 +300,13 @@ def _score_supports(candidates: list[dict]) -> None:
 def _choose(candidates: list[dict]) -> dict:
     """The support under the objects: the candidate holding most ("score"), unless a higher one ("higher")
     comparable with it ("comparable": parallel) holds at least SUPPORT_PREFER_HIGHER of that (a robot's
-    base or the floor with a few things on it lies below the table); the first candidate when none holds any."""
+    base or the floor with a few things on it lies below the table). When none holds anything that stands clear
+    of it (only flat things: a fork lying down), the highest of the large patches: a table seen above the floor."""
     best = max(candidates, key=lambda c: c["score"])
     if best["score"] <= 0:
-        return candidates[0]
+        large = [c for c in candidates if c.get("region") is not None and c["region"][3] >= SUPPORT_MIN_AREA
+                 and c.get("comparable", True)]
+        return max(large, key=lambda c: c["higher"]) if large else candidates[0]
     floor = max(3.0, SUPPORT_PREFER_HIGHER * best["score"])
     eligible = [c for c in candidates if c is best or (c["score"] >= floor and c.get("comparable", True))]
     return max(eligible, key=lambda c: c["higher"])

@@ -181,3 +181,17 @@ def test_the_support_plane_is_the_same_on_every_run(frames):
     clutter = rng.uniform(-1, 1, (1000, 3))
     n, d, inliers = fit_plane(np.r_[plane, clutter])
     assert abs(abs(n[2]) - 1) < 1e-3 and abs(d) < 2e-3 and inliers[:3000].mean() > 0.99
+
+
+def test_with_only_flat_things_on_it_the_support_is_the_table_above_the_floor():
+    """Seen from above without a pose, a table holding only a fork lying flat (nothing stands clear of it) and a
+    larger floor around it: the support is the table, the nearer of the two."""
+    from ovalgrasp.camera import Intrinsics
+    from ovalgrasp.geometry import lift_tabletop
+    H, W = 480, 640
+    depth = np.full((H, W), 1.5, np.float32)  # the floor fills most of the frame
+    depth[150:330, 200:440] = 0.8  # the table's top, 0.7 m nearer
+    depth[230:236, 260:380] = 0.795  # a fork, 5 mm thick
+    top = lift_tabletop(depth, Intrinsics(500.0, 500.0, 320.0, 240.0, W, H))
+    on_table = (top.pixels[:, 1] >= 160) & (top.pixels[:, 1] < 320) & (top.pixels[:, 0] >= 210) & (top.pixels[:, 0] < 250)
+    assert np.nanmax(np.abs(top.height[on_table])) < 0.005
