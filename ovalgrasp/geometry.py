@@ -45,7 +45,6 @@ SUPPORTED_MAX_HEIGHT = 0.4  # m: objects standing on a candidate support are bel
 SUPPORTED_MAX_EXTENT = 0.45  # m: … and this wide (a wall's foot, a table's legs, a counter are not)
 SUPPORT_ROOF_AREA = 0.1  # m²: a support this large roofs what stands SUPPORT_ROOF_CLEAR or more under it
 SUPPORT_ROOF_CLEAR = 0.1  # m
-FLAT_SUPPORTED_MIN_HEIGHT = 0.004  # m: what lies flat on a support (a fork) is this far above it, clear of its noise
 SUPPORT_PREFER_HIGHER = 0.2  # a higher support wins when it holds this share of the best one's objects
 LARGE_PLANE_AREA = 0.15  # m²: a connected plane this large, and …
 LARGE_PLANE_EXTENT = 0.5  # m: … this long, above the support, is background (a wall), not an object's face
@@ -248,13 +247,13 @@ def _support_region(xy: np.ndarray, on_plane: np.ndarray, cell: float = SUPPORT_
     return (found & 1) > 0, (found & 2) > 0, outline, float(area[keep].sum()) * cell * cell
 
 
-def _supported(xy: np.ndarray, h: np.ndarray, over: np.ndarray, min_height: float = 1.2 * SUPPORT_INLIER) -> float:
+def _supported(xy: np.ndarray, h: np.ndarray, over: np.ndarray) -> float:
     """How much a candidate support holds up: the points of compact clusters standing `over` it (its
     outline, less what a higher support roofs), below SUPPORTED_MAX_HEIGHT, at most SUPPORTED_MAX_EXTENT
     wide, not cut off by that height (no table leg) and no tall panel (a wall's foot). xy, h: points in the candidate's
     frame (height above it)."""
     import cv2
-    above = over & (h > min_height) & (h < SUPPORTED_MAX_HEIGHT)
+    above = over & (h > 1.2 * SUPPORT_INLIER) & (h < SUPPORTED_MAX_HEIGHT)
     if above.sum() < 10:
         return 0.0
     idx, _, shape = _grid(xy[above], SUPPORT_CELL)
@@ -302,15 +301,12 @@ def _choose(candidates: list[dict]) -> dict:
     """The support under the objects: the candidate holding most ("score"), unless a higher one ("higher")
     comparable with it ("comparable": parallel) holds at least SUPPORT_PREFER_HIGHER of that (a robot's
     base or the floor with a few things on it lies below the table). When none holds anything that stands clear
-    of it, the one holding most of what lies flat on it (a fork lying down); else the first candidate."""
+    of it (only flat things: a fork lying down), the highest of the large patches: a table seen above the floor."""
     best = max(candidates, key=lambda c: c["score"])
     if best["score"] <= 0:
-        for c in candidates:
-            region = c.get("region")
-            c["flat_score"] = (_supported(c["xy"], c["h"], region[0], min_height=FLAT_SUPPORTED_MIN_HEIGHT)
-                               if region is not None and region[3] >= SUPPORT_MIN_AREA else 0.0)
-        flat = max(candidates, key=lambda c: c["flat_score"])
-        return flat if flat["flat_score"] > 0 else candidates[0]
+        large = [c for c in candidates if c.get("region") is not None and c["region"][3] >= SUPPORT_MIN_AREA
+                 and c.get("comparable", True)]
+        return max(large, key=lambda c: c["higher"]) if large else candidates[0]
     floor = max(3.0, SUPPORT_PREFER_HIGHER * best["score"])
     eligible = [c for c in candidates if c is best or (c["score"] >= floor and c.get("comparable", True))]
     return max(eligible, key=lambda c: c["higher"])
