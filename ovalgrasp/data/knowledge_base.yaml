@@ -28,8 +28,6 @@
 #                              split: upper | lower keeps the half above / below its median height
 #   end: [by, f]               one end of the long axis, f of the length; by = taller | shorter | wider | narrower (cross-section)
 #   section: thick | thin      along the long axis, the thickest stretch (a rolling pin's roller) or the rest
-#   thin: sel                  upright: points of the thin parts the silhouette's opening drops (an arched top handle);
-#                              sel as for protrusion
 #   texture: barcode | label   visual parts found in the RGB image inside the object
 #   Rules claim points in the order the parts are listed; core takes what is left.
 #   tasks: the object's own intents matched by keywords (they override the shared intents of the same name).

@@ -564,8 +564,7 @@ class GeometricSegmenter:
             # fitted cylinder agrees with the body's width across the view; else across the view only.
             # The body's width across the view measured on its thick part only: a handle and a spout beside it,
             # in most heights of a side view, would otherwise widen every slice.
-            thick = _thick(clustered)[pix[:, 1], pix[:, 0]]
-            centre, half = self._thick_lateral(lateral, zf, thick)
+            centre, half = self._thick_lateral(lateral, zf, _thick(clustered)[pix[:, 1], pix[:, 0]])
             body_half = float(np.median(half)) if half is not None else core_r
             if abs(body_r - body_half) <= RADIAL_FIT_TOLERANCE * body_half:
                 surface = body_r
@@ -577,7 +576,6 @@ class GeometricSegmenter:
             touching = radial > surface + ATTACHMENT_MARGIN  # where a protrusion meets the body
         else:
             protruding = touching = np.zeros(n, bool)
-            thick = np.ones(n, bool)
         for part in order:
             rule = geometric[part]
             kind = _rule_kind(rule)
@@ -601,8 +599,6 @@ class GeometricSegmenter:
             elif kind == "end":
                 by, frac = rule["end"]
                 sel = end_sel(by, frac)
-            elif kind == "thin":  # what the silhouette's opening drops, wherever it is (a can's arched top handle)
-                sel = self._protrusion(rule["thin"], world, zf, radial, ~thick & ~claimed)
             elif kind == "section":
                 thick = _thick_section(axis_t, z)
                 sel = thick if rule["section"] == "thick" else ~thick
