@@ -11,21 +11,16 @@ import json
 import threading
 import time
 from collections import Counter
-from importlib import resources
-from pathlib import Path
 
 import httpx
 import numpy as np
 
-SAMPLE = Path(str(resources.files("ovalgrasp").joinpath("data/sample")))
+from ovalgrasp.sample import sample_form
+
 
 
 def _request():
-    meta = json.loads((SAMPLE / "task.json").read_text())
-    files = {"rgb": ("rgb.png", (SAMPLE / "rgb.png").read_bytes(), "image/png"),
-             "depth": ("depth.png", (SAMPLE / "depth.png").read_bytes(), "image/png")}
-    data = {"intrinsics": (SAMPLE / "intrinsics.json").read_text(), "task": meta["task"],
-            "T_world_cam": json.dumps(json.loads((SAMPLE / "camera_pose.json").read_text())["T_world_cam"])}
+    data, files = sample_form()
     return files, data
 
 

@@ -4,8 +4,6 @@ import asyncio
 import json
 import time
 from concurrent.futures import ThreadPoolExecutor
-from importlib import resources
-from pathlib import Path
 
 import pytest
 from fastapi.testclient import TestClient
@@ -16,8 +14,8 @@ from orchestrator.settings import OrchestratorSettings
 from orchestrator.stages import GrpcStages, LocalStages, request_deadline
 from ovalgrasp.errors import StageUnavailable
 from ovalgrasp.client import Busy, BusyError, OvalGraspClient
+from ovalgrasp.sample import SAMPLE_DIR as SAMPLE, sample_form
 
-SAMPLE = Path(str(resources.files("ovalgrasp").joinpath("data/sample")))
 
 
 def test_a_full_queue_refuses_at_once_and_a_freed_slot_admits_the_next():
@@ -71,11 +69,7 @@ def test_a_cancelled_waiter_gives_its_place_back():
 
 def test_over_http_only_200_and_429_and_the_429_says_when_to_retry():
     settings = OrchestratorSettings(max_concurrent=1, max_queue=0)
-    meta = json.loads((SAMPLE / "task.json").read_text())
-    files = {"rgb": ("rgb.png", (SAMPLE / "rgb.png").read_bytes(), "image/png"),
-             "depth": ("depth.png", (SAMPLE / "depth.png").read_bytes(), "image/png")}
-    data = {"intrinsics": (SAMPLE / "intrinsics.json").read_text(), "task": meta["task"],
-            "T_world_cam": json.dumps(json.loads((SAMPLE / "camera_pose.json").read_text())["T_world_cam"])}
+    data, files = sample_form()
     with TestClient(create_app(LocalStages(), settings)) as client:
         assert client.post("/v1/grasp", data=data, files=files).status_code == 200  # warm
         with ThreadPoolExecutor(4) as pool:

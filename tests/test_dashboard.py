@@ -13,7 +13,6 @@ import threading
 import time
 import uuid
 from concurrent.futures import ThreadPoolExecutor
-from importlib import resources
 from pathlib import Path
 
 import httpx
@@ -25,19 +24,15 @@ from websockets.sync.client import connect
 from orchestrator.auth import hash_key, new_key
 from orchestrator.dashboard import histogram_quantile
 from ovalgrasp.launcher import start_cluster
+from ovalgrasp.sample import sample_form
 
 ROOT = Path(__file__).resolve().parents[1]
-SAMPLE = Path(str(resources.files("ovalgrasp").joinpath("data/sample")))
 REDIS = "redis://127.0.0.1:6379/15"
 # The README's picture is refreshed on request (OVALGRASP_SCREENSHOT=docs/dashboard.png); by default the screenshot
 # goes under runs/, so that a test run leaves the tracked tree as it was.
 SCREENSHOT = ROOT / os.environ.get("OVALGRASP_SCREENSHOT", "runs/dashboard.png")
 STAGES = ("decompose", "segment", "propose", "score")
-META = json.loads((SAMPLE / "task.json").read_text())
-FILES = {"rgb": ("rgb.png", (SAMPLE / "rgb.png").read_bytes(), "image/png"),
-         "depth": ("depth.png", (SAMPLE / "depth.png").read_bytes(), "image/png")}
-DATA = {"intrinsics": (SAMPLE / "intrinsics.json").read_text(), "task": META["task"],
-        "T_world_cam": json.dumps(json.loads((SAMPLE / "camera_pose.json").read_text())["T_world_cam"])}
+DATA, FILES = sample_form()
 
 
 def _free_port() -> int:
@@ -168,7 +163,7 @@ def _next_render(browser, after: int) -> dict:
     return browser.js(READ)
 
 
-def _grasp(url: str, task: str = META["task"], headers: dict | None = None) -> httpx.Response:
+def _grasp(url: str, task: str = DATA["task"], headers: dict | None = None) -> httpx.Response:
     return httpx.post(f"{url}/v1/grasp", data={**DATA, "task": task}, files=FILES, headers=headers, timeout=180)
 
 
@@ -230,7 +225,7 @@ def test_the_dashboard_follows_requests_replicas_and_stages_in_a_real_browser(cl
     cards = {c["id"]: c for c in after["cards"]}
     for body in answers:
         card = cards[body["request_id"]]
-        assert card["status"] == "200" and META["task"] in card["text"] and "kettle" in card["text"].lower()
+        assert card["status"] == "200" and DATA["task"] in card["text"] and "kettle" in card["text"].lower()
         assert card["selected"] == "grasp on handle", card  # the sample's selected grasp holds the handle
         total = body["selected_grasp"]["total_score"]
         assert card["scores"].startswith(f"score {total:.1f} = contact"), (card["scores"], total)

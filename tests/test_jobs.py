@@ -13,7 +13,6 @@ import time
 import uuid
 from contextlib import contextmanager
 from datetime import datetime
-from importlib import resources
 from pathlib import Path
 
 import jsonschema
@@ -26,15 +25,11 @@ from orchestrator.app import MAX_PAYLOAD_BYTES, create_app
 from orchestrator.settings import OrchestratorSettings
 from orchestrator.stages import STAGES, LocalStages
 from ovalgrasp.client import Busy, GraspResponse, Job, OvalGraspClient, StageUnavailableError
+from ovalgrasp.sample import sample_form
 
-SAMPLE = Path(str(resources.files("ovalgrasp").joinpath("data/sample")))
 REDIS = "redis://127.0.0.1:6379/15"
 ROOT = Path(__file__).resolve().parents[1]
-META = json.loads((SAMPLE / "task.json").read_text())
-FILES = {"rgb": ("rgb.png", (SAMPLE / "rgb.png").read_bytes(), "image/png"),
-         "depth": ("depth.png", (SAMPLE / "depth.png").read_bytes(), "image/png")}
-DATA = {"intrinsics": (SAMPLE / "intrinsics.json").read_text(), "task": META["task"],
-        "T_world_cam": json.dumps(json.loads((SAMPLE / "camera_pose.json").read_text())["T_world_cam"])}
+DATA, FILES = sample_form()
 
 
 @pytest.fixture(scope="module")

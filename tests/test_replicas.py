@@ -2,10 +2,8 @@
 segmenter=2`); the orchestrator balances round-robin over them and retries UNAVAILABLE on another within the
 request's deadline, so a replica killed mid-call costs no request; the supervisor brings it back on its port."""
 import asyncio
-import json
 import threading
 import time
-from importlib import resources
 from pathlib import Path
 
 import httpx
@@ -19,16 +17,12 @@ from orchestrator.stages import GrpcStages, request_deadline, stage_target
 from ovalgrasp.errors import StageUnavailable
 from ovalgrasp.health_probe import serving
 from ovalgrasp.launcher import _free_port, start_cluster
+from ovalgrasp.sample import sample_form
 
-SAMPLE = Path(str(resources.files("ovalgrasp").joinpath("data/sample")))
 
 
 def _post(url):
-    meta = json.loads((SAMPLE / "task.json").read_text())
-    files = {"rgb": ("rgb.png", (SAMPLE / "rgb.png").read_bytes(), "image/png"),
-             "depth": ("depth.png", (SAMPLE / "depth.png").read_bytes(), "image/png")}
-    data = {"intrinsics": (SAMPLE / "intrinsics.json").read_text(), "task": meta["task"],
-            "T_world_cam": json.dumps(json.loads((SAMPLE / "camera_pose.json").read_text())["T_world_cam"])}
+    data, files = sample_form()
     return httpx.post(f"{url}/v1/grasp", data=data, files=files, timeout=120)
 
 

@@ -9,7 +9,6 @@ import os
 import subprocess
 import sys
 from datetime import datetime, timedelta, timezone
-from importlib import resources
 from pathlib import Path
 
 import httpx
@@ -26,18 +25,14 @@ from orchestrator.stages import GrpcStages
 from ovalgrasp.health_probe import serving
 from ovalgrasp.launcher import _free_port, start_cluster, start_stage
 from ovalgrasp.tls import TlsSettings
+from ovalgrasp.sample import sample_form
 
-SAMPLE = Path(str(resources.files("ovalgrasp").joinpath("data/sample")))
 KEY, OTHER = new_key(), new_key()
 KEYS = f"{hash_key(KEY)} robot-1, {hash_key(OTHER)} eval"
 
 
 def _form():
-    meta = json.loads((SAMPLE / "task.json").read_text())
-    files = {"rgb": ("rgb.png", (SAMPLE / "rgb.png").read_bytes(), "image/png"),
-             "depth": ("depth.png", (SAMPLE / "depth.png").read_bytes(), "image/png")}
-    data = {"intrinsics": (SAMPLE / "intrinsics.json").read_text(), "task": meta["task"],
-            "T_world_cam": json.dumps(json.loads((SAMPLE / "camera_pose.json").read_text())["T_world_cam"])}
+    data, files = sample_form()
     return data, files
 
 

@@ -2,23 +2,17 @@
 requests succeed again without the orchestrator being restarted."""
 import json
 import time
-from importlib import resources
-from pathlib import Path
 
 import httpx
 import pytest
 
 from ovalgrasp.launcher import start_cluster, start_stage
+from ovalgrasp.sample import sample_form
 
-SAMPLE = Path(str(resources.files("ovalgrasp").joinpath("data/sample")))
 
 
 def _post(url):
-    meta = json.loads((SAMPLE / "task.json").read_text())
-    files = {"rgb": ("rgb.png", (SAMPLE / "rgb.png").read_bytes(), "image/png"),
-             "depth": ("depth.png", (SAMPLE / "depth.png").read_bytes(), "image/png")}
-    data = {"intrinsics": (SAMPLE / "intrinsics.json").read_text(), "task": meta["task"],
-            "T_world_cam": json.dumps(json.loads((SAMPLE / "camera_pose.json").read_text())["T_world_cam"])}
+    data, files = sample_form()
     return httpx.post(f"{url}/v1/grasp", data=data, files=files, timeout=60)
 
 
