@@ -181,6 +181,7 @@ def test_the_thick_part_of_a_silhouette_drops_a_handle_and_keeps_the_body():
     mask[70:75, 120:150] = mask[125:130, 120:150] = mask[70:130, 145:150] = True  # a loop handle 5 px thick
     thick = _thick(mask)
     assert thick[45:155, 65:115].all() and not thick[:, 121:].any()
+    assert _thick(np.ones((60, 80), bool)).all()  # a mask filling the frame has no empty pixel to measure from
 
 
 @pytest.mark.parametrize("upside_down", [False, True])
@@ -220,12 +221,15 @@ def test_the_thick_section_of_a_rolling_pin_is_its_roller():
 
 
 def test_an_object_cut_in_two_by_a_nearer_one_is_joined_across_it():
+    from scipy.spatial import cKDTree
+
     from segmenter.geometric import _hidden_between
     # a row of points: cluster 0 (u 0-39), an occluder 2 (u 40-79), cluster 1 (u 80-119)
     u = np.arange(120)
     pixels = np.c_[u, np.full(120, 50)]
     labels = np.where(u < 40, 0, np.where(u < 80, 2, 1))
+    every = cKDTree(pixels.astype(np.float32))
     far = np.where(labels == 2, 0.6, 1.0)  # the occluder nearer the camera
-    assert _hidden_between(0, 1, labels, pixels, far)
+    assert _hidden_between(0, 1, labels, pixels, far, every)
     behind = np.where(labels == 2, 1.4, 1.0)  # the same cluster behind them hides nothing
-    assert not _hidden_between(0, 1, labels, pixels, behind)
+    assert not _hidden_between(0, 1, labels, pixels, behind, every)

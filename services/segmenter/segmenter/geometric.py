@@ -242,11 +242,15 @@ def choose_target(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray
         return TargetChoice([ranked[0]], (alone[ranked[1]] - alone[ranked[0]]) if len(ranked) > 1 else 3.0, rivals)
     trees = {i: cKDTree(points[i][::4, :2]) for i in ids}
     near = {i: set() for i in ids}
+    every = None  # all points' pixels, indexed once the first pair needs them
     for k, i in enumerate(ids):
         for j in ids[k + 1:]:  # the gap is symmetric: each pair once
             gap = trees[i].query(points[j][::4, :2], distance_upper_bound=OCCLUDED_GAP_M)[0].min()
-            if gap <= REJOIN_GAP_M or (gap <= OCCLUDED_GAP_M and range_m is not None
-                                       and _hidden_between(i, j, labels, pixels, range_m)):
+            hidden = False
+            if REJOIN_GAP_M < gap <= OCCLUDED_GAP_M and range_m is not None:
+                every = every if every is not None else cKDTree(pixels.astype(np.float32))
+                hidden = _hidden_between(i, j, labels, pixels, range_m, every)
+            if gap <= REJOIN_GAP_M or hidden:
                 near[i].add(j)
                 near[j].add(i)
     candidates = []
@@ -272,9 +276,10 @@ def choose_target(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray
     return TargetChoice(chosen, (disjoint[1][0] - best_cost) if len(disjoint) > 1 else 3.0, disjoint)
 
 
-def _hidden_between(i: int, j: int, labels: np.ndarray, pixels: np.ndarray, range_m: np.ndarray) -> bool:
+def _hidden_between(i: int, j: int, labels: np.ndarray, pixels: np.ndarray, range_m: np.ndarray, every) -> bool:
     """Whether, in the image, the stretch between clusters i and j (from their closest pixels) lies mostly on
-    points of other clusters nearer the camera than both: one object seen on either side of an occluder."""
+    points of other clusters nearer the camera than both: one object seen on either side of an occluder.
+    every: a cKDTree over all of `pixels` (one per frame, shared by the pairs)."""
     from scipy.spatial import cKDTree
     pi, pj = pixels[labels == i].astype(np.float32), pixels[labels == j].astype(np.float32)
     d, k = cKDTree(pi[::2]).query(pj[::2])
@@ -283,8 +288,7 @@ def _hidden_between(i: int, j: int, labels: np.ndarray, pixels: np.ndarray, rang
     if steps < 4:
         return False
     between = a + (b - a) * np.linspace(0.15, 0.85, max(steps // 2, 3))[:, None]
-    tree = cKDTree(pixels.astype(np.float32))
-    dist, idx = tree.query(between)
+    dist, idx = every.query(between)
     ends = min(float(np.median(range_m[labels == i])), float(np.median(range_m[labels == j])))
     occluding = (dist <= 3) & (labels[idx] >= 0) & (labels[idx] != i) & (labels[idx] != j) & (range_m[idx] < ends)
     return bool(occluding.mean() >= HIDDEN_SHARE)
@@ -393,14 +397,28 @@ def _grow_by_colour(lab: np.ndarray, part: np.ndarray, core: np.ndarray) -> None
 
 def _thick(mask: np.ndarray) -> np.ndarray:
     """The mask's thick part: what an opening with a disc of THICK_SHARE of its largest inscribed radius keeps
-    (handles, spouts and knobs are thin beside a body)."""
-    m = mask.astype(np.uint8)
-    inscribed = float(cv2.distanceTransform(m, cv2.DIST_L2, 5).max())
+    (handles, spouts and knobs are thin beside a body). Computed in the mask's box with a margin of empty pixels
+    wide enough that the result is the whole frame's: the disc grows with the object (a 1280×720 frame took
+    160 ms whole)."""
+    ys, xs = np.nonzero(mask)
+    if len(xs) == 0:
+        return mask.copy()
+
+    def window(margin: int) -> tuple[slice, slice]:
+        return (slice(max(0, ys.min() - margin), ys.max() + margin + 1),
+                slice(max(0, xs.min() - margin), xs.max() + margin + 1))
+    near = window(1)  # a ring of empty pixels holds every pixel's nearest one
+    if mask[near].all():  # the whole frame: no empty pixel to measure from, and nothing is thin beside it
+        return mask.copy()
+    inscribed = float(cv2.distanceTransform(mask[near].astype(np.uint8), cv2.DIST_L2, 5).max())
     r = int(round(THICK_SHARE * inscribed))
     if r < 1:
         return mask.copy()
     disc = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * r + 1, 2 * r + 1))
-    return cv2.morphologyEx(m, cv2.MORPH_OPEN, disc) > 0
+    box = window(r + 1)  # the disc sees no farther
+    out = np.zeros_like(mask, dtype=bool)
+    out[box] = cv2.morphologyEx(mask[box].astype(np.uint8), cv2.MORPH_OPEN, disc) > 0
+    return out
 
 
 def _thick_section(tf: np.ndarray, height: np.ndarray, bins: int = 20) -> np.ndarray:
