@@ -4,7 +4,6 @@ app meets only declared statuses and no server error."""
 import base64
 import json
 import sys
-from importlib import resources
 from pathlib import Path
 
 import jsonschema
@@ -15,11 +14,11 @@ from prometheus_client import CONTENT_TYPE_LATEST
 from orchestrator.app import FIELDS, MAX_PAYLOAD_BYTES, OPTIONS, create_app
 from orchestrator.stages import LocalStages
 from ovalgrasp.client import GraspOut, GraspResponse, InvalidRequest, OvalGraspClient
+from ovalgrasp.sample import SAMPLE_DIR as SAMPLE
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "bench"))
 from bench_fuzz import fuzz  # noqa: E402
 
-SAMPLE = Path(str(resources.files("ovalgrasp").joinpath("data/sample")))
 
 
 @pytest.fixture(scope="module")

@@ -13,7 +13,6 @@ import json
 import os
 import sys
 import time
-from importlib import resources
 from pathlib import Path
 
 EXIT_BAD_INPUT = 2
@@ -28,10 +27,6 @@ BAD_INPUT = {"ovalgrasp.errors:InvalidInput": None,  # UnknownObject derives fro
 STAGE_UNAVAILABLE = ("ovalgrasp.errors:StageUnavailable",)  # "stage <name> unavailable: <why>"
 DECOMPOSER_UNAVAILABLE = ("llm_decomposer.llm:LLMUnavailable",  # its LLM server, or its embedding model
                           "llm_decomposer.embedding:EmbeddingsUnavailable")
-
-
-def _sample_dir() -> Path:
-    return Path(str(resources.files("ovalgrasp").joinpath("data/sample")))
 
 
 def _read(option: str, path: str) -> bytes:
@@ -106,7 +101,7 @@ def cmd_grasp(args) -> int:
 
 
 def cmd_demo(args) -> int:
-    sample = _sample_dir()
+    from ovalgrasp.sample import SAMPLE_DIR as sample
     meta = json.loads((sample / "task.json").read_text())
     args.rgb, args.depth = str(sample / "rgb.png"), str(sample / "depth.png")
     args.intrinsics, args.camera_pose = str(sample / "intrinsics.json"), str(sample / "camera_pose.json")
