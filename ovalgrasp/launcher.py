@@ -20,6 +20,9 @@ STAGE_MODULES = {"decomposer": "llm_decomposer.server", "segmenter": "segmenter.
 log = logging.getLogger("ovalgrasp.launcher")
 RESTART_BACKOFF_S = (0.5, 10.0)  # first delay, cap; doubled per restart in a row
 STABLE_S = 30.0  # a process up this long has recovered: its next failure starts the backoff again
+# Stages sharing one host with the orchestrator run this much nicer, so that its admission control answers a 429 at
+# once while every core computes for admitted requests (16 clients on 2 cores: 429 max 128 ms at equal priority).
+STAGE_NICE = 5
 
 
 @dataclass
@@ -56,8 +59,8 @@ class Cluster:
                 del self._due[name]
                 self._streak[name] = self._streak.get(name, 0) + 1
                 self.restarts[name] = self.restarts.get(name, 0) + 1
-                self.processes[name] = subprocess.Popen(self.commands[name], stdout=subprocess.DEVNULL,
-                                                        stderr=self.log_to, env=self.env)
+                self.processes[name] = _spawn(self.commands[name], stdout=subprocess.DEVNULL, stderr=self.log_to,
+                                              env=self.env, nice=name != "orchestrator")
                 self._started[name] = now
                 log.warning("%s restarted (restart %d)", name, self.restarts[name])
 
@@ -84,6 +87,11 @@ def stage_command(module: str, port: int = 0, host: str = "127.0.0.1", metrics_p
             *(["--metrics-port", str(metrics_port)] if metrics_port else [])]
 
 
+def _spawn(command: list[str], nice: bool = True, **popen) -> subprocess.Popen:
+    """A stage's process (`nice`: at STAGE_NICE), or the orchestrator's."""
+    return subprocess.Popen(command, preexec_fn=(lambda: os.nice(STAGE_NICE)) if nice else None, **popen)
+
+
 def _free_port(host: str) -> int:
     import socket
     with socket.socket() as s:
@@ -94,7 +102,7 @@ def _free_port(host: str) -> int:
 def start_stage(module: str, env: dict[str, str] | None = None, host: str = "127.0.0.1",
                 log_to: int | None = subprocess.DEVNULL) -> tuple[subprocess.Popen, str]:
     """One stage server on a free port: (its process, host:port), once it reports the port (models loaded)."""
-    p = subprocess.Popen(stage_command(module, 0, host), stdout=subprocess.PIPE, stderr=log_to, env=env, text=True)
+    p = _spawn(stage_command(module, 0, host), stdout=subprocess.PIPE, stderr=log_to, env=env, text=True)
     line = p.stdout.readline()
     if not line:
         raise RuntimeError(f"{module} exited during start-up (code {p.wait()})")
@@ -124,8 +132,8 @@ def start_cluster(http_port: int = 0, host: str = "127.0.0.1", startup_timeout: 
                 metrics_port = _free_port(host)
                 of_stage[name] = stage, module, metrics_port
                 # all start side by side; their ports are read below
-                cluster.processes[name] = subprocess.Popen(stage_command(module, 0, host, metrics_port),
-                                                           stdout=subprocess.PIPE, stderr=log_to, env=env, text=True)
+                cluster.processes[name] = _spawn(stage_command(module, 0, host, metrics_port),
+                                                 stdout=subprocess.PIPE, stderr=log_to, env=env, text=True)
         for name, p in cluster.processes.items():
             line = p.stdout.readline()
             if not line:
@@ -143,8 +151,8 @@ def start_cluster(http_port: int = 0, host: str = "127.0.0.1", startup_timeout: 
         env.update({f"OVALGRASP_{k.upper()}_ADDR": v for k, v in cluster.addresses.items()})
         cluster.commands["orchestrator"] = [sys.executable, "-m", "orchestrator.app", "--host", host,
                                             "--port", str(http_port)]
-        cluster.processes["orchestrator"] = subprocess.Popen(cluster.commands["orchestrator"], stdout=log_to,
-                                                             stderr=log_to, env=env)
+        cluster.processes["orchestrator"] = _spawn(cluster.commands["orchestrator"], nice=False, stdout=log_to,
+                                                   stderr=log_to, env=env)
         cluster._started["orchestrator"] = time.monotonic()
         cluster.url = f"http://{host}:{http_port}"
         deadline = time.time() + startup_timeout
