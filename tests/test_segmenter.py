@@ -233,3 +233,35 @@ def test_an_object_cut_in_two_by_a_nearer_one_is_joined_across_it():
     assert _hidden_between(0, 1, labels, pixels, far, every)
     behind = np.where(labels == 2, 1.4, 1.0)  # the same cluster behind them hides nothing
     assert not _hidden_between(0, 1, labels, pixels, behind, every)
+
+
+def _side_of_colours(rows_rgb: list[tuple[int, tuple[int, int, int]]]) -> tuple[np.ndarray, np.ndarray]:
+    """An upright side 40 px wide, its rows painted in runs: [(rows, rgb), ...] top to bottom; (lab, side)."""
+    import cv2
+    height = sum(n for n, _ in rows_rgb)
+    rgb = np.zeros((height + 20, 80, 3), np.uint8)
+    side = np.zeros(rgb.shape[:2], bool)
+    side[10:10 + height, 20:60] = True
+    row = 10
+    for n, colour in rows_rgb:
+        rgb[row:row + n, 20:60] = colour
+        row += n
+    return cv2.cvtColor(rgb, cv2.COLOR_RGB2LAB).astype(np.float32), side
+
+
+def test_a_label_is_the_band_of_its_own_colour_with_the_container_above_and_below():
+    from segmenter.geometric import _colour_band
+    lab, side = _side_of_colours([(30, (230, 200, 40)), (40, (40, 90, 200)), (30, (230, 200, 40))])
+    rows = _colour_band(lab, side)
+    assert rows is not None and rows[42:78].all() and not rows[:38].any() and not rows[82:].any()
+
+
+@pytest.mark.parametrize("runs", [
+    [(100, (200, 60, 60))],  # a plain side
+    [(25, (250, 250, 250)), (25, (215, 215, 215)), (25, (180, 180, 180)), (25, (150, 150, 150))],  # lit from above
+    [(45, (230, 200, 40)), (10, (40, 90, 200)), (45, (230, 200, 40))],  # a stripe, not a label
+    [(30, (240, 140, 30)), (40, (40, 90, 200)), (30, (240, 240, 240))],  # two-tone: no one container colour round it
+], ids=["plain", "shaded", "stripe", "two-tone"])
+def test_no_label_band_on_sides_without_one(runs):
+    from segmenter.geometric import _colour_band
+    assert _colour_band(*_side_of_colours(runs)) is None

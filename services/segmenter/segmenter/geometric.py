@@ -48,6 +48,13 @@ AMBIGUITY_MARGIN = 0.2  # runner-ups within this cost of the choice fit the requ
 AMBIGUITY_MAX_COST = 1.0  # … when the choice itself fits the priors this well (a poor fit is not a look-alike)
 LOOK_ALIKE_DIFFERENCE = 0.3  # … and look like it: extents within 35% (log-ratio). Both chosen on the seed-1 suites
 # of both families (`sim eval --suite runs/unseen-seed1`: 11/12 look-alikes answered ambiguous)
+LABEL_BAND_CONTRAST = 20.0  # Lab distance (lightness halved) between a label's rows and the rest of the side
+LABEL_MIN_SHARE = 0.2  # of the side's rows: a shorter band is a stripe, not a label (labels: 0.3-0.7)
+LABEL_MIN_UNLIKE = 0.8  # share of a label's rows unlike the container's colour
+LABEL_WIDE_SHARE = 0.6  # of the side's widest row: the rows a label may wrap
+LABEL_SIDE_MARGIN = 0.05
+LABEL_PRINT_SLACK = 0.1  # share of a colour band's rows outside the printed rows that still counts as held by them
+LIGHTNESS_HALF = np.array([0.5, 1.0, 1.0], np.float32)  # of the side's rows left above and below a label (the container shows round it)
 BAR_DENSITY = 0.18  # share of an 11×5 window that is rising edge, and falling edge: many bars side by side
 
 
@@ -360,6 +367,44 @@ def _code_mask(rgb: np.ndarray, gray: np.ndarray, obj_mask: np.ndarray) -> np.nd
     return (out > 0) & obj_mask
 
 
+def _colour_band(lab: np.ndarray, side: np.ndarray) -> np.ndarray | None:
+    """The image rows of a label wrapped round an upright side: the run of its wide rows whose colour best separates
+    from the rest of them (Otsu's criterion over contiguous runs, on each row's median colour), with some of the
+    side left above and below it; None when no run differs by LABEL_BAND_CONTRAST. Lightness counts half: light
+    falling from above brightens a plain side's upper rows."""
+    width = side.sum(axis=1)
+    rows = np.nonzero(width >= max(3, LABEL_WIDE_SHARE * width.max()))[0]  # not a neck's, a cap's or a rim's rows
+    flags = np.zeros(side.shape[0], bool)
+    n = len(rows)
+    if n < 20:
+        return None
+    colour = np.array([np.median(lab[r][side[r]], axis=0) for r in rows]) * LIGHTNESS_HALF
+    total, cumulative = colour.sum(axis=0), np.r_[np.zeros((1, 3)), np.cumsum(colour, axis=0)]
+    margin, shortest = max(1, int(LABEL_SIDE_MARGIN * n)), max(2, int(LABEL_MIN_SHARE * n))
+    best, best_score = None, 0.0
+    for i in range(margin, n - margin - shortest + 1):
+        j = np.arange(i + shortest, n - margin + 1)
+        k = (j - i)[:, None]
+        inside = (cumulative[j] - cumulative[i]) / k
+        outside = (total - (cumulative[j] - cumulative[i])) / (n - k)
+        above, below = cumulative[i] / i, (total - cumulative[j]) / (n - j)[:, None]
+        unlike = np.minimum(np.linalg.norm(inside - above, axis=1), np.linalg.norm(inside - below, axis=1))
+        score = (k[:, 0] * (n - k[:, 0]) / n ** 2) * np.linalg.norm(inside - outside, axis=1) ** 2
+        # The container shows above and below it, alike, and both unlike the label.
+        score[(unlike < LABEL_BAND_CONTRAST) | (np.linalg.norm(above - below, axis=1) >= LABEL_BAND_CONTRAST)] = 0.0
+        a = int(np.argmax(score))
+        if score[a] > best_score:
+            best, best_score = (i, int(j[a])), float(score[a])
+    if best is None:
+        return None
+    i, j = best
+    container = np.r_[colour[:i], colour[j:]].mean(axis=0)
+    if (np.linalg.norm(colour[i:j] - container, axis=1) >= LABEL_BAND_CONTRAST).mean() < LABEL_MIN_UNLIKE:
+        return None  # a stripe padded out with the container's rows to the shortest label
+    flags[rows[i]:rows[j - 1] + 1] = True
+    return flags
+
+
 def _longest_run(flags: np.ndarray, max_gap: int = 0) -> np.ndarray:
     """Only the longest run of True (gaps up to max_gap bridged): a label is one band, not scattered rows."""
     idx = np.nonzero(flags)[0]
@@ -648,7 +693,7 @@ class GeometricSegmenter:
         faces = (zf >= 0.96) | (zf <= 0.04)
         side = obj_mask.copy()
         side[pix[faces, 1], pix[faces, 0]] = False
-        self._visual_parts(info, frame.rgb, obj_mask, out, side)
+        self._visual_parts(info, frame.rgb, lab, obj_mask, out, side)
         return out
 
     @staticmethod
@@ -795,9 +840,10 @@ class GeometricSegmenter:
         return sel
 
     @staticmethod
-    def _visual_parts(info: ObjectInfo, rgb: np.ndarray, obj_mask: np.ndarray, out: dict[str, np.ndarray],
-                      side: np.ndarray) -> None:
-        """Barcodes and QR codes (`_code_mask`), labels by printed texture; both carved out of the geometric parts."""
+    def _visual_parts(info: ObjectInfo, rgb: np.ndarray, lab: np.ndarray, obj_mask: np.ndarray,
+                      out: dict[str, np.ndarray], side: np.ndarray) -> None:
+        """Barcodes and QR codes (`_code_mask`), labels as a band of their own colour round the side (else by printed
+        texture); both carved out of the geometric parts."""
         visual = {p.name: p.rule["texture"] for p in info.parts.values() if _rule_kind(p.rule) == "texture"}
         if not visual:
             return
@@ -810,7 +856,12 @@ class GeometricSegmenter:
             # Away from the silhouette and the rims of the end faces: their edges are contrast, not print.
             away = cv2.erode(side.astype(np.uint8), np.ones((9, 9), np.uint8)) > 0
             m = away & (contrast > 12)
-            rows = _longest_run(m.sum(axis=1) >= max(3, 0.25 * obj_mask.sum(axis=1).max()), max_gap=10)
+            printed = _longest_run(m.sum(axis=1) >= max(3, 0.25 * obj_mask.sum(axis=1).max()), max_gap=10)
+            coloured = _colour_band(lab, away)
+            # The band of the label's own colour, unless the printed rows hold it: print also spans the label's
+            # edge stripes and the rows where the side curves away, which a band's colour misses.
+            holds = coloured is not None and (coloured & ~printed).sum() <= LABEL_PRINT_SLACK * coloured.sum()
+            rows = printed if coloured is None or holds else coloured
             band = np.zeros_like(m)
             band[rows] = obj_mask[rows]
             band = cv2.morphologyEx(band.astype(np.uint8), cv2.MORPH_CLOSE, np.ones((7, 3), np.uint8)) > 0
