@@ -52,9 +52,9 @@ LABEL_BAND_CONTRAST = 20.0  # Lab distance (lightness halved) between a label's 
 LABEL_MIN_SHARE = 0.2  # of the side's rows: a shorter band is a stripe, not a label (labels: 0.3-0.7)
 LABEL_MIN_UNLIKE = 0.8  # share of a label's rows unlike the container's colour
 LABEL_WIDE_SHARE = 0.6  # of the side's widest row: the rows a label may wrap
-LABEL_SIDE_MARGIN = 0.05
+LABEL_SIDE_MARGIN = 0.05  # of the side's rows left above and below a label (the container shows round it)
 LABEL_PRINT_SLACK = 0.1  # share of a colour band's rows outside the printed rows that still counts as held by them
-LIGHTNESS_HALF = np.array([0.5, 1.0, 1.0], np.float32)  # of the side's rows left above and below a label (the container shows round it)
+LIGHTNESS_HALF = np.array([0.5, 1.0, 1.0], np.float32)  # Lab weights: a label differs in hue more than in shading
 BAR_DENSITY = 0.18  # share of an 11×5 window that is rising edge, and falling edge: many bars side by side
 
 
@@ -368,10 +368,10 @@ def _code_mask(rgb: np.ndarray, gray: np.ndarray, obj_mask: np.ndarray) -> np.nd
 
 
 def _colour_band(lab: np.ndarray, side: np.ndarray) -> np.ndarray | None:
-    """The image rows of a label wrapped round an upright side: the run of its wide rows whose colour best separates
-    from the rest of them (Otsu's criterion over contiguous runs, on each row's median colour), with some of the
-    side left above and below it; None when no run differs by LABEL_BAND_CONTRAST. Lightness counts half: light
-    falling from above brightens a plain side's upper rows."""
+    """The image rows of a label wrapped round an upright side: the run of its wide rows whose colour best sets it
+    apart (Otsu's criterion over contiguous runs, on each row's median colour), with the container showing above and
+    below it, alike, and both unlike the run by LABEL_BAND_CONTRAST; None when no run is. Lightness counts half:
+    light falling from above brightens a plain side's upper rows."""
     width = side.sum(axis=1)
     rows = np.nonzero(width >= max(3, LABEL_WIDE_SHARE * width.max()))[0]  # not a neck's, a cap's or a rim's rows
     flags = np.zeros(side.shape[0], bool)
