@@ -88,8 +88,12 @@ def stage_command(module: str, port: int = 0, host: str = "127.0.0.1", metrics_p
 
 
 def _spawn(command: list[str], nice: bool = True, **popen) -> subprocess.Popen:
-    """A stage's process (`nice`: at STAGE_NICE), or the orchestrator's."""
-    return subprocess.Popen(command, preexec_fn=(lambda: os.nice(STAGE_NICE)) if nice else None, **popen)
+    """A stage's process (`nice`: at STAGE_NICE), or the orchestrator's. Reniced from here once started, not with
+    a preexec_fn, which may deadlock the child of a process with threads (the supervisor runs beside clients)."""
+    p = subprocess.Popen(command, **popen)
+    if nice:
+        os.setpriority(os.PRIO_PROCESS, p.pid, os.getpriority(os.PRIO_PROCESS, 0) + STAGE_NICE)  # relative, as nice
+    return p
 
 
 def _free_port(host: str) -> int:

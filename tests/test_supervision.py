@@ -1,12 +1,13 @@
 """`ovalgrasp up` supervises its processes: a stage killed outright comes back on its port after a backoff, and
 requests succeed again without the orchestrator being restarted."""
 import json
+import os
 import time
 
 import httpx
 import pytest
 
-from ovalgrasp.launcher import start_cluster, start_stage
+from ovalgrasp.launcher import STAGE_NICE, start_cluster, start_stage
 from ovalgrasp.sample import sample_form
 
 
@@ -30,6 +31,10 @@ def test_a_killed_stage_is_restarted_on_its_port_and_serves_again():
             ready = httpx.get(f"{cluster.url}/readyz", timeout=2).status_code == 200
             time.sleep(0.2)
         assert ready and cluster.restarts == {"segmenter": 1} and cluster.addresses["segmenter"] == before
+        # the stages, restarted ones too, yield the CPU to the orchestrator's admission control
+        ours = os.getpriority(os.PRIO_PROCESS, 0)
+        nice = {name: os.getpriority(os.PRIO_PROCESS, p.pid) - ours for name, p in cluster.processes.items()}
+        assert nice.pop("orchestrator") == 0 and set(nice.values()) == {STAGE_NICE}
         assert _post(cluster.url).status_code == 200
     finally:
         cluster.stop()
