@@ -29,6 +29,7 @@ from dataclasses import dataclass, field
 import httpx
 import redis
 
+from bench_load import post_until  # the same sync client
 from ovalgrasp.health_probe import serving
 from ovalgrasp.launcher import start_cluster
 from ovalgrasp.sample import sample_form
@@ -58,19 +59,11 @@ class Load:
         return threads
 
     def _client(self):
-        data, files = sample_form()
-        with httpx.Client(timeout=120) as http:
-            while time.monotonic() < self.stop:
-                start = time.monotonic()
-                try:
-                    r = http.post(f"{self.url}/v1/grasp", data=data, files=files)
-                    status = r.status_code
-                except httpx.HTTPError as exc:
-                    status, r = type(exc).__name__, None
-                with self._lock:
-                    self.sync.append((start, time.monotonic(), status))
-                if status == 429:
-                    time.sleep(min(1.0, float(r.headers.get("Retry-After", 1))))
+        post_until(self.url, self.stop, self._record)
+
+    def _record(self, start, end, status):
+        with self._lock:
+            self.sync.append((start, end, status))
 
     def _submitter(self):
         data, files = sample_form()

@@ -18,34 +18,35 @@ import numpy as np
 from ovalgrasp.sample import sample_form
 
 
-
-def _request():
+def post_until(url: str, stop: float, record) -> None:
+    """One client: posts the bundled scene to POST /v1/grasp until `stop` (monotonic), calling record(start, end,
+    status) after each answer; after a 429 it waits for Retry-After (at most 1 s, so that the clients keep the
+    server at capacity). bench_faults' sync clients are these too."""
     data, files = sample_form()
-    return files, data
+    with httpx.Client(timeout=120) as http:
+        while time.monotonic() < stop:
+            start = time.monotonic()
+            try:
+                r = http.post(f"{url}/v1/grasp", data=data, files=files)
+                status = r.status_code
+            except httpx.HTTPError as exc:
+                status, r = type(exc).__name__, None
+            record(start, time.monotonic(), status)
+            if status == 429:
+                time.sleep(min(1.0, float(r.headers.get("Retry-After", 1))))
 
 
 def run_clients(url: str, clients: int, seconds: float) -> dict:
-    files, data = _request()
     statuses, ok_s, busy_s = Counter(), [], []
     lock = threading.Lock()
     stop = time.monotonic() + seconds
 
-    def client():
-        with httpx.Client(timeout=120) as http:
-            while time.monotonic() < stop:
-                start = time.perf_counter()
-                try:
-                    r = http.post(f"{url}/v1/grasp", data=data, files=files)
-                    status = r.status_code
-                except httpx.HTTPError as exc:
-                    status, r = type(exc).__name__, None
-                took = time.perf_counter() - start
-                with lock:
-                    statuses[status] += 1
-                    (ok_s if status == 200 else busy_s if status == 429 else []).append(took)
-                if status == 429:
-                    time.sleep(min(1.0, float(r.headers.get("Retry-After", 1))))
-    threads = [threading.Thread(target=client) for _ in range(clients)]
+    def record(start, end, status):
+        with lock:
+            statuses[status] += 1
+            (ok_s if status == 200 else busy_s if status == 429 else []).append(end - start)
+
+    threads = [threading.Thread(target=post_until, args=(url, stop, record)) for _ in range(clients)]
     began = time.monotonic()
     for t in threads:
         t.start()
@@ -73,7 +74,8 @@ def main():
         cluster = start_cluster()
         args.url = cluster.url
     try:
-        httpx.post(f"{args.url}/v1/grasp", data=_request()[1], files=_request()[0], timeout=120)  # warm
+        data, files = sample_form()
+        httpx.post(f"{args.url}/v1/grasp", data=data, files=files, timeout=120)  # warm
         single = run_clients(args.url, 1, args.seconds)
         loaded = run_clients(args.url, args.clients, args.seconds)
     finally:
