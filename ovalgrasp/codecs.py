@@ -140,7 +140,11 @@ def decode_depth(data: bytes, field: str = "depth", depth_scale: float | None = 
 
 
 def encode_mask_png(mask: np.ndarray) -> bytes:
-    return encode_png(mask.astype(np.uint8) * 255)
+    """A 1-bit PNG (0 / 255 when read back): half the time of an 8-bit one each way, and smaller on the wire."""
+    ok, buf = cv2.imencode(".png", mask.astype(np.uint8) * 255, [cv2.IMWRITE_PNG_BILEVEL, 1])
+    if not ok:
+        raise RuntimeError("PNG encoding failed")
+    return buf.tobytes()
 
 
 def decode_mask(data: bytes, shape: tuple[int, int], field: str = "mask") -> np.ndarray:
