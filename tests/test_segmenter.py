@@ -265,3 +265,20 @@ def test_a_label_is_the_band_of_its_own_colour_with_the_container_above_and_belo
 def test_no_label_band_on_sides_without_one(runs):
     from segmenter.geometric import _colour_band
     assert _colour_band(*_side_of_colours(runs)) is None
+
+
+@pytest.mark.parametrize("top, expected", [("nozzle", 0.06), ("shoulder", 0.116), ("lid", 0.22)])
+def test_a_fitting_on_a_neck_takes_only_the_narrow_top(top, expected):
+    # An upright side seen across: a 6 cm body; a 1.5 cm nozzle over the top 6% of the height, or the same
+    # nozzle above a shoulder tapering over the next 14% (narrower than NECK_RATIO of the body above 88.4%: the
+    # fitting's); or a lid as wide as the body (nothing narrow on top: the knowledge base's 22% stays).
+    zf = np.linspace(0.0, 1.0, 2000)
+    half = np.full_like(zf, 0.03)
+    if top in ("nozzle", "shoulder"):
+        half[zf > 0.94] = 0.0075
+    if top == "shoulder":
+        shoulder = (zf > 0.8) & (zf <= 0.94)
+        half[shoulder] = 0.03 - 0.02 * (zf[shoulder] - 0.8) / 0.14
+    lateral = np.concatenate([-half, half])
+    found = GeometricSegmenter._narrow_top(lateral, np.concatenate([zf, zf]), 0.03, 0.22)
+    assert found == pytest.approx(expected, abs=0.021)

@@ -17,6 +17,8 @@ PROTRUSION_MARGIN = 0.006  # beyond the body's surface: part of a handle or spou
 ATTACHMENT_MARGIN = 0.002  # … and this far out it still belongs to one it touches
 RADIAL_FIT_TOLERANCE = 0.25  # fitted body radius vs half the body's width across the view
 SURFACE_BANDS = 10  # bands of height in which the body's width across the view is measured on its own
+FITTING_KINDS = ("cap", "nozzle")  # small fittings on a neck: their top rule shrinks to the narrow top …
+NECK_RATIO = 0.6  # … the heights, from the top down, narrower across the view than this share of the body
 NARROW_END_RATIO = 0.7  # a bottom this much narrower than the top holds the cap (the top otherwise) …
 OCCLUDER_GAP_M = 0.02  # … unless beside it, in the image, lies something this much nearer the camera
 OCCLUDED_SHARE = 0.15  # … on this share of the pixels just beside it
@@ -645,7 +647,10 @@ class GeometricSegmenter:
             if kind == "core":
                 sel = ~claimed
             elif kind == "top":
-                sel = zf >= 1 - rule["top"]
+                frac = rule["top"]
+                if info.parts[part].kind in FITTING_KINDS:
+                    frac = min(frac, self._narrow_top(lateral, zf, core_r, frac))
+                sel = zf >= 1 - frac
                 if "inner" in rule:
                     sel &= np.abs(lateral - core_c) <= rule["inner"] * core_r
             elif kind == "bottom":
@@ -655,6 +660,8 @@ class GeometricSegmenter:
                 low = zf <= frac
                 bottom = (self._bottom_narrower(lateral, zf, frac)  # and not narrow only because something hides it
                           and not _occluded(frame.depth, pixel_mask((H, W), pix[low]), obj_mask))
+                if not bottom and info.parts[part].kind in FITTING_KINDS:
+                    frac = min(frac, self._narrow_top(lateral, zf, core_r, frac))
                 sel = low if bottom else zf >= 1 - frac
             elif kind == "band":
                 lo, hi = rule["band"]
@@ -716,6 +723,25 @@ class GeometricSegmenter:
         # The body is the narrowest consistent width: protrusions only widen slices.
         k = np.argsort(widths)[len(widths) // 3]
         return lateral, float(centres[k]), float(widths[k]) / 2
+
+    @staticmethod
+    def _narrow_top(lateral: np.ndarray, zf: np.ndarray, body_half: float, frac: float, bins: int = 50) -> float:
+        """Share of the height, from the top down, narrower across the view than NECK_RATIO of the body: a cap or
+        nozzle on its neck, below which a shoulder widens into the body. `frac` (the knowledge base's share) when
+        no such top is seen: a top as wide as the body, or too few points to tell."""
+        edges = np.linspace(1.0, 1.0 - frac, int(round(bins * frac)) + 1)
+        narrow = 0.0
+        for k, (hi, lo) in enumerate(zip(edges[:-1], edges[1:])):
+            band = (zf > lo) & ((zf <= hi) | (k == 0))  # the top band takes the points above the 99.5th percentile
+            if band.sum() < 5:
+                if narrow == 0.0:
+                    return frac  # too few points at the very top to tell
+                break
+            a, b = np.percentile(lateral[band], [3, 97])
+            if (b - a) / 2 >= NECK_RATIO * body_half:
+                break
+            narrow = 1.0 - lo
+        return narrow if narrow > 0.0 else frac
 
     @staticmethod
     def _bottom_narrower(lateral: np.ndarray, zf: np.ndarray, frac: float) -> bool:
