@@ -14,7 +14,7 @@ from importlib import resources
 import yaml
 
 SHAPES = ("upright", "elongated", "box")
-RULE_KINDS = ("core", "top", "bottom", "narrow_end", "band", "section", "protrusion", "end", "texture")
+RULE_KINDS = ("core", "top", "arch", "bottom", "narrow_end", "band", "section", "protrusion", "end", "texture")
 FILES = ("data/knowledge_base.yaml", "data/knowledge_objects.yaml")
 
 

@@ -282,3 +282,24 @@ def test_a_fitting_on_a_neck_takes_only_the_narrow_top(top, expected):
     lateral = np.concatenate([-half, half])
     found = GeometricSegmenter._narrow_top(lateral, np.concatenate([zf, zf]), 0.03, 0.22)
     assert found == pytest.approx(expected, abs=0.021)
+
+
+def test_an_arching_handle_is_found_over_the_top_and_down_the_side(tmp_path):
+    # Watering cans of the unseen family (seeds no suite uses): the handle arches from the tank's top over to a
+    # side. The top rule it replaced covered 0.78 of it on these scenes (the side of the arch was body).
+    from sim.suite import unseen_scene, write_scene
+    from sim.world import World
+    seg = GeometricSegmenter()
+    coverage, precision = [], []
+    for seed in (100, 101, 102, 103):
+        world = World(unseen_scene(f"arch-{seed}", "single", "watering can", seed))
+        write_scene(tmp_path / str(seed), world, world.render(), depth_noise=True, seed=1)
+        world.close()
+        s = load_scene(tmp_path / str(seed))
+        handle = seg.segment(Frame(s.rgb, s.depth, s.intrinsics, s.T_world_cam), "watering can", ["handle"],
+                             ["spout"]).parts[0]
+        assert handle.found
+        truth = s.part_mask(0, "handle")
+        coverage.append((handle.mask & truth).sum() / truth.sum())
+        precision.append((handle.mask & truth).sum() / handle.mask.sum())
+    assert np.mean(coverage) >= 0.82 and np.mean(precision) >= 0.5, (coverage, precision)

@@ -21,6 +21,9 @@
 #   part rules (segmenter priors, in the object's gravity-aligned frame):
 #   core                       what no other rule claims (the main body)
 #   top: f                     the top f of the height          bottom: f   the bottom f
+#                              (a part of kind cap or nozzle: only the narrow top within it, when one is seen)
+#   arch: f                    within the top f, what is thin beside the body's bulk or rises above its top
+#                              (a handle arching over the top and down a side: a watering can's)
 #   narrow_end: f              the top f, or the bottom f where the bottom is clearly the narrower end (a cap)
 #   band: [lo, hi]             a height band, fractions of the height
 #   protrusion: sel            points outside the core's radius; sel = largest | smallest | highest | lowest |

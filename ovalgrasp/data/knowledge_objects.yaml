@@ -47,7 +47,7 @@ objects:
     height_m: [0.2, 0.4]
     parts:
       spout: {kind: spout, synonyms: [spout, rose, sprinkler head, nozzle], rule: {protrusion: farthest}}
-      handle: {kind: handle, synonyms: [handle, top handle, grip], rule: {top: 0.25}}
+      handle: {kind: handle, synonyms: [handle, top handle, grip], rule: {arch: 0.5}}
       body: {kind: body, synonyms: [body, tank, reservoir], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [spout], keywords: [sprinkle, water the garden, water the flowers, flower bed]}

@@ -17,6 +17,7 @@ PROTRUSION_MARGIN = 0.006  # beyond the body's surface: part of a handle or spou
 ATTACHMENT_MARGIN = 0.002  # … and this far out it still belongs to one it touches
 RADIAL_FIT_TOLERANCE = 0.25  # fitted body radius vs half the body's width across the view
 SURFACE_BANDS = 10  # bands of height in which the body's width across the view is measured on its own
+ARCH_CLEARANCE = 0.03  # of the height: an arching handle's points this far above the bulk's top (90th percentile)
 FITTING_KINDS = ("cap", "nozzle")  # small fittings on a neck: their top rule shrinks to the narrow top …
 NECK_RATIO = 0.6  # … the heights, from the top down, narrower across the view than this share of the body
 NARROW_END_RATIO = 0.7  # a bottom this much narrower than the top holds the cap (the top otherwise) …
@@ -624,12 +625,14 @@ class GeometricSegmenter:
         geometric = {p: r for p, r in ((p.name, p.rule) for p in info.parts.values()) if _rule_kind(r) != "texture"}
         # Rules claim points in the knowledge base's order; the core takes what is left.
         order = sorted(geometric, key=lambda p: _rule_kind(geometric[p]) == "core")
+        arches = any(_rule_kind(r) == "arch" for r in geometric.values())
+        thin = ~_thick(clustered)[pix[:, 1], pix[:, 0]] if info.shape == "upright" or arches else None
         if info.shape == "upright":
             # Sticking out of the body's cylinder, whichever way it points relative to the camera, when the
             # fitted cylinder agrees with the body's width across the view; else across the view only.
             # The body's width across the view measured on its thick part only: a handle and a spout beside it,
             # in most heights of a side view, would otherwise widen every slice.
-            centre, half = self._thick_lateral(lateral, zf, _thick(clustered)[pix[:, 1], pix[:, 0]])
+            centre, half = self._thick_lateral(lateral, zf, ~thin)
             body_half = float(np.median(half)) if half is not None else core_r
             if abs(body_r - body_half) <= RADIAL_FIT_TOLERANCE * body_half:
                 surface = body_r
@@ -653,6 +656,10 @@ class GeometricSegmenter:
                 sel = zf >= 1 - frac
                 if "inner" in rule:
                     sel &= np.abs(lateral - core_c) <= rule["inner"] * core_r
+            elif kind == "arch":  # a handle arching over the top and down a side: thin beside the body's bulk, and
+                # above the bulk's top where, seen from above, it crosses it
+                bulk_top = np.percentile(zf[~thin], 90) if (~thin).sum() >= 10 else 1.0
+                sel = (thin | (zf > bulk_top + ARCH_CLEARANCE)) & (zf >= 1 - rule["arch"])
             elif kind == "bottom":
                 sel = zf <= rule["bottom"]
             elif kind == "narrow_end":  # a cap sits on a neck, and a squeeze bottle may stand on it
