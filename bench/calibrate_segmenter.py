@@ -39,13 +39,14 @@ def _collect(g, scene, t, parts, objects):
     """The trial's raw evidence and whether each mask is right (IoU ≥ 0.5)."""
     seg, evidence = g.segment_with_evidence(trial_frame(scene, t), known_type(t.object), list(t.desirable),
                                             list(t.undesirable))
+    tuned = g.kb.objects[known_type(t.object)].suite_tuned
     if seg.object.found:
-        objects.append((evidence["object_margin"], iou(seg.object.mask, scene.object_mask(t.target)) >= 0.5))
+        objects.append((evidence["object_margin"], tuned, iou(seg.object.mask, scene.object_mask(t.target)) >= 0.5))
     for p in seg.parts:
         gt = scene.part_mask(t.target, p.name)
         if p.found and gt.any():
             kind, pixels = evidence["parts"][p.name]
-            parts.append((kind, pixels, iou(p.mask, gt) >= 0.5))
+            parts.append((kind, pixels, tuned, iou(p.mask, gt) >= 0.5))
 
 
 if __name__ == "__main__":

@@ -7,7 +7,7 @@ names a part the object lacks, or a malformed rule raises KnowledgeBaseError nam
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import lru_cache
 from importlib import resources
 
@@ -56,6 +56,7 @@ class ObjectInfo:
     height_m: tuple[float, float]
     parts: dict[str, PartInfo]
     intents: dict[str, Intent]  # the object's own, refining the shared ones
+    suite_tuned: bool = False  # a core type (knowledge_base.yaml), its priors tuned on the simulated suite
 
     def parts_of_kind(self, kind: str) -> list[str]:
         return [p.name for p in self.parts.values() if p.kind == kind]
@@ -232,6 +233,8 @@ def build_knowledge_base(documents: list[dict]) -> KnowledgeBase:
             if name in objects:
                 raise KnowledgeBaseError(f"object {name!r} is defined twice")
             info = _object(name, raw, kinds)
+            if n == 0:
+                info = replace(info, suite_tuned=True)
             for s in info.synonyms:
                 key = normalise(s)
                 if key in owner:

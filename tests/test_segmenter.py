@@ -303,3 +303,18 @@ def test_an_arching_handle_is_found_over_the_top_and_down_the_side(tmp_path):
         coverage.append((handle.mask & truth).sum() / truth.sum())
         precision.append((handle.mask & truth).sum() / handle.mask.sum())
     assert np.mean(coverage) >= 0.82 and np.mean(precision) >= 0.5, (coverage, precision)
+
+
+def test_confidence_is_lower_for_types_the_suite_did_not_tune():
+    from ovalgrasp.knowledge import load_knowledge_base
+    from segmenter.calibration import fit
+    kb = load_knowledge_base()
+    assert kb.objects["mug"].suite_tuned and not kb.objects["watering can"].suite_tuned
+    # 80% of a tuned type's masks right, 50% of the others', at the same evidence
+    parts = [("core", 400, True, k % 5 != 0) for k in range(100)] + [("core", 400, False, k % 2 == 0)
+                                                                       for k in range(100)]
+    objects = [(1.0, True, True), (1.0, False, False)] * 20
+    c = fit(parts, objects, "synthetic")
+    assert c.part_untuned_offset < 0
+    assert c.part("core", 400) == pytest.approx(0.8, abs=0.03)
+    assert c.part("core", 400, tuned=False) == pytest.approx(0.5, abs=0.03)

@@ -3,6 +3,8 @@
 "Right" means IoU ≥ 0.5 with the visible ground-truth part (or object). Parts: a logistic model with an
 intercept per rule kind (protrusion, top, end, texture, …) and a shared slope on log pixel count;
 the object: a logistic on how much better the chosen cluster fits the priors than the runner-up.
+Both have an offset for object types whose priors were not tuned on the simulated suite (ObjectInfo.suite_tuned:
+the knowledge base's extra types, analogies included): their masks are right less often at the same evidence.
 Fitted on a simulated suite built with a different seed from the one it is measured on
 (`bench/calibrate_segmenter.py`), stored in data/geometric_calibration.json.
 """
@@ -30,13 +32,16 @@ class Calibration:
     part_log_pixels_slope: float
     object_intercept: float
     object_margin_slope: float
+    part_untuned_offset: float = 0.0
+    object_untuned_offset: float = 0.0
 
-    def part(self, kind: str, pixels: int) -> float:
-        a = self.part_intercepts.get(kind, self.part_default_intercept)
+    def part(self, kind: str, pixels: int, tuned: bool = True) -> float:
+        a = self.part_intercepts.get(kind, self.part_default_intercept) + (0.0 if tuned else self.part_untuned_offset)
         return float(_sigmoid(a + self.part_log_pixels_slope * (np.log(max(pixels, 1)) - 6.0)))
 
-    def object(self, margin: float) -> float:
-        return float(_sigmoid(self.object_intercept + self.object_margin_slope * min(margin, 3.0)))
+    def object(self, margin: float, tuned: bool = True) -> float:
+        return float(_sigmoid(self.object_intercept + (0.0 if tuned else self.object_untuned_offset)
+                              + self.object_margin_slope * min(margin, 3.0)))
 
     def save(self, path) -> None:
         with open(path, "w") as f:
@@ -57,18 +62,21 @@ def _fit_logistic(X: np.ndarray, y: np.ndarray, l2: np.ndarray) -> np.ndarray:
     return minimize(loss, np.zeros(X.shape[1]), method="L-BFGS-B").x
 
 
-def fit(parts: list[tuple[str, int, bool]], objects: list[tuple[float, bool]], fitted_on: str) -> Calibration:
-    """parts: (rule kind, pixels, right); objects: (margin, right)."""
-    kinds = sorted({k for k, _, _ in parts})
-    X = np.zeros((len(parts), len(kinds) + 2))
-    for r, (k, n, _) in enumerate(parts):
+def fit(parts: list[tuple[str, int, bool, bool]], objects: list[tuple[float, bool, bool]], fitted_on: str
+        ) -> Calibration:
+    """parts: (rule kind, pixels, suite-tuned type, right); objects: (margin, suite-tuned type, right)."""
+    kinds = sorted({k for k, *_ in parts})
+    X = np.zeros((len(parts), len(kinds) + 3))
+    for r, (k, n, tuned, _) in enumerate(parts):
         X[r, kinds.index(k)] = 1.0
-        X[r, -2] = 1.0  # shared intercept, so rare kinds shrink toward it
-        X[r, -1] = np.log(max(n, 1)) - 6.0
+        X[r, -3] = 1.0  # shared intercept, so rare kinds shrink toward it
+        X[r, -2] = np.log(max(n, 1)) - 6.0
+        X[r, -1] = 0.0 if tuned else 1.0
     y = np.array([right for *_, right in parts], float)
-    l2 = np.r_[np.full(len(kinds), 2.0), 0.0, 0.0]
+    l2 = np.r_[np.full(len(kinds), 2.0), 0.0, 0.0, 0.0]
     w = _fit_logistic(X, y, l2)
-    Xo = np.array([[1.0, min(m, 3.0)] for m, _ in objects])
-    wo = _fit_logistic(Xo, np.array([r for _, r in objects], float), np.zeros(2))
-    return Calibration(fitted_on, {k: round(float(w[i] + w[-2]), 4) for i, k in enumerate(kinds)},
-                       round(float(w[-2]), 4), round(float(w[-1]), 4), round(float(wo[0]), 4), round(float(wo[1]), 4))
+    Xo = np.array([[1.0, min(m, 3.0), 0.0 if tuned else 1.0] for m, tuned, _ in objects])
+    wo = _fit_logistic(Xo, np.array([r for *_, r in objects], float), np.zeros(3))
+    return Calibration(fitted_on, {k: round(float(w[i] + w[-3]), 4) for i, k in enumerate(kinds)},
+                       round(float(w[-3]), 4), round(float(w[-2]), 4), round(float(wo[0]), 4), round(float(wo[1]), 4),
+                       round(float(w[-1]), 4), round(float(wo[2]), 4))

@@ -534,6 +534,8 @@ class GeometricSegmenter:
         target: which object is meant (its parts are still inferred)."""
         H, W = frame.depth.shape
         info = self.kb.objects.get(known_type or object_name)
+        # priors tuned on the simulated suite, and the object is that type (not an analogy): confidences differ
+        tuned = info is not None and info.suite_tuned and known_type in ("", object_name)
         calibration = load_calibration()
         evidence: dict = {"object_margin": None, "parts": {}}
         top = shared_tabletop(frame.depth, frame.intrinsics, frame.T_world_cam)
@@ -580,7 +582,7 @@ class GeometricSegmenter:
             pix = top.pixels[sel]
             clustered = clustered | flat
             obj_mask = obj_mask | flat
-        obj_conf = calibration.object(margin) if info is not None else 0.3  # unknown object: the best-seen cluster
+        obj_conf = calibration.object(margin, tuned) if info is not None else 0.3  # unknown object: the best-seen cluster
         segmentation = Segmentation(PartMask(object_name, "object", True, round(obj_conf, 4), obj_mask))
         chosen_shape = _extent(standing[np.isin(labels, members)])  # clusters only, as the rivals'
         alike = [(c, m) for c, m in choice.rivals[1:] if c - choice.rivals[0][0] <= AMBIGUITY_MARGIN
@@ -604,7 +606,7 @@ class GeometricSegmenter:
                 continue
             kind = _rule_kind(info.parts[canonical].rule)
             evidence["parts"][name] = (kind, int(mask.sum()))
-            conf = calibration.part(kind, int(mask.sum()))
+            conf = calibration.part(kind, int(mask.sum()), tuned)
             segmentation.parts.append(PartMask(name, role, True, round(conf, 4), mask))
         return segmentation, evidence
 
