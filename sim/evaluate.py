@@ -3,7 +3,8 @@
 Part selection success: predicted desirable masks cover ≥ 80% of the visible ground-truth desirable
 pixels, and the selected grasp's contact lies on a desirable part and on no undesirable one.
 Grasp success: the executor lifted the object and the fingers touched a desirable part and no
-undesirable one.
+undesirable one; measured under the default physics (pads μ 1.2, 40 N per finger) and again under a strict
+setting (μ 0.5, 20 N: sim.world.STRICT_PHYSICS), so that no figure rests on generous friction.
 
 The unseen suite adds two kinds. `topdown`: scored like `single`, but the frame goes out without a camera
 pose (the trial's `send_pose` is false). `lookalike`: several instances of the named type and no word
@@ -24,6 +25,7 @@ from ovalgrasp.camera import backproject
 from ovalgrasp.gripper import MAX_OPENING
 
 from .suite import SceneOnDisk, Trial, load_scene, load_trials
+from .world import STRICT_PHYSICS
 
 COVERAGE = 0.8
 CONTACT_RADIUS = 0.02
@@ -52,6 +54,8 @@ class TrialResult:
     ambiguous: bool = False  # the response said the request was ambiguous
     selected: bool = False  # a grasp was selected
     candidates_on_instances: int = 0  # lookalike: instances whose box a reported candidate box overlaps
+    grasp_success_strict: bool = False  # the same grasp, executed under sim.world.STRICT_PHYSICS
+    failure_strict: str = ""
 
 
 def contact_part(scene: SceneOnDisk, instance: int, contact: np.ndarray) -> str:
@@ -227,21 +231,25 @@ def evaluate(suite_dir: Path, runner, out: Path, kinds=("single", "clutter", "vi
         if trial.kind == "lookalike":  # the right answer is "ambiguous"; a confident pick is wrong
             part_ok = False
             failure = failure or ("" if ambiguous else "not reported ambiguous")
-        lifted, touched, grasp_ok = False, [], False
+        lifted, touched, grasp_ok, strict_ok, failure_strict = False, [], False, False, ""
         if sel and execute and trial.kind not in ("clutter", "lookalike"):
             world = scene.world()
-            outcome = world.execute_grasp(np.array(sel["T_cam_grasp"]), trial.target, min(sel["width_m"], MAX_OPENING))
+            T, width = np.array(sel["T_cam_grasp"]), min(sel["width_m"], MAX_OPENING)
+            outcome = world.execute_grasp(T, trial.target, width)
+            strict = world.execute_grasp(T, trial.target, width, physics=STRICT_PHYSICS)
             world.close()
             lifted, touched = outcome.lifted, outcome.touched_parts
-            grasp_ok = lifted and bool(set(touched) & set(trial.desirable)) and not set(touched) & set(trial.undesirable)
+            grasp_ok = _held_by_the_right_part(outcome, trial)
+            strict_ok = _held_by_the_right_part(strict, trial)
             failure = failure or outcome.reason
+            failure_strict = strict.reason
         elif not sel and not failure and trial.kind != "lookalike":
             failure = f"no grasp selected ({(body or {}).get('no_grasp_reason') or ('ambiguous' if ambiguous else '?')})"
         t = (body or {}).get("timings_s", {})
         results.append(TrialResult(trial.id, trial.kind, trial.task, d.get("object", ""), "|".join(d.get("desirable", [])),
                                    round(cov, 3), cpart, part_ok, lifted, "|".join(touched), grasp_ok, failure,
                                    t.get("decompose", 0), t.get("segment", 0), t.get("propose", 0), t.get("score", 0),
-                                   t.get("total", 0), ambiguous, bool(sel), on_instances))
+                                   t.get("total", 0), ambiguous, bool(sel), on_instances, strict_ok, failure_strict))
         ok = ambiguous if trial.kind == "lookalike" else part_ok and (grasp_ok or trial.kind == "clutter")
         if not ok and heatmap is not None:
             _failure_image(out / "failures" / f"{trial.id}.png", scene, heatmap, sel)
@@ -253,6 +261,11 @@ def evaluate(suite_dir: Path, runner, out: Path, kinds=("single", "clutter", "vi
     summary["segmenter"] = segmenter_label
     (out / "report.md").write_text(report_markdown(summary))
     return summary
+
+
+def _held_by_the_right_part(outcome, trial: Trial) -> bool:
+    touched = set(outcome.touched_parts)
+    return outcome.lifted and bool(touched & set(trial.desirable)) and not touched & set(trial.undesirable)
 
 
 def _failure_image(path: Path, scene: SceneOnDisk, heatmap: np.ndarray, sel) -> None:
@@ -276,6 +289,7 @@ def summarise(name: str, results: list[TrialResult]) -> dict:
         summary[f"{kind}_part_selection"] = round(100 * np.mean([r.part_selection for r in rs]), 1)
         if kind != "clutter":
             summary[f"{kind}_grasp_success"] = round(100 * np.mean([r.grasp_success for r in rs]), 1)
+            summary[f"{kind}_grasp_success_strict"] = round(100 * np.mean([r.grasp_success_strict for r in rs]), 1)
         summary[f"{kind}_time_p50_s"] = round(float(np.median([r.t_total for r in rs])), 3)
     rs = [r for r in results if r.kind == "lookalike"]
     if rs:
@@ -295,7 +309,8 @@ def report_markdown(s: dict) -> str:
              "| OVAL-Grasp (paper, Fetch) | PartGLEE | 95.0% | 78.3% | 19.86 s |"]
     if "single_trials" in s:
         lines.append(f"| OVAL-Grasp (ours, sim) | {s['segmenter']} | {s['single_part_selection']}% | "
-                     f"{s['single_grasp_success']}% | {s['single_time_p50_s']} s (p50) |")
+                     f"{s['single_grasp_success']}% (strict physics {s['single_grasp_success_strict']}%) | "
+                     f"{s['single_time_p50_s']} s (p50) |")
     lines += ["", "## Table 2: 15 cluttered scenes", "", "| Method | Segment source | Part selection |", "|---|---|---|",
               "| GraspGPT (paper) | ground truth | 26.7% |", "| ShapeGrasp (paper) | ground truth | 46.7% |",
               "| OVAL-Grasp (paper) | PartGLEE | 80.0% |"]
@@ -304,10 +319,12 @@ def report_markdown(s: dict) -> str:
     if "visual_trials" in s:
         lines += ["", "## Visual-semantic trials (barcode, label)", "",
                   f"Part selection {s['visual_part_selection']}%, grasp success {s['visual_grasp_success']}% "
+                  f"(strict physics {s['visual_grasp_success_strict']}%) "
                   f"over {s['visual_trials']} trials."]
     if "topdown_trials" in s:
         lines += ["", "## Top-down 1280×720 frames, sent without a camera pose", "",
                   f"Part selection {s['topdown_part_selection']}%, grasp success {s['topdown_grasp_success']}% "
+                  f"(strict physics {s['topdown_grasp_success_strict']}%) "
                   f"over {s['topdown_trials']} trials ({s['topdown_time_p50_s']} s p50)."]
     if "lookalike_trials" in s:
         lines += ["", "## Look-alikes: 2–3 instances of the named type, no word tells them apart", "",

@@ -197,6 +197,20 @@ class GraspOutcome:
     lift_height_m: float
 
 
+@dataclass(frozen=True)
+class Physics:
+    """How the gripper holds: the pads' friction coefficient (it decides the contact's: the pads take priority over
+    the object's own) and each finger's force limit."""
+    name: str
+    pad_friction: float
+    finger_force_n: float
+
+
+DEFAULT_PHYSICS = Physics("default", 1.2, 40.0)
+# A second setting, so that no figure rests on generous friction: rubber on dry plastic or metal, 20 N per finger.
+STRICT_PHYSICS = Physics("strict", 0.5, 20.0)
+
+
 class InvalidGrasp(ValueError):
     pass
 
@@ -519,9 +533,17 @@ class World:
                 return "simulation became unstable"
         return ""
 
-    def execute_grasp(self, T_cam_grasp: np.ndarray, target: int, width: float | None = None
-                      ) -> GraspOutcome:
-        """Pre-grasp APPROACH_TRAVEL (0.10 m) back along the approach, approach, close, lift 0.15 m, hold, shake.
+    def _apply(self, physics: Physics) -> None:
+        m = self.model
+        for gid in self._finger_geoms:
+            m.geom_friction[gid, 0] = physics.pad_friction
+            m.geom_priority[gid] = 1  # the pads' friction is the contact's, whatever the object's
+        m.actuator_forcerange[:] = [-physics.finger_force_n, physics.finger_force_n]
+
+    def execute_grasp(self, T_cam_grasp: np.ndarray, target: int, width: float | None = None,
+                      physics: Physics = DEFAULT_PHYSICS) -> GraspOutcome:
+        """Pre-grasp APPROACH_TRAVEL (0.10 m) back along the approach, approach, close, lift 0.15 m, hold, shake;
+        the pads' friction and the fingers' force as `physics` says.
 
         `T_cam_grasp` is the grasp in the optical camera frame (ARCHITECTURE §2). The gripper opens
         fully for the approach (as Fetch does); `width` is validated but only reported.
@@ -540,6 +562,7 @@ class World:
             raise InvalidGrasp(f"target instance {target} not in the scene")
 
         self._restore()
+        self._apply(physics)
         T_wg = self.T_world_cam @ T
         approach = T_wg[:3, 2]
         T_pre = T_wg.copy()

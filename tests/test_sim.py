@@ -34,6 +34,20 @@ def test_executor_lifts_a_mug_grasped_across_its_body(mug_world):
     assert outcome.lift_height_m >= 0.10
 
 
+def test_the_physics_setting_decides_whether_the_mug_slips(mug_world):
+    # μ·2F against the mug's weight (~2.6 N): 0.05 × 2 × 20 N slips, the strict setting (0.5, 20 N) holds, and the
+    # default's friction is back for the next grasp (each execution applies its own).
+    from sim.world import DEFAULT_PHYSICS, STRICT_PHYSICS, Physics
+    h = 2 * build_object("mug", 3).geoms[0].size[1]
+    mug_world._restore()  # the mug where it settled, not where an earlier test's grasp left it
+    grasp = _top_down(mug_world, mug_world.object_pose(0)[:3, 3] + [0, 0, 0.6 * h])
+    assert not mug_world.execute_grasp(grasp, 0, 0.08, physics=Physics("slippery", 0.05, 20.0)).lifted
+    assert mug_world.execute_grasp(grasp, 0, 0.08, physics=STRICT_PHYSICS).lifted
+    assert mug_world.execute_grasp(grasp, 0, 0.08).lifted
+    pads = sorted(mug_world._finger_geoms)
+    assert np.allclose(mug_world.model.geom_friction[pads, 0], DEFAULT_PHYSICS.pad_friction)
+
+
 def test_executor_fails_a_grasp_in_the_air_beside_the_mug(mug_world):
     centre = mug_world.object_pose(0)[:3, 3] + [0, 0.2, 0.05]
     outcome = mug_world.execute_grasp(_top_down(mug_world, centre), 0, 0.08)
@@ -140,7 +154,7 @@ def test_sim_eval_cli_writes_csv_report_and_json_last_line(suite_dir, tmp_path):
     assert r.returncode == 0, r.stderr
     summary = json.loads(r.stdout.strip().splitlines()[-1])
     assert summary["trials"] == 3 and 0 <= summary["single_part_selection"] <= 100
-    assert "single_grasp_success" in summary
+    assert "single_grasp_success" in summary and 0 <= summary["single_grasp_success_strict"] <= 100
     rows = (out / "trials.csv").read_text().strip().splitlines()
     assert len(rows) == 4 and rows[0].startswith("id,kind,task")
     report = (out / "report.md").read_text()
