@@ -1,4 +1,5 @@
-"""Scoring throughput: the vectorised scorer vs the per-grasp reference loop (tests/test_scorer.py).
+"""Scoring throughput: the vectorised scorer vs the per-grasp reference loop (tests/test_scorer.py), and what the
+undesirable-points check adds.
 
 Run: .venv/bin/python bench/bench_scoring.py
 """
@@ -31,6 +32,13 @@ def main(n_grasps=2000, n_points=4000, repeats=5):
         score_grasps(heatmap, intr, poses, contacts, points)
         times.append(time.perf_counter() - t)
     vec = float(np.median(times))
+    avoid = points[:, 0] > 0.05  # a quarter of the object on an undesirable part
+    times = []
+    for _ in range(repeats):
+        t = time.perf_counter()
+        score_grasps(heatmap, intr, poses, contacts, points, avoid=avoid)
+        times.append(time.perf_counter() - t)
+    checked = float(np.median(times))
     k = 40  # the reference is slow: time a sample of grasps
     t = time.perf_counter()
     for i in range(k):
@@ -38,6 +46,8 @@ def main(n_grasps=2000, n_points=4000, repeats=5):
     ref = (time.perf_counter() - t) / k
     print(f"grasps={n_grasps} object_points={n_points}")
     print(f"vectorised: {n_grasps / vec:,.0f} grasps/s ({1e3 * vec / n_grasps:.3f} ms/grasp, median of {repeats})")
+    print(f"with the undesirable-points check: {1e3 * checked:.1f} ms vs {1e3 * vec:.1f} ms for all {n_grasps} grasps "
+          f"(+{1e3 * (checked - vec):.1f} ms)")
     print(f"reference loop: {1 / ref:,.0f} grasps/s ({1e3 * ref:.2f} ms/grasp)")
     print(f"speed-up: {ref * n_grasps / vec:.0f}x")
 

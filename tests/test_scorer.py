@@ -133,3 +133,22 @@ def test_off_image_contacts_score_the_minimum():
     contacts = np.array([[0, 0, -1.0], [10.0, 0, 0.5]])
     s = score_grasps(heatmap, INTR, poses, contacts, np.zeros((0, 3)))
     assert np.all(s.contact == 7) and np.all(s.z_axis == 7) and np.all(s.z_fallback)
+
+
+def test_a_grasp_that_would_close_on_an_undesirable_part_ranks_after_one_that_does_not():
+    """The heatmap reads two points of a grasp; the fingers close on every point between them. A grasp whose
+    closing box holds points of a part to keep free (a label, a blade) loses to a clean one of lower score."""
+    heatmap = np.zeros((INTR.height, INTR.width), np.float32)
+    heatmap[:, 32:] = 255.0
+    # the object: a hot stretch on the right (x ≥ 0), a cold one on the left; its points at x ≥ 0.07 are undesirable
+    points = np.array([[x, 0.0, 0.5] for x in np.linspace(-0.1, 0.1, 21)])
+    avoid = points[:, 0] >= 0.07
+    clean, touching = np.eye(4), np.eye(4)
+    clean[:3, 3] = [-0.05, 0.0, 0.5 - 0.05]  # closes on the cold left stretch only
+    touching[:3, 3] = [0.06, 0.0, 0.5 - 0.05]  # hot, but its box reaches the undesirable points
+    contacts = np.array([[-0.05, 0.0, 0.5], [0.06, 0.0, 0.5]])
+    poses = np.stack([clean, touching])
+    plain = score_grasps(heatmap, INTR, poses, contacts, points)
+    assert plain.total[1] > plain.total[0] and list(plain.order) == [1, 0]
+    assert list(score_grasps(heatmap, INTR, poses, contacts, points, avoid=avoid).order) == [0, 1]
+    assert list(score_grasps(heatmap, INTR, poses, contacts, points, avoid=avoid, holding_first=False).order) == [1, 0]

@@ -11,6 +11,9 @@ from ovalgrasp.gripper import CLOSING_BOX_HALF, Z_SEGMENT  # the closing box the
 from ovalgrasp.types import ScoredGrasps
 
 
+AVOID_SHARE = 0.1  # of a closing box's object points on undesirable parts: the fingers would close on one
+
+
 @dataclass(frozen=True)
 class HeatmapConfig:
     object_weight: float = 1.0
@@ -43,12 +46,16 @@ def _lookup(heatmap: np.ndarray, intr: Intrinsics, points: np.ndarray) -> np.nda
 
 
 def score_grasps(heatmap: np.ndarray, intr: Intrinsics, poses: np.ndarray, contacts: np.ndarray,
-                 object_points: np.ndarray, chunk: int = 256, holding_first: bool = True) -> ScoredGrasps:
+                 object_points: np.ndarray, chunk: int = 256, holding_first: bool = True,
+                 avoid: np.ndarray | None = None) -> ScoredGrasps:
     """Score grasps on the heatmap.
 
     holding_first: grasps whose closing box holds an object point rank before those that hold none (the z-axis
     fallback), whatever their scores: the fallback reads the heat of the nearest object point, so a grasp on a
     neighbouring object could otherwise win when the target has few candidates. False: the paper's order, S alone.
+    avoid: (M,) bool, the object points on undesirable parts: with holding_first, a grasp whose closing box holds
+    AVOID_SHARE of its object points on them (the fingers would close on a part to keep free) ranks after every
+    holding grasp that does not, whatever its score (the heatmap reads two points; the fingers touch all of them).
 
     heatmap (H,W) float; poses (N,4,4) camera-frame gripper poses (z approach, x closing);
     contacts (N,3) contact points, camera frame, metres; object_points (M,3) object mask ∩ valid
@@ -60,7 +67,9 @@ def score_grasps(heatmap: np.ndarray, intr: Intrinsics, poses: np.ndarray, conta
     s_c = _lookup(heatmap, intr, contacts)
     z_pts = np.full((n, 3), np.nan)
     fallback = np.zeros(n, bool)
+    touches_avoid = np.zeros(n, bool)
     P = np.asarray(object_points, np.float64).reshape(-1, 3)
+    avoid = np.zeros(len(P), bool) if avoid is None else np.asarray(avoid, bool)
     if len(P) and n:
         for start in range(0, n, chunk):  # chunks bound memory at chunk × M floats
             T = poses[start:start + chunk]
@@ -78,12 +87,16 @@ def score_grasps(heatmap: np.ndarray, intr: Intrinsics, poses: np.ndarray, conta
             best = np.where(has_box, np.where(in_box, dist2, np.inf).argmin(axis=1), dist2.argmin(axis=1))
             z_pts[start:start + chunk] = P[best]
             fallback[start:start + chunk] = ~has_box
+            if avoid.any():
+                held = in_box.sum(axis=1)
+                touches_avoid[start:start + chunk] = (in_box & avoid).sum(axis=1) >= AVOID_SHARE * np.maximum(held, 1)
         s_z = _lookup(heatmap, intr, z_pts)
     else:
         s_z = np.full(n, float(heatmap.min()), np.float32)
         fallback[:] = True
     total = s_c + s_z
-    order = np.lexsort((-total, fallback)) if holding_first else np.argsort(-total, kind="stable")
+    order = (np.lexsort((-total, touches_avoid & ~fallback, fallback)) if holding_first
+             else np.argsort(-total, kind="stable"))
     return ScoredGrasps(order, total, s_c, s_z, fallback, z_pts)
 
 
@@ -100,8 +113,14 @@ def score_segmented(seg, grasps, depth: np.ndarray, intr: Intrinsics,
     """Heatmap from the segmentation, object cloud from mask ∩ valid depth, then score every grasp."""
     from ovalgrasp.camera import backproject
     heatmap = heatmap_from_segmentation(seg, depth.shape, config)
+    avoid = None
     if seg.object.found:
-        points, _ = backproject(depth, intr, seg.object.mask)
+        points, pixels = backproject(depth, intr, seg.object.mask)
+        undesirable = np.zeros(depth.shape, bool)
+        for p in seg.parts:
+            if p.found and p.role == "undesirable":
+                undesirable |= p.mask
+        avoid = undesirable[pixels[:, 1], pixels[:, 0]] if undesirable.any() else None
     else:
         points = np.zeros((0, 3))
-    return score_grasps(heatmap, intr, grasps.poses, grasps.contacts, points), heatmap
+    return score_grasps(heatmap, intr, grasps.poses, grasps.contacts, points, avoid=avoid), heatmap
