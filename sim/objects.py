@@ -89,7 +89,8 @@ def kettle(rng):
              Geom("lid", "sphere", (0.012,), pos=(0, 0, h + 0.018), rgba=dark)]
     geoms += _arc("handle", (-r + 0.01, 0, h * 0.6), h * 0.35, math.pi / 2, 3 * math.pi / 2, 0.009, dark)
     geoms.append(Geom("spout", "capsule", (0.011,), fromto=(r - 0.01, 0, h * 0.3, r + 0.06, 0, h * 0.75), rgba=c))
-    return ObjectSpec("kettle", ["body", "handle", "lid", "spout"], geoms, mass=rng.uniform(0.7, 1.0),
+    # filled: ~0.6 kg of kettle and 0.6–1.0 l of water (its 1.5–3 l body half full or more), as a kettle is lifted
+    return ObjectSpec("kettle", ["body", "handle", "lid", "spout"], geoms, mass=rng.uniform(1.2, 1.6),
                       yaw_range=(1.1, 2.0))
 
 
@@ -100,7 +101,8 @@ def pitcher(rng):
              Geom("lid", "cylinder", (r * 0.95, 0.006), pos=(0, 0, h + 0.006), rgba=_colour(rng, NEUTRAL))]
     geoms += _arc("handle", (-r + 0.006, 0, h * 0.6), h * 0.25, math.pi / 2, 3 * math.pi / 2, 0.008, c)
     geoms.append(Geom("spout", "box", (0.02, 0.015, 0.012), pos=(r + 0.012, 0, h - 0.015), rgba=c))
-    return ObjectSpec("pitcher", ["body", "handle", "lid", "spout"], geoms, mass=rng.uniform(0.5, 0.8),
+    # ~0.4 kg of jug and 0.5–1.0 l of a drink (its body holds 1–2.2 l)
+    return ObjectSpec("pitcher", ["body", "handle", "lid", "spout"], geoms, mass=rng.uniform(0.9, 1.4),
                       yaw_range=(1.1, 2.0))
 
 
