@@ -582,7 +582,8 @@ class GeometricSegmenter:
             pix = top.pixels[sel]
             clustered = clustered | flat
             obj_mask = obj_mask | flat
-        obj_conf = calibration.object(margin, tuned) if info is not None else 0.3  # unknown object: the best-seen cluster
+        # an unknown object's mask is the best-seen cluster: no margin to calibrate
+        obj_conf = calibration.object(margin, tuned) if info is not None else 0.3
         segmentation = Segmentation(PartMask(object_name, "object", True, round(obj_conf, 4), obj_mask))
         chosen_shape = _extent(standing[np.isin(labels, members)])  # clusters only, as the rivals'
         alike = [(c, m) for c, m in choice.rivals[1:] if c - choice.rivals[0][0] <= AMBIGUITY_MARGIN
