@@ -1,0 +1,91 @@
+"""The paper's scoring beside ours on the same trials: one in-process request per trial (same segmentation, same
+candidates), the best grasp picked two ways, each executed under both physics settings.
+
+- paper: S = S_c + S_z alone (`score_grasps(..., holding_first=False)`), as the paper ranks;
+- ours: the default scorer (grasps that hold an object point first, then those whose closing box keeps clear of
+  undesirable parts, then S).
+
+Run: .venv/bin/python bench/bench_scoring_modes.py --suite runs/suite [--kinds single visual] [--ground-truth]
+Prints part selection (the pick's contact on a desirable part, masks covering ≥ 80%) and grasp success (default /
+strict physics) per scoring, over the same trials. --ground-truth scores the simulator's own part masks (the
+ceiling the segmenter is not part of).
+"""
+import argparse
+import asyncio
+from pathlib import Path
+
+import numpy as np
+
+from ovalgrasp.camera import backproject
+from ovalgrasp.gripper import MAX_OPENING
+from ovalgrasp.types import Frame
+from sim.evaluate import COVERAGE, _held_by_the_right_part, contact_part, desirable_coverage, same_object
+from sim.suite import load_scene, load_trials
+from sim.world import DEFAULT_PHYSICS, STRICT_PHYSICS
+
+
+def paper_pick(r) -> int | None:
+    from scorer.core import score_grasps
+    seg, grasps = r.segmentation, r.grasps
+    if not seg.object.found or not len(grasps):
+        return None
+    points, _ = backproject(r.frame.depth, r.frame.intrinsics, seg.object.mask)
+    scored = score_grasps(r.heatmap.array, r.frame.intrinsics, grasps.poses, grasps.contacts, points,
+                          holding_first=False)
+    return int(scored.order[0])
+
+
+def judge(scene, trial, r, i: int | None, coverage: float) -> tuple[bool, bool, bool]:
+    """(part selection, grasp success default, grasp success strict) of candidate i."""
+    if i is None:
+        return False, False, False
+    part = contact_part(scene, trial.target, r.grasps.contacts[i])
+    part_ok = (same_object(r.decomposition.object, trial.object) and coverage >= COVERAGE
+               and part in trial.desirable and part not in trial.undesirable)
+    world = scene.world()
+    T, width = r.grasps.poses[i], min(float(r.grasps.widths[i]), MAX_OPENING)
+    held = [_held_by_the_right_part(world.execute_grasp(T, trial.target, width, physics=p), trial)
+            for p in (DEFAULT_PHYSICS, STRICT_PHYSICS)]
+    world.close()
+    return part_ok, held[0], held[1]
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--suite", type=Path, required=True)
+    parser.add_argument("--kinds", nargs="+", default=["single", "visual"])
+    parser.add_argument("--ground-truth", action="store_true", help="the simulator's part masks, no segmenter")
+    args = parser.parse_args()
+    from orchestrator.pipeline import run_pipeline
+    from orchestrator.stages import LocalStages
+    name, trials = load_trials(args.suite)
+    stages = LocalStages()
+    rows = {"paper": [], "ours": []}
+    differ = 0
+    for trial in trials:
+        if trial.kind not in args.kinds:
+            continue
+        scene = load_scene(args.suite / "scenes" / trial.scene)
+        if args.ground_truth:
+            from sim.ground_truth import GroundTruthNoise, GroundTruthSegmenter
+            stages.segmenter = GroundTruthSegmenter(scene, GroundTruthNoise.parse(""))
+        frame = Frame(scene.rgb, scene.depth, scene.intrinsics,
+                      scene.T_world_cam if getattr(trial, "send_pose", True) else None)
+        r = asyncio.run(run_pipeline(stages, frame, trial.task))
+        masks = {p.name: p.mask for p in r.segmentation.parts if p.found and p.role == "desirable"}
+        coverage = desirable_coverage(scene, trial, masks)
+        picks = {"paper": paper_pick(r), "ours": r.selected}
+        differ += picks["paper"] != picks["ours"]
+        for mode, i in picks.items():
+            rows[mode].append(judge(scene, trial, r, i, coverage))
+    n = len(rows["ours"])
+    print(f"suite {name} ({args.suite}), kinds {' '.join(args.kinds)}, {n} trials"
+          + (", ground-truth masks" if args.ground_truth else "") + f"; the two picks differ in {differ}")
+    print(f"{'scoring':8s} {'part selection':>15s} {'grasp (default)':>16s} {'grasp (strict)':>15s}")
+    for mode, rs in rows.items():
+        a = np.array(rs, bool).reshape(-1, 3)
+        print(f"{mode:8s} {100 * a[:, 0].mean():14.1f}% {100 * a[:, 1].mean():15.1f}% {100 * a[:, 2].mean():14.1f}%")
+
+
+if __name__ == "__main__":
+    main()
