@@ -19,7 +19,7 @@ import numpy as np
 from ovalgrasp.camera import backproject
 from ovalgrasp.gripper import MAX_OPENING
 from ovalgrasp.types import Frame
-from sim.evaluate import COVERAGE, _held_by_the_right_part, contact_part, desirable_coverage, same_object
+from sim.evaluate import COVERAGE, held_by_the_right_part, contact_part, desirable_coverage, same_object
 from sim.suite import load_scene, load_trials
 from sim.world import DEFAULT_PHYSICS, STRICT_PHYSICS
 
@@ -44,7 +44,7 @@ def judge(scene, trial, r, i: int | None, coverage: float) -> tuple[bool, bool, 
                and part in trial.desirable and part not in trial.undesirable)
     world = scene.world()
     T, width = r.grasps.poses[i], min(float(r.grasps.widths[i]), MAX_OPENING)
-    held = [_held_by_the_right_part(world.execute_grasp(T, trial.target, width, physics=p), trial)
+    held = [held_by_the_right_part(world.execute_grasp(T, trial.target, width, physics=p), trial)
             for p in (DEFAULT_PHYSICS, STRICT_PHYSICS)]
     world.close()
     return part_ok, held[0], held[1]

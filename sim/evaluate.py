@@ -239,8 +239,8 @@ def evaluate(suite_dir: Path, runner, out: Path, kinds=("single", "clutter", "vi
             strict = world.execute_grasp(T, trial.target, width, physics=STRICT_PHYSICS)
             world.close()
             lifted, touched = outcome.lifted, outcome.touched_parts
-            grasp_ok = _held_by_the_right_part(outcome, trial)
-            strict_ok = _held_by_the_right_part(strict, trial)
+            grasp_ok = held_by_the_right_part(outcome, trial)
+            strict_ok = held_by_the_right_part(strict, trial)
             failure = failure or outcome.reason
             failure_strict = strict.reason
         elif not sel and not failure and trial.kind != "lookalike":
@@ -263,7 +263,7 @@ def evaluate(suite_dir: Path, runner, out: Path, kinds=("single", "clutter", "vi
     return summary
 
 
-def _held_by_the_right_part(outcome, trial: Trial) -> bool:
+def held_by_the_right_part(outcome, trial: Trial) -> bool:
     touched = set(outcome.touched_parts)
     return outcome.lifted and bool(touched & set(trial.desirable)) and not touched & set(trial.undesirable)
 
