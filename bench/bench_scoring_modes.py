@@ -19,7 +19,7 @@ import numpy as np
 from ovalgrasp.camera import backproject
 from ovalgrasp.gripper import MAX_OPENING
 from ovalgrasp.types import Frame
-from sim.evaluate import COVERAGE, held_by_the_right_part, contact_part, desirable_coverage, same_object
+from sim.evaluate import COVERAGE, contact_part, desirable_coverage, held_by_the_right_part, same_object
 from sim.suite import load_scene, load_trials
 from sim.world import DEFAULT_PHYSICS, STRICT_PHYSICS
 
