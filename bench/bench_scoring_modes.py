@@ -11,27 +11,22 @@ strict physics) per scoring, over the same trials. --ground-truth scores the sim
 ceiling the segmenter is not part of).
 """
 import argparse
-import asyncio
 from pathlib import Path
 
 import numpy as np
 
-from ovalgrasp.camera import backproject
 from ovalgrasp.gripper import MAX_OPENING
-from ovalgrasp.types import Frame
-from sim.evaluate import COVERAGE, contact_part, desirable_coverage, held_by_the_right_part, same_object
+from sim.evaluate import (InProcessRunner, contact_part, desirable_coverage, desirable_masks, held_by_the_right_part,
+                          part_selected)
 from sim.suite import load_scene, load_trials
 from sim.world import DEFAULT_PHYSICS, STRICT_PHYSICS
 
 
 def paper_pick(r) -> int | None:
-    from scorer.core import score_grasps
-    seg, grasps = r.segmentation, r.grasps
-    if not seg.object.found or not len(grasps):
+    from scorer.core import score_segmented
+    if not r.segmentation.object.found or not len(r.grasps):
         return None
-    points, _ = backproject(r.frame.depth, r.frame.intrinsics, seg.object.mask)
-    scored = score_grasps(r.heatmap.array, r.frame.intrinsics, grasps.poses, grasps.contacts, points,
-                          holding_first=False)
+    scored, _ = score_segmented(r.segmentation, r.grasps, r.frame.depth, r.frame.intrinsics, holding_first=False)
     return int(scored.order[0])
 
 
@@ -39,9 +34,8 @@ def judge(scene, trial, r, i: int | None, coverage: float) -> tuple[bool, bool, 
     """(part selection, grasp success default, grasp success strict) of candidate i."""
     if i is None:
         return False, False, False
-    part = contact_part(scene, trial.target, r.grasps.contacts[i])
-    part_ok = (same_object(r.decomposition.object, trial.object) and coverage >= COVERAGE
-               and part in trial.desirable and part not in trial.undesirable)
+    contact = contact_part(scene, trial.target, r.grasps.contacts[i])
+    part_ok = part_selected(trial, r.decomposition.object, coverage, contact)
     world = scene.world()
     T, width = r.grasps.poses[i], min(float(r.grasps.widths[i]), MAX_OPENING)
     held = [held_by_the_right_part(world.execute_grasp(T, trial.target, width, physics=p), trial)
@@ -56,24 +50,17 @@ def main():
     parser.add_argument("--kinds", nargs="+", default=["single", "visual"])
     parser.add_argument("--ground-truth", action="store_true", help="the simulator's part masks, no segmenter")
     args = parser.parse_args()
-    from orchestrator.pipeline import run_pipeline
-    from orchestrator.stages import LocalStages
+    from sim.ground_truth import GroundTruthNoise
     name, trials = load_trials(args.suite)
-    stages = LocalStages()
+    runner = InProcessRunner(GroundTruthNoise.parse("") if args.ground_truth else None)
     rows = {"paper": [], "ours": []}
     differ = 0
     for trial in trials:
         if trial.kind not in args.kinds:
             continue
         scene = load_scene(args.suite / "scenes" / trial.scene)
-        if args.ground_truth:
-            from sim.ground_truth import GroundTruthNoise, GroundTruthSegmenter
-            stages.segmenter = GroundTruthSegmenter(scene, GroundTruthNoise.parse(""))
-        frame = Frame(scene.rgb, scene.depth, scene.intrinsics,
-                      scene.T_world_cam if getattr(trial, "send_pose", True) else None)
-        r = asyncio.run(run_pipeline(stages, frame, trial.task))
-        masks = {p.name: p.mask for p in r.segmentation.parts if p.found and p.role == "desirable"}
-        coverage = desirable_coverage(scene, trial, masks)
+        r = runner.result(scene, trial.task, send_pose=getattr(trial, "send_pose", True))
+        coverage = desirable_coverage(scene, trial, desirable_masks(r.segmentation))
         picks = {"paper": paper_pick(r), "ours": r.selected}
         differ += picks["paper"] != picks["ours"]
         for mode, i in picks.items():

@@ -39,7 +39,7 @@ def _collect(g, scene, t, parts, objects):
     """The trial's raw evidence and whether each mask is right (IoU ≥ 0.5)."""
     seg, evidence = g.segment_with_evidence(trial_frame(scene, t), known_type(t.object), list(t.desirable),
                                             list(t.undesirable))
-    tuned = g.kb.objects[known_type(t.object)].suite_tuned
+    tuned = evidence["tuned"]
     if seg.object.found:
         objects.append((evidence["object_margin"], tuned, iou(seg.object.mask, scene.object_mask(t.target)) >= 0.5))
     for p in seg.parts:

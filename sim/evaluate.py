@@ -163,7 +163,8 @@ class InProcessRunner:
         self.stages = LocalStages()
         self.ground_truth = ground_truth  # GroundTruthNoise, or None for the configured segmenter
 
-    def run(self, scene: SceneOnDisk, task: str, send_pose: bool = True, target=None):
+    def result(self, scene: SceneOnDisk, task: str, send_pose: bool = True, target=None):
+        """The pipeline's GraspResult for the scene's frame."""
         from orchestrator.pipeline import run_pipeline
         from ovalgrasp.types import Frame
         if self.ground_truth is not None:
@@ -171,11 +172,17 @@ class InProcessRunner:
             self.stages.segmenter = GroundTruthSegmenter(scene, self.ground_truth)
             self.stages.backends["segment"] = self.stages.segmenter.name
         frame = Frame(scene.rgb, scene.depth, scene.intrinsics, scene.T_world_cam if send_pose else None)
-        r = asyncio.run(run_pipeline(self.stages, frame, task, target=target))
+        return asyncio.run(run_pipeline(self.stages, frame, task, target=target))
+
+    def run(self, scene: SceneOnDisk, task: str, send_pose: bool = True, target=None):
+        r = self.result(scene, task, send_pose, target)
         body = r.as_json(top_k=1)
         body.setdefault("ambiguous", bool(getattr(r, "ambiguous", False)))
-        masks = {p.name: p.mask for p in r.segmentation.parts if p.found and p.role == "desirable"}
-        return body, masks, r.heatmap.array
+        return body, desirable_masks(r.segmentation), r.heatmap.array
+
+
+def desirable_masks(seg) -> dict:
+    return {p.name: p.mask for p in seg.parts if p.found and p.role == "desirable"}
 
 
 def _client_target(hint):
@@ -224,8 +231,7 @@ def evaluate(suite_dir: Path, runner, out: Path, kinds=("single", "clutter", "vi
         sel = (body or {}).get("selected_grasp")
         cov = desirable_coverage(scene, trial, masks) if body else 0.0
         cpart = contact_part(scene, trial.target, np.array(sel["contact_m"])) if sel else ""
-        part_ok = (bool(sel) and same_object(d.get("object", ""), trial.object) and cov >= COVERAGE and cpart in trial.desirable
-                   and cpart not in trial.undesirable)
+        part_ok = bool(sel) and part_selected(trial, d.get("object", ""), cov, cpart)
         ambiguous, boxes = _ambiguity(body)
         on_instances = candidates_on_instances(scene, trial.instances, boxes) if trial.kind == "lookalike" else 0
         if trial.kind == "lookalike":  # the right answer is "ambiguous"; a confident pick is wrong
@@ -261,6 +267,13 @@ def evaluate(suite_dir: Path, runner, out: Path, kinds=("single", "clutter", "vi
     summary["segmenter"] = segmenter_label
     (out / "report.md").write_text(report_markdown(summary))
     return summary
+
+
+def part_selected(trial: Trial, predicted_object: str, coverage: float, contact: str) -> bool:
+    """The paper's part selection for a selected grasp: the right object, its desirable masks covering COVERAGE of
+    the visible desirable pixels, the contact on a desirable part and on no undesirable one."""
+    return (same_object(predicted_object, trial.object) and coverage >= COVERAGE and contact in trial.desirable
+            and contact not in trial.undesirable)
 
 
 def held_by_the_right_part(outcome, trial: Trial) -> bool:

@@ -239,12 +239,12 @@ def _gripper_xml() -> str:
       <body name="finger_pos" gravcomp="1">
         <joint name="finger_pos" type="slide" axis="1 0 0" range="-0.005 0.05" damping="2"/>
         <geom name="g_finger_pos" type="box" size="{t / 2} 0.012 {pad_half}" pos="{t / 2} 0 {pad_z}" mass="0.15"
-              friction="1.2 0.02 0.002" condim="4" {g} rgba=".5 .5 .5 1"/>
+              friction="{DEFAULT_PHYSICS.pad_friction} 0.02 0.002" condim="4" priority="1" {g} rgba=".5 .5 .5 1"/>
       </body>
       <body name="finger_neg" gravcomp="1">
         <joint name="finger_neg" type="slide" axis="-1 0 0" range="-0.005 0.05" damping="2"/>
         <geom name="g_finger_neg" type="box" size="{t / 2} 0.012 {pad_half}" pos="{-t / 2} 0 {pad_z}" mass="0.15"
-              friction="1.2 0.02 0.002" condim="4" {g} rgba=".5 .5 .5 1"/>
+              friction="{DEFAULT_PHYSICS.pad_friction} 0.02 0.002" condim="4" priority="1" {g} rgba=".5 .5 .5 1"/>
       </body>
     </body>"""
 
@@ -260,6 +260,7 @@ def build_spec(type_name: str, seed: int) -> ObjectSpec:
 def scene_xml(scene: SceneSpec) -> tuple[str, dict[str, bytes], list[ObjectSpec]]:
     """MJCF for the scene, its texture assets, and the built object specs (in placement order)."""
     specs = [build_spec(p.type, p.seed) for p in scene.placements]
+    f = DEFAULT_PHYSICS.finger_force_n  # each execution applies its own setting (World.execute_grasp)
     assets: dict[str, bytes] = {}
     asset_xml, bodies = [], []
     for i, (pl, spec) in enumerate(zip(scene.placements, specs)):
@@ -334,8 +335,8 @@ def scene_xml(scene: SceneSpec) -> tuple[str, dict[str, bytes], list[ObjectSpec]
   <equality><weld name="grip_hold" body1="gripper_target" body2="gripper" relpose="0 0 0 1 0 0 0"
                   solref="0.004 1"/></equality>
   <actuator>
-    <position name="act_pos" joint="finger_pos" kp="2000" kv="30" ctrlrange="-0.02 0.05" forcerange="-40 40"/>
-    <position name="act_neg" joint="finger_neg" kp="2000" kv="30" ctrlrange="-0.02 0.05" forcerange="-40 40"/>
+    <position name="act_pos" joint="finger_pos" kp="2000" kv="30" ctrlrange="-0.02 0.05" forcerange="{-f} {f}"/>
+    <position name="act_neg" joint="finger_neg" kp="2000" kv="30" ctrlrange="-0.02 0.05" forcerange="{-f} {f}"/>
   </actuator>
 </mujoco>"""
     return xml, assets, specs
@@ -536,8 +537,7 @@ class World:
     def _apply(self, physics: Physics) -> None:
         m = self.model
         for gid in self._finger_geoms:
-            m.geom_friction[gid, 0] = physics.pad_friction
-            m.geom_priority[gid] = 1  # the pads' friction is the contact's, whatever the object's
+            m.geom_friction[gid, 0] = physics.pad_friction  # the contact's: the pads have priority over objects
         m.actuator_forcerange[:] = [-physics.finger_force_n, physics.finger_force_n]
 
     def execute_grasp(self, T_cam_grasp: np.ndarray, target: int, width: float | None = None,

@@ -95,8 +95,7 @@ def score_grasps(heatmap: np.ndarray, intr: Intrinsics, poses: np.ndarray, conta
         s_z = np.full(n, float(heatmap.min()), np.float32)
         fallback[:] = True
     total = s_c + s_z
-    order = (np.lexsort((-total, touches_avoid & ~fallback, fallback)) if holding_first
-             else np.argsort(-total, kind="stable"))
+    order = np.lexsort((-total, touches_avoid, fallback)) if holding_first else np.argsort(-total, kind="stable")
     return ScoredGrasps(order, total, s_c, s_z, fallback, z_pts)
 
 
@@ -108,9 +107,10 @@ def heatmap_from_segmentation(seg, shape: tuple[int, int], config: HeatmapConfig
     return build_heatmap(shape, obj, desirable, undesirable, config)
 
 
-def score_segmented(seg, grasps, depth: np.ndarray, intr: Intrinsics,
-                    config: HeatmapConfig = HeatmapConfig()) -> tuple[ScoredGrasps, np.ndarray]:
-    """Heatmap from the segmentation, object cloud from mask ∩ valid depth, then score every grasp."""
+def score_segmented(seg, grasps, depth: np.ndarray, intr: Intrinsics, config: HeatmapConfig = HeatmapConfig(),
+                    holding_first: bool = True) -> tuple[ScoredGrasps, np.ndarray]:
+    """Heatmap from the segmentation, object cloud from mask ∩ valid depth, then score every grasp (`holding_first`
+    as score_grasps takes it: False is the paper's order)."""
     from ovalgrasp.camera import backproject
     heatmap = heatmap_from_segmentation(seg, depth.shape, config)
     avoid = None
@@ -123,4 +123,5 @@ def score_segmented(seg, grasps, depth: np.ndarray, intr: Intrinsics,
         avoid = undesirable[pixels[:, 1], pixels[:, 0]] if undesirable.any() else None
     else:
         points = np.zeros((0, 3))
-    return score_grasps(heatmap, intr, grasps.poses, grasps.contacts, points, avoid=avoid), heatmap
+    return score_grasps(heatmap, intr, grasps.poses, grasps.contacts, points, holding_first=holding_first,
+                        avoid=avoid), heatmap

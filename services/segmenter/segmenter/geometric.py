@@ -529,7 +529,8 @@ class GeometricSegmenter:
                               attributes: tuple[str, ...] = (), *, known_type: str = "",
                               target: TargetHint | None = None) -> tuple[Segmentation, dict]:
         """The segmentation and the raw evidence its confidences come from (for fitting the calibration):
-        {"object_margin": cost gap to the runner-up cluster, "parts": {name: (rule kind, pixels)}}.
+        {"object_margin": cost gap to the runner-up cluster, "parts": {name: (rule kind, pixels)}, "tuned": whether
+        the type's priors were tuned on the suite (ObjectInfo.suite_tuned, not an analogy)}.
         known_type: the knowledge-base type whose priors apply when `object_name` is not one (an analogy);
         target: which object is meant (its parts are still inferred)."""
         H, W = frame.depth.shape
@@ -537,7 +538,7 @@ class GeometricSegmenter:
         # priors tuned on the simulated suite, and the object is that type (not an analogy): confidences differ
         tuned = info is not None and info.suite_tuned and known_type in ("", object_name)
         calibration = load_calibration()
-        evidence: dict = {"object_margin": None, "parts": {}}
+        evidence: dict = {"object_margin": None, "parts": {}, "tuned": tuned}
         top = shared_tabletop(frame.depth, frame.intrinsics, frame.T_world_cam)
         # Down to the plane's noise floor: flat objects and flat parts (a spatula's blade) are clusters too.
         labels = cluster_objects(top.points_world, top.height, min_height=flat_floor(top.height))
