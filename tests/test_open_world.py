@@ -122,6 +122,20 @@ def test_look_alikes_are_ambiguous_and_a_hint_chooses(two_mugs):
             assert chosen.parts[0].found  # the parts are still inferred
 
 
+def test_twins_that_fit_the_priors_badly_are_look_alikes_too(two_mugs):
+    from segmenter.geometric import GeometricSegmenter, choose_target
+    from ovalgrasp.geometry import cluster_objects, flat_floor, shared_tabletop
+    from ovalgrasp.knowledge import load_knowledge_base
+    frame, _ = two_mugs
+    info = load_knowledge_base().objects["scissors"]  # two mugs are poor scissors, and equally poor
+    top = shared_tabletop(frame.depth, frame.intrinsics, frame.T_world_cam)
+    labels = cluster_objects(top.points_world, top.height, min_height=flat_floor(top.height))
+    choice = choose_target(info, labels, np.c_[top.points_world[:, :2], top.height], frame.rgb, top.pixels)
+    assert choice.rivals[0][0] > 1.0  # a poor fit
+    seg = GeometricSegmenter().segment(frame, "scissors", ["finger loops"], ["blades"])
+    assert seg.ambiguous and len(seg.candidates) == 2
+
+
 def test_http_ambiguity_has_no_selected_grasp_and_the_target_option_is_checked(two_mugs):
     from fastapi.testclient import TestClient
 

@@ -48,9 +48,10 @@ COLOUR_PART_CONTRAST = 25.0  # Lab distance between a protrusion's and the body'
 COLOUR_GROW_STEPS = 6  # pixels a protrusion may grow into the body along its own colour
 BAR_EDGE = 90.0  # horizontal Sobel response of a bar's edge (black on white steps reach ~1000)
 AMBIGUITY_MARGIN = 0.2  # runner-ups within this cost of the choice fit the request as well …
-AMBIGUITY_MAX_COST = 1.0  # … when the choice itself fits the priors this well (a poor fit is not a look-alike)
 LOOK_ALIKE_DIFFERENCE = 0.3  # … and look like it: extents within 35% (log-ratio). Both chosen on the seed-1 suites
-# of both families (`sim eval --suite runs/unseen-seed1`: 11/12 look-alikes answered ambiguous)
+# of both families (`sim eval --suite runs/unseen-seed1`: 11/12 look-alikes answered ambiguous). Twins that both fit
+# the priors badly are look-alikes too (a cap on the choice's cost missed a pair of standing plungers, seed 1, and
+# kept no false alarm on the seed-0/1/2 suites of either family).
 LABEL_BAND_CONTRAST = 20.0  # Lab distance (lightness halved) between a label's rows and the rest of the side
 LABEL_MIN_SHARE = 0.2  # of the side's rows: a shorter band is a stripe, not a label (labels: 0.3-0.7)
 LABEL_MIN_UNLIKE = 0.8  # share of a label's rows unlike the container's colour
@@ -589,7 +590,7 @@ class GeometricSegmenter:
         chosen_shape = _extent(standing[np.isin(labels, members)])  # clusters only, as the rivals'
         alike = [(c, m) for c, m in choice.rivals[1:] if c - choice.rivals[0][0] <= AMBIGUITY_MARGIN
                  and _shape_difference(chosen_shape, _extent(standing[np.isin(labels, m)])) <= LOOK_ALIKE_DIFFERENCE]
-        if info is not None and target is None and alike and choice.rivals[0][0] <= AMBIGUITY_MAX_COST:
+        if info is not None and target is None and alike:
             segmentation.ambiguous = True  # look-alikes and no word or hint to tell them apart
             for c, m in [choice.rivals[0][:2], *alike]:
                 p = top.pixels[np.isin(labels, m)]
