@@ -4,11 +4,11 @@ the llama.cpp server (llama-cpp-python + Gemma 3 270M GGUF; protocol cost only, 
 Run: .venv/bin/python bench/bench_decomposer.py [--redis-url redis://127.0.0.1:6379/0] [--llama]
 Correct = object and desirable set match the ground truth, and no desirable part is listed as undesirable;
 a task with no graspable object is correct when the answer is "unknown".
-Open-world sets (bench/data/decomposer_{test,dev}_v2.yaml, written by someone who never saw the matcher or the
-knowledge base; the test set frozen before tuning): correct = the object is one of the accepted names (or a
-type whose names include the accepted name the task used), one
-desirable part is among the accepted parts and none among the parts to avoid; abstaining is right only where
-the set says there is no graspable object.
+Open-world sets (bench/data/decomposer_{test,dev}_v2.yaml and decomposer_dev3.yaml, each written by someone who
+never saw the matcher or the knowledge base; the test set frozen before tuning): correct = the object is one of the
+accepted names (or a type whose names include the accepted name the task used), one desirable part is among
+the accepted parts and none among the parts to avoid; abstaining is right only where the set says there is no
+graspable object.
 """
 import argparse
 import subprocess
@@ -26,7 +26,8 @@ from ovalgrasp.knowledge import normalise
 from sim.paraphrases import DEV, HELD_OUT, PARAPHRASES
 
 OPEN_WORLD = {"open-world test (frozen)": "bench/data/decomposer_test_v2.yaml",
-              "open-world dev (tuning)": "bench/data/decomposer_dev_v2.yaml"}
+              "open-world dev (tuning)": "bench/data/decomposer_dev_v2.yaml",
+              "open-world dev 3 (tuning)": "bench/data/decomposer_dev3.yaml"}
 
 
 def load_open_world(path: str) -> list[dict]:

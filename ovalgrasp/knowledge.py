@@ -7,6 +7,7 @@ names a part the object lacks, or a malformed rule raises KnowledgeBaseError nam
 from __future__ import annotations
 
 import re
+import unicodedata
 from dataclasses import dataclass, replace
 from functools import lru_cache
 from importlib import resources
@@ -126,9 +127,14 @@ class KnowledgeBase:
         return Intent(intent, tuple(desirable), tuple(undesirable), shared.keywords)
 
 
+def fold_accents(text: str) -> str:
+    """'cafetière' → 'cafetiere': accented letters as their plain ones (dropped as word breaks otherwise)."""
+    return unicodedata.normalize("NFKD", text).encode("ascii", "ignore").decode()
+
+
 def normalise(text: str) -> str:
-    """Lower case, single spaces, crude singular per word ('handles' → 'handle', 'blades' → 'blade')."""
-    words = re.findall(r"[a-z0-9]+", re.sub(r"'s\b", "", text.lower()))
+    """Lower case, accents folded, single spaces, crude singular per word ('handles' → 'handle')."""
+    words = re.findall(r"[a-z0-9]+", re.sub(r"'s\b", "", fold_accents(text).lower()))
     out = []
     for w in words:
         if len(w) > 3 and w.endswith("ies"):

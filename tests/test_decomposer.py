@@ -40,7 +40,7 @@ def with_embeddings():
 
 
 @pytest.mark.parametrize("text,obj,desirable", [
-    ("boil some water", "kettle", {"handle"}),
+    ("I'd like a hot drink", "mug", {"handle"}),
 ])
 def test_embeddings_decompose_what_keywords_miss(with_embeddings, text, obj, desirable):
     with pytest.raises(UnknownTask):
@@ -128,3 +128,29 @@ def test_moving_a_fixture_is_no_grasp(with_embeddings):
 def test_the_part_named_and_the_objects_name_in_choosing_the_intent(text, obj, desirable):
     r = KnowledgeBaseDecomposer(embeddings=False).decompose(text)
     assert r.object == obj and set(r.desirable) == desirable
+
+
+@pytest.mark.parametrize("text,obj", [
+    ("peel the cucumber", "peeler"),  # the verb's agent noun names the tool (before a "peeling knife")
+    ("please water the roses", "watering can"),  # … or its gerund, after a request's opening words
+    ("snip the thread", "scissors"),  # an implement's own task verb
+])
+def test_the_verb_names_the_tool_when_no_object_is_named(text, obj):
+    assert KnowledgeBaseDecomposer(embeddings=False).decompose(text).object == obj
+
+
+@pytest.mark.parametrize("text", ["turn around and dance", "open the window"])
+def test_a_verb_with_no_object_or_a_generic_verb_names_no_tool(text):
+    with pytest.raises(UnknownTask):
+        KnowledgeBaseDecomposer(embeddings=False).decompose(text)
+
+
+def test_accented_names_match():
+    # 'cafetière' is one word (not 'cafeti re'): a name of the french press
+    assert KnowledgeBaseDecomposer(embeddings=False).decompose("pour the coffee from the cafetière").object == "french press"
+
+
+def test_an_unknown_source_is_likened_before_the_drink(with_embeddings):
+    # neither word names a known type: the drink ("juice", close to a juice box) is not what gets grasped
+    r = with_embeddings.decompose("drink the juice from the beaker")
+    assert (r.analogy_of or r.object) == "drinking glass", r

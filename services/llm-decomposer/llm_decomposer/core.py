@@ -15,7 +15,7 @@ import threading
 
 import numpy as np
 
-from ovalgrasp.knowledge import Intent, KnowledgeBase, ObjectInfo, load_knowledge_base, normalise
+from ovalgrasp.knowledge import Intent, KnowledgeBase, ObjectInfo, fold_accents, load_knowledge_base, normalise
 from ovalgrasp.types import Decomposition
 
 MAX_TASK_CHARS = 500
@@ -55,6 +55,13 @@ MODAL_NAMES = {"can"}
 SUBJECTS = {"i", "you", "we", "they", "he", "she", "it", "who", "that", "which", "one", "someone", "everyone", "so"}
 # A name after these is where something goes ("empty the dustpan into the bin"), not what is grasped.
 DESTINATIONS = {"into", "onto", "to"}
+# An unknown object word after these is the instrument or the source of the task (what gets grasped) …
+INSTRUMENT_WORDS = {"with", "using", "from"}
+# … and after these a place (likened to a type only when nothing else is).
+PLACE_WORDS = DESTINATIONS | {"on", "in", "at", "over"}
+# Said before the verb of a request ("could you", "help me", "I need to"): the verb follows.
+REQUEST_PREFIX = re.compile(r"^(?:(?:please|kindly|could you|can you|would you|will you|help me|i need to|i want to|"
+                            r"i would like to|i d like to|let us|let s|now|just)\s+)*")
 # Score of a tool named by the imperative verb ("shovel the soil", "ladle the broth"): above a plain or source name,
 # below an instrument named after "with"/"using".
 TOOL_VERB_SCORE = 4.25
@@ -98,6 +105,19 @@ def _phrase_hits(text: str, phrase: str) -> list[int]:
     return [i for i in range(len(words) - len(target) + 1) if words[i:i + len(target)] == target]
 
 
+def _verb_stems(name: str) -> set[str]:
+    """Verbs an implement's name is made from: its agent noun ("peeler" → peel, "grater" → grate, "cutter" → cut)
+    or its gerund ("watering can" → water, "measuring tape" → measure). Over-generated stems match no verb."""
+    words = name.split()
+    out = set()
+    for w in words[-1:] if len(words) == 1 else words[:1]:
+        suffix = "er" if len(words) == 1 else "ing"
+        if len(w) > len(suffix) + 2 and w.endswith(suffix):
+            stem = w[:-len(suffix)]
+            out |= {stem, stem + "e"} | ({stem[:-1]} if len(stem) > 2 and stem[-1] == stem[-2] else set())
+    return out
+
+
 def stop_words(kb: KnowledgeBase) -> set[str]:
     """Words that never name the object of a task: function words, intent keywords, part-kind names."""
     stop = set(FUNCTION_WORDS)
@@ -112,7 +132,7 @@ def object_words(task: str, stop: set[str]) -> list[str]:
     """Candidate object phrases of a task: runs of up to three words that are not `stop` words (`stop_words`) or
     colours, each run and its endings (English puts the head noun last: "watering can", "can")."""
     from ovalgrasp.colours import colour_words
-    words = re.findall(r"[a-z][a-z'-]*", task.lower())
+    words = re.findall(r"[a-z][a-z'-]*", fold_accents(task).lower())
     runs, run = [], []
     for i, w in enumerate(words):
         imperative = i == 0 and len(words) > 1 and words[1] in DETERMINERS  # "book a flight": a verb
@@ -154,6 +174,26 @@ class KnowledgeBaseDecomposer:
         self._tools = {o.name for o in self.kb.objects.values() if o.parts_of_kind("handle") and any(
             o.parts_of_kind(k) for k in WORKING_ENDS)}
         self._carry_words = {normalise(k) for i in ("move", "handover") for k in self.kb.intents[i].keywords}
+        # verb → the types it names: the verbs a type's name is made from, and an implement's own single-word task
+        # keywords where at most two implements share one ("snip", not "turn"), less the verbs of the shared
+        # intents other than use ("open" names no bottle opener, "pour" no jug)
+        generic = {normalise(k) for n, i in self.kb.intents.items() if n != "use" for k in i.keywords} | FUNCTION_WORDS
+        named_by: dict[str, dict[str, int]] = {}  # verb → {type: 2 named by its agent noun, 1 by a gerund}
+        keyword_of: dict[str, set[str]] = {}
+        for o in self.kb.objects.values():
+            for syn in o.synonyms:
+                strength = 2 if " " not in normalise(syn) else 1
+                for v in _verb_stems(normalise(syn)):
+                    named_by.setdefault(v, {})[o.name] = max(strength, named_by.get(v, {}).get(o.name, 0))
+            if o.name in self._tools or o.parts_of_kind("handle"):
+                for v in {normalise(k) for i in o.intents.values() for k in i.keywords if " " not in k}:
+                    keyword_of.setdefault(v, set()).add(o.name)
+        # the types whose names the verb makes come first, an agent noun before a gerund ("peel": the peeler, not
+        # the peeling knife), then the implements whose task verb it is
+        self._tools_of_verb = {v: {t for t, k in named_by[v].items() if k == max(named_by[v].values())}
+                               if v in named_by else keyword_of[v]
+                               for v in set(named_by) | {k for k, t in keyword_of.items() if len(t) <= 2}
+                               if v not in generic}
         self._lexicon = {}
         for o in self.kb.objects.values():
             synonyms = [normalise(s) for s in o.synonyms]
@@ -230,12 +270,20 @@ class KnowledgeBaseDecomposer:
         return float(s[names.index(type_name)])
 
     def _analogy(self, task: str) -> tuple[str, str, float, list[tuple[str, float]]]:
-        """(object word, nearest type, similarity, closest types) over the task's candidate object words."""
-        best = ("", "", -1.0, [])
+        """(object word, nearest type, similarity, closest types) over the task's candidate object words. As for
+        named objects, an instrument or source ("with the …", "from the …") that likens to a type is what gets
+        grasped, before any other word; a place ("on the …", "into the …") comes last."""
+        text = " ".join(re.findall(r"[a-z][a-z'-]*", fold_accents(task).lower()))
+        best, best_rank = ("", "", -1.0, []), (-1, -1.0)
         for phrase in object_words(task, self._stop):
             near = self.nearest_types(phrase)
-            if near and near[0][1] > best[2]:
-                best = (phrase, near[0][0], near[0][1], near)
+            if not near:
+                continue
+            before = text[:max(text.find(phrase), 0)].split()[-3:]
+            role = (2 if INSTRUMENT_WORDS & set(before[-2:]) else 0 if PLACE_WORDS & set(before) else 1)
+            rank = (role if near[0][1] >= ANALOGY_SIMILARITY else -1, near[0][1])
+            if rank > best_rank:
+                best, best_rank = (phrase, near[0][0], near[0][1], near), rank
         return best
 
     def _object_scores(self, text: str, raw: list[str] | None = None
@@ -319,6 +367,15 @@ class KnowledgeBaseDecomposer:
                 normalise(x) == n for p in self.kb.objects[o].parts.values() for x in (p.name, *p.synonyms))
                 for n in hits) for o in named)
 
+    def _verb_tools(self, text: str) -> list[str]:
+        """Tools the request's verb names (normalised text, no object named): one whose name is the verb's agent
+        noun or gerund ("peel" → peeler, "water" → watering can, "measure" → measuring tape) or whose own task
+        keyword it is ("snip" → scissors)."""
+        words = REQUEST_PREFIX.sub("", text).split()
+        # the verb acts on something ("peel these carrots"), not "turn around"
+        acts_on = len(words) > 1 and (words[1] in DETERMINERS or words[1] not in FUNCTION_WORDS)
+        return sorted(self._tools_of_verb.get(words[0], ())) if acts_on else []
+
     def _measure_word(self, word: str) -> str:
         """'spoonful' → 'spoon': a measure named after a known object names that object."""
         stem = word[:-3] if word.endswith("ful") else ""
@@ -381,7 +438,7 @@ class KnowledgeBaseDecomposer:
         text = " ".join(self._measure_word(w) for w in words)
         measures = {self._type_of[w] for w in set(text.split()) - set(words)}
         scores, compounds, destinations = self._object_scores(
-            text, re.findall(r"[a-z0-9]+", re.sub(r"'s\b", "", task.lower())))
+            text, re.findall(r"[a-z0-9]+", re.sub(r"'s\b", "", fold_accents(task).lower())))
         named = {o: s for o, s in scores.items() if s >= 2.0}
         # what is moved or used, before where it goes ("into the bin") or a measure of it ("a cupful of rice")
         named = ({o: s for o, s in named.items() if o not in destinations | measures}
@@ -395,6 +452,11 @@ class KnowledgeBaseDecomposer:
                 similarity = self._similarity_to(word, obj.name) if self.embeddings else 0.0
         elif scores and max(scores.values()) >= 0.75:  # two task words of one object
             obj = self.kb.objects[max(scores, key=scores.get)]
+        elif self._verb_tools(text):  # "peel these carrots": the verb names the tool it takes
+            tools = self._verb_tools(text)
+            sims = self._similarities(task) if self.embeddings and len(tools) > 1 else None
+            per_object = self._per_object(sims) if sims else {}
+            obj = self.kb.objects[max(tools, key=lambda o: (per_object.get(o, 0.0), scores.get(o, 0.0)))]
         elif self._moves_a_fixture(task):
             raise UnknownTask(f"no graspable object in task {task!r}: what it moves is part of the surroundings")
         elif self.embeddings:
