@@ -567,7 +567,7 @@ objects:
     height_m: [0.03, 0.07]
     parts:
       scoop: {kind: bowl, synonyms: [scoop, bowl, head, cup], rule: {end: [wider, 0.3]}}
-      lever: {kind: trigger, synonyms: [lever, thumb lever, release], rule: {top: 0.45}}
+      lever: {kind: trigger, synonyms: [lever, thumb lever, release], rule: {top: 0.1}}  # a thin tab on top, when there is one
       handle: {kind: handle, synonyms: [handle, grip], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [scoop], keywords: [ice cream, dessert, sorbet, portion]}
