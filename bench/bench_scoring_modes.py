@@ -1,9 +1,11 @@
 """The paper's scoring beside ours on the same trials: one in-process request per trial (same segmentation, same
 candidates), the best grasp picked two ways, each executed under both physics settings.
 
-- paper: S = S_c + S_z alone (`score_grasps(..., holding_first=False)`), as the paper ranks;
+- paper: S = S_c + S_z alone (OVALGRASP_SCORER_ORDER=paper), as the paper ranks;
 - ours: the default scorer (grasps that hold an object point first, then those whose closing box keeps clear of
-  undesirable parts, then S).
+  undesirable parts, then S);
+- veto: ours with OVALGRASP_SCORER_AVOID=veto (a grasp whose fingers would close on a part to avoid is never
+  picked; when every candidate would, no grasp: a failed trial here).
 
 Run: .venv/bin/python bench/bench_scoring_modes.py --suite runs/suite [--kinds single visual] [--ground-truth]
 Prints part selection (the pick's contact on a desirable part, masks covering ≥ 80%) and grasp success (default /
@@ -22,11 +24,15 @@ from sim.suite import load_scene, load_trials
 from sim.world import DEFAULT_PHYSICS, STRICT_PHYSICS
 
 
-def paper_pick(r) -> int | None:
+def pick(r, config) -> int | None:
+    """The best grasp under another scoring `config` (scorer.core.ScoringConfig), on the same segmentation and
+    candidates; None where it selects none."""
     from scorer.core import score_segmented
     if not r.segmentation.object.found or not len(r.grasps):
         return None
-    scored, _ = score_segmented(r.segmentation, r.grasps, r.frame.depth, r.frame.intrinsics, holding_first=False)
+    scored, _ = score_segmented(r.segmentation, r.grasps, r.frame.depth, r.frame.intrinsics, config)
+    if not len(scored.order) or (config.order == "ours" and scored.z_fallback[scored.order[0]]):
+        return None  # as the service answers: no grasp rather than one that holds none of the object
     return int(scored.order[0])
 
 
@@ -53,7 +59,10 @@ def main():
     from sim.ground_truth import GroundTruthNoise
     name, trials = load_trials(args.suite)
     runner = InProcessRunner(GroundTruthNoise.parse("") if args.ground_truth else None)
-    rows = {"paper": [], "ours": []}
+    from scorer.core import ScoringConfig
+    if runner.stages.scoring != ScoringConfig():
+        parser.error("run with the default scoring settings: 'ours' is the service's default")
+    rows = {"paper": [], "ours": [], "veto": []}
     differ = 0
     for trial in trials:
         if trial.kind not in args.kinds:
@@ -61,13 +70,14 @@ def main():
         scene = load_scene(args.suite / "scenes" / trial.scene)
         r = runner.result(scene, trial.task, send_pose=getattr(trial, "send_pose", True))
         coverage = desirable_coverage(scene, trial, desirable_masks(r.segmentation))
-        picks = {"paper": paper_pick(r), "ours": r.selected}
+        picks = {"paper": pick(r, ScoringConfig(order="paper")), "ours": r.selected,
+                 "veto": pick(r, ScoringConfig(avoid="veto"))}
         differ += picks["paper"] != picks["ours"]
         for mode, i in picks.items():
             rows[mode].append(judge(scene, trial, r, i, coverage))
     n = len(rows["ours"])
     print(f"suite {name} ({args.suite}), kinds {' '.join(args.kinds)}, {n} trials"
-          + (", ground-truth masks" if args.ground_truth else "") + f"; the two picks differ in {differ}")
+          + (", ground-truth masks" if args.ground_truth else "") + f"; paper's and our picks differ in {differ}")
     print(f"{'scoring':8s} {'part selection':>15s} {'grasp (default)':>16s} {'grasp (strict)':>15s}")
     for mode, rs in rows.items():
         a = np.array(rs, bool).reshape(-1, 3)

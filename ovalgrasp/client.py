@@ -124,7 +124,8 @@ class TargetOut(BaseModel):
     mask_pixels: int | SkipJsonSchema[None] = _absent()
 
 
-NoGraspReason = Literal["ambiguous", "object_not_found", "no_candidates", "none_holds_the_object"]
+NoGraspReason = Literal["ambiguous", "object_not_found", "no_candidates", "none_holds_the_object",
+                        "all_touch_avoided_parts"]
 
 
 class GraspResponse(BaseModel):
@@ -139,7 +140,8 @@ class GraspResponse(BaseModel):
     no_grasp_reason: NoGraspReason | None = Field(description=(
         "why selected_grasp is null: ambiguous (look-alikes, send options.target), object_not_found, no_candidates "
         "(no grasp fits the depth), none_holds_the_object (no candidate's closing box holds a point of the object: "
-        "`grasps` still lists them, each with z_axis_fallback true)"))
+        "`grasps` still lists them, each with z_axis_fallback true), all_touch_avoided_parts (the scorer's avoid "
+        "policy is veto, OVALGRASP_SCORER_AVOID, and every candidate's fingers close on a part to avoid)"))
     ambiguous: bool
     ambiguous_objects: list[AmbiguousObject] = Field(description="the look-alikes, best first")
     target: TargetOut | None

@@ -90,12 +90,13 @@ def test_when_no_candidate_holds_the_object_none_is_selected():
     mask = np.ones((INTR.height, INTR.width), bool)
     frame = Frame(np.zeros((INTR.height, INTR.width, 3), np.uint8), np.ones((INTR.height, INTR.width), np.float32), INTR)
 
-    def answer(poses, object_found=True):
+    def answer(poses, object_found=True, veto=False):
         contacts = poses[:, :3, 3] + [0, 0, 0.1034]
         grasps = GraspSet(poses, contacts, np.full(len(poses), 0.05), np.ones(len(poses)))
         seg = Segmentation(PartMask("mug", "object", object_found, 0.9 if object_found else 0.0,
                                     mask if object_found else None))
-        ranked = score_grasps(heatmap, INTR, poses, contacts, points if object_found else np.zeros((0, 3)))
+        ranked = score_grasps(heatmap, INTR, poses, contacts, points if object_found else np.zeros((0, 3)),
+                              avoid=np.ones(len(points), bool) if veto else None, avoid_policy="veto")
         return GraspResult("r", "t", Decomposition("mug", ("handle",), ()), seg, grasps, ranked, None, {}, {}, frame)
 
     held = answer(np.stack([beside, holding]))
@@ -106,6 +107,7 @@ def test_when_no_candidate_holds_the_object_none_is_selected():
     assert body["selected_grasp"] is None and body["no_grasp_reason"] == "none_holds_the_object"
     assert len(body["grasps"]) == 1 and body["grasps"][0]["z_axis_fallback"]
     assert answer(np.zeros((0, 4, 4))).no_grasp_reason == "no_candidates"
+    assert answer(np.stack([holding]), veto=True).no_grasp_reason == "all_touch_avoided_parts"  # its one point avoided
     assert answer(np.stack([holding]), object_found=False).no_grasp_reason == "object_not_found"
 
 
@@ -152,3 +154,23 @@ def test_a_grasp_that_would_close_on_an_undesirable_part_ranks_after_one_that_do
     assert plain.total[1] > plain.total[0] and list(plain.order) == [1, 0]
     assert list(score_grasps(heatmap, INTR, poses, contacts, points, avoid=avoid).order) == [0, 1]
     assert list(score_grasps(heatmap, INTR, poses, contacts, points, avoid=avoid, holding_first=False).order) == [1, 0]
+    # the avoid policy: veto leaves the touching grasp out, off ranks by score alone
+    assert list(score_grasps(heatmap, INTR, poses, contacts, points, avoid=avoid, avoid_policy="veto").order) == [0]
+    assert list(score_grasps(heatmap, INTR, poses, contacts, points, avoid=avoid, avoid_policy="off").order) == [1, 0]
+
+
+def test_scoring_settings_come_from_the_environment_and_are_checked(monkeypatch):
+    import pytest
+    from pydantic import ValidationError
+
+    from scorer.core import ScoringConfig
+    from scorer.settings import ScorerSettings
+    assert ScorerSettings().config() == ScoringConfig()
+    monkeypatch.setenv("OVALGRASP_SCORER_ORDER", "paper")
+    monkeypatch.setenv("OVALGRASP_SCORER_AVOID", "veto")
+    assert (ScorerSettings().config().order, ScorerSettings().config().avoid) == ("paper", "veto")
+    monkeypatch.setenv("OVALGRASP_SCORER_AVOID", "sometimes")
+    with pytest.raises(ValidationError, match="avoid"):
+        ScorerSettings()
+    with pytest.raises(ValueError, match="order must be one of"):
+        ScoringConfig(order="best")

@@ -37,8 +37,10 @@ class GraspResult:
             return "ambiguous"
         if not self.segmentation.object.found:
             return "object_not_found"
-        if not len(self.ranked.order):
+        if not len(self.grasps):
             return "no_candidates"
+        if not len(self.ranked.order):  # the scorer's avoid policy vetoed every candidate
+            return "all_touch_avoided_parts"
         if self.ranked.z_fallback[self.ranked.order[0]]:
             return "none_holds_the_object"
         return None

@@ -35,8 +35,9 @@ class Deadlines:
 class LocalStages:
     """Every stage's core in this process; CPU-bound work runs in worker threads."""
 
-    def __init__(self, decomposer=None, segmenter=None, proposer=None, decomposer_image: bool = False):
-        """Each stage: a backend object, a backend name, or None for what the settings (OVALGRASP_*) say.
+    def __init__(self, decomposer=None, segmenter=None, proposer=None, decomposer_image: bool = False, scoring=None):
+        """Each stage: a backend object, a backend name, or None for what the settings (OVALGRASP_*) say; `scoring` a
+        scorer.core.ScoringConfig, or None for OVALGRASP_SCORER_*.
         Pins this process's math-library threads (ovalgrasp.threads): the segmenter and proposer share its cores."""
         from ovalgrasp.threads import pin_threads
         pin_threads()
@@ -56,6 +57,10 @@ class LocalStages:
         if proposer is None or isinstance(proposer, str):
             proposer = proposer_from_settings(ProposerSettings(**({"backend": proposer} if proposer else {})))
         self.proposer = proposer
+        if scoring is None:
+            from scorer.settings import ScorerSettings
+            scoring = ScorerSettings().config()
+        self.scoring = scoring
         self.backends = {"decompose": self.decomposer.name, "segment": self.segmenter.name,
                          "propose": self.proposer.name, "score": "heatmap"}
 
@@ -83,7 +88,8 @@ class LocalStages:
     async def score(self, rid: str, frame: Frame, seg: Segmentation, grasps: GraspSet
                     ) -> tuple[ScoredGrasps, Heatmap]:
         from scorer.core import score_segmented
-        scored, heatmap = await asyncio.to_thread(score_segmented, seg, grasps, frame.depth, frame.intrinsics)
+        scored, heatmap = await asyncio.to_thread(score_segmented, seg, grasps, frame.depth, frame.intrinsics,
+                                                  self.scoring)
         return scored, Heatmap(heatmap)
 
     async def health(self) -> dict[str, bool]:

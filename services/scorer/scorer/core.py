@@ -12,12 +12,35 @@ from ovalgrasp.types import ScoredGrasps
 
 
 AVOID_SHARE = 0.1  # of a closing box's object points on undesirable parts: the fingers would close on one
+ORDERS = ("ours", "paper")
+AVOID_POLICIES = ("rank-after", "veto", "off")
 
 
 @dataclass(frozen=True)
 class HeatmapConfig:
     object_weight: float = 1.0
     blur_kernel: int = 3  # odd; 0 or 1 disables the blur
+
+
+@dataclass(frozen=True)
+class ScoringConfig:
+    """How grasps are ranked (scorer.settings.ScorerSettings builds it from OVALGRASP_SCORER_*).
+
+    order: `ours` (grasps whose closing box holds an object point first, then the avoid policy, then S) or `paper`
+    (S = S_c + S_z alone, as the paper ranks; the avoid policy does not apply).
+    avoid: for a grasp whose closing box holds `avoid_share` of its object points on undesirable parts:
+    `rank-after` (after every holding grasp that does not), `veto` (never selected: left out of the order) or `off`.
+    """
+    order: str = "ours"
+    avoid: str = "rank-after"
+    avoid_share: float = AVOID_SHARE
+    heatmap: HeatmapConfig = HeatmapConfig()
+
+    def __post_init__(self):
+        if self.order not in ORDERS:
+            raise ValueError(f"order must be one of {', '.join(ORDERS)}, got {self.order!r}")
+        if self.avoid not in AVOID_POLICIES:
+            raise ValueError(f"avoid must be one of {', '.join(AVOID_POLICIES)}, got {self.avoid!r}")
 
 
 def build_heatmap(shape: tuple[int, int], object_mask: np.ndarray | None,
@@ -47,15 +70,17 @@ def _lookup(heatmap: np.ndarray, intr: Intrinsics, points: np.ndarray) -> np.nda
 
 def score_grasps(heatmap: np.ndarray, intr: Intrinsics, poses: np.ndarray, contacts: np.ndarray,
                  object_points: np.ndarray, chunk: int = 256, holding_first: bool = True,
-                 avoid: np.ndarray | None = None) -> ScoredGrasps:
+                 avoid: np.ndarray | None = None, avoid_policy: str = "rank-after",
+                 avoid_share: float = AVOID_SHARE) -> ScoredGrasps:
     """Score grasps on the heatmap.
 
     holding_first: grasps whose closing box holds an object point rank before those that hold none (the z-axis
     fallback), whatever their scores: the fallback reads the heat of the nearest object point, so a grasp on a
     neighbouring object could otherwise win when the target has few candidates. False: the paper's order, S alone.
     avoid: (M,) bool, the object points on undesirable parts: with holding_first, a grasp whose closing box holds
-    AVOID_SHARE of its object points on them (the fingers would close on a part to keep free) ranks after every
-    holding grasp that does not, whatever its score (the heatmap reads two points; the fingers touch all of them).
+    `avoid_share` of its object points on them (the fingers would close on a part to keep free) ranks after every
+    holding grasp that does not, whatever its score (the heatmap reads two points; the fingers touch all of them);
+    avoid_policy "veto" leaves such grasps out of the order instead, "off" ignores them.
 
     heatmap (H,W) float; poses (N,4,4) camera-frame gripper poses (z approach, x closing);
     contacts (N,3) contact points, camera frame, metres; object_points (M,3) object mask ∩ valid
@@ -87,15 +112,21 @@ def score_grasps(heatmap: np.ndarray, intr: Intrinsics, poses: np.ndarray, conta
             best = np.where(has_box, np.where(in_box, dist2, np.inf).argmin(axis=1), dist2.argmin(axis=1))
             z_pts[start:start + chunk] = P[best]
             fallback[start:start + chunk] = ~has_box
-            if avoid.any():
+            if avoid.any() and avoid_policy != "off":
                 held = in_box.sum(axis=1)
-                touches_avoid[start:start + chunk] = (in_box & avoid).sum(axis=1) >= AVOID_SHARE * np.maximum(held, 1)
+                touches_avoid[start:start + chunk] = (in_box & avoid).sum(axis=1) >= avoid_share * np.maximum(held, 1)
         s_z = _lookup(heatmap, intr, z_pts)
     else:
         s_z = np.full(n, float(heatmap.min()), np.float32)
         fallback[:] = True
     total = s_c + s_z
-    order = np.lexsort((-total, touches_avoid, fallback)) if holding_first else np.argsort(-total, kind="stable")
+    if not holding_first:
+        order = np.argsort(-total, kind="stable")
+    elif avoid_policy == "veto":
+        order = np.lexsort((-total, fallback))
+        order = order[~touches_avoid[order]]
+    else:
+        order = np.lexsort((-total, touches_avoid, fallback))
     return ScoredGrasps(order, total, s_c, s_z, fallback, z_pts)
 
 
@@ -107,12 +138,12 @@ def heatmap_from_segmentation(seg, shape: tuple[int, int], config: HeatmapConfig
     return build_heatmap(shape, obj, desirable, undesirable, config)
 
 
-def score_segmented(seg, grasps, depth: np.ndarray, intr: Intrinsics, config: HeatmapConfig = HeatmapConfig(),
-                    holding_first: bool = True) -> tuple[ScoredGrasps, np.ndarray]:
-    """Heatmap from the segmentation, object cloud from mask ∩ valid depth, then score every grasp (`holding_first`
-    as score_grasps takes it: False is the paper's order)."""
+def score_segmented(seg, grasps, depth: np.ndarray, intr: Intrinsics, config: ScoringConfig = ScoringConfig()
+                    ) -> tuple[ScoredGrasps, np.ndarray]:
+    """Heatmap from the segmentation, object cloud from mask ∩ valid depth, then score and rank every grasp as
+    `config` says."""
     from ovalgrasp.camera import backproject
-    heatmap = heatmap_from_segmentation(seg, depth.shape, config)
+    heatmap = heatmap_from_segmentation(seg, depth.shape, config.heatmap)
     avoid = None
     if seg.object.found:
         points, pixels = backproject(depth, intr, seg.object.mask)
@@ -123,5 +154,5 @@ def score_segmented(seg, grasps, depth: np.ndarray, intr: Intrinsics, config: He
         avoid = undesirable[pixels[:, 1], pixels[:, 0]] if undesirable.any() else None
     else:
         points = np.zeros((0, 3))
-    return score_grasps(heatmap, intr, grasps.poses, grasps.contacts, points, holding_first=holding_first,
-                        avoid=avoid), heatmap
+    return score_grasps(heatmap, intr, grasps.poses, grasps.contacts, points, holding_first=config.order == "ours",
+                        avoid=avoid, avoid_policy=config.avoid, avoid_share=config.avoid_share), heatmap

@@ -8,19 +8,22 @@ from ovalgrasp.types import Heatmap
 from ovalgrasp.v1 import scorer_pb2, scorer_pb2_grpc
 from ovalgrasp.wire import depth_from_pb, grasps_from_pb, intrinsics_from_pb, segmentation_from_pb
 
-from .core import score_segmented
+from .core import ScoringConfig, score_segmented
 
 FULL_NAME = scorer_pb2.DESCRIPTOR.services_by_name["Scorer"].full_name
 
 
 class ScorerServicer(scorer_pb2_grpc.ScorerServicer):
+    def __init__(self, config: ScoringConfig):
+        self.config = config
+
     @rpc("score")
     async def Score(self, request, context):
         intr = intrinsics_from_pb(request.intrinsics)
         depth = depth_from_pb(request.depth)
         seg = segmentation_from_pb(request.object, request.parts, depth.shape)
         grasps = grasps_from_pb(request.grasps)
-        scored, heatmap = await asyncio.to_thread(score_segmented, seg, grasps, depth, intr)
+        scored, heatmap = await asyncio.to_thread(score_segmented, seg, grasps, depth, intr, self.config)
         order = scored.order[: request.top_k] if request.top_k > 0 else scored.order
         return scorer_pb2.ScoreResponse(heatmap_png=Heatmap(heatmap).png, order=order.tolist(),
                                         total_score=scored.total.tolist(), contact_score=scored.contact.tolist(),
@@ -29,7 +32,8 @@ class ScorerServicer(scorer_pb2_grpc.ScorerServicer):
 
 
 def make_servicers():
-    servicer = ScorerServicer()
+    from .settings import ScorerSettings
+    servicer = ScorerServicer(ScorerSettings().config())
     return lambda server: scorer_pb2_grpc.add_ScorerServicer_to_server(servicer, server)
 
 
