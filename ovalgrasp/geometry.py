@@ -42,7 +42,9 @@ SUPPORT_MIN_SHARE = 0.02  # a candidate support holds at least this share of the
 SUPPORT_MIN_AREA = 0.04  # m² … and is a connected patch this large (larger than an object's top)
 SUPPORT_PIECE_SHARE = 0.1  # pieces of a support this share of its largest one are the same support
 SUPPORTED_MAX_HEIGHT = 0.4  # m: objects standing on a candidate support are below this …
-SUPPORTED_MAX_EXTENT = 0.45  # m: … and this wide (a wall's foot, a table's legs, a counter are not)
+SUPPORTED_MAX_EXTENT = 0.45  # m: … and this wide (a wall's foot, a table's legs, a counter are not) …
+SUPPORTED_FLAT_HEIGHT = 0.06  # m: … unless lying this low, long and flat (a racket, a broom), up to …
+SUPPORTED_FLAT_EXTENT = 1.6  # m
 SUPPORT_ROOF_AREA = 0.1  # m²: a support this large roofs what stands SUPPORT_ROOF_CLEAR or more under it
 SUPPORT_ROOF_CLEAR = 0.1  # m
 SUPPORT_PREFER_HIGHER = 0.2  # a higher support wins when it holds this share of the best one's objects
@@ -250,7 +252,8 @@ def _support_region(xy: np.ndarray, on_plane: np.ndarray, cell: float = SUPPORT_
 def _supported(xy: np.ndarray, h: np.ndarray, over: np.ndarray) -> float:
     """How much a candidate support holds up: the points of compact clusters standing `over` it (its
     outline, less what a higher support roofs), below SUPPORTED_MAX_HEIGHT, at most SUPPORTED_MAX_EXTENT
-    wide, not cut off by that height (no table leg) and no tall panel (a wall's foot). xy, h: points in the candidate's
+    wide (longer when lying flat: a tennis racket seen from above), not cut off by that height (no table leg) and
+    no tall panel (a wall's foot). xy, h: points in the candidate's
     frame (height above it)."""
     import cv2
     above = over & (h > 1.2 * SUPPORT_INLIER) & (h < SUPPORTED_MAX_HEIGHT)
@@ -268,7 +271,8 @@ def _supported(xy: np.ndarray, h: np.ndarray, over: np.ndarray) -> float:
     # A tall thing whose footprint is a long thin line is a panel (the foot of a wall), not an object.
     thickness = stats[:, cv2.CC_STAT_AREA] * SUPPORT_CELL ** 2 / np.maximum(wide, SUPPORT_CELL)
     panel = (wide >= 0.2) & (thickness <= 0.05) & (top >= 0.1)
-    compact = (wide <= SUPPORTED_MAX_EXTENT) & (top < SUPPORTED_MAX_HEIGHT - 0.03) & (count >= 3) & ~panel
+    lying = (top <= SUPPORTED_FLAT_HEIGHT) & (wide <= SUPPORTED_FLAT_EXTENT)
+    compact = ((wide <= SUPPORTED_MAX_EXTENT) | lying) & (top < SUPPORTED_MAX_HEIGHT - 0.03) & (count >= 3) & ~panel
     compact[0] = False  # background label of the grid
     return float(count[compact].sum())
 

@@ -195,3 +195,21 @@ def test_with_only_flat_things_on_it_the_support_is_the_table_above_the_floor():
     top = lift_tabletop(depth, Intrinsics(500.0, 500.0, 320.0, 240.0, W, H))
     on_table = (top.pixels[:, 1] >= 160) & (top.pixels[:, 1] < 320) & (top.pixels[:, 0] >= 210) & (top.pixels[:, 0] < 250)
     assert np.nanmax(np.abs(top.height[on_table])) < 0.005
+
+
+def test_a_long_thing_lying_on_the_table_holds_it_up_against_the_floor():
+    """Seen from above without a pose: a table holding only something long and flat (a tennis racket, 0.6 m,
+    2 cm high: longer than any compact object) and a box standing on the floor beside it. The support is the
+    table; the floor's box does not make the floor the support."""
+    from ovalgrasp.camera import Intrinsics
+    from ovalgrasp.geometry import lift_tabletop
+    H, W = 480, 640
+    depth = np.full((H, W), 1.5, np.float32)  # the floor
+    depth[100:400, 60:600] = 0.8  # the table's top, 0.86 × 0.48 m
+    depth[240:270, 110:490] = 0.78  # the racket lying on it
+    depth[20:60, 10:50] = 1.4  # a box on the floor, 10 cm tall
+    top = lift_tabletop(depth, Intrinsics(500.0, 500.0, 320.0, 240.0, W, H))
+    on_table = (top.pixels[:, 1] >= 110) & (top.pixels[:, 1] < 230) & (top.pixels[:, 0] >= 70) & (top.pixels[:, 0] < 590)
+    assert np.nanmax(np.abs(top.height[on_table])) < 0.005
+    on_racket = (top.pixels[:, 1] >= 245) & (top.pixels[:, 1] < 265) & (top.pixels[:, 0] >= 120) & (top.pixels[:, 0] < 480)
+    assert np.nanmedian(top.height[on_racket]) == pytest.approx(0.02, abs=0.003)
