@@ -105,7 +105,8 @@ class GraspOut(BaseModel):
     quaternion_xyzw: Annotated[list[float], Field(min_length=4, max_length=4)]
     width_m: float
     contact_m: Vec3 = Field(description="observed contact point on one finger, metres")
-    proposer_score: float
+    proposer_score: float = Field(description="the proposer's confidence, on its source's own scale")
+    source: str = Field(description="the proposer backend it came from (antipodal, contact-graspnet; fused: either)")
     total_score: float = Field(description="contact_score + z_axis_score")
     contact_score: float
     z_axis_score: float

@@ -123,7 +123,8 @@ class GraspSet:
     poses: np.ndarray  # (N,4,4) T_cam_grasp
     contacts: np.ndarray  # (N,3) contact point on one finger, metres
     widths: np.ndarray  # (N,) opening width, metres
-    scores: np.ndarray  # (N,) proposer confidence [0,1]
+    scores: np.ndarray  # (N,) proposer confidence [0,1], on its source's own scale
+    sources: tuple[str, ...] | None = None  # (N,) the proposer each came from (the fused backend); None: one source
 
     def __len__(self) -> int:
         return len(self.poses)

@@ -221,7 +221,8 @@ def segmentation_from_pb(obj: pb.PartMask, parts, shape, ambiguous: bool = False
 def grasps_to_pb(g: GraspSet) -> pb.Grasps:
     return pb.Grasps(T_cam_grasp=np.asarray(g.poses, float).ravel().tolist(),
                      contact_m=np.asarray(g.contacts, float).ravel().tolist(),
-                     width_m=np.asarray(g.widths, float).tolist(), proposer_score=np.asarray(g.scores, float).tolist())
+                     width_m=np.asarray(g.widths, float).tolist(), proposer_score=np.asarray(g.scores, float).tolist(),
+                     source=list(g.sources or ()))
 
 
 def grasps_from_pb(msg: pb.Grasps, field: str = "grasps") -> GraspSet:
@@ -234,7 +235,9 @@ def grasps_from_pb(msg: pb.Grasps, field: str = "grasps") -> GraspSet:
             raise InvalidInput(f"{field}.{name}", f"needs {per_grasp} values per grasp for {n} grasps, got {len(values)}")
         if not np.all(np.isfinite(values)):
             raise InvalidInput(f"{field}.{name}", "contains NaN or inf")
+    if len(msg.source) not in (0, n):
+        raise InvalidInput(f"{field}.source", f"needs one per grasp for {n} grasps, or none, got {len(msg.source)}")
     if n == 0:
         return GraspSet.empty()
     return GraspSet(columns["T_cam_grasp"][0].reshape(n, 4, 4), columns["contact_m"][0].reshape(n, 3), widths,
-                    columns["proposer_score"][0])
+                    columns["proposer_score"][0], tuple(msg.source) or None)

@@ -146,3 +146,34 @@ def test_in_process_stages_honour_the_proposer_setting(monkeypatch):
     assert LocalStages().backends["propose"] == "contact-graspnet"
     monkeypatch.setenv("OVALGRASP_PROPOSER_BACKEND", "antipodal")
     assert LocalStages().backends["propose"] == "antipodal"
+
+
+def test_fused_proposals_keep_the_samplers_first_drop_repeats_and_name_each_source(suite_dir):
+    from grasp_proposer.antipodal import AntipodalSampler
+    from grasp_proposer.fused import FUSED_SAME_M, FusedProposer, duplicates_of
+    from ovalgrasp.wire import grasps_from_pb, grasps_to_pb
+    from sim.suite import load_scene
+    scene = load_scene(suite_dir / "scenes" / "single-00-mug")
+    sampler, network = AntipodalSampler(), ContactGraspNetProposer()
+    alone = [m.propose(scene.depth, scene.intrinsics, scene.T_world_cam) for m in (sampler, network)]
+    fused = FusedProposer((sampler, network)).propose(scene.depth, scene.intrinsics, scene.T_world_cam)
+    n = len(alone[0])
+    assert fused.sources[:n] == ("antipodal",) * n and np.allclose(fused.poses[:n], alone[0].poses)
+    added = fused.poses[n:]
+    assert 0 < len(added) == alone[1].poses.shape[0] - duplicates_of(alone[0].poses, alone[1].poses).sum()
+    assert set(fused.sources[n:]) == {"contact-graspnet"} and not duplicates_of(fused.poses[:n], added).any()
+    # a pose moved by less than the tolerance repeats its original; the closing direction's sign does not matter
+    flipped = alone[0].poses[:1].copy()
+    flipped[:, :3, 0] *= -1
+    flipped[:, :3, 1] *= -1
+    flipped[:, :3, 3] += [FUSED_SAME_M / 2, 0, 0]
+    assert duplicates_of(alone[0].poses, flipped).all()
+    assert grasps_from_pb(grasps_to_pb(fused)).sources == fused.sources  # the sources cross the wire
+
+
+def test_in_process_stages_build_the_fused_proposer(monkeypatch):
+    from orchestrator.stages import LocalStages
+    monkeypatch.setenv("OVALGRASP_PROPOSER_BACKEND", "fused")
+    stages = LocalStages()
+    assert stages.backends["propose"] == "fused"
+    assert [m.name for m in stages.proposer.members] == ["antipodal", "contact-graspnet"]

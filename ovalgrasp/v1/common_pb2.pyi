@@ -131,16 +131,18 @@ class PartMask(_message.Message):
     def __init__(self, name: _Optional[str] = ..., role: _Optional[str] = ..., found: _Optional[bool] = ..., confidence: _Optional[float] = ..., mask_png: _Optional[bytes] = ...) -> None: ...
 
 class Grasps(_message.Message):
-    __slots__ = ("T_cam_grasp", "contact_m", "width_m", "proposer_score")
+    __slots__ = ("T_cam_grasp", "contact_m", "width_m", "proposer_score", "source")
     T_CAM_GRASP_FIELD_NUMBER: _ClassVar[int]
     CONTACT_M_FIELD_NUMBER: _ClassVar[int]
     WIDTH_M_FIELD_NUMBER: _ClassVar[int]
     PROPOSER_SCORE_FIELD_NUMBER: _ClassVar[int]
+    SOURCE_FIELD_NUMBER: _ClassVar[int]
     T_cam_grasp: _containers.RepeatedScalarFieldContainer[float]
     contact_m: _containers.RepeatedScalarFieldContainer[float]
     width_m: _containers.RepeatedScalarFieldContainer[float]
     proposer_score: _containers.RepeatedScalarFieldContainer[float]
-    def __init__(self, T_cam_grasp: _Optional[_Iterable[float]] = ..., contact_m: _Optional[_Iterable[float]] = ..., width_m: _Optional[_Iterable[float]] = ..., proposer_score: _Optional[_Iterable[float]] = ...) -> None: ...
+    source: _containers.RepeatedScalarFieldContainer[str]
+    def __init__(self, T_cam_grasp: _Optional[_Iterable[float]] = ..., contact_m: _Optional[_Iterable[float]] = ..., width_m: _Optional[_Iterable[float]] = ..., proposer_score: _Optional[_Iterable[float]] = ..., source: _Optional[_Iterable[str]] = ...) -> None: ...
 
 class StageTiming(_message.Message):
     __slots__ = ("stage", "seconds")

@@ -8,7 +8,8 @@ from ovalgrasp.gripper import MAX_OPENING
 
 
 class ProposerSettings(BaseSettings):
-    """Contact-GraspNet options apply when backend = contact-graspnet (grasp_proposer.registry builds it)."""
+    """backend: antipodal | contact-graspnet | fused (both, merged: grasp_proposer.fused). Contact-GraspNet options
+    apply to contact-graspnet and fused (grasp_proposer.registry builds them)."""
     model_config = SettingsConfigDict(env_prefix="OVALGRASP_PROPOSER_")
     backend: str = "antipodal"
     device: str = Field("cpu", pattern=r"^(cpu|cuda(:\d+)?)$")

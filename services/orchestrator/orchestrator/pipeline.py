@@ -57,6 +57,7 @@ class GraspResult:
                 "width_m": round(float(self.grasps.widths[i]), 5),
                 "contact_m": self.grasps.contacts[i].round(6).tolist(),
                 "proposer_score": round(float(self.grasps.scores[i]), 5),
+                "source": self.grasps.sources[i] if self.grasps.sources else self.backends.get("propose", ""),
                 "total_score": round(float(self.ranked.total[i]), 4),
                 "contact_score": round(float(self.ranked.contact[i]), 4),
                 "z_axis_score": round(float(self.ranked.z_axis[i]), 4),
