@@ -1473,8 +1473,8 @@ objects:
       handles: {kind: handle, synonyms: [handles, grips, arms], rule: core}
     tasks:
       use: {desirable: [handles], undesirable: [jaws], keywords: [snip, wire, cable, strip]}
-  saw:
-    synonyms: [saw, hacksaw, coping saw, fret saw, bow saw]
+  hacksaw:
+    synonyms: [hacksaw, coping saw, fret saw, bow saw, frame saw]
     description: a cutting tool with a thin toothed blade held taut in a metal frame with a pistol handle
     shape: elongated
     footprint_m: [0.3, 0.65]
@@ -1485,8 +1485,8 @@ objects:
       frame: {kind: body, synonyms: [frame, bow, back], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [blade], keywords: [saw, metal, pipe, wood]}
-  handsaw:
-    synonyms: [handsaw, hand saw, wood saw, panel saw, pruning saw]
+  handsaw:  # a plain "saw" is this one: a frame saw is named as such
+    synonyms: [handsaw, hand saw, saw, wood saw, panel saw, pruning saw]
     description: a saw with a wide flat toothed steel blade and a closed wooden or plastic handle for cutting wood
     shape: elongated
     footprint_m: [0.4, 0.7]
