@@ -178,22 +178,27 @@ class KnowledgeBaseDecomposer:
         # keywords where at most two implements share one ("snip", not "turn"), less the verbs of the shared
         # intents other than use ("open" names no bottle opener, "pour" no jug)
         generic = {normalise(k) for n, i in self.kb.intents.items() if n != "use" for k in i.keywords} | FUNCTION_WORDS
-        named_by: dict[str, dict[str, int]] = {}  # verb → {type: 2 named by its agent noun, 1 by a gerund}
+        # How strongly a verb names a type: 3 its own name is made from it ("peeler", "watering can"), 2 another of
+        # its names' agent noun ("slicer" of a bread knife) or its task verb, 1 another name's gerund ("peeling knife")
+        strength: dict[str, dict[str, int]] = {}
+
+        def names(verb, type_name, k):
+            strength.setdefault(verb, {})[type_name] = max(k, strength.get(verb, {}).get(type_name, 0))
         keyword_of: dict[str, set[str]] = {}
         for o in self.kb.objects.values():
-            for syn in o.synonyms:
-                strength = 2 if " " not in normalise(syn) else 1
-                for v in _verb_stems(normalise(syn)):
-                    named_by.setdefault(v, {})[o.name] = max(strength, named_by.get(v, {}).get(o.name, 0))
+            for syn in map(normalise, o.synonyms):
+                for v in _verb_stems(syn):
+                    names(v, o.name, 3 if syn == normalise(o.name) else 2 if " " not in syn else 1)
             if o.name in self._tools or o.parts_of_kind("handle"):
                 for v in {normalise(k) for i in o.intents.values() for k in i.keywords if " " not in k}:
                     keyword_of.setdefault(v, set()).add(o.name)
-        # the types whose names the verb makes come first, an agent noun before a gerund ("peel": the peeler, not
-        # the peeling knife), then the implements whose task verb it is
-        self._tools_of_verb = {v: {t for t, k in named_by[v].items() if k == max(named_by[v].values())}
-                               if v in named_by else keyword_of[v]
-                               for v in set(named_by) | {k for k, t in keyword_of.items() if len(t) <= 2}
-                               if v not in generic}
+        for v, types in keyword_of.items():
+            if len(types) <= 2:
+                for t in types:
+                    names(v, t, 2)
+        # the strongest named: "peel" the peeler, "slice" a knife or a bread knife (the task's wording decides)
+        self._tools_of_verb = {v: {t for t, k in by.items() if k == max(by.values())}
+                               for v, by in strength.items() if v not in generic}
         self._lexicon = {}
         for o in self.kb.objects.values():
             synonyms = [normalise(s) for s in o.synonyms]
