@@ -174,3 +174,21 @@ def test_scoring_settings_come_from_the_environment_and_are_checked(monkeypatch)
         ScorerSettings()
     with pytest.raises(ValueError, match="order must be one of"):
         ScoringConfig(order="best")
+
+
+def test_equal_scores_go_to_the_grasp_clear_of_the_undesirable_parts_edge():
+    """Both grasps read full heat, but one's contact sits on the edge of a part to avoid (a handle's end where the
+    blade starts): the clearer one ranks first; the paper's order keeps the proposer's."""
+    import cv2
+    heatmap = np.full((INTR.height, INTR.width), 255.0, np.float32)
+    undesirable = np.zeros((INTR.height, INTR.width), bool)
+    undesirable[:, 40:] = True  # columns from 40 on
+    clearance = np.minimum(cv2.distanceTransform((~undesirable).astype(np.uint8), cv2.DIST_L2, 3), 8.0)
+    contacts = np.array([[0.035, 0.0, 0.5], [-0.05, 0.0, 0.5]])  # columns 39 (at the edge) and 22
+    poses = np.tile(np.eye(4), (2, 1, 1))
+    poses[:, :3, 3] = contacts - [0, 0, 0.1034]
+    points = contacts.copy()
+    scored = score_grasps(heatmap, INTR, poses, contacts, points, clearance=clearance)
+    assert scored.total[0] == scored.total[1] and list(scored.order) == [1, 0]
+    assert list(score_grasps(heatmap, INTR, poses, contacts, points, clearance=clearance,
+                             holding_first=False).order) == [0, 1]

@@ -12,6 +12,9 @@ from ovalgrasp.types import ScoredGrasps
 
 
 AVOID_SHARE = 0.1  # of a closing box's object points on undesirable parts: the fingers would close on one
+# Among equal scores, the grasp whose two points lie farther (up to this, in pixels of a 640-wide image) from any
+# undesirable pixel first: a part's edge is uncertain by a few pixels, and a grasp on it may close on the other part.
+CLEARANCE_CAP_PX = 8.0
 ORDERS = ("ours", "paper")
 AVOID_POLICIES = ("rank-after", "veto", "off")
 
@@ -71,7 +74,7 @@ def _lookup(heatmap: np.ndarray, intr: Intrinsics, points: np.ndarray) -> np.nda
 def score_grasps(heatmap: np.ndarray, intr: Intrinsics, poses: np.ndarray, contacts: np.ndarray,
                  object_points: np.ndarray, chunk: int = 256, holding_first: bool = True,
                  avoid: np.ndarray | None = None, avoid_policy: str = "rank-after",
-                 avoid_share: float = AVOID_SHARE) -> ScoredGrasps:
+                 avoid_share: float = AVOID_SHARE, clearance: np.ndarray | None = None) -> ScoredGrasps:
     """Score grasps on the heatmap.
 
     holding_first: grasps whose closing box holds an object point rank before those that hold none (the z-axis
@@ -81,6 +84,8 @@ def score_grasps(heatmap: np.ndarray, intr: Intrinsics, poses: np.ndarray, conta
     `avoid_share` of its object points on them (the fingers would close on a part to keep free) ranks after every
     holding grasp that does not, whatever its score (the heatmap reads two points; the fingers touch all of them);
     avoid_policy "veto" leaves such grasps out of the order instead, "off" ignores them.
+    clearance: (H,W) pixels to the nearest undesirable pixel (capped): with holding_first, equal scores go to the
+    grasp whose contact and z-axis point are clearer of undesirable parts.
 
     heatmap (H,W) float; poses (N,4,4) camera-frame gripper poses (z approach, x closing);
     contacts (N,3) contact points, camera frame, metres; object_points (M,3) object mask ∩ valid
@@ -120,13 +125,16 @@ def score_grasps(heatmap: np.ndarray, intr: Intrinsics, poses: np.ndarray, conta
         s_z = np.full(n, float(heatmap.min()), np.float32)
         fallback[:] = True
     total = s_c + s_z
+    clear = np.zeros(n)
+    if clearance is not None and n:
+        clear = np.minimum(_lookup(clearance, intr, contacts), _lookup(clearance, intr, np.nan_to_num(z_pts)))
     if not holding_first:
         order = np.argsort(-total, kind="stable")
     elif avoid_policy == "veto":
-        order = np.lexsort((-total, fallback))
+        order = np.lexsort((-clear, -total, fallback))
         order = order[~touches_avoid[order]]
     else:
-        order = np.lexsort((-total, touches_avoid, fallback))
+        order = np.lexsort((-clear, -total, touches_avoid, fallback))
     return ScoredGrasps(order, total, s_c, s_z, fallback, z_pts)
 
 
@@ -154,5 +162,11 @@ def score_segmented(seg, grasps, depth: np.ndarray, intr: Intrinsics, config: Sc
         avoid = undesirable[pixels[:, 1], pixels[:, 0]] if undesirable.any() else None
     else:
         points = np.zeros((0, 3))
+        undesirable = np.zeros(depth.shape, bool)
+    clearance = None
+    if undesirable.any():
+        cap = CLEARANCE_CAP_PX * depth.shape[1] / 640
+        clearance = np.minimum(cv2.distanceTransform((~undesirable).astype(np.uint8), cv2.DIST_L2, 3), cap)
     return score_grasps(heatmap, intr, grasps.poses, grasps.contacts, points, holding_first=config.order == "ours",
-                        avoid=avoid, avoid_policy=config.avoid, avoid_share=config.avoid_share), heatmap
+                        avoid=avoid, avoid_policy=config.avoid, avoid_share=config.avoid_share,
+                        clearance=clearance), heatmap
