@@ -1,5 +1,5 @@
 """Scoring throughput: the vectorised scorer vs the per-grasp reference loop (tests/test_scorer.py), and what the
-undesirable-points check adds.
+undesirable-points check and the clearance tie-break (its distance transform included) add.
 
 Run: .venv/bin/python bench/bench_scoring.py
 """
@@ -39,6 +39,16 @@ def main(n_grasps=2000, n_points=4000, repeats=5):
         score_grasps(heatmap, intr, poses, contacts, points, avoid=avoid)
         times.append(time.perf_counter() - t)
     checked = float(np.median(times))
+    import cv2
+    undesirable = np.zeros((480, 640), bool)
+    undesirable[:, 400:] = True
+    times = []
+    for _ in range(repeats):
+        t = time.perf_counter()
+        clearance = np.minimum(cv2.distanceTransform((~undesirable).astype(np.uint8), cv2.DIST_L2, 3), 8.0)
+        score_grasps(heatmap, intr, poses, contacts, points, avoid=avoid, clearance=clearance)
+        times.append(time.perf_counter() - t)
+    cleared = float(np.median(times))
     k = 40  # the reference is slow: time a sample of grasps
     t = time.perf_counter()
     for i in range(k):
@@ -48,6 +58,7 @@ def main(n_grasps=2000, n_points=4000, repeats=5):
     print(f"vectorised: {n_grasps / vec:,.0f} grasps/s ({1e3 * vec / n_grasps:.3f} ms/grasp, median of {repeats})")
     print(f"with the undesirable-points check: {1e3 * checked:.1f} ms vs {1e3 * vec:.1f} ms for all {n_grasps} grasps "
           f"(+{1e3 * (checked - vec):.1f} ms)")
+    print(f"… and the clearance tie-break: {1e3 * cleared:.1f} ms (+{1e3 * (cleared - vec):.1f} ms over neither)")
     print(f"reference loop: {1 / ref:,.0f} grasps/s ({1e3 * ref:.2f} ms/grasp)")
     print(f"speed-up: {ref * n_grasps / vec:.0f}x")
 
