@@ -14,7 +14,9 @@ from ovalgrasp.types import ScoredGrasps
 AVOID_SHARE = 0.1  # of a closing box's object points on undesirable parts: the fingers would close on one
 # Among equal scores, the grasp whose two points lie farther (up to this, in pixels of a 640-wide image) from any
 # undesirable pixel first: a part's edge is uncertain by a few pixels, and a grasp on it may close on the other part.
-CLEARANCE_CAP_PX = 8.0
+# Past the cap the proposer's order stands (it prefers grasps near the object's centre): 8 px pushed handle grasps
+# away from the body, ground-truth masks 70.1 -> 65.7% on the public suite; 5 px 68.7%, 3 px lost the part fixes.
+CLEARANCE_CAP_PX = 5.0
 ORDERS = ("ours", "paper")
 AVOID_POLICIES = ("rank-after", "veto", "off")
 
