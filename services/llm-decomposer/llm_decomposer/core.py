@@ -61,7 +61,7 @@ INSTRUMENT_WORDS = {"with", "using", "from"}
 PLACE_WORDS = DESTINATIONS | {"on", "in", "at", "over"}
 # Said before the verb of a request ("could you", "help me", "I need to"): the verb follows.
 REQUEST_PREFIX = re.compile(r"^(?:(?:please|kindly|could you|can you|would you|will you|help me|i need to|i want to|"
-                            r"i would like to|i d like to|let us|let s|now|just)\s+)*")
+                            r"i would like to|i d like to|let us|let|now|just)\s+)*")
 # Score of a tool named by the imperative verb ("shovel the soil", "ladle the broth"): above a plain or source name,
 # below an instrument named after "with"/"using".
 TOOL_VERB_SCORE = 4.25
@@ -174,12 +174,11 @@ class KnowledgeBaseDecomposer:
         self._tools = {o.name for o in self.kb.objects.values() if o.parts_of_kind("handle") and any(
             o.parts_of_kind(k) for k in WORKING_ENDS)}
         self._carry_words = {normalise(k) for i in ("move", "handover") for k in self.kb.intents[i].keywords}
-        # verb → the types it names: the verbs a type's name is made from, and an implement's own single-word task
-        # keywords where at most two implements share one ("snip", not "turn"), less the verbs of the shared
-        # intents other than use ("open" names no bottle opener, "pour" no jug)
+        # verb → the types it names most strongly: 3 a type's own name is made from it ("peeler", "watering can"), 2
+        # another of its names' agent noun ("slicer" of a bread knife) or an implement's own single-word task verb
+        # where at most two share it ("snip", not "turn"), 1 another name's gerund ("peeling knife"); never the verbs
+        # of the shared intents other than use ("open" names no bottle opener, "pour" no jug)
         generic = {normalise(k) for n, i in self.kb.intents.items() if n != "use" for k in i.keywords} | FUNCTION_WORDS
-        # How strongly a verb names a type: 3 its own name is made from it ("peeler", "watering can"), 2 another of
-        # its names' agent noun ("slicer" of a bread knife) or its task verb, 1 another name's gerund ("peeling knife")
         strength: dict[str, dict[str, int]] = {}
 
         def names(verb, type_name, k):
@@ -196,7 +195,7 @@ class KnowledgeBaseDecomposer:
             if len(types) <= 2:
                 for t in types:
                     names(v, t, 2)
-        # the strongest named: "peel" the peeler, "slice" a knife or a bread knife (the task's wording decides)
+        # "peel": the peeler; "slice": a knife or a bread knife (the task's wording decides)
         self._tools_of_verb = {v: {t for t, k in by.items() if k == max(by.values())}
                                for v, by in strength.items() if v not in generic}
         self._lexicon = {}
@@ -457,8 +456,7 @@ class KnowledgeBaseDecomposer:
                 similarity = self._similarity_to(word, obj.name) if self.embeddings else 0.0
         elif scores and max(scores.values()) >= 0.75:  # two task words of one object
             obj = self.kb.objects[max(scores, key=scores.get)]
-        elif self._verb_tools(text):  # "peel these carrots": the verb names the tool it takes
-            tools = self._verb_tools(text)
+        elif tools := self._verb_tools(text):  # "peel these carrots": the verb names the tool it takes
             sims = self._similarities(task) if self.embeddings and len(tools) > 1 else None
             per_object = self._per_object(sims) if sims else {}
             obj = self.kb.objects[max(tools, key=lambda o: (per_object.get(o, 0.0), scores.get(o, 0.0)))]
