@@ -31,8 +31,9 @@ class HeatmapConfig:
 class ScoringConfig:
     """How grasps are ranked (scorer.settings.ScorerSettings builds it from OVALGRASP_SCORER_*).
 
-    order: `ours` (grasps whose closing box holds an object point first, then the avoid policy, then S) or `paper`
-    (S = S_c + S_z alone, as the paper ranks; the avoid policy does not apply).
+    order: `ours` (grasps whose closing box holds an object point first, then the avoid policy, then S, then the
+    clearance from undesirable pixels, CLEARANCE_CAP_PX) or `paper` (S = S_c + S_z alone, as the paper ranks; the
+    avoid policy does not apply).
     avoid: for a grasp whose closing box holds `avoid_share` of its object points on undesirable parts:
     `rank-after` (after every holding grasp that does not), `veto` (never selected: left out of the order) or `off`.
     """
