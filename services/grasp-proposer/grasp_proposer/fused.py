@@ -49,9 +49,9 @@ class FusedProposer:
         self.members = tuple(members)
 
     def warm(self) -> None:
+        from ovalgrasp.contracts import warm
         for m in self.members:
-            if hasattr(m, "warm"):
-                m.warm()
+            warm(m)
 
     def propose(self, depth: np.ndarray, intr: Intrinsics, T_world_cam: np.ndarray | None = None,
                 object_mask: np.ndarray | None = None) -> GraspSet:
