@@ -277,13 +277,14 @@ class KnowledgeBaseDecomposer:
         """(object word, nearest type, similarity, closest types) over the task's candidate object words. As for
         named objects, an instrument or source ("with the …", "from the …") that likens to a type is what gets
         grasped, before any other word; a place ("on the …", "into the …") comes last."""
-        text = " ".join(re.findall(r"[a-z][a-z'-]*", fold_accents(task).lower()))
+        words = [w.strip("'") for w in re.findall(r"[a-z][a-z'-]*", fold_accents(task).lower())]  # as object_words
         best, best_rank = ("", "", -1.0, []), (-1, -1.0)
         for phrase in object_words(task, self._stop):
             near = self.nearest_types(phrase)
             if not near:
                 continue
-            before = text[:max(text.find(phrase), 0)].split()[-3:]
+            at = _phrase_hits(" ".join(words), phrase)  # the phrase's first place as whole words
+            before = words[max(0, at[0] - 3):at[0]] if at else []
             role = (2 if INSTRUMENT_WORDS & set(before[-2:]) else 0 if PLACE_WORDS & set(before) else 1)
             rank = (role if near[0][1] >= ANALOGY_SIMILARITY else -1, near[0][1])
             if rank > best_rank:
