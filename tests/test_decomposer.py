@@ -152,5 +152,21 @@ def test_accented_names_match():
 
 def test_an_unknown_source_is_likened_before_the_drink(with_embeddings):
     # neither word names a known type: the drink ("juice", close to a juice box) is not what gets grasped
-    r = with_embeddings.decompose("drink the juice from the beaker")
+    r = with_embeddings.decompose("drink the juice from the chalice")
     assert (r.analogy_of or r.object) == "drinking glass", r
+
+
+def test_can_before_a_verb_is_the_modal_not_a_tin():
+    r = KnowledgeBaseDecomposer(embeddings=False).decompose("hold the parcel so the camera can read the QR code")
+    assert r.object == "cardboard box", r
+
+
+def test_a_verb_shared_by_a_tool_and_what_it_works_on_names_the_tool():
+    # "unlock" is a keyword of the key and of the padlock: the key is the implement that unlocks
+    assert KnowledgeBaseDecomposer(embeddings=False).decompose("unlock the front door for me").object == "key"
+
+
+def test_an_instrument_is_used_whatever_the_verb_does_to_the_other_object():
+    # "open" is the envelope's intent; the letter opener is held by its handle to do it
+    r = KnowledgeBaseDecomposer(embeddings=False).decompose("open this envelope with the letter opener")
+    assert (r.object, r.desirable, r.undesirable) == ("letter opener", ("handle",), ("blade",)), r

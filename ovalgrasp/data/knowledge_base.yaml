@@ -130,7 +130,7 @@ objects:
       handover: {desirable: [body], undesirable: [handle]}
   pitcher:
     description: a tall jug with a handle and a pouring spout for water or juice
-    synonyms: [pitcher, jug, carafe]
+    synonyms: [pitcher, jug, carafe, flagon, ewer]
     shape: upright
     footprint_m: [0.15, 0.3]
     height_m: [0.15, 0.28]
@@ -305,7 +305,7 @@ objects:
       handover: {desirable: [head], undesirable: [barrel]}
   spray bottle:
     description: a plastic bottle with a trigger and a spray nozzle for misting liquid
-    synonyms: [spray bottle, sprayer, mister, spritzer, cleaning spray, spray cleaner, surface spray, trigger spray, plant mister]
+    synonyms: [spray bottle, sprayer, mister, spritzer, window cleaner, glass cleaner, cleaning spray, spray cleaner, surface spray, trigger spray, plant mister]
     shape: upright
     footprint_m: [0.08, 0.18]
     height_m: [0.2, 0.32]

@@ -1113,6 +1113,18 @@ objects:
       handle: {kind: handle, synonyms: [handle, pole, stick], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [head], keywords: [floor, spill, wet floor]}
+  vacuum cleaner:
+    synonyms: [vacuum cleaner, vacuum, hoover, hand vacuum, handheld vacuum, stick vacuum, dustbuster]
+    description: an electric cleaner that sucks up dust and crumbs through a nozzle or floor head, held by the handle on its body or wand
+    shape: elongated
+    footprint_m: [0.3, 1.3]
+    height_m: [0.08, 0.3]
+    parts:
+      head: {kind: nozzle, synonyms: [head, floor head, brush head, suction head, nozzle], rule: {end: [wider, 0.25]}}
+      handle: {kind: handle, synonyms: [handle, grip, wand], rule: {end: [narrower, 0.3]}}
+      body: {kind: body, synonyms: [body, canister, motor, dust bin, dust cup], rule: core}
+    tasks:
+      use: {desirable: [handle], undesirable: [head], keywords: [vacuum, hoover, suck up, carpet, rug, dust]}
   squeegee:
     synonyms: [squeegee, window squeegee, window wiper, shower squeegee]
     description: a tool with a flat rubber blade across a T-shaped head on a handle for wiping water off windows
@@ -1957,7 +1969,7 @@ objects:
       eraser: {kind: head, synonyms: [eraser, rubber, end, top], rule: {end: [wider, 0.12]}}
       body: {kind: handle, synonyms: [body, barrel, shaft, grip], rule: core}
   marker:
-    synonyms: [marker, felt-tip pen, highlighter, sharpie, whiteboard marker, permanent marker, marker pen]
+    synonyms: [marker, felt-tip pen, felt-tip, felt pen, highlighter, sharpie, whiteboard marker, permanent marker, marker pen]
     description: a thick pen with a felt tip of coloured ink protected by a pull-off cap, for marking or highlighting
     shape: elongated
     footprint_m: [0.11, 0.16]
@@ -2145,6 +2157,41 @@ objects:
       address: {kind: label, synonyms: [address, stamp, front], rule: {texture: label}}
     tasks:
       open: {desirable: [flap], undesirable: [], keywords: [tear open, letter, unseal the envelope]}
+  letter opener:
+    synonyms: [letter opener, paper knife, envelope opener]
+    description: a blunt flat knife-like blade with a handle, slid under an envelope's flap to slit it open
+    shape: elongated
+    footprint_m: [0.15, 0.26]
+    height_m: [0.004, 0.02]
+    parts:
+      handle: {kind: handle, synonyms: [handle, grip, hilt], rule: {end: [taller, 0.45]}}
+      blade: {kind: blade, synonyms: [blade, edge, tip, point], rule: core}
+    tasks:
+      use: {desirable: [handle], undesirable: [blade], keywords: [slit, open the envelope, open the letter, open the post, mail]}
+  # ---------------------------------------------------------------- laboratory
+  pipette:
+    synonyms: [pipette, micropipette, pipettor, dropper, eye dropper]
+    description: a hand-held laboratory tool that draws up and dispenses a measured small volume of liquid through a thin tip, with a plunger on top
+    shape: elongated
+    footprint_m: [0.1, 0.3]
+    height_m: [0.01, 0.05]
+    parts:
+      tip: {kind: tip, synonyms: [tip, nozzle, cone, shaft], rule: {end: [narrower, 0.3]}}
+      plunger: {kind: trigger, synonyms: [plunger, button, bulb], rule: {end: [wider, 0.15]}}
+      body: {kind: handle, synonyms: [body, handle, grip, barrel], rule: core}
+    tasks:
+      use: {desirable: [body], undesirable: [tip], keywords: [microlitre, microliter, millilitre, dispense, aspirate, drops, sample]}
+  beaker:
+    synonyms: [beaker, glass beaker, lab beaker, measuring beaker, conical flask, erlenmeyer flask]
+    description: a cylindrical laboratory glass with a flat base, volume markings and a small pouring lip at the rim
+    shape: upright
+    footprint_m: [0.04, 0.16]
+    height_m: [0.06, 0.2]
+    parts:
+      rim: {kind: rim, synonyms: [rim, lip, spout, opening], rule: {top: 0.1}}
+      body: {kind: body, synonyms: [body, side, sides, base, markings], rule: core}
+    tasks:
+      use: {desirable: [body], undesirable: [rim], keywords: [solution, chemical, reagent, experiment, lab]}
   # ---------------------------------------------------------------- electronics
   computer mouse:
     synonyms: [computer mouse, mouse, wireless mouse, optical mouse]
@@ -2347,7 +2394,7 @@ objects:
       use: {desirable: [strap], undesirable: [face], keywords: [wear, put on, strap on, wrist]}
       handover: {desirable: [case], undesirable: [face]}
   glasses:
-    synonyms: [glasses, eyeglasses, spectacles, sunglasses, reading glasses, goggles]
+    synonyms: [glasses, eyeglasses, spectacles, specs, sunglasses, reading glasses, goggles]
     description: a pair of lenses in a frame that rests on the nose with two folding temple arms over the ears
     shape: elongated
     footprint_m: [0.12, 0.16]

@@ -45,10 +45,12 @@ DESCRIPTIVE_WORDS = set("""
 hot cold warm cool sharp blunt dull dirty clean empty full heavy light long short tall wide narrow thin thick
 broken wet dry sticky open closed spare favourite favorite nice good best tiny huge whole half same usual
 plastic metal metallic steel wooden wood glass paper ceramic rubber silver golden leather cardboard stainless
-electric manual cordless kitchen
+electric manual cordless kitchen quick
 """.split())
 
 
+# A clause after the verb is what it acts on ("measure how wide the window is").
+CLAUSE_WORDS = {"how", "what", "whether", "if", "where", "which"}
 DETERMINERS = {"a", "an", "the", "my", "your", "his", "her", "our", "their", "this", "that", "these", "those", "some"}
 # "can" after a subject or before one is the modal verb ("so they can hold it", "can you pass …"), not a tin can.
 MODAL_NAMES = {"can"}
@@ -325,8 +327,8 @@ class KnowledgeBaseDecomposer:
                             len(words) > 1 and words[1] in DETERMINERS)):
                         continue  # the imperative verb ("brush my teeth", "book a flight"), not the brush or book
                     if syn in MODAL_NAMES and ((pos > 0 and words[pos - 1] in SUBJECTS) or (
-                            pos + 1 < len(words) and words[pos + 1] in SUBJECTS)):
-                        continue
+                            pos + 1 < len(words) and (words[pos + 1] in SUBJECTS or words[pos + 1] in self._verbs))):
+                        continue  # "… so the camera can read it": the modal before a verb
                     s = 2.0 * len(syn.split())
                     modifier = words[pos - 1] if pos > 0 else ""
                     if modifier and self._is_modifier(modifier) and modifier not in own_words and not any(
@@ -372,14 +374,22 @@ class KnowledgeBaseDecomposer:
                 normalise(x) == n for p in self.kb.objects[o].parts.values() for x in (p.name, *p.synonyms))
                 for n in hits) for o in named)
 
+    def _named_as_instrument(self, obj: str, text: str) -> bool:
+        """One of the type's names follows "with" or "using" (normalised text)."""
+        words = text.split()
+        return any(INSTRUMENT_WORDS - {"from"} & set(words[max(0, pos - 2):pos])
+                   for n in self._lexicon[obj][0] for pos in _phrase_hits(text, n))
+
     def _verb_tools(self, text: str) -> list[str]:
         """Tools the request's verb names (normalised text, no object named): one whose name is the verb's agent
         noun or gerund ("peel" → peeler, "water" → watering can, "measure" → measuring tape) or whose own task
         keyword it is ("snip" → scissors)."""
         words = REQUEST_PREFIX.sub("", text).split()
-        # the verb acts on something ("peel these carrots"), not "turn around"
-        acts_on = len(words) > 1 and (words[1] in DETERMINERS or words[1] not in FUNCTION_WORDS)
-        return sorted(self._tools_of_verb.get(words[0], ())) if acts_on else []
+        # the verb acts on something ("peel these carrots", "measure how wide it is"), not "turn around"
+        acts_on = len(words) > 1 and (words[1] in DETERMINERS | CLAUSE_WORDS or words[1] not in FUNCTION_WORDS)
+        tools = self._tools_of_verb.get(words[0], set()) if acts_on else set()
+        # an implement does what the verb says ("unlock" → the key, not the padlock it opens)
+        return sorted(tools & self._tools or tools)
 
     def _measure_word(self, word: str) -> str:
         """'spoonful' → 'spoon': a measure named after a known object names that object."""
@@ -476,7 +486,10 @@ class KnowledgeBaseDecomposer:
                 raise UnknownTask(f"no known object in task {task!r}; closest known types: {listed}", closest)
         else:
             raise UnknownTask(f"no known object in task {task!r}")
-        intent = self.kb.resolve(obj.name, self._choose_intent(obj, text, task, sims))
+        intent_name = self._choose_intent(obj, text, task, sims)
+        if intent_name not in obj.intents and self._named_as_instrument(obj.name, text):
+            intent_name = "use"  # "open the envelope with the letter opener": the verb is what the tool is used for
+        intent = self.kb.resolve(obj.name, intent_name)
         held = self._part_to_hold(obj.name, text)
         if held and intent.name == "open" and obj.parts[held].kind == "lid" and obj.parts_of_kind("knob"):
             held = None  # "lift the lid of the teapot": opened by its knob, as the open intent grasps it
