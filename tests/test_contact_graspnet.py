@@ -177,3 +177,20 @@ def test_in_process_stages_build_the_fused_proposer(monkeypatch):
     stages = LocalStages()
     assert stages.backends["propose"] == "fused"
     assert [m.name for m in stages.proposer.members] == ["antipodal", "contact-graspnet"]
+
+
+@pytest.mark.skipif(torch.cuda.is_available(), reason="needs a machine where the CUDA device is missing")
+def test_a_failing_fused_member_is_left_out_and_all_failing_fail_the_request(suite_dir):
+    from grasp_proposer.antipodal import AntipodalSampler
+    from grasp_proposer.contact_graspnet import CGNConfig
+    from grasp_proposer.fused import FusedProposer
+    from sim.suite import load_scene
+    scene = load_scene(suite_dir / "scenes" / "single-00-mug")
+    sampler = AntipodalSampler()
+    # the configured device is not there at run time (no CUDA on this machine): the network raises when it runs
+    gone = ContactGraspNetProposer(CGNConfig(device="cuda"), model=ContactGraspNetProposer().model)
+    fused = FusedProposer((sampler, gone)).propose(scene.depth, scene.intrinsics, scene.T_world_cam)
+    alone = sampler.propose(scene.depth, scene.intrinsics, scene.T_world_cam)
+    assert len(fused) == len(alone) > 0 and set(fused.sources) == {"antipodal"}
+    with pytest.raises(AssertionError, match="CUDA"):
+        FusedProposer((gone,)).propose(scene.depth, scene.intrinsics, scene.T_world_cam)

@@ -10,6 +10,7 @@ from __future__ import annotations
 import hashlib
 import importlib.util
 import logging
+import threading
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -86,6 +87,8 @@ class ContactGraspNetProposer:
         else:
             self.checksum = "in-memory"
         self.model = model
+        # one forward at a time: torch already spreads one over every core, concurrent requests only thrash them
+        self._inference = threading.Lock()
 
     def propose(self, depth: np.ndarray, intr: Intrinsics, T_world_cam: np.ndarray | None = None,
                 object_mask: np.ndarray | None = None) -> GraspSet:
@@ -118,7 +121,7 @@ class ContactGraspNetProposer:
             pick = rng.choice(len(world), cfg.points, replace=len(world) < cfg.points)
             cloud = world[pick]
             mean = cloud.mean(axis=0)
-            with torch.no_grad():
+            with self._inference, torch.no_grad():
                 out = self.model(torch.as_tensor(cloud - mean, dtype=torch.float32, device=cfg.device))
             conf = torch.sigmoid(out["logits"]).cpu().numpy()
             idx = out["centres_idx"][0].cpu().numpy()

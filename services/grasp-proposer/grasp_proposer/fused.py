@@ -3,11 +3,13 @@
 The sampler's come first (it checks palm, fingers and approach against the assumed hidden volume; the network
 does not): a network grasp within FUSED_SAME_M of a sampler grasp's grip point and FUSED_SAME_DEG of its
 orientation (the closing direction's sign aside, the two fingers being alike) is the same grasp and is dropped.
-What the network adds is kept after, in its own order. Each candidate keeps its source and its own score
+What the network adds is kept after, in its own order. A member that fails (its device gone, its model broken)
+is logged and left out: the others' candidates still answer; only when every member fails does the request fail. Each candidate keeps its source and its own score
 (`GraspSet.sources`): the scores of the two are not on one scale, so the merged order is by source, not score.
 """
 from __future__ import annotations
 
+import logging
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
@@ -18,6 +20,8 @@ from ovalgrasp.types import GraspSet
 
 FUSED_SAME_M = 0.015  # grip points this close …
 FUSED_SAME_DEG = 20.0  # … and orientations this close are one grasp
+
+log = logging.getLogger(__name__)
 
 
 def _grip_points(poses: np.ndarray) -> np.ndarray:
@@ -56,10 +60,19 @@ class FusedProposer:
     def propose(self, depth: np.ndarray, intr: Intrinsics, T_world_cam: np.ndarray | None = None,
                 object_mask: np.ndarray | None = None) -> GraspSet:
         with ThreadPoolExecutor(len(self.members)) as pool:
-            sets = list(pool.map(lambda m: m.propose(depth, intr, T_world_cam, object_mask), self.members))
+            futures = [pool.submit(m.propose, depth, intr, T_world_cam, object_mask) for m in self.members]
+        answered, errors = [], []
+        for member, future in zip(self.members, futures):
+            if future.exception() is None:
+                answered.append((member, future.result()))
+            else:
+                errors.append(future.exception())
+                log.warning("fused proposer: %s failed, left out: %r", member.name, future.exception())
+        if not answered:
+            raise errors[0]
         poses, contacts, widths, scores, sources = [], [], [], [], []
         kept = np.zeros((0, 4, 4))
-        for member, got in zip(self.members, sets):
+        for member, got in answered:
             new = ~duplicates_of(kept, got.poses)
             poses.append(got.poses[new])
             contacts.append(got.contacts[new])
