@@ -16,6 +16,8 @@ AVOID_SHARE = 0.1  # of a closing box's object points on undesirable parts: the 
 # undesirable pixel first: a part's edge is uncertain by a few pixels, and a grasp on it may close on the other part.
 # Past the cap the proposer's order stands (it prefers grasps near the object's centre): 8 px pushed handle grasps
 # away from the body, ground-truth masks 70.1 -> 65.7% on the public suite; 5 px 68.7%, 3 px lost the part fixes.
+# A cap of a quarter of the desirable parts' length (session 12) fixed 6 part selections on unseen seeds 1-3 (tongs,
+# teapot) and 1 on the frozen set, but cost ground-truth grasps 68.7 -> 65.7% (strict 52.2 -> 46.3%): not taken.
 CLEARANCE_CAP_PX = 5.0
 ORDERS = ("ours", "paper")
 AVOID_POLICIES = ("rank-after", "veto", "off")
