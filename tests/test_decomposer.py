@@ -170,3 +170,6 @@ def test_an_instrument_is_used_whatever_the_verb_does_to_the_other_object():
     # "open" is the envelope's intent; the letter opener is held by its handle to do it
     r = KnowledgeBaseDecomposer(embeddings=False).decompose("open this envelope with the letter opener")
     assert (r.object, r.desirable, r.undesirable) == ("letter opener", ("handle",), ("blade",)), r
+    # named without "with"/"using", the shared intent stands: handed over by its working end
+    r = KnowledgeBaseDecomposer(embeddings=False).decompose("pass me the letter opener")
+    assert (r.desirable, r.undesirable) == (("blade",), ("handle",)), r

@@ -3,9 +3,10 @@
 The sampler's come first (it checks palm, fingers and approach against the assumed hidden volume; the network
 does not): a network grasp within FUSED_SAME_M of a sampler grasp's grip point and FUSED_SAME_DEG of its
 orientation (the closing direction's sign aside, the two fingers being alike) is the same grasp and is dropped.
-What the network adds is kept after, in its own order. A member that fails (its device gone, its model broken)
-is logged and left out: the others' candidates still answer; only when every member fails does the request fail. Each candidate keeps its source and its own score
+What the network adds is kept after, in its own order. Each candidate keeps its source and its own score
 (`GraspSet.sources`): the scores of the two are not on one scale, so the merged order is by source, not score.
+A member that fails (its device gone, its model broken) is logged and left out: the others' candidates still
+answer; only when every member fails does the request fail.
 """
 from __future__ import annotations
 

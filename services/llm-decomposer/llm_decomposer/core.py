@@ -377,7 +377,7 @@ class KnowledgeBaseDecomposer:
     def _named_as_instrument(self, obj: str, text: str) -> bool:
         """One of the type's names follows "with" or "using" (normalised text)."""
         words = text.split()
-        return any(INSTRUMENT_WORDS - {"from"} & set(words[max(0, pos - 2):pos])
+        return any({"with", "using"} & set(words[max(0, pos - 2):pos])
                    for n in self._lexicon[obj][0] for pos in _phrase_hits(text, n))
 
     def _verb_tools(self, text: str) -> list[str]:
