@@ -62,15 +62,14 @@ class FusedProposer:
                 object_mask: np.ndarray | None = None) -> GraspSet:
         with ThreadPoolExecutor(len(self.members)) as pool:
             futures = [pool.submit(m.propose, depth, intr, T_world_cam, object_mask) for m in self.members]
-        answered, errors = [], []
+        answered = []
         for member, future in zip(self.members, futures):
-            if future.exception() is None:
+            if (error := future.exception()) is None:
                 answered.append((member, future.result()))
             else:
-                errors.append(future.exception())
-                log.warning("fused proposer: %s failed, left out: %r", member.name, future.exception())
+                log.warning("fused proposer: %s failed, left out: %r", member.name, error)
         if not answered:
-            raise errors[0]
+            futures[0].result()  # every member failed: the first one's error is the request's
         poses, contacts, widths, scores, sources = [], [], [], [], []
         kept = np.zeros((0, 4, 4))
         for member, got in answered:

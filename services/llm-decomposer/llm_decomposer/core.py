@@ -57,8 +57,10 @@ MODAL_NAMES = {"can"}
 SUBJECTS = {"i", "you", "we", "they", "he", "she", "it", "who", "that", "which", "one", "someone", "everyone", "so"}
 # A name after these is where something goes ("empty the dustpan into the bin"), not what is grasped.
 DESTINATIONS = {"into", "onto", "to"}
-# An unknown object word after these is the instrument or the source of the task (what gets grasped) …
-INSTRUMENT_WORDS = {"with", "using", "from"}
+# A name after these is the tool the task is done with …
+TOOL_WORDS = {"with", "using"}
+# … and an unknown object word after these the instrument or the source of the task (what gets grasped) …
+INSTRUMENT_WORDS = TOOL_WORDS | {"from"}
 # … and after these a place (likened to a type only when nothing else is).
 PLACE_WORDS = DESTINATIONS | {"on", "in", "at", "over"}
 # Said before the verb of a request ("could you", "help me", "I need to"): the verb follows.
@@ -334,10 +336,10 @@ class KnowledgeBaseDecomposer:
                     if modifier and self._is_modifier(modifier) and modifier not in own_words and not any(
                             _phrase_hits(text, n) for n in names if modifier in n.split() and n != syn):
                         compounds[obj.name] = " ".join(raw[pos - 1:pos + len(syn.split())])
-                    before = " ".join(words[max(0, pos - 2):pos])
-                    if re.search(r"\b(with|using)\b", before):
+                    before = set(words[max(0, pos - 2):pos])
+                    if TOOL_WORDS & before:
                         s += 2.5  # the instrument of the task is what gets grasped, however short its name
-                    elif re.search(r"\bfrom\b", before):
+                    elif "from" in before:
                         s += 1.0  # … and the source of what is poured or taken
                     elif DESTINATIONS & set(words[max(0, pos - 3):pos]):
                         away = max(away, s)
@@ -377,7 +379,7 @@ class KnowledgeBaseDecomposer:
     def _named_as_instrument(self, obj: str, text: str) -> bool:
         """One of the type's names follows "with" or "using" (normalised text)."""
         words = text.split()
-        return any({"with", "using"} & set(words[max(0, pos - 2):pos])
+        return any(TOOL_WORDS & set(words[max(0, pos - 2):pos])
                    for n in self._lexicon[obj][0] for pos in _phrase_hits(text, n))
 
     def _verb_tools(self, text: str) -> list[str]:
