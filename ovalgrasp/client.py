@@ -95,6 +95,8 @@ class PartOut(BaseModel):
     found: bool
     confidence: float = Field(ge=0, le=1)
     pixels: int = Field(ge=0)
+    edge_px: float = Field(0.0, ge=0, description="how far the mask's edge may lie from where it is drawn, pixels "
+                                                    "(a cut placed by a length prior); 0 = as drawn")
     mask_png_b64: Base64 | SkipJsonSchema[None] = _absent("with options.return_masks, found parts only")
 
 

@@ -99,6 +99,7 @@ class PartMask:
     confidence: float  # [0,1]; 0 when not found
     mask: np.ndarray | None  # (H,W) bool, full image size; None when not found
     png: bytes | None = field(default=None, repr=False)  # `mask` as it came off the wire: forwarded as is
+    edge_px: float = 0.0  # how far (pixels) the mask's edge may lie from where it is drawn: a cut by a length prior
 
     @property
     def mask_png(self) -> bytes:

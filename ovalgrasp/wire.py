@@ -199,7 +199,7 @@ def candidates_from_pb(msgs) -> list[Candidate]:
 
 
 def part_to_pb(p: PartMask) -> pb.PartMask:
-    msg = pb.PartMask(name=p.name, role=p.role, found=p.found, confidence=float(p.confidence))
+    msg = pb.PartMask(name=p.name, role=p.role, found=p.found, confidence=float(p.confidence), edge_px=float(p.edge_px))
     if p.found and p.mask is not None:
         msg.mask_png = p.mask_png
     return msg
@@ -209,7 +209,10 @@ def part_from_pb(msg: pb.PartMask, shape: tuple[int, int], field: str = "part") 
     mask = decode_mask(msg.mask_png, shape, f"{field}.mask_png") if msg.found else None
     if not 0.0 <= msg.confidence <= 1.0:
         raise InvalidInput(f"{field}.confidence", f"must be in [0, 1], got {msg.confidence}")
-    return PartMask(msg.name, msg.role, msg.found, float(msg.confidence), mask, msg.mask_png if msg.found else None)
+    if not 0.0 <= msg.edge_px <= max(shape):  # also NaN
+        raise InvalidInput(f"{field}.edge_px", f"must be in [0, {max(shape)}] pixels, got {msg.edge_px}")
+    return PartMask(msg.name, msg.role, msg.found, float(msg.confidence), mask, msg.mask_png if msg.found else None,
+                    float(msg.edge_px))
 
 
 def segmentation_from_pb(obj: pb.PartMask, parts, shape, ambiguous: bool = False, candidates=()) -> Segmentation:

@@ -192,3 +192,31 @@ def test_equal_scores_go_to_the_grasp_clear_of_the_undesirable_parts_edge():
     assert scored.total[0] == scored.total[1] and list(scored.order) == [1, 0]
     assert list(score_grasps(heatmap, INTR, poses, contacts, points, clearance=clearance,
                              holding_first=False).order) == [0, 1]
+
+
+def test_a_part_whose_edge_is_uncertain_keeps_equal_grasps_farther_from_it():
+    """A cut placed by a length prior (edge_px): of two grasps on full heat, the one 8 px from the part to avoid
+    beats the one 17 px away only while the edge is as drawn; uncertain by 20 px, the farther one ranks first."""
+    from ovalgrasp.types import GraspSet, PartMask, Segmentation
+    from scorer.core import score_segmented
+    depth = np.full((INTR.height, INTR.width), 0.5)
+    obj = np.zeros(depth.shape, bool)
+    obj[20:28, 4:60] = True
+    holding, avoided = obj.copy(), obj.copy()
+    holding[:, 40:] = False
+    avoided[:, :40] = False
+    contacts = np.array([[(32 - 32) * 0.005, 0.0, 0.5], [(23 - 32) * 0.005, 0.0, 0.5]])  # columns 32 and 23
+    poses = np.tile(np.eye(4), (2, 1, 1))
+    poses[:, :3, :3] = [[0, -1, 0], [1, 0, 0], [0, 0, 1]]  # closing across the part (image rows), not along it
+    poses[:, :3, 3] = contacts - [0, 0, 0.1034]
+    grasps = GraspSet(poses, contacts, np.full(2, 0.05), np.ones(2))
+
+    def order(edge_px):
+        seg = Segmentation(PartMask("knife", "object", True, 0.9, obj),
+                           [PartMask("handle", "desirable", True, 0.9, holding, edge_px=edge_px),
+                            PartMask("blade", "undesirable", True, 0.9, avoided, edge_px=edge_px)])
+        scored, _ = score_segmented(seg, grasps, depth, INTR)
+        assert scored.total[0] == scored.total[1]
+        return list(scored.order)
+    assert order(0.0) == [0, 1]  # both past the 5 px cap: the proposer's order stands
+    assert order(20.0) == [1, 0]

@@ -318,3 +318,18 @@ def test_confidence_is_lower_for_types_the_suite_did_not_tune():
     assert c.part_untuned_offset < 0
     assert c.part("core", 400) == pytest.approx(0.8, abs=0.03)
     assert c.part("core", 400, tuned=False) == pytest.approx(0.5, abs=0.03)
+
+
+def test_a_cut_placed_along_the_length_says_how_uncertain_its_edge_is(kettle, suite_dir):
+    """A knife's handle ends where a length rule cuts it: the masks carry how far that edge may be off (a share of
+    the knife's length in pixels); the kettle's parts come from its shape and are as drawn."""
+    from segmenter.geometric import EDGE_SHARE
+    s = load_scene(suite_dir / "scenes" / "single-02-knife")
+    seg = GeometricSegmenter().segment(Frame(s.rgb, s.depth, s.intrinsics, s.T_world_cam), "knife", ["handle"],
+                                       ["blade"])
+    v, u = np.nonzero(s.object_mask(0))
+    length = float(np.hypot(np.ptp(u), np.ptp(v)))
+    for part in seg.parts:
+        assert part.found and 0.6 * EDGE_SHARE * length <= part.edge_px <= 1.1 * EDGE_SHARE * length
+    kettle_seg = GeometricSegmenter().segment(kettle[1], "kettle", ["handle"], ["spout"])
+    assert all(p.edge_px == 0.0 for p in kettle_seg.parts)

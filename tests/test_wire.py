@@ -43,6 +43,21 @@ def test_a_mask_goes_on_as_it_came():
     assert part_to_pb(made_here).mask_png == encode_mask_png(mask)
 
 
+def test_a_parts_edge_uncertainty_crosses_the_wire_and_is_checked():
+    from ovalgrasp.errors import InvalidInput
+    from ovalgrasp.v1 import common_pb2
+    mask = np.zeros((48, 64), bool)
+    mask[10:20, 5:30] = True
+    sent = part_to_pb(PartMask("handle", "desirable", True, 0.8, mask, edge_px=12.5))
+    assert part_from_pb(sent, mask.shape).edge_px == 12.5
+    for bad in (-1.0, float("nan"), 1e6):
+        msg = common_pb2.PartMask(name="handle", role="desirable", found=True, confidence=0.8,
+                                  mask_png=encode_mask_png(mask), edge_px=bad)
+        with pytest.raises(InvalidInput) as err:
+            part_from_pb(msg, mask.shape, "parts[0]")
+        assert err.value.field == "parts[0].edge_px"
+
+
 def test_a_heatmap_is_converted_at_most_once():
     array = np.linspace(0, 255, 48 * 64, dtype=np.float32).reshape(48, 64)
     made_here = Heatmap(array)

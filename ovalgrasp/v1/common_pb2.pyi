@@ -117,18 +117,20 @@ class Candidate(_message.Message):
     def __init__(self, box: _Optional[_Union[Box, _Mapping]] = ..., cost: _Optional[float] = ...) -> None: ...
 
 class PartMask(_message.Message):
-    __slots__ = ("name", "role", "found", "confidence", "mask_png")
+    __slots__ = ("name", "role", "found", "confidence", "mask_png", "edge_px")
     NAME_FIELD_NUMBER: _ClassVar[int]
     ROLE_FIELD_NUMBER: _ClassVar[int]
     FOUND_FIELD_NUMBER: _ClassVar[int]
     CONFIDENCE_FIELD_NUMBER: _ClassVar[int]
     MASK_PNG_FIELD_NUMBER: _ClassVar[int]
+    EDGE_PX_FIELD_NUMBER: _ClassVar[int]
     name: str
     role: str
     found: bool
     confidence: float
     mask_png: bytes
-    def __init__(self, name: _Optional[str] = ..., role: _Optional[str] = ..., found: _Optional[bool] = ..., confidence: _Optional[float] = ..., mask_png: _Optional[bytes] = ...) -> None: ...
+    edge_px: float
+    def __init__(self, name: _Optional[str] = ..., role: _Optional[str] = ..., found: _Optional[bool] = ..., confidence: _Optional[float] = ..., mask_png: _Optional[bytes] = ..., edge_px: _Optional[float] = ...) -> None: ...
 
 class Grasps(_message.Message):
     __slots__ = ("T_cam_grasp", "contact_m", "width_m", "proposer_score", "source")

@@ -69,7 +69,7 @@ class GraspResult:
         parts = []
         for p in [self.segmentation.object, *self.segmentation.parts]:
             entry = {"name": p.name, "role": p.role, "found": p.found, "confidence": round(p.confidence, 4),
-                     "pixels": int(p.mask.sum()) if p.found else 0}
+                     "pixels": int(p.mask.sum()) if p.found else 0, "edge_px": round(float(p.edge_px), 1)}
             if masks and p.found:
                 entry["mask_png_b64"] = base64.b64encode(p.mask_png).decode()
             parts.append(entry)

@@ -170,7 +170,7 @@ def score_segmented(seg, grasps, depth: np.ndarray, intr: Intrinsics, config: Sc
         undesirable = np.zeros(depth.shape, bool)
     clearance = None
     if undesirable.any():
-        cap = CLEARANCE_CAP_PX * depth.shape[1] / 640
+        cap = max([CLEARANCE_CAP_PX * depth.shape[1] / 640] + [p.edge_px for p in seg.parts if p.found])
         clearance = np.minimum(cv2.distanceTransform((~undesirable).astype(np.uint8), cv2.DIST_L2, 3), cap)
     return score_grasps(heatmap, intr, grasps.poses, grasps.contacts, points, holding_first=config.order == "ours",
                         avoid=avoid, avoid_policy=config.avoid, avoid_share=config.avoid_share,

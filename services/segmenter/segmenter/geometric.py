@@ -47,6 +47,10 @@ MIN_COLOUR_SHARE = 0.1  # below this share of pixels no cluster is "the red one"
 COLOUR_PART_CONTRAST = 25.0  # Lab distance between a protrusion's and the body's colours that tells them apart
 COLOUR_GROW_STEPS = 6  # pixels a protrusion may grow into the body along its own colour
 BAR_EDGE = 90.0  # horizontal Sobel response of a bar's edge (black on white steps reach ~1000)
+# Where a length rule cuts an elongated object (a handle's end at 0.3 of it), the edge may lie this share of the
+# object's length off: the masks say so (PartMask.edge_px), and the scorer keeps grasps that far from parts to
+# avoid where it can. Unseen seeds 1-3: +3 part selections, none lost; 0.25 gave the same (session 13).
+EDGE_SHARE = 0.15
 AMBIGUITY_MARGIN = 0.2  # runner-ups within this cost of the choice fit the request as well …
 LOOK_ALIKE_DIFFERENCE = 0.3  # … and look like it: extents within 35% (log-ratio). Both chosen on the seed-1 suites
 # of both families (`sim eval --suite runs/unseen-seed1`: 11/12 look-alikes answered ambiguous). Twins that both fit
@@ -60,6 +64,19 @@ LABEL_SIDE_MARGIN = 0.05  # of the side's rows left above and below a label (the
 LABEL_PRINT_SLACK = 0.1  # share of a colour band's rows outside the printed rows that still counts as held by them
 LIGHTNESS_HALF = np.array([0.5, 1.0, 1.0], np.float32)  # Lab weights: a label differs in hue more than in shading
 BAR_DENSITY = 0.18  # share of an 11×5 window that is rising edge, and falling edge: many bars side by side
+
+
+def _major_length_px(mask: np.ndarray) -> float:
+    """Length of a mask along its major axis, pixels (1st to 99th percentile)."""
+    v, u = np.nonzero(mask)
+    if len(u) < 10:
+        return 0.0
+    uv = np.c_[u, v].astype(np.float64)
+    uv -= uv.mean(axis=0)
+    _, _, vt = np.linalg.svd(uv[::max(1, len(uv) // 4000)], full_matrices=False)
+    t = uv @ vt[0]
+    lo, hi = np.percentile(t, [1, 99])
+    return float(hi - lo)
 
 
 def _rule_kind(rule) -> str:
@@ -601,6 +618,9 @@ class GeometricSegmenter:
             return segmentation, evidence
         part_pixels = self._split_parts(info, frame, lab, top.points_world[sel], top.height[sel], pix, clustered,
                                         obj_mask)
+        edge_px = 0.0
+        if any(_rule_kind(p.rule) == "end" for p in info.parts.values()):
+            edge_px = EDGE_SHARE * _major_length_px(obj_mask)
         for name, role in requested:
             canonical = self.kb.canonical_part(info.name, name)
             mask = part_pixels.get(canonical) if canonical else None
@@ -610,7 +630,7 @@ class GeometricSegmenter:
             kind = _rule_kind(info.parts[canonical].rule)
             evidence["parts"][name] = (kind, int(mask.sum()))
             conf = calibration.part(kind, int(mask.sum()), tuned)
-            segmentation.parts.append(PartMask(name, role, True, round(conf, 4), mask))
+            segmentation.parts.append(PartMask(name, role, True, round(conf, 4), mask, edge_px=round(edge_px, 1)))
         return segmentation, evidence
 
     def _split_parts(self, info: ObjectInfo, frame: Frame, lab: np.ndarray, world: np.ndarray, height: np.ndarray,
