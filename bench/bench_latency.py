@@ -8,11 +8,15 @@ not shared" do the same work as the gRPC stages (each its own), so gRPC serial o
 too, in the same run (a temporary worktree whose packages this script imports in a child process), and adds
 its p50 and the ratio baseline / now.
 """
+import os
+
+CALLER_ENV = dict(os.environ)  # for the baseline's process: as the caller started this one, before ovalgrasp's defaults
+
+import ovalgrasp  # first, as every service: its math-library thread defaults precede numpy's load
 import argparse
 import asyncio
 import dataclasses
 import json
-import os
 import subprocess
 import sys
 import tempfile
@@ -111,7 +115,7 @@ def measure_ref(ref: str, runs: int) -> list[dict]:
                        capture_output=True)
         try:
             paths = [tree] + sorted(p for p in (tree / "services").iterdir() if p.is_dir())
-            env = {**os.environ, "PYTHONPATH": os.pathsep.join(map(str, paths))}
+            env = {**CALLER_ENV, "PYTHONPATH": os.pathsep.join(map(str, paths))}
             out = subprocess.run([sys.executable, str(Path(__file__).resolve()), "--runs", str(runs), "--json"],
                                  cwd=tree, env=env, check=True, capture_output=True, text=True)
             return json.loads(out.stdout.strip().splitlines()[-1])

@@ -20,6 +20,18 @@ def stage_threads() -> int:
     return max(1, (os.cpu_count() or 1) // 2)
 
 
+def set_library_defaults() -> None:
+    """Each math library sizes its pool from the environment once, when it loads, and a pool started at one
+    thread per core is only partly tamed later: set this process's share first (the user's own values stand).
+    Run by `import ovalgrasp`, which every service does before numpy, OpenCV or open3d load."""
+    try:
+        n = stage_threads()
+    except ValueError:
+        return  # pin_threads names the bad setting when the service starts
+    for name in LIBRARY_VARIABLES:
+        os.environ.setdefault(name, str(n))
+
+
 def pin_threads(n: int | None = None) -> int:
     """Limit this process's math-library pools to n threads: those loaded already (threadpoolctl, OpenCV, torch)
     and, through the environment, those loaded later (open3d's OpenMP, torch's first use). Returns n."""

@@ -41,3 +41,25 @@ def test_the_default_is_half_the_cores():
 def test_a_bad_setting_is_refused_by_name(bad):
     out = _probe(OVALGRASP_THREADS=bad)
     assert out.returncode != 0 and "OVALGRASP_THREADS must be a positive integer" in out.stderr
+
+
+LOAD_PROBE = """
+import json, os
+import segmenter.geometric  # a service module: its package imports ovalgrasp before numpy loads
+from threadpoolctl import threadpool_info
+print(json.dumps({"blas": sorted({i["num_threads"] for i in threadpool_info() if i["user_api"] == "blas"}),
+                  "omp": os.environ.get("OMP_NUM_THREADS")}))
+"""
+
+
+def test_pools_start_at_the_share_when_a_service_loads_without_pinning():
+    clean = {k: v for k, v in os.environ.items() if k not in ("OVALGRASP_THREADS", "OMP_NUM_THREADS",
+                                                             "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")}
+    out = subprocess.run([sys.executable, "-c", LOAD_PROBE], env={**clean, "OVALGRASP_THREADS": "1"},
+                         capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    assert json.loads(out.stdout) == {"blas": [1], "omp": "1"}
+    # A value the user set for a library stands.
+    out = subprocess.run([sys.executable, "-c", LOAD_PROBE],
+                         env={**clean, "OVALGRASP_THREADS": "1", "OMP_NUM_THREADS": "2"}, capture_output=True, text=True)
+    assert json.loads(out.stdout)["omp"] == "2"

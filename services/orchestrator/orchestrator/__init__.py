@@ -1,0 +1,1 @@
+import ovalgrasp  # noqa: F401  first: its math-library thread defaults must precede numpy's load
