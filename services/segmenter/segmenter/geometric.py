@@ -66,19 +66,6 @@ LIGHTNESS_HALF = np.array([0.5, 1.0, 1.0], np.float32)  # Lab weights: a label d
 BAR_DENSITY = 0.18  # share of an 11×5 window that is rising edge, and falling edge: many bars side by side
 
 
-def _major_length_px(mask: np.ndarray) -> float:
-    """Length of a mask along its major axis, pixels (1st to 99th percentile)."""
-    v, u = np.nonzero(mask)
-    if len(u) < 10:
-        return 0.0
-    uv = np.c_[u, v].astype(np.float64)
-    uv -= uv.mean(axis=0)
-    _, _, vt = np.linalg.svd(uv[::max(1, len(uv) // 4000)], full_matrices=False)
-    t = uv @ vt[0]
-    lo, hi = np.percentile(t, [1, 99])
-    return float(hi - lo)
-
-
 def _rule_kind(rule) -> str:
     return rule if isinstance(rule, str) else next(iter(rule))
 
@@ -322,16 +309,20 @@ def _hidden_between(i: int, j: int, labels: np.ndarray, pixels: np.ndarray, rang
     return bool(occluding.mean() >= HIDDEN_SHARE)
 
 
+def _principal_spans(xy: np.ndarray) -> np.ndarray:
+    """(2,) spans of 2-D points along their principal axes, longest first (2nd to 98th percentile)."""
+    xy = xy - xy.mean(axis=0)
+    _, _, vt = np.linalg.svd(xy, full_matrices=False)
+    lo, hi = np.percentile(xy @ vt.T, [2, 98], axis=0)
+    return hi - lo
+
+
 def _extent(points: np.ndarray) -> np.ndarray:
     """(3,) metres: an object's length and width on the table (principal axes) and its height (z: height above
     the support, so the top's height)."""
-    xy = points[:, :2] - points[:, :2].mean(axis=0)
-    if len(xy) < 3:
+    if len(points) < 3:
         return np.full(3, 1e-3)
-    _, _, vt = np.linalg.svd(xy, full_matrices=False)
-    along = xy @ vt.T
-    lo, hi = np.percentile(along, [2, 98], axis=0)
-    return np.maximum(np.array([hi[0] - lo[0], hi[1] - lo[1], np.percentile(points[:, 2], 98)]), 1e-3)
+    return np.maximum(np.r_[_principal_spans(points[:, :2]), np.percentile(points[:, 2], 98)], 1e-3)
 
 
 def _shape_difference(a: np.ndarray, b: np.ndarray) -> float:
@@ -620,7 +611,7 @@ class GeometricSegmenter:
                                         obj_mask)
         edge_px = 0.0
         if any(_rule_kind(p.rule) == "end" for p in info.parts.values()):
-            edge_px = EDGE_SHARE * _major_length_px(obj_mask)
+            edge_px = EDGE_SHARE * float(_principal_spans(np.argwhere(obj_mask).astype(np.float64))[0])
         for name, role in requested:
             canonical = self.kb.canonical_part(info.name, name)
             mask = part_pixels.get(canonical) if canonical else None
