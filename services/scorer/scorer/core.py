@@ -18,6 +18,8 @@ AVOID_SHARE = 0.1  # of a closing box's object points on undesirable parts: the 
 # away from the body, ground-truth masks 70.1 -> 65.7% on the public suite; 5 px 68.7%, 3 px lost the part fixes.
 # A cap of a quarter of the desirable parts' length (session 12) fixed 6 part selections on unseen seeds 1-3 (tongs,
 # teapot) and 1 on the frozen set, but cost ground-truth grasps 68.7 -> 65.7% (strict 52.2 -> 46.3%): not taken.
+# Instead a segmenter that placed an edge by a length prior says how far off it may be (PartMask.edge_px), and the
+# cap rises to that (session 13: ground-truth masks carry none, so their figures stand).
 CLEARANCE_CAP_PX = 5.0
 ORDERS = ("ours", "paper")
 AVOID_POLICIES = ("rank-after", "veto", "off")
