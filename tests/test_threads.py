@@ -18,10 +18,10 @@ print(json.dumps({"n": n, "blas": sorted({i["num_threads"] for i in threadpool_i
 """
 
 
-def _probe(**env):
+def _probe(script=PROBE, **env):
     clean = {k: v for k, v in os.environ.items() if k not in ("OVALGRASP_THREADS", "OMP_NUM_THREADS",
                                                              "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")}
-    out = subprocess.run([sys.executable, "-c", PROBE], env={**clean, **env}, capture_output=True, text=True)
+    out = subprocess.run([sys.executable, "-c", script], env={**clean, **env}, capture_output=True, text=True)
     return out
 
 
@@ -53,13 +53,8 @@ print(json.dumps({"blas": sorted({i["num_threads"] for i in threadpool_info() if
 
 
 def test_pools_start_at_the_share_when_a_service_loads_without_pinning():
-    clean = {k: v for k, v in os.environ.items() if k not in ("OVALGRASP_THREADS", "OMP_NUM_THREADS",
-                                                             "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")}
-    out = subprocess.run([sys.executable, "-c", LOAD_PROBE], env={**clean, "OVALGRASP_THREADS": "1"},
-                         capture_output=True, text=True)
+    out = _probe(LOAD_PROBE, OVALGRASP_THREADS="1")
     assert out.returncode == 0, out.stderr
     assert json.loads(out.stdout) == {"blas": [1], "omp": "1"}
     # A value the user set for a library stands.
-    out = subprocess.run([sys.executable, "-c", LOAD_PROBE],
-                         env={**clean, "OVALGRASP_THREADS": "1", "OMP_NUM_THREADS": "2"}, capture_output=True, text=True)
-    assert json.loads(out.stdout)["omp"] == "2"
+    assert json.loads(_probe(LOAD_PROBE, OVALGRASP_THREADS="1", OMP_NUM_THREADS="2").stdout)["omp"] == "2"
