@@ -77,7 +77,8 @@ class Proposer(Protocol):
     name: str
 
     def propose(self, depth: np.ndarray, intr: Intrinsics, T_world_cam: np.ndarray | None = None,
-                object_mask: np.ndarray | None = None) -> GraspSet: ...
+                object_mask: np.ndarray | None = None) -> GraspSet:
+        """object_mask (H,W) bool: only grasps centred and making contact there."""
 
 
 @runtime_checkable
@@ -90,7 +91,8 @@ class Stages(Protocol):
     async def segment(self, rid: str, frame: Frame, d: Decomposition, target: TargetHint | None = None
                       ) -> Segmentation: ...
 
-    async def propose(self, rid: str, frame: Frame) -> GraspSet: ...
+    async def propose(self, rid: str, frame: Frame, focus: np.ndarray | None = None) -> GraspSet:
+        """focus (H,W) bool: only grasps centred and making contact there (the proposer's object_mask)."""
 
     async def score(self, rid: str, frame: Frame, seg: Segmentation, grasps: GraspSet
                     ) -> tuple[ScoredGrasps, Heatmap]: ...

@@ -130,6 +130,13 @@ class GraspSet:
     def __len__(self) -> int:
         return len(self.poses)
 
+    def joined(self, other: "GraspSet") -> "GraspSet":
+        """Both sets, this one's grasps first (sources kept where both carry them: one proposer made both)."""
+        sources = self.sources + other.sources if self.sources is not None and other.sources is not None else None
+        return GraspSet(np.concatenate([self.poses, other.poses]), np.concatenate([self.contacts, other.contacts]),
+                        np.concatenate([self.widths, other.widths]), np.concatenate([self.scores, other.scores]),
+                        sources)
+
     @staticmethod
     def empty() -> "GraspSet":
         return GraspSet(np.zeros((0, 4, 4)), np.zeros((0, 3)), np.zeros(0), np.zeros(0))

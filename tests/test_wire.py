@@ -78,6 +78,8 @@ def test_scores_over_grpc_are_the_in_process_scores(scene):
     d = Decomposition("mug", ("handle",), ("body",))
     seg = asyncio.run(local.segment("t", frame, d))
     grasps = asyncio.run(local.propose("t", frame))
+    handle = seg.parts[0].mask
+    focused = asyncio.run(local.propose("t", frame, handle))
     want, want_heat = asyncio.run(local.score("t", frame, seg, grasps))
     scorer, scorer_addr = start_stage("scorer.server")
     proposer, proposer_addr = start_stage("grasp_proposer.server")
@@ -86,15 +88,18 @@ def test_scores_over_grpc_are_the_in_process_scores(scene):
             stages = GrpcStages("127.0.0.1:1", "127.0.0.1:1", proposer_addr, scorer_addr)
             try:
                 remote_grasps = await stages.propose("t", frame)
-                return remote_grasps, *await stages.score("t", frame, seg, grasps)
+                remote_focused = await stages.propose("t", frame, handle)  # the mask travels as object_mask_png
+                return remote_grasps, remote_focused, *await stages.score("t", frame, seg, grasps)
             finally:
                 await stages.close()
-        remote_grasps, got, heat = asyncio.run(remote())
+        remote_grasps, remote_focused, got, heat = asyncio.run(remote())
     finally:
         for p in (scorer, proposer):
             p.terminate()
             p.wait(10)
     np.testing.assert_allclose(remote_grasps.poses, grasps.poses, atol=1e-9)  # the proposer read depth alone
+    assert 0 < len(focused) < len(grasps)
+    np.testing.assert_allclose(remote_focused.poses, focused.poses, atol=1e-9)
     assert list(got.order) == list(want.order) and len(got.order) == len(grasps) > 0
     for name in ("total", "contact", "z_axis"):
         np.testing.assert_allclose(getattr(got, name), getattr(want, name), atol=1e-9)

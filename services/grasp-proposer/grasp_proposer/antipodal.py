@@ -15,6 +15,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import cv2
 import numpy as np
 from numba import njit
 from scipy.spatial import cKDTree
@@ -129,7 +130,8 @@ class AntipodalSampler:
 
     def propose(self, depth: np.ndarray, intr: Intrinsics, T_world_cam: np.ndarray | None = None,
                 object_mask: np.ndarray | None = None) -> GraspSet:
-        """depth (H,W) metres → grasps (camera frame). `object_mask` restricts where grasps may be centred."""
+        """depth (H,W) metres → grasps (camera frame). `object_mask`: only grasps centred there and with their contact
+        there (the orchestrator's second pass on a small part to grasp)."""
         cfg = self.config
         # The segmenter's lift when it runs in this process (computed once), on every other pixel: the gripper
         # needs no finer. Clusters down to the plane's noise floor, so that flat objects (scissors lying down) are
@@ -162,6 +164,11 @@ class AntipodalSampler:
             centres, frames["centre"], frames["x"], frames["y"], frames["z"], frames["depth_in"],
             solid, solid_seen, fine_idx, fine_off, coarse, reach_idx, reach_off, top.table_z,
             cfg.max_width, cfg.clearance, cfg.extra_opening, cfg.table_clearance, _GRIPPER)
+        T_cam_world = np.linalg.inv(top.T_world_cam)
+        if object_mask is not None:  # the contact too: a wide hold centred on a teapot's knob closes on its lid
+            pix, seen_ok = intr.project(solid[touched] @ T_cam_world[:3, :3].T + T_cam_world[:3, 3])
+            near_mask = cv2.dilate(object_mask.astype(np.uint8), np.ones((5, 5), np.uint8)) > 0
+            ok &= seen_ok & near_mask[pix[:, 1], pix[:, 0]]
         if not ok.any():
             return GraspSet.empty()
         at = frames["centre"][ok]
@@ -184,7 +191,6 @@ class AntipodalSampler:
         rank = np.arange(len(at)) - np.searchsorted(at[by_centre], at[by_centre])
         kept = by_centre[rank < cfg.per_centre]
         order = kept[np.argsort(-score[kept], kind="stable")[: cfg.max_grasps]]
-        T_cam_world = np.linalg.inv(top.T_world_cam)
         poses = T_cam_world @ T_world[order]
         contacts = solid[touched[ok][order]] @ T_cam_world[:3, :3].T + T_cam_world[:3, 3]
         return GraspSet(poses, contacts, width[ok][order], score[order] / max(float(score[order].max()), 1e-9))

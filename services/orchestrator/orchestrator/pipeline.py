@@ -1,4 +1,5 @@
-"""One request end to end: decompose → segment in parallel with propose, then score (ARCHITECTURE §1)."""
+"""One request end to end: decompose → segment in parallel with propose, then score (ARCHITECTURE §1); when few
+candidates hold the parts to grasp, propose again on those parts and score the union."""
 from __future__ import annotations
 
 import asyncio
@@ -6,7 +7,28 @@ import time
 import uuid
 from dataclasses import dataclass, field
 
+import numpy as np
+
+from ovalgrasp.camera import Intrinsics
 from ovalgrasp.types import Decomposition, Frame, GraspSet, Heatmap, ScoredGrasps, Segmentation, TargetHint
+
+# Fewer candidates than this with their contact on the parts to grasp, and the proposer is asked again, there only:
+# it spreads its samples over whole objects, so a small part (a teapot's knob: 1 of 273 candidates) may get none
+# that holds it alone. Unseen seeds 1-3: +4 part selections, none lost; public suite unchanged (session 14).
+MIN_DESIRABLE_SUPPORT = 8
+
+
+def sparse_desirable(seg: Segmentation, grasps: GraspSet, intr: Intrinsics,
+                     min_support: int = MIN_DESIRABLE_SUPPORT) -> np.ndarray | None:
+    """The found desirable parts' mask (H,W) when fewer than `min_support` grasps have their contact on it; else
+    None (enough support, or nothing to grasp by: no object, no desirable part found, look-alikes)."""
+    masks = [p.mask for p in seg.parts if p.found and p.role == "desirable"]
+    if seg.ambiguous or not seg.object.found or not masks:
+        return None
+    region = np.any(masks, axis=0)
+    pixels, ok = intr.project(grasps.contacts)
+    support = int(region[pixels[ok, 1], pixels[ok, 0]].sum())
+    return region if support < min_support else None
 
 
 @dataclass
@@ -115,6 +137,12 @@ async def run_pipeline(stages, frame: Frame, task: str, request_id: str | None =
         decomposition, seg = await decompose_then_segment()
         grasps = await timed("propose", stages.propose(rid, frame))
     ranked, heatmap = await timed("score", stages.score(rid, frame, seg, grasps))
+    focus = sparse_desirable(seg, grasps, frame.intrinsics)
+    if focus is not None:
+        extra = await timed("propose_focus", stages.propose(rid, frame, focus))
+        if len(extra):
+            grasps = grasps.joined(extra)
+            ranked, heatmap = await timed("score_focus", stages.score(rid, frame, seg, grasps))
     timings["total"] = time.perf_counter() - t0
     return GraspResult(rid, task, decomposition, seg, grasps, ranked, heatmap, timings, dict(stages.backends), frame,
                        target)

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 import grpc
 import numpy as np
 
+from ovalgrasp.codecs import encode_mask_png
 from ovalgrasp.errors import InvalidInput, StageUnavailable, UnknownObject
 from ovalgrasp.service import GRPC_OPTIONS, MAX_MESSAGE_BYTES
 from ovalgrasp.types import Decomposition, Frame, GraspSet, Heatmap, ScoredGrasps, Segmentation, TargetHint
@@ -82,8 +83,8 @@ class LocalStages:
         return await asyncio.to_thread(self.segmenter.segment, frame, d.object, list(d.desirable), list(d.undesirable),
                                        d.attributes, known_type=d.analogy_of, target=target)
 
-    async def propose(self, rid: str, frame: Frame) -> GraspSet:
-        return await asyncio.to_thread(self.proposer.propose, frame.depth, frame.intrinsics, frame.T_world_cam)
+    async def propose(self, rid: str, frame: Frame, focus: np.ndarray | None = None) -> GraspSet:
+        return await asyncio.to_thread(self.proposer.propose, frame.depth, frame.intrinsics, frame.T_world_cam, focus)
 
     async def score(self, rid: str, frame: Frame, seg: Segmentation, grasps: GraspSet
                     ) -> tuple[ScoredGrasps, Heatmap]:
@@ -210,9 +211,11 @@ class GrpcStages:
         self.backends["segment"] = r.backend
         return segmentation_from_pb(r.object, r.parts, frame.depth.shape, r.ambiguous, r.candidates)
 
-    async def propose(self, rid: str, frame: Frame) -> GraspSet:
-        r = await self._call("propose", self._proposer.Propose,
-                             proposer_pb2.ProposeRequest(request_id=rid, frame=frame_to_pb(frame, rgb=False)))
+    async def propose(self, rid: str, frame: Frame, focus: np.ndarray | None = None) -> GraspSet:
+        request = proposer_pb2.ProposeRequest(request_id=rid, frame=frame_to_pb(frame, rgb=False))
+        if focus is not None:
+            request.object_mask_png = encode_mask_png(focus)
+        r = await self._call("propose", self._proposer.Propose, request)
         self.backends["propose"] = r.backend
         return grasps_from_pb(r.grasps)
 
