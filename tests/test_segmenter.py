@@ -220,6 +220,18 @@ def test_the_thick_section_of_a_rolling_pin_is_its_roller():
     assert thick[(tf > 0.27) & (tf < 0.73)].all() and not thick[(tf < 0.2) | (tf > 0.8)].any()
 
 
+def test_an_end_of_another_colour_is_cut_where_the_colour_changes():
+    from segmenter.geometric import _colour_step
+    rng = np.random.default_rng(0)
+    tf = rng.uniform(0, 1, 2000)
+    blue, grey = np.array([40.0, 10.0, -50.0]), np.array([60.0, 0.0, 0.0])  # CIE Lab: a grip and a metal head
+    two = np.where((tf < 0.6)[:, None], blue, grey) + rng.normal(0, 2.0, (len(tf), 3))
+    assert abs(_colour_step(tf, two) - 0.6) < 0.051
+    assert _colour_step(tf, np.tile(grey, (len(tf), 1)) + rng.normal(0, 2.0, (len(tf), 3))) is None  # one colour
+    stripes = np.where((np.floor(tf * 10) % 2 == 0)[:, None], blue, grey)  # a striped handle is not two parts
+    assert _colour_step(tf, stripes) is None
+
+
 def test_an_object_cut_in_two_by_a_nearer_one_is_joined_across_it():
     from scipy.spatial import cKDTree
 

@@ -30,8 +30,9 @@ COMPLETION_TABLE_DISTANCE = 30.0  # Lab distance from the table's colour that ma
 # Parts lying flat on the support (a tong's lower arm, a blade seen from above) sit inside the plane's depth
 # noise: only their colour tells them from the table. Shadows scale the table's RGB, keeping its chromaticity
 # (r, g, b over their sum): seed-1 suites of both families, table within 40 px of objects: chromaticity within
-# 0.011 (p99), brightness 0.53–1.16 of the table's; flat parts of objects mostly ≥ 0.02 away.
-FLAT_CHROMATICITY = 0.03  # chromaticity distance from the table's that marks a pixel on the support as an object's …
+# 0.011 (p99), brightness 0.53–1.16 of the table's; flat parts of objects mostly ≥ 0.02 away. 0.03 missed a fork's
+# grey tines on a pale blue table (0.028): 0.02 gained 2 part selections on unseen seeds 1-3, lost none (session 14).
+FLAT_CHROMATICITY = 0.02  # chromaticity distance from the table's that marks a pixel on the support as an object's …
 FLAT_BRIGHTNESS = (0.3, 1.3)  # … or brightness outside this share of the table's (darker than any shadow, or brighter)
 FLAT_MIN_BRIGHTNESS = 60  # r + g + b below which chromaticity is noise
 FLAT_REACH_M = 0.12  # on the table this close to the clustered object (not a wall's foot in the image beside it)
@@ -45,6 +46,10 @@ TYPICAL_WEIGHT = 0.3  # pull towards the middle of the size ranges (tuned on see
 COLOUR_WEIGHT = 2.0  # a colour the task names outweighs any size prior
 MIN_COLOUR_SHARE = 0.1  # below this share of pixels no cluster is "the red one"
 COLOUR_PART_CONTRAST = 25.0  # Lab distance between a protrusion's and the body's colours that tells them apart
+# An end's colour change this far (share of the length) from the rule's fraction cuts it instead of the width step: a
+# tong's grey pincers on red arms, a racket's blue grip. Unseen seeds 1-3: +7 part selections, -4 (a scoop's and a
+# fork's grey neck belong to their handles), public +1 (spatula); 0.15: +1 -1 (session 14).
+COLOUR_CUT_REACH = 0.25
 COLOUR_GROW_STEPS = 6  # pixels a protrusion may grow into the body along its own colour
 BAR_EDGE = 90.0  # horizontal Sobel response of a bar's edge (black on white steps reach ~1000)
 # Where a length rule cuts an elongated object (a handle's end at 0.3 of it), the edge may lie this share of the
@@ -89,6 +94,32 @@ def _step_along(tf: np.ndarray, value: np.ndarray, prior: float, bins: int = 20)
         if score > best_score:
             best, best_score = float(edges[k]), score
     return best
+
+
+def _colour_step(tf: np.ndarray, colour: np.ndarray, bins: int = 20) -> float | None:
+    """Where along the long axis the colour changes from one to another (parts of two materials: a handle and a
+    blade), as the cut that best splits the bins' median Lab colours in two (Otsu's criterion); None when the two
+    sides differ by less than COLOUR_PART_CONTRAST or more than one bin looks like the other side's."""
+    edges = np.linspace(0, 1, bins + 1)
+    which = np.clip(np.digitize(tf, edges) - 1, 0, bins - 1)
+    filled = [b for b in range(bins) if (which == b).sum() >= 3]
+    if len(filled) < 6:
+        return None
+    medians = np.array([np.median(colour[which == b], axis=0) for b in filled]) * LIGHTNESS_HALF
+    best, best_score = None, 0.0
+    for k in range(2, len(filled) - 1):  # two bins a side at least
+        left, right = medians[:k], medians[k:]
+        score = k * (len(filled) - k) * float(np.sum((left.mean(axis=0) - right.mean(axis=0)) ** 2))
+        if score > best_score:
+            best, best_score = k, score
+    if best is None:
+        return None
+    left, right = np.median(medians[:best], axis=0), np.median(medians[best:], axis=0)
+    if np.linalg.norm(left - right) < COLOUR_PART_CONTRAST:
+        return None
+    nearer_left = np.linalg.norm(medians - left, axis=1) < np.linalg.norm(medians - right, axis=1)
+    strays = int((~nearer_left[:best]).sum() + nearer_left[best:].sum())
+    return float(edges[filled[best]]) if strays <= 1 else None  # stripes are not two parts
 
 
 def _attached(world: np.ndarray, part: np.ndarray, candidates: np.ndarray, reach: float = 0.008) -> np.ndarray:
@@ -637,7 +668,7 @@ class GeometricSegmenter:
         zf = (z - z0) / max(z1 - z0, 1e-3)
         lateral, core_c, core_r = self._lateral_profile(frame, world, zf)
         radial, body_r = self._radial_profile(world, zf)
-        axis_t, end_sel = self._long_axis(world, z)
+        axis_t, end_sel = self._long_axis(world, z, lab[pix[:, 1], pix[:, 0]])
         geometric = {p: r for p, r in ((p.name, p.rule) for p in info.parts.values()) if _rule_kind(r) != "texture"}
         # Rules claim points in the knowledge base's order; the core takes what is left.
         order = sorted(geometric, key=lambda p: _rule_kind(geometric[p]) == "core")
@@ -820,13 +851,18 @@ class GeometricSegmenter:
         return np.linalg.norm(xy - centre, axis=1), radius
 
     @staticmethod
-    def _long_axis(world: np.ndarray, height: np.ndarray):
+    def _long_axis(world: np.ndarray, height: np.ndarray, colour: np.ndarray):
+        """Each point's place along the object's long axis (0..1) and `end_sel(by, frac)`: the points of the end
+        that `by` picks (wider, narrower, taller, shorter), cut where the cross-section steps near `frac` of the
+        length, or where the colour changes (a blue handle, grey tines) within COLOUR_CUT_REACH of it.
+        colour: (N,3) each point's CIE Lab."""
         xy = world[:, :2] - world[:, :2].mean(axis=0)
         _, _, vt = np.linalg.svd(xy, full_matrices=False)
         t = xy @ vt[0]
         across = xy @ vt[1]
         t0, t1 = np.percentile(t, [1, 99])
         tf = (t - t0) / max(t1 - t0, 1e-3)
+        colour_cut = _colour_step(tf, colour)
 
         def end_sel(by: str, frac: float) -> np.ndarray:
             a, b = tf <= 0.2, tf >= 0.8
@@ -837,7 +873,10 @@ class GeometricSegmenter:
                 va = np.ptp(across[a]) if a.any() else 0
                 vb = np.ptp(across[b]) if b.any() else 0
             pick_a = (va >= vb) if by in ("taller", "wider") else (va < vb)
-            cut = _step_along(tf, height if by in ("taller", "shorter") else np.abs(across), frac if pick_a else 1 - frac)
+            prior = frac if pick_a else 1 - frac
+            cut = _step_along(tf, height if by in ("taller", "shorter") else np.abs(across), prior)
+            if colour_cut is not None and abs(colour_cut - prior) <= COLOUR_CUT_REACH:
+                cut = colour_cut
             return tf <= cut if pick_a else tf >= cut
         return tf, end_sel
 
