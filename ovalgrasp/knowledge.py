@@ -16,6 +16,7 @@ import yaml
 
 SHAPES = ("upright", "elongated", "box")
 RULE_KINDS = ("core", "top", "arch", "bottom", "narrow_end", "band", "section", "protrusion", "end", "texture")
+END_BY = ("wider", "narrower", "taller", "shorter", "far", "near")  # which end an `end` rule takes
 FILES = ("data/knowledge_base.yaml", "data/knowledge_objects.yaml")
 
 
@@ -161,6 +162,12 @@ def _check_rule(where: str, rule) -> None:
     kind = rule if isinstance(rule, str) else (next(iter(rule)) if isinstance(rule, dict) and rule else None)
     if kind not in RULE_KINDS:
         raise KnowledgeBaseError(f"{where}: rule {rule!r} is not one of {', '.join(RULE_KINDS)}")
+    if kind == "end":
+        value = rule["end"]
+        if (not isinstance(value, (list, tuple)) or len(value) != 2 or value[0] not in END_BY
+                or not isinstance(value[1], (int, float)) or not 0 < value[1] < 1):
+            raise KnowledgeBaseError(f"{where}: rule end expects [{' | '.join(END_BY)}, share of the length in (0, 1)],"
+                                     f" got {value!r}")
 
 
 def _range(where: str, value) -> tuple[float, float]:

@@ -26,6 +26,7 @@ def _documents():
     (lambda d: d["objects"]["mug"].update(shape="round"), "shape"),
     (lambda d: d["objects"]["mug"].update(height_m=[0.2, 0.1]), "height_m"),
     (lambda d: d["objects"]["mug"]["parts"]["body"].update(rule={"squash": 1}), "rule"),
+    (lambda d: d["objects"]["knife"]["parts"]["handle"].update(rule={"end": ["widest", 0.4]}), "rule end expects"),
 ])
 def test_malformed_knowledge_fails_loudly_naming_the_entry(corrupt, message):
     docs = copy.deepcopy(_documents())

@@ -232,6 +232,19 @@ def test_an_end_of_another_colour_is_cut_where_the_colour_changes():
     assert _colour_step(tf, stripes) is None
 
 
+def test_an_umbrellas_handle_is_the_end_far_from_its_bulk_however_many_pixels_it_has():
+    rng = np.random.default_rng(1)
+    handle = np.c_[rng.uniform(0.0, 0.25, 4000), rng.uniform(-0.01, 0.01, 4000)]  # near the camera: many pixels
+    canopy = np.c_[rng.uniform(0.3, 0.95, 1500), rng.uniform(-0.03, 0.03, 1500)]  # folded, bunched towards the tip
+    xy = np.r_[handle, canopy]
+    world = np.c_[xy, np.full(len(xy), 0.02)]
+    tf, end_sel = GeometricSegmenter._long_axis(world, world[:, 2], np.zeros((len(xy), 3)))
+    is_handle = np.arange(len(xy)) < len(handle)
+    far, near = end_sel("far", 0.25), end_sel("near", 0.1)
+    assert far[is_handle].mean() > 0.9 and not far[~is_handle].any()
+    assert not near[is_handle].any() and near[~is_handle].any()
+
+
 def test_an_object_cut_in_two_by_a_nearer_one_is_joined_across_it():
     from scipy.spatial import cKDTree
 

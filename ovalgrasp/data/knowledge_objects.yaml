@@ -2702,10 +2702,12 @@ objects:
     footprint_m: [0.25, 1.0]
     height_m: [0.04, 0.12]
     parts:
-      handle: {kind: handle, synonyms: [handle, grip, crook, hook], rule: {end: [wider, 0.25]}}
-      tip: {kind: tip, synonyms: [tip, ferrule, point, end], rule: {end: [narrower, 0.1]}}
+      # folded, the canopy bunches towards the tip: handle and tip lie far from and near the bulk (a straight handle
+      # is narrower than the canopy's end, so "wider" took the tip's end)
+      handle: {kind: handle, synonyms: [handle, grip, crook, hook], rule: {end: [far, 0.25]}}
+      tip: {kind: tip, synonyms: [tip, ferrule, point, end], rule: {end: [near, 0.1]}}
       canopy: {kind: cover, synonyms: [canopy, fabric, cover, ribs], rule: {section: thick}}
-      button: {kind: trigger, synonyms: [button, catch, runner, release], rule: {end: [wider, 0.25]}}
+      button: {kind: trigger, synonyms: [button, catch, runner, release], rule: {end: [far, 0.25]}}
       shaft: {kind: shaft, synonyms: [shaft, pole, stick], rule: core}
     tasks:
       open: {desirable: [handle], undesirable: [canopy, tip], keywords: [unfold, rain, shelter, put up]}

@@ -853,7 +853,8 @@ class GeometricSegmenter:
     @staticmethod
     def _long_axis(world: np.ndarray, height: np.ndarray, colour: np.ndarray):
         """Each point's place along the object's long axis (0..1) and `end_sel(by, frac)`: the points of the end
-        that `by` picks (wider, narrower, taller, shorter), cut where the cross-section steps near `frac` of the
+        that `by` picks (wider, narrower, taller, shorter; far from or near the bulk: an umbrella's handle and tip
+        either side of its folded canopy), cut where the cross-section steps near `frac` of the
         length, or where the colour changes (a blue handle, grey tines) within COLOUR_CUT_REACH of it.
         colour: (N,3) each point's CIE Lab."""
         xy = world[:, :2] - world[:, :2].mean(axis=0)
@@ -863,16 +864,21 @@ class GeometricSegmenter:
         t0, t1 = np.percentile(t, [1, 99])
         tf = (t - t0) / max(t1 - t0, 1e-3)
         colour_cut = _colour_step(tf, colour)
+        # per 5 mm cell of the table, not per pixel: a part nearer the camera has more pixels
+        _, cell = np.unique(np.floor(world[:, :2] / 0.005).astype(np.int64), axis=0, return_index=True)
+        bulk = float(np.median(tf[cell]))
 
         def end_sel(by: str, frac: float) -> np.ndarray:
             a, b = tf <= 0.2, tf >= 0.8
             if by in ("taller", "shorter"):
                 va = np.percentile(height[a], 90) if a.any() else 0
                 vb = np.percentile(height[b], 90) if b.any() else 0
+            elif by in ("far", "near"):  # from the bulk: half the object's area on the table lies either side
+                va, vb = bulk, 1.0 - bulk
             else:
                 va = np.ptp(across[a]) if a.any() else 0
                 vb = np.ptp(across[b]) if b.any() else 0
-            pick_a = (va >= vb) if by in ("taller", "wider") else (va < vb)
+            pick_a = (va >= vb) if by in ("taller", "wider", "far") else (va < vb)
             prior = frac if pick_a else 1 - frac
             cut = _step_along(tf, height if by in ("taller", "shorter") else np.abs(across), prior)
             if colour_cut is not None and abs(colour_cut - prior) <= COLOUR_CUT_REACH:
