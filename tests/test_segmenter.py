@@ -245,6 +245,27 @@ def test_an_umbrellas_handle_is_the_end_far_from_its_bulk_however_many_pixels_it
     assert not near[is_handle].any() and near[~is_handle].any()
 
 
+def test_a_flared_rim_round_the_body_is_not_a_handle_but_what_sticks_out_of_it_is():
+    rng = np.random.default_rng(2)
+    t = rng.uniform(0, 2 * np.pi, 3000)
+    rim = np.c_[0.12 * np.cos(t), 0.12 * np.sin(t), rng.uniform(0.09, 0.1, len(t))]  # all round a colander's top
+    lugs = []
+    for side in (0.0, np.pi):  # two handles on the rim, 2-4 cm out
+        r, a = rng.uniform(0.125, 0.15, 150), side + rng.uniform(-0.12, 0.12, 150)
+        lugs.append(np.c_[r * np.cos(a), r * np.sin(a), rng.uniform(0.09, 0.1, 150)])
+    world = np.r_[rim, *lugs]
+    is_lug = np.arange(len(world)) >= len(rim)
+    axis = np.array([0.01, 0.0])  # the body's axis, fitted on the flaring wall lower down, a little off
+    reach = np.linalg.norm(world[:, :2] - axis, axis=1)
+    around = np.arctan2(world[:, 1] - axis[1], world[:, 0] - axis[0])
+    zf, everything = np.ones(len(world)), np.ones(len(world), bool)
+    plain, _ = GeometricSegmenter._protrusion("all", world, zf, reach, everything)
+    assert plain[~is_lug].all()  # without the angles the whole ring is one protruding "handle"
+    lugs_only, rim_points = GeometricSegmenter._protrusion("all", world, zf, reach, everything, around=around)
+    assert lugs_only[is_lug].mean() > 0.6 and lugs_only[~is_lug].mean() < 0.02
+    assert rim_points[~is_lug].mean() > 0.95 and not (rim_points & lugs_only).any()
+
+
 def test_an_object_cut_in_two_by_a_nearer_one_is_joined_across_it():
     from scipy.spatial import cKDTree
 

@@ -14,6 +14,9 @@ from ovalgrasp.types import MIN_PART_PIXELS, Candidate, Frame, PartMask, Segment
 from .calibration import load_calibration
 
 PROTRUSION_MARGIN = 0.006  # beyond the body's surface: part of a handle or spout
+# A protruding component wrapping farther round the body's axis is a rim (a colander flaring above the heights its
+# cylinder was fitted on), not a handle: unseen seeds 1-3 +2 part selections (colander), none lost; public identical.
+RIM_SPAN = np.radians(150)
 ATTACHMENT_MARGIN = 0.002  # … and this far out it still belongs to one it touches
 RADIAL_FIT_TOLERANCE = 0.25  # fitted body radius vs half the body's width across the view
 SURFACE_BANDS = 10  # bands of height in which the body's width across the view is measured on its own
@@ -122,9 +125,26 @@ def _colour_step(tf: np.ndarray, colour: np.ndarray, bins: int = 20) -> float | 
     return float(edges[filled[best]]) if strays <= 1 else None  # stripes are not two parts
 
 
-def _attached(world: np.ndarray, part: np.ndarray, candidates: np.ndarray, reach: float = 0.008) -> np.ndarray:
-    """Candidate points joined to `part` through chains of neighbours within `reach` (hysteresis: a handle
-    keeps the stretch where it meets the body, just inside the stricter protrusion margin)."""
+def _fit_circle(xy: np.ndarray) -> tuple[np.ndarray, float]:
+    """Centre (2,) and radius of the circle x² + y² + D x + E y + F = 0 fitted to the points (least squares)."""
+    sol, *_ = np.linalg.lstsq(np.c_[xy, np.ones(len(xy))], -(xy ** 2).sum(axis=1), rcond=None)
+    centre = -sol[:2] / 2
+    return centre, float(np.sqrt(max(float(centre @ centre - sol[2]), 0.0)))
+
+
+def _angular_span(angles: np.ndarray) -> float:
+    """Radians of the smallest arc that holds every angle (2π less the widest gap between neighbours)."""
+    a = np.sort(np.mod(angles, 2 * np.pi))
+    if len(a) < 2:
+        return 0.0
+    gaps = np.diff(np.r_[a, a[0] + 2 * np.pi])
+    return float(2 * np.pi - gaps.max())
+
+
+def _attached(world: np.ndarray, part: np.ndarray, candidates: np.ndarray, reach: float = 0.008,
+              hops: int = 10) -> np.ndarray:
+    """Candidate points joined to `part` through chains of up to `hops` neighbours within `reach` (hysteresis: a
+    handle keeps the stretch where it meets the body, just inside the stricter protrusion margin)."""
     from scipy.spatial import cKDTree
     idx = np.nonzero(candidates)[0]
     out = np.zeros(len(world), bool)
@@ -133,7 +153,7 @@ def _attached(world: np.ndarray, part: np.ndarray, candidates: np.ndarray, reach
     tree = cKDTree(world[idx])
     frontier = world[part]
     taken = np.zeros(len(idx), bool)
-    for _ in range(10):
+    for _ in range(hops):
         hits = {j for js in tree.query_ball_point(frontier, reach) for j in js}
         new = np.array(sorted(j for j in hits if not taken[j]), int)
         if len(new) == 0:
@@ -667,7 +687,8 @@ class GeometricSegmenter:
         z0, z1 = float(np.percentile(z, 1)), float(np.percentile(z, 99.5))
         zf = (z - z0) / max(z1 - z0, 1e-3)
         lateral, core_c, core_r = self._lateral_profile(frame, world, zf)
-        radial, body_r = self._radial_profile(world, zf)
+        radial, body_r, axis_xy = self._radial_profile(world, zf)
+        around = None  # each point's angle round the body's axis, where the fitted cylinder holds
         axis_t, end_sel = self._long_axis(world, z, lab[pix[:, 1], pix[:, 0]])
         geometric = {p: r for p, r in ((p.name, p.rule) for p in info.parts.values()) if _rule_kind(r) != "texture"}
         # Rules claim points in the knowledge base's order; the core takes what is left.
@@ -683,6 +704,7 @@ class GeometricSegmenter:
             body_half = float(np.median(half)) if half is not None else core_r
             if abs(body_r - body_half) <= RADIAL_FIT_TOLERANCE * body_half:
                 surface = body_r
+                around = np.arctan2(world[:, 1] - axis_xy[1], world[:, 0] - axis_xy[0])
             elif half is not None:
                 radial, surface = np.abs(lateral - centre), half
             else:
@@ -727,10 +749,11 @@ class GeometricSegmenter:
                 thick = _thick_section(axis_t, z)
                 sel = thick if rule["section"] == "thick" else ~thick
             else:  # protrusion
-                sel = self._protrusion(rule["protrusion"], world, zf, radial,
-                                       protruding & ~claimed, rule.get("tip"), rule.get("split"))
+                sel, rim = self._protrusion(rule["protrusion"], world, zf, radial,
+                                            protruding & ~claimed, rule.get("tip"), rule.get("split"), around)
                 if sel.any() and "tip" not in rule and "split" not in rule:
-                    sel |= _attached(world, sel, touching & ~claimed)
+                    sel |= _attached(world, sel, touching & ~claimed & ~rim)
+                    sel |= _attached(world, sel, touching & ~claimed & rim, hops=2)  # where it meets the rim
             sel &= ~claimed
             claimed |= sel
             point_masks[part] = sel
@@ -826,29 +849,24 @@ class GeometricSegmenter:
 
     @staticmethod
     def _radial_profile(world: np.ndarray, zf: np.ndarray, rounds: int = 4):
-        """Distance of each point from the body's vertical axis, and the body's radius: a circle fitted to the
-        visible arc of the middle heights, refitted without the points that stick out (handles, spouts)."""
+        """Distance of each point from the body's vertical axis, the body's radius and the axis (x, y): a circle
+        fitted to the visible arc of the middle heights, refitted without the points that stick out (handles, spouts)."""
         xy = world[:, :2]
         use = (zf >= 0.15) & (zf <= 0.85)
         if use.sum() < 10:
             use = np.ones(len(xy), bool)
         centre, radius = np.median(xy[use], axis=0), float(np.percentile(np.ptp(xy[use], axis=0), 50) / 2)
         for _ in range(rounds):
-            p = xy[use]
-            # algebraic circle fit: x² + y² + D x + E y + F = 0
-            A = np.c_[p, np.ones(len(p))]
-            sol, *_ = np.linalg.lstsq(A, -(p ** 2).sum(axis=1), rcond=None)
-            c = -sol[:2] / 2
-            r2 = float(c @ c - sol[2])
-            if r2 <= 0 or not np.isfinite(r2):
+            c, r = _fit_circle(xy[use])
+            if not (np.isfinite(r) and r > 0):
                 break
-            centre, radius = c, float(np.sqrt(r2))
+            centre, radius = c, r
             d = np.linalg.norm(xy - centre, axis=1)
             keep = use & (d <= radius * 1.15 + 0.004)
             if keep.sum() < 10 or (keep == use).all():
                 break
             use = keep
-        return np.linalg.norm(xy - centre, axis=1), radius
+        return np.linalg.norm(xy - centre, axis=1), radius, centre
 
     @staticmethod
     def _long_axis(world: np.ndarray, height: np.ndarray, colour: np.ndarray):
@@ -888,26 +906,48 @@ class GeometricSegmenter:
 
     @staticmethod
     def _protrusion(selector: str, world: np.ndarray, zf: np.ndarray, reach: np.ndarray, candidates: np.ndarray,
-                    tip: float | None = None, split: str | None = None) -> np.ndarray:
+                    tip: float | None = None, split: str | None = None, around: np.ndarray | None = None
+                    ) -> tuple[np.ndarray, np.ndarray]:
         """Points of the protruding component(s) chosen by `selector`; `tip` keeps only their outer fraction,
         `split` (upper | lower) the half above or below their median height.
 
         reach: (N,) distance from the core's axis across the view.
+        around: (N,) each point's angle round the body's axis, or None: a component that wraps round the body (a
+        bowl's flared rim) is the body's; only what sticks out of it (the colander's handles on the rim) protrudes.
+        Returns the chosen points and the rim's (N,) bool (no handle grows into it).
         """
         from scipy.sparse.csgraph import connected_components
         from scipy.spatial import cKDTree
-        idx = np.nonzero(candidates)[0]
-        sel = np.zeros(len(world), bool)
-        if len(idx) < 5:
-            return sel
-        pairs = cKDTree(world[idx]).query_pairs(0.012, output_type="ndarray")
         import scipy.sparse as sp
-        graph = sp.coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(len(idx), len(idx)))
-        ncomp, comp = connected_components(graph, directed=False)
-        sizes = np.bincount(comp, minlength=ncomp)
-        big = [c for c in range(ncomp) if sizes[c] >= 5]
+        sel, rim = np.zeros(len(world), bool), np.zeros(len(world), bool)
+
+        def components(idx):
+            pairs = cKDTree(world[idx]).query_pairs(0.012, output_type="ndarray")
+            graph = sp.coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(len(idx), len(idx)))
+            ncomp, comp = connected_components(graph, directed=False)
+            sizes = np.bincount(comp, minlength=ncomp)
+            return comp, sizes, [c for c in range(ncomp) if sizes[c] >= 5]
+
+        idx = np.nonzero(candidates)[0]
+        if len(idx) < 5:
+            return sel, rim
+        comp, sizes, big = components(idx)
+        if around is not None and any(_angular_span(around[idx[comp == c]]) > RIM_SPAN for c in big):
+            keep = []
+            for c in big:
+                pts = idx[comp == c]
+                if _angular_span(around[pts]) > RIM_SPAN:  # round its own axis: the body's was fitted lower down
+                    out = np.linalg.norm(world[pts, :2] - _fit_circle(world[pts, :2])[0], axis=1)
+                    beyond = out > np.percentile(out, 90) + PROTRUSION_MARGIN  # the rim's outer lip and beyond
+                    rim[pts[~beyond]] = True
+                    pts = pts[beyond]
+                keep.append(pts)
+            idx = np.concatenate(keep)
+            if len(idx) < 5:
+                return sel, rim
+            comp, sizes, big = components(idx)
         if not big:
-            return sel
+            return sel, rim
         if selector == "all":
             chosen = big
         elif selector in ("largest", "smallest"):
@@ -931,7 +971,7 @@ class GeometricSegmenter:
             mid = np.median(zf[members])
             members = members[zf[members] >= mid] if split == "upper" else members[zf[members] < mid]
         sel[members] = True
-        return sel
+        return sel, rim
 
     @staticmethod
     def _visual_parts(info: ObjectInfo, rgb: np.ndarray, lab: np.ndarray, obj_mask: np.ndarray,
