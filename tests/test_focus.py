@@ -74,6 +74,6 @@ def test_a_small_part_to_grasp_gets_grasps_of_its_own(teapot):
     frame, knob = teapot
     result = asyncio.run(run_pipeline(LocalStages(), frame, "lift the lid of the teapot to add more leaves"))
     assert result.decomposition.desirable == ("knob",)
-    assert "propose_focus" in result.timings and "score_focus" in result.timings
+    assert "propose_focus" in result.timings
     (u, v), = frame.intrinsics.project(result.grasps.contacts[[result.selected]])[0]
     assert knob[v, u], "the selected grasp's contact is not on the knob"

@@ -136,13 +136,11 @@ async def run_pipeline(stages, frame: Frame, task: str, request_id: str | None =
     else:
         decomposition, seg = await decompose_then_segment()
         grasps = await timed("propose", stages.propose(rid, frame))
-    ranked, heatmap = await timed("score", stages.score(rid, frame, seg, grasps))
     focus = sparse_desirable(seg, grasps, frame.intrinsics)
     if focus is not None:
         extra = await timed("propose_focus", stages.propose(rid, frame, focus))
-        if len(extra):
-            grasps = grasps.joined(extra)
-            ranked, heatmap = await timed("score_focus", stages.score(rid, frame, seg, grasps))
+        grasps = grasps.joined(extra) if len(extra) else grasps
+    ranked, heatmap = await timed("score", stages.score(rid, frame, seg, grasps))
     timings["total"] = time.perf_counter() - t0
     return GraspResult(rid, task, decomposition, seg, grasps, ranked, heatmap, timings, dict(stages.backends), frame,
                        target)
