@@ -232,6 +232,15 @@ def test_an_end_of_another_colour_is_cut_where_the_colour_changes():
     assert _colour_step(tf, stripes) is None
 
 
+def test_a_narrow_neck_between_a_colour_change_and_a_width_step_stays_with_the_grip():
+    from segmenter.geometric import _neck_between
+    tf = np.linspace(0, 1, 1000)
+    scoop = np.where(tf < 0.5, 0.012, np.where(tf < 0.7, 0.004, 0.025))  # grip, metal neck, bowl (half-widths)
+    assert _neck_between(tf, scoop, 0.7, 0.5)  # colour changes at 0.5, width at 0.7: the neck lies between
+    racket = np.where(tf < 0.3, 0.015, np.where(tf < 0.5, 0.06, 0.13))  # grip, throat widening, head
+    assert not _neck_between(tf, racket, 0.5, 0.3)  # the throat is wider than the grip: the colour cut stands
+
+
 def test_an_umbrellas_handle_is_the_end_far_from_its_bulk_however_many_pixels_it_has():
     rng = np.random.default_rng(1)
     handle = np.c_[rng.uniform(0.0, 0.25, 4000), rng.uniform(-0.01, 0.01, 4000)]  # near the camera: many pixels

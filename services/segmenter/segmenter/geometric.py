@@ -53,6 +53,9 @@ COLOUR_PART_CONTRAST = 25.0  # Lab distance between a protrusion's and the body'
 # tong's grey pincers on red arms, a racket's blue grip. Unseen seeds 1-3: +7 part selections, -4 (a scoop's and a
 # fork's grey neck belong to their handles), public +1 (spatula); 0.15: +1 -1 (session 14).
 COLOUR_CUT_REACH = 0.25
+# … unless what lies between the two cuts is narrower than this share of either side (a neck): seeds 1-3 +2 (the
+# scoop's neck back with its grip), none lost; public identical (session 14).
+NECK_SHARE = 0.8
 COLOUR_GROW_STEPS = 6  # pixels a protrusion may grow into the body along its own colour
 BAR_EDGE = 90.0  # horizontal Sobel response of a bar's edge (black on white steps reach ~1000)
 # Where a length rule cuts an elongated object (a handle's end at 0.3 of it), the edge may lie this share of the
@@ -123,6 +126,17 @@ def _colour_step(tf: np.ndarray, colour: np.ndarray, bins: int = 20) -> float | 
     nearer_left = np.linalg.norm(medians - left, axis=1) < np.linalg.norm(medians - right, axis=1)
     strays = int((~nearer_left[:best]).sum() + nearer_left[best:].sum())
     return float(edges[filled[best]]) if strays <= 1 else None  # stripes are not two parts
+
+
+def _neck_between(tf: np.ndarray, width: np.ndarray, a: float, b: float) -> bool:
+    """Whether the stretch between cuts a and b along the length is narrower than what lies either side of it (a
+    scoop's metal neck between its grip and bowl: it belongs with the grip, whatever its colour)."""
+    lo, hi = min(a, b), max(a, b)
+    strip, before, after = (tf >= lo) & (tf < hi), tf < lo, tf >= hi
+    if min(strip.sum(), before.sum(), after.sum()) < 3:
+        return False
+    across = lambda m: float(np.percentile(width[m], 90))
+    return across(strip) < NECK_SHARE * min(across(before), across(after))
 
 
 def _fit_circle(xy: np.ndarray) -> tuple[np.ndarray, float]:
@@ -899,7 +913,8 @@ class GeometricSegmenter:
             pick_a = (va >= vb) if by in ("taller", "wider", "far") else (va < vb)
             prior = frac if pick_a else 1 - frac
             cut = _step_along(tf, height if by in ("taller", "shorter") else np.abs(across), prior)
-            if colour_cut is not None and abs(colour_cut - prior) <= COLOUR_CUT_REACH:
+            if (colour_cut is not None and abs(colour_cut - prior) <= COLOUR_CUT_REACH
+                    and not _neck_between(tf, np.abs(across), cut, colour_cut)):
                 cut = colour_cut
             return tf <= cut if pick_a else tf >= cut
         return tf, end_sel
