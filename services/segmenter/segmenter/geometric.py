@@ -3,6 +3,7 @@ base's part priors for its parts, image texture for visual parts (barcodes, labe
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cache
 
 import cv2
 import numpy as np
@@ -102,12 +103,18 @@ def _step_along(tf: np.ndarray, value: np.ndarray, prior: float, bins: int = 20)
     return best
 
 
+def _bins_along(tf: np.ndarray, bins: int) -> tuple[np.ndarray, np.ndarray]:
+    """Equal bins over 0..1 (a share of the length or height): their edges (bins + 1,) and each point's bin (N,),
+    values outside taken by the end bins."""
+    edges = np.linspace(0, 1, bins + 1)
+    return edges, np.clip(np.digitize(tf, edges) - 1, 0, bins - 1)
+
+
 def _colour_step(tf: np.ndarray, colour: np.ndarray, bins: int = 20) -> float | None:
     """Where along the long axis the colour changes from one to another (parts of two materials: a handle and a
     blade), as the cut that best splits the bins' median Lab colours in two (Otsu's criterion); None when the two
     sides differ by less than COLOUR_PART_CONTRAST or more than one bin looks like the other side's."""
-    edges = np.linspace(0, 1, bins + 1)
-    which = np.clip(np.digitize(tf, edges) - 1, 0, bins - 1)
+    edges, which = _bins_along(tf, bins)
     filled = [b for b in range(bins) if (which == b).sum() >= 3]
     if len(filled) < 6:
         return None
@@ -546,8 +553,7 @@ def _thick(mask: np.ndarray) -> np.ndarray:
 def _thick_section(tf: np.ndarray, height: np.ndarray, bins: int = 20) -> np.ndarray:
     """Points of the longest run along the long axis whose thickness (height above the support, 90th percentile
     per bin) is above the middle of the profile's range: a rolling pin's roller, a folded umbrella's canopy."""
-    edges = np.linspace(0, 1, bins + 1)
-    which = np.clip(np.digitize(tf, edges) - 1, 0, bins - 1)
+    _, which = _bins_along(tf, bins)
     profile = np.full(bins, np.nan)
     for b in range(bins):
         if (which == b).sum() >= 3:
@@ -847,8 +853,7 @@ class GeometricSegmenter:
     def _thick_lateral(lateral: np.ndarray, zf: np.ndarray, thick: np.ndarray):
         """Per point, the centre and half-width across the view of the body's thick part at the point's height
         (bands of height; a band without thick points takes its nearest band's); (None, None) without any."""
-        edges = np.linspace(0.0, 1.0, SURFACE_BANDS + 1)
-        band = np.clip(np.digitize(zf, edges) - 1, 0, SURFACE_BANDS - 1)
+        _, band = _bins_along(zf, SURFACE_BANDS)
         lo, hi = np.full(SURFACE_BANDS, np.nan), np.full(SURFACE_BANDS, np.nan)
         for b in range(SURFACE_BANDS):
             inside = thick & (band == b)
@@ -895,10 +900,15 @@ class GeometricSegmenter:
         across = xy @ vt[1]
         t0, t1 = np.percentile(t, [1, 99])
         tf = (t - t0) / max(t1 - t0, 1e-3)
-        colour_cut = _colour_step(tf, colour)
-        # per 5 mm cell of the table, not per pixel: a part nearer the camera has more pixels
-        _, cell = np.unique(np.floor(world[:, :2] / 0.005).astype(np.int64), axis=0, return_index=True)
-        bulk = float(np.median(tf[cell]))
+
+        @cache  # only objects with end rules need these, once each
+        def colour_cut() -> float | None:
+            return _colour_step(tf, colour)
+
+        @cache
+        def bulk() -> float:  # per 5 mm cell of the table, not per pixel: a part nearer the camera has more pixels
+            _, cell = np.unique(np.floor(world[:, :2] / 0.005).astype(np.int64), axis=0, return_index=True)
+            return float(np.median(tf[cell]))
 
         def end_sel(by: str, frac: float) -> np.ndarray:
             a, b = tf <= 0.2, tf >= 0.8
@@ -906,16 +916,17 @@ class GeometricSegmenter:
                 va = np.percentile(height[a], 90) if a.any() else 0
                 vb = np.percentile(height[b], 90) if b.any() else 0
             elif by in ("far", "near"):  # from the bulk: half the object's area on the table lies either side
-                va, vb = bulk, 1.0 - bulk
+                va, vb = bulk(), 1.0 - bulk()
             else:
                 va = np.ptp(across[a]) if a.any() else 0
                 vb = np.ptp(across[b]) if b.any() else 0
             pick_a = (va >= vb) if by in ("taller", "wider", "far") else (va < vb)
             prior = frac if pick_a else 1 - frac
             cut = _step_along(tf, height if by in ("taller", "shorter") else np.abs(across), prior)
-            if (colour_cut is not None and abs(colour_cut - prior) <= COLOUR_CUT_REACH
-                    and not _neck_between(tf, np.abs(across), cut, colour_cut)):
-                cut = colour_cut
+            by_colour = colour_cut()
+            if (by_colour is not None and abs(by_colour - prior) <= COLOUR_CUT_REACH
+                    and not _neck_between(tf, np.abs(across), cut, by_colour)):
+                cut = by_colour
             return tf <= cut if pick_a else tf >= cut
         return tf, end_sel
 
@@ -947,11 +958,12 @@ class GeometricSegmenter:
         if len(idx) < 5:
             return sel, rim
         comp, sizes, big = components(idx)
-        if around is not None and any(_angular_span(around[idx[comp == c]]) > RIM_SPAN for c in big):
+        wraps = {c: around is not None and _angular_span(around[idx[comp == c]]) > RIM_SPAN for c in big}
+        if any(wraps.values()):
             keep = []
             for c in big:
                 pts = idx[comp == c]
-                if _angular_span(around[pts]) > RIM_SPAN:  # round its own axis: the body's was fitted lower down
+                if wraps[c]:  # round its own axis: the body's was fitted lower down
                     out = np.linalg.norm(world[pts, :2] - _fit_circle(world[pts, :2])[0], axis=1)
                     beyond = out > np.percentile(out, 90) + PROTRUSION_MARGIN  # the rim's outer lip and beyond
                     rim[pts[~beyond]] = True
