@@ -123,6 +123,18 @@ def test_look_alikes_are_ambiguous_and_a_hint_chooses(two_mugs):
             assert chosen.parts[0].found  # the parts are still inferred
 
 
+def test_a_twin_seen_in_part_is_a_look_alike_and_a_worse_fit_must_look_closer():
+    from segmenter.geometric import look_alike
+    whisk = np.array([0.25, 0.045, 0.055])
+    seen_in_part = whisk * np.array([0.75, 0.7, 0.8])  # 36% narrower: a wire whisk's far side unseen
+    assert look_alike(0.0, whisk, whisk * 0.9)
+    assert look_alike(0.0, whisk, seen_in_part)  # fits the priors as well, so alike
+    assert not look_alike(0.0, whisk, whisk * np.array([0.6, 0.5, 0.8]))  # half as wide: another object
+    assert not look_alike(0.15, whisk, seen_in_part)  # as far off and a worse fit
+    assert look_alike(0.15, whisk, whisk * 0.9)
+    assert not look_alike(0.25, whisk, whisk)  # twins in shape, but a much worse fit to the priors
+
+
 def test_twins_that_fit_the_priors_badly_are_look_alikes_too(two_mugs):
     from segmenter.geometric import GeometricSegmenter, choose_target
     from ovalgrasp.geometry import cluster_objects, flat_floor, shared_tabletop

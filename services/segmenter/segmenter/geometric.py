@@ -64,10 +64,13 @@ BAR_EDGE = 90.0  # horizontal Sobel response of a bar's edge (black on white ste
 # avoid where it can. Unseen seeds 1-3: +3 part selections, none lost; 0.25 gave the same (session 13).
 EDGE_SHARE = 0.15
 AMBIGUITY_MARGIN = 0.2  # runner-ups within this cost of the choice fit the request as well …
-LOOK_ALIKE_DIFFERENCE = 0.3  # … and look like it: extents within 35% (log-ratio). Both chosen on the seed-1 suites
-# of both families (`sim eval --suite runs/unseen-seed1`: 11/12 look-alikes answered ambiguous). Twins that both fit
-# the priors badly are look-alikes too (a cap on the choice's cost missed a pair of standing plungers, seed 1, and
-# kept no false alarm on the seed-0/1/2 suites of either family).
+# … and look like it: the cost gap plus the largest log-ratio of their extents within this. One budget, not two
+# caps: a twin seen in part (a wire whisk, a saw cut by the frame) fits the priors as well but measures up to 40%
+# off. Seeds 1-3 (session 15, every rival pair logged): +3 look-alikes answered ambiguous, no new false alarm in
+# clutter there or on the public suite; gap ≤ 0.2 and extents ≤ 0.3 as two caps missed those three.
+LOOK_ALIKE_BUDGET = 0.5
+# Twins that both fit the priors badly are look-alikes too (a cap on the choice's cost missed a pair of standing
+# plungers, seed 1).
 LABEL_BAND_CONTRAST = 20.0  # Lab distance (lightness halved) between a label's rows and the rest of the side
 LABEL_MIN_SHARE = 0.2  # of the side's rows: a shorter band is a stripe, not a label (labels: 0.3-0.7)
 LABEL_MIN_UNLIKE = 0.8  # share of a label's rows unlike the container's colour
@@ -402,6 +405,13 @@ def _shape_difference(a: np.ndarray, b: np.ndarray) -> float:
     return float(np.abs(np.log(a / b)).max())
 
 
+def look_alike(cost_gap: float, chosen_extent: np.ndarray, rival_extent: np.ndarray) -> bool:
+    """Whether a runner-up `cost_gap` behind the choice, of that extent (_extent), is one more of what was asked
+    for: it fits the priors nearly as well and, gap and shape difference together, looks like it."""
+    return (cost_gap <= AMBIGUITY_MARGIN
+            and cost_gap + _shape_difference(chosen_extent, rival_extent) <= LOOK_ALIKE_BUDGET)
+
+
 def _local_contrast(gray: np.ndarray) -> np.ndarray:
     """Standard deviation of grey levels in a 7×7 window (print), (H,W) float32."""
     g = gray.astype(np.float32)
@@ -667,8 +677,8 @@ class GeometricSegmenter:
         obj_conf = calibration.object(margin, tuned) if info is not None else 0.3
         segmentation = Segmentation(PartMask(object_name, "object", True, round(obj_conf, 4), obj_mask))
         chosen_shape = _extent(standing[np.isin(labels, members)])  # clusters only, as the rivals'
-        alike = [(c, m) for c, m in choice.rivals[1:] if c - choice.rivals[0][0] <= AMBIGUITY_MARGIN
-                 and _shape_difference(chosen_shape, _extent(standing[np.isin(labels, m)])) <= LOOK_ALIKE_DIFFERENCE]
+        alike = [(c, m) for c, m in choice.rivals[1:]
+                 if look_alike(c - choice.rivals[0][0], chosen_shape, _extent(standing[np.isin(labels, m)]))]
         if info is not None and target is None and alike:
             segmentation.ambiguous = True  # look-alikes and no word or hint to tell them apart
             for c, m in [choice.rivals[0][:2], *alike]:
