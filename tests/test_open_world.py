@@ -135,6 +135,23 @@ def test_a_twin_seen_in_part_is_a_look_alike_and_a_worse_fit_must_look_closer():
     assert not look_alike(0.25, whisk, whisk)  # twins in shape, but a much worse fit to the priors
 
 
+@pytest.mark.parametrize("rival", ["soda can", "soup can"])
+def test_a_type_known_by_its_label_is_not_confused_with_a_plain_can(rival):
+    """A plain drink can fits a soup can's size as well as a second soup can does: the label tells them apart."""
+    from segmenter.geometric import GeometricSegmenter
+    from sim.world import Placement, SceneSpec, World
+    w = World(SceneSpec("cans", [Placement("soup can", 3, 0.85, -0.1, 0.0), Placement(rival, 4, 0.85, 0.1, 0.0)]))
+    w.settle()
+    r = w.render()
+    soup = np.isin(r.labels, [n + 1 for n, (inst, _) in enumerate(w.part_labels) if inst == 0])
+    w.close()
+    seg = GeometricSegmenter().segment(Frame(r.rgb, r.depth, r.intrinsics, r.T_world_cam), "soup can", ["body"],
+                                       ["label"])
+    assert seg.ambiguous == (rival == "soup can")
+    if rival == "soda can":
+        assert (seg.object.mask & soup).sum() / (seg.object.mask | soup).sum() > 0.7
+
+
 def test_twins_that_fit_the_priors_badly_are_look_alikes_too(two_mugs):
     from segmenter.geometric import GeometricSegmenter, choose_target
     from ovalgrasp.geometry import cluster_objects, flat_floor, shared_tabletop

@@ -499,6 +499,18 @@ def _colour_band(lab: np.ndarray, side: np.ndarray) -> np.ndarray | None:
     return flags
 
 
+def _shows_label(rgb: np.ndarray, lab: np.ndarray, mask: np.ndarray) -> bool:
+    """Whether an object's mask shows a label round its side: a band of print or of its own colour (as
+    GeometricSegmenter._visual_parts finds one) over at least LABEL_MIN_SHARE of its rows."""
+    inner = cv2.erode(mask.astype(np.uint8), np.ones((9, 9), np.uint8)) > 0
+    rows = np.nonzero(inner.any(axis=1))[0]
+    if len(rows) < 20:
+        return False
+    contrast = _local_contrast(cv2.cvtColor(rgb, cv2.COLOR_RGB2GRAY))
+    printed = _longest_run((inner & (contrast > 12)).sum(axis=1) >= max(3, 0.25 * mask.sum(axis=1).max()), max_gap=10)
+    return bool(printed.sum() >= LABEL_MIN_SHARE * len(rows) or _colour_band(lab, inner) is not None)
+
+
 def _longest_run(flags: np.ndarray, max_gap: int = 0) -> np.ndarray:
     """Only the longest run of True (gaps up to max_gap bridged): a label is one band, not scattered rows."""
     idx = np.nonzero(flags)[0]
@@ -679,6 +691,13 @@ class GeometricSegmenter:
         chosen_shape = _extent(standing[np.isin(labels, members)])  # clusters only, as the rivals'
         alike = [(c, m) for c, m in choice.rivals[1:]
                  if look_alike(c - choice.rivals[0][0], chosen_shape, _extent(standing[np.isin(labels, m)]))]
+        if info is not None and alike and any(p.rule == {"texture": "label"} for p in info.parts.values()):
+            # A type known by its label: a rival that shows none is another object (a plain drink can beside a
+            # soup can), when the choice shows one.
+            def shows_label(m):
+                return _shows_label(frame.rgb, lab, pixel_mask((H, W), top.pixels[np.isin(labels, m)], top.stride))
+            if shows_label(members):
+                alike = [(c, m) for c, m in alike if shows_label(m)]
         if info is not None and target is None and alike:
             segmentation.ambiguous = True  # look-alikes and no word or hint to tell them apart
             for c, m in [choice.rivals[0][:2], *alike]:
