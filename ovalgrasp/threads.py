@@ -8,6 +8,8 @@ import os
 import sys
 
 LIBRARY_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
+# The library variables the user set before ovalgrasp loaded: theirs stand, for the libraries that load later too.
+USER_SET = frozenset(name for name in LIBRARY_VARIABLES if name in os.environ)
 
 
 def stage_threads() -> int:
@@ -34,9 +36,10 @@ def set_library_defaults() -> None:
 
 def pin_threads(n: int | None = None) -> int:
     """Limit this process's math-library pools to n threads: those loaded already (threadpoolctl, OpenCV, torch)
-    and, through the environment, those loaded later (open3d's OpenMP, torch's first use). Returns n."""
+    and, through the environment, those loaded later (open3d's OpenMP, torch's first use), but for a library
+    variable the user set. Returns n."""
     n = n or stage_threads()
-    for name in LIBRARY_VARIABLES:
+    for name in set(LIBRARY_VARIABLES) - USER_SET:
         os.environ[name] = str(n)
     from threadpoolctl import threadpool_limits
     threadpool_limits(n)

@@ -58,3 +58,10 @@ def test_pools_start_at_the_share_when_a_service_loads_without_pinning():
     assert json.loads(out.stdout) == {"blas": [1], "omp": "1"}
     # A value the user set for a library stands.
     assert json.loads(_probe(LOAD_PROBE, OVALGRASP_THREADS="1", OMP_NUM_THREADS="2").stdout)["omp"] == "2"
+
+
+def test_a_library_variable_the_user_set_stands_after_pinning():
+    script = "import os\nfrom ovalgrasp.threads import pin_threads\npin_threads()\nprint(os.environ['OMP_NUM_THREADS'], os.environ['OPENBLAS_NUM_THREADS'])"
+    out = _probe(script, OVALGRASP_THREADS="1", OMP_NUM_THREADS="2")
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.split() == ["2", "1"]
