@@ -93,6 +93,7 @@ def test_scores_over_grpc_are_the_in_process_scores(scene):
             finally:
                 await stages.close()
         remote_grasps, remote_focused, got, heat = asyncio.run(remote())
+        _bad_focus_masks_are_refused_by_name(proposer_addr, frame)
     finally:
         for p in (scorer, proposer):
             p.terminate()
@@ -105,3 +106,22 @@ def test_scores_over_grpc_are_the_in_process_scores(scene):
         np.testing.assert_allclose(getattr(got, name), getattr(want, name), atol=1e-9)
     assert np.array_equal(got.z_fallback, want.z_fallback)
     assert heat.png[:4] == b"\x89PNG" and np.array_equal(heat.array, np.clip(want_heat.array, 0, 255).astype(np.uint8))
+
+
+def _bad_focus_masks_are_refused_by_name(address, frame):
+    import grpc
+    from ovalgrasp.v1 import proposer_pb2, proposer_pb2_grpc
+    H, W = frame.depth.shape
+    with grpc.insecure_channel(address) as channel:
+        stub = proposer_pb2_grpc.GraspProposerStub(channel)
+        for bad in (b"not a png", encode_mask_png(np.ones((H // 2, W), bool))):
+            request = proposer_pb2.ProposeRequest(request_id="t", frame=frame_to_pb(frame, rgb=False),
+                                                  object_mask_png=bad)
+            with pytest.raises(grpc.RpcError) as err:
+                stub.Propose(request, timeout=30)
+            assert err.value.code() == grpc.StatusCode.INVALID_ARGUMENT
+            assert err.value.details().startswith("object_mask_png")
+        empty = proposer_pb2.ProposeRequest(request_id="t", frame=frame_to_pb(frame, rgb=False),
+                                            object_mask_png=encode_mask_png(np.zeros((H, W), bool)))
+        from ovalgrasp.wire import grasps_from_pb
+        assert len(grasps_from_pb(stub.Propose(empty, timeout=30).grasps)) == 0  # nothing to focus on: not an error
