@@ -16,7 +16,7 @@ import yaml
 
 SHAPES = ("upright", "elongated", "box")
 RULE_KINDS = ("core", "top", "arch", "bottom", "narrow_end", "band", "section", "protrusion", "end", "texture")
-END_BY = ("wider", "narrower", "taller", "shorter", "far", "near")  # which end an `end` rule takes
+END_BY = ("wider", "narrower", "taller", "shorter", "bigger", "far", "near")  # which end an `end` rule takes
 FILES = ("data/knowledge_base.yaml", "data/knowledge_objects.yaml")
 
 

@@ -254,6 +254,19 @@ def test_an_umbrellas_handle_is_the_end_far_from_its_bulk_however_many_pixels_it
     assert not near[is_handle].any() and near[~is_handle].any()
 
 
+@pytest.mark.parametrize("spread", ["one above the other", "side by side"])
+def test_tongs_pincers_are_the_bigger_end_whichever_way_their_arms_spread(spread):
+    rng = np.random.default_rng(3)
+    t = rng.uniform(0.0, 0.26, 6000)
+    grows = np.clip((t - 0.15) / 0.11, 0, 1)  # the arms part towards the pincers, from 0.15 m on
+    width = 0.02 + (0.04 * grows if spread == "side by side" else 0)
+    height = 0.008 + (0.05 * grows if spread == "one above the other" else 0)
+    world = np.c_[t, rng.uniform(-0.5, 0.5, len(t)) * width, rng.uniform(0, 1, len(t)) * height]
+    tf, end_sel = GeometricSegmenter._long_axis(world, world[:, 2], np.zeros((len(t), 3)))
+    pincers = end_sel("bigger", 0.3)
+    assert pincers[t > 0.22].mean() > 0.95 and not pincers[t < 0.12].any()
+
+
 def test_a_flared_rim_round_the_body_is_not_a_handle_but_what_sticks_out_of_it_is():
     rng = np.random.default_rng(2)
     t = rng.uniform(0, 2 * np.pi, 3000)

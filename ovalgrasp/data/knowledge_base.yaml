@@ -29,7 +29,7 @@
 #   protrusion: sel            points outside the core's radius; sel = largest | smallest | highest | lowest |
 #                              farthest | looped (returns to the body at its top) | all; optional tip: f keeps the outer f of it,
 #                              split: upper | lower keeps the half above / below its median height
-#   end: [by, f]               one end of the long axis, f of the length; by = taller | shorter | wider | narrower (cross-section)
+#   end: [by, f]               one end of the long axis, f of the length; by = taller | shorter | wider | narrower (cross-section) | bigger (width × height: arms spread apart either way)
 #   section: thick | thin      along the long axis, the thickest stretch (a rolling pin's roller) or the rest
 #   texture: barcode | label   visual parts found in the RGB image inside the object
 #   Rules claim points in the order the parts are listed; core takes what is left.

@@ -578,7 +578,7 @@ objects:
     footprint_m: [0.2, 0.42]
     height_m: [0.02, 0.06]
     parts:
-      pincers: {kind: head, synonyms: [pincers, tips, ends, grippers, scallops], rule: {end: [wider, 0.3]}}
+      pincers: {kind: head, synonyms: [pincers, tips, ends, grippers, scallops], rule: {end: [bigger, 0.3]}}
       handle: {kind: handle, synonyms: [handle, arms, hinge end, grip], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [pincers], keywords: [grab, grill, barbecue, pick up food]}

@@ -919,7 +919,7 @@ class GeometricSegmenter:
     @staticmethod
     def _long_axis(world: np.ndarray, height: np.ndarray, colour: np.ndarray):
         """Each point's place along the object's long axis (0..1) and `end_sel(by, frac)`: the points of the end
-        that `by` picks (wider, narrower, taller, shorter; far from or near the bulk: an umbrella's handle and tip
+        that `by` picks (wider, narrower, taller, shorter, bigger in both; far from or near the bulk: an umbrella's handle and tip
         either side of its folded canopy), cut where the cross-section steps near `frac` of the
         length, or where the colour changes (a blue handle, grey tines) within COLOUR_CUT_REACH of it.
         colour: (N,3) each point's CIE Lab."""
@@ -946,12 +946,16 @@ class GeometricSegmenter:
                 vb = np.percentile(height[b], 90) if b.any() else 0
             elif by in ("far", "near"):  # from the bulk: half the object's area on the table lies either side
                 va, vb = bulk(), 1.0 - bulk()
+            elif by == "bigger":  # the cross-section's box: arms that spread apart, side by side or one above
+                va = np.ptp(across[a]) * np.percentile(height[a], 90) if a.any() else 0
+                vb = np.ptp(across[b]) * np.percentile(height[b], 90) if b.any() else 0
             else:
                 va = np.ptp(across[a]) if a.any() else 0
                 vb = np.ptp(across[b]) if b.any() else 0
-            pick_a = (va >= vb) if by in ("taller", "wider", "far") else (va < vb)
+            pick_a = (va >= vb) if by in ("taller", "wider", "far", "bigger") else (va < vb)
             prior = frac if pick_a else 1 - frac
-            cut = _step_along(tf, height if by in ("taller", "shorter") else np.abs(across), prior)
+            size = {"taller": height, "shorter": height, "bigger": height + np.abs(across)}.get(by, np.abs(across))
+            cut = _step_along(tf, size, prior)
             by_colour = colour_cut()
             if (by_colour is not None and abs(by_colour - prior) <= COLOUR_CUT_REACH
                     and not _neck_between(tf, np.abs(across), cut, by_colour)):
