@@ -254,6 +254,22 @@ def test_an_umbrellas_handle_is_the_end_far_from_its_bulk_however_many_pixels_it
     assert not near[is_handle].any() and near[~is_handle].any()
 
 
+def test_a_labels_elliptic_edges_leave_the_shoulder_and_the_foot_to_the_container():
+    from segmenter.geometric import _label_heights
+    H, W = 60, 40
+    rows, cols = np.mgrid[0:H, 0:W].astype(float)
+    sag = 6 * (1 - ((cols - 20) / 20) ** 2)  # seen from above, a circle's front arc sags most at the middle
+    height = 0.8 - (rows - 10 - sag) / H  # the side's share of the height: the label's top edge at 0.8
+    label = (rows >= 10 + sag) & (rows <= 40 + sag)  # the label between two such arcs
+    band = np.zeros((H, W), bool)
+    band[10:47] = True  # the label's rows, as a row-wise band finds them: both arcs' whole span
+    got = _label_heights(band, height.astype(np.float32))
+    assert (got & label).sum() / label.sum() > 0.9
+    shoulder, foot = band & (rows < 10 + sag), band & (rows > 40 + sag)
+    assert (got & shoulder).sum() < 0.5 * shoulder.sum() and (got & foot).sum() < 0.5 * foot.sum()  # row bands: all
+    assert np.array_equal(_label_heights(band, np.full((H, W), np.nan, np.float32)), band)  # no heights: as found
+
+
 @pytest.mark.parametrize("spread", ["one above the other", "side by side"])
 def test_tongs_pincers_are_the_bigger_end_whichever_way_their_arms_spread(spread):
     rng = np.random.default_rng(3)

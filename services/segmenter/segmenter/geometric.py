@@ -76,6 +76,7 @@ LABEL_MIN_SHARE = 0.2  # of the side's rows: a shorter band is a stripe, not a l
 LABEL_MIN_UNLIKE = 0.8  # share of a label's rows unlike the container's colour
 LABEL_WIDE_SHARE = 0.6  # of the side's widest row: the rows a label may wrap
 LABEL_SIDE_MARGIN = 0.05  # of the side's rows left above and below a label (the container shows round it)
+LABEL_HEIGHT_SLACK = 0.03  # of the object's height: depth noise on a label's edge rows
 LABEL_PRINT_SLACK = 0.1  # share of a colour band's rows outside the printed rows that still counts as held by them
 LIGHTNESS_HALF = np.array([0.5, 1.0, 1.0], np.float32)  # Lab weights: a label differs in hue more than in shading
 BAR_DENSITY = 0.18  # share of an 11×5 window that is rising edge, and falling edge: many bars side by side
@@ -511,6 +512,27 @@ def _shows_label(rgb: np.ndarray, lab: np.ndarray, mask: np.ndarray) -> bool:
     return bool(printed.sum() >= LABEL_MIN_SHARE * len(rows) or _colour_band(lab, inner) is not None)
 
 
+def _label_heights(band: np.ndarray, height_image: np.ndarray, edge_rows: int = 3) -> np.ndarray:
+    """A label's rows less what lies above or below it: seen from above, its edges are ellipses, so the container's
+    shoulder shows in its first rows and its foot in its last. Where the first rows reach the silhouette's sides the
+    label is at its top edge; pixels higher than that (their share of the object's height, LABEL_HEIGHT_SLACK
+    allowed) are the shoulder; likewise below its bottom edge, the foot. Pixels with no height stay."""
+    rows = np.nonzero(band.any(axis=1))[0]
+    if len(rows) < 4 * edge_rows:
+        return band
+    first = height_image[rows[:edge_rows]][band[rows[:edge_rows]]]
+    last = height_image[rows[-edge_rows:]][band[rows[-edge_rows:]]]
+    first, last = first[np.isfinite(first)], last[np.isfinite(last)]
+    if len(first) < 5 or len(last) < 5:
+        return band
+    top, bottom = np.percentile(first, 10), np.percentile(last, 90)
+    if top <= bottom:
+        return band
+    with np.errstate(invalid="ignore"):
+        off = (height_image > top + LABEL_HEIGHT_SLACK) | (height_image < bottom - LABEL_HEIGHT_SLACK)
+    return band & ~off
+
+
 def _longest_run(flags: np.ndarray, max_gap: int = 0) -> np.ndarray:
     """Only the longest run of True (gaps up to max_gap bridged): a label is one band, not scattered rows."""
     idx = np.nonzero(flags)[0]
@@ -826,7 +848,9 @@ class GeometricSegmenter:
         faces = (zf >= 0.96) | (zf <= 0.04)
         side = obj_mask.copy()
         side[pix[faces, 1], pix[faces, 0]] = False
-        self._visual_parts(info, frame.rgb, lab, obj_mask, out, side)
+        height_image = np.full((H, W), np.nan, np.float32)  # each point's share of the height, at its pixel
+        height_image[pix[:, 1], pix[:, 0]] = zf
+        self._visual_parts(info, frame.rgb, lab, obj_mask, out, side, height_image)
         return out
 
     @staticmethod
@@ -1035,9 +1059,10 @@ class GeometricSegmenter:
 
     @staticmethod
     def _visual_parts(info: ObjectInfo, rgb: np.ndarray, lab: np.ndarray, obj_mask: np.ndarray,
-                      out: dict[str, np.ndarray], side: np.ndarray) -> None:
+                      out: dict[str, np.ndarray], side: np.ndarray, height_image: np.ndarray) -> None:
         """Barcodes and QR codes (`_code_mask`), labels as a band of their own colour round the side (else by printed
-        texture); both carved out of the geometric parts."""
+        texture); both carved out of the geometric parts. height_image: (H,W) each object pixel's share of the
+        object's height (NaN where no point lies)."""
         visual = {p.name: p.rule["texture"] for p in info.parts.values() if _rule_kind(p.rule) == "texture"}
         if not visual:
             return
@@ -1059,7 +1084,7 @@ class GeometricSegmenter:
             band = np.zeros_like(m)
             band[rows] = obj_mask[rows]
             band = cv2.morphologyEx(band.astype(np.uint8), cv2.MORPH_CLOSE, np.ones((7, 3), np.uint8)) > 0
-            found["label"] = band & side & ~found.get("barcode", np.zeros_like(m))
+            found["label"] = _label_heights(band & side, height_image) & ~found.get("barcode", np.zeros_like(m))
         for part, kind in visual.items():
             mask = found.get(kind)
             if mask is None:
