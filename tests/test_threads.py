@@ -61,7 +61,8 @@ def test_pools_start_at_the_share_when_a_service_loads_without_pinning():
 
 
 def test_a_library_variable_the_user_set_stands_after_pinning():
-    script = "import os\nfrom ovalgrasp.threads import pin_threads\npin_threads()\nprint(os.environ['OMP_NUM_THREADS'], os.environ['OPENBLAS_NUM_THREADS'])"
+    script = ("import os\nfrom ovalgrasp.threads import pin_threads\npin_threads()\n"
+              "print(os.environ['OMP_NUM_THREADS'], os.environ['OPENBLAS_NUM_THREADS'])")
     out = _probe(script, OVALGRASP_THREADS="1", OMP_NUM_THREADS="2")
     assert out.returncode == 0, out.stderr
     assert out.stdout.split() == ["2", "1"]

@@ -507,9 +507,15 @@ def _shows_label(rgb: np.ndarray, lab: np.ndarray, mask: np.ndarray) -> bool:
     rows = np.nonzero(inner.any(axis=1))[0]
     if len(rows) < 20:
         return False
-    contrast = _local_contrast(cv2.cvtColor(rgb, cv2.COLOR_RGB2GRAY))
-    printed = _longest_run((inner & (contrast > 12)).sum(axis=1) >= max(3, 0.25 * mask.sum(axis=1).max()), max_gap=10)
+    printed = _printed_rows(_local_contrast(cv2.cvtColor(rgb, cv2.COLOR_RGB2GRAY)), inner, mask)
     return bool(printed.sum() >= LABEL_MIN_SHARE * len(rows) or _colour_band(lab, inner) is not None)
+
+
+def _printed_rows(contrast: np.ndarray, away: np.ndarray, obj_mask: np.ndarray) -> np.ndarray:
+    """(H,) the longest run of rows where print (local contrast) covers a quarter of the object's widest row, inside
+    `away` (the side away from the silhouette's edges, which are contrast, not print)."""
+    rows = (away & (contrast > 12)).sum(axis=1) >= max(3, 0.25 * obj_mask.sum(axis=1).max())
+    return _longest_run(rows, max_gap=10)
 
 
 def _label_heights(band: np.ndarray, height_image: np.ndarray, edge_rows: int = 3) -> np.ndarray:
@@ -943,8 +949,8 @@ class GeometricSegmenter:
     @staticmethod
     def _long_axis(world: np.ndarray, height: np.ndarray, colour: np.ndarray):
         """Each point's place along the object's long axis (0..1) and `end_sel(by, frac)`: the points of the end
-        that `by` picks (wider, narrower, taller, shorter, bigger in both; far from or near the bulk: an umbrella's handle and tip
-        either side of its folded canopy), cut where the cross-section steps near `frac` of the
+        that `by` picks (wider, narrower, taller, shorter, bigger in both; far from or near the bulk: an umbrella's
+        handle and tip either side of its folded canopy), cut where the cross-section steps near `frac` of the
         length, or where the colour changes (a blue handle, grey tines) within COLOUR_CUT_REACH of it.
         colour: (N,3) each point's CIE Lab."""
         xy = world[:, :2] - world[:, :2].mean(axis=0)
@@ -1074,17 +1080,16 @@ class GeometricSegmenter:
         if "label" in visual.values():
             # Away from the silhouette and the rims of the end faces: their edges are contrast, not print.
             away = cv2.erode(side.astype(np.uint8), np.ones((9, 9), np.uint8)) > 0
-            m = away & (contrast > 12)
-            printed = _longest_run(m.sum(axis=1) >= max(3, 0.25 * obj_mask.sum(axis=1).max()), max_gap=10)
+            printed = _printed_rows(contrast, away, obj_mask)
             coloured = _colour_band(lab, away)
             # The band of the label's own colour, unless the printed rows hold it: print also spans the label's
             # edge stripes and the rows where the side curves away, which a band's colour misses.
             holds = coloured is not None and (coloured & ~printed).sum() <= LABEL_PRINT_SLACK * coloured.sum()
             rows = printed if coloured is None or holds else coloured
-            band = np.zeros_like(m)
+            band = np.zeros_like(obj_mask)
             band[rows] = obj_mask[rows]
             band = cv2.morphologyEx(band.astype(np.uint8), cv2.MORPH_CLOSE, np.ones((7, 3), np.uint8)) > 0
-            found["label"] = _label_heights(band & side, height_image) & ~found.get("barcode", np.zeros_like(m))
+            found["label"] = _label_heights(band & side, height_image) & ~found.get("barcode", np.zeros_like(band))
         for part, kind in visual.items():
             mask = found.get(kind)
             if mask is None:
