@@ -500,14 +500,15 @@ def _colour_band(lab: np.ndarray, side: np.ndarray) -> np.ndarray | None:
     return flags
 
 
-def _shows_label(rgb: np.ndarray, lab: np.ndarray, mask: np.ndarray) -> bool:
-    """Whether an object's mask shows a label round its side: a band of print or of its own colour (as
-    GeometricSegmenter._visual_parts finds one) over at least LABEL_MIN_SHARE of its rows."""
+def _shows_label(contrast: np.ndarray, lab: np.ndarray, mask: np.ndarray) -> bool:
+    """Whether an object's mask shows a label round its side: a band of print (`contrast`: _local_contrast of the
+    frame) or of its own colour over at least LABEL_MIN_SHARE of its rows (a lighter test than
+    GeometricSegmenter._visual_parts', which knows the object's end faces)."""
     inner = cv2.erode(mask.astype(np.uint8), np.ones((9, 9), np.uint8)) > 0
     rows = np.nonzero(inner.any(axis=1))[0]
     if len(rows) < 20:
         return False
-    printed = _printed_rows(_local_contrast(cv2.cvtColor(rgb, cv2.COLOR_RGB2GRAY)), inner, mask)
+    printed = _printed_rows(contrast, inner, mask)
     return bool(printed.sum() >= LABEL_MIN_SHARE * len(rows) or _colour_band(lab, inner) is not None)
 
 
@@ -722,8 +723,10 @@ class GeometricSegmenter:
         if info is not None and alike and any(p.rule == {"texture": "label"} for p in info.parts.values()):
             # A type known by its label: a rival that shows none is another object (a plain drink can beside a
             # soup can), when the choice shows one.
+            contrast = _local_contrast(cv2.cvtColor(frame.rgb, cv2.COLOR_RGB2GRAY))
+
             def shows_label(m):
-                return _shows_label(frame.rgb, lab, pixel_mask((H, W), top.pixels[np.isin(labels, m)], top.stride))
+                return _shows_label(contrast, lab, pixel_mask((H, W), top.pixels[np.isin(labels, m)], top.stride))
             if shows_label(members):
                 alike = [(c, m) for c, m in alike if shows_label(m)]
         if info is not None and target is None and alike:
@@ -854,9 +857,7 @@ class GeometricSegmenter:
         faces = (zf >= 0.96) | (zf <= 0.04)
         side = obj_mask.copy()
         side[pix[faces, 1], pix[faces, 0]] = False
-        height_image = np.full((H, W), np.nan, np.float32)  # each point's share of the height, at its pixel
-        height_image[pix[:, 1], pix[:, 0]] = zf
-        self._visual_parts(info, frame.rgb, lab, obj_mask, out, side, height_image)
+        self._visual_parts(info, frame.rgb, lab, obj_mask, out, side, pix, zf)
         return out
 
     @staticmethod
@@ -969,19 +970,22 @@ class GeometricSegmenter:
             _, cell = np.unique(np.floor(world[:, :2] / 0.005).astype(np.int64), axis=0, return_index=True)
             return float(np.median(tf[cell]))
 
+        def tall(end: np.ndarray) -> float:
+            return float(np.percentile(height[end], 90)) if end.any() else 0.0
+
+        def wide(end: np.ndarray) -> float:
+            return float(np.ptp(across[end])) if end.any() else 0.0
+
+        # bigger: the cross-section's box, for arms that spread apart side by side or one above the other
+        measures = {"taller": tall, "shorter": tall, "wider": wide, "narrower": wide,
+                    "bigger": lambda end: wide(end) * tall(end)}
+
         def end_sel(by: str, frac: float) -> np.ndarray:
             a, b = tf <= 0.2, tf >= 0.8
-            if by in ("taller", "shorter"):
-                va = np.percentile(height[a], 90) if a.any() else 0
-                vb = np.percentile(height[b], 90) if b.any() else 0
-            elif by in ("far", "near"):  # from the bulk: half the object's area on the table lies either side
+            if by in ("far", "near"):  # from the bulk: half the object's area on the table lies either side
                 va, vb = bulk(), 1.0 - bulk()
-            elif by == "bigger":  # the cross-section's box: arms that spread apart, side by side or one above
-                va = np.ptp(across[a]) * np.percentile(height[a], 90) if a.any() else 0
-                vb = np.ptp(across[b]) * np.percentile(height[b], 90) if b.any() else 0
             else:
-                va = np.ptp(across[a]) if a.any() else 0
-                vb = np.ptp(across[b]) if b.any() else 0
+                va, vb = measures[by](a), measures[by](b)
             pick_a = (va >= vb) if by in ("taller", "wider", "far", "bigger") else (va < vb)
             prior = frac if pick_a else 1 - frac
             size = {"taller": height, "shorter": height, "bigger": height + np.abs(across)}.get(by, np.abs(across))
@@ -1065,10 +1069,10 @@ class GeometricSegmenter:
 
     @staticmethod
     def _visual_parts(info: ObjectInfo, rgb: np.ndarray, lab: np.ndarray, obj_mask: np.ndarray,
-                      out: dict[str, np.ndarray], side: np.ndarray, height_image: np.ndarray) -> None:
+                      out: dict[str, np.ndarray], side: np.ndarray, pix: np.ndarray, zf: np.ndarray) -> None:
         """Barcodes and QR codes (`_code_mask`), labels as a band of their own colour round the side (else by printed
-        texture); both carved out of the geometric parts. height_image: (H,W) each object pixel's share of the
-        object's height (NaN where no point lies)."""
+        texture); both carved out of the geometric parts. pix (N,2), zf (N,): the object's points' pixels and shares
+        of its height."""
         visual = {p.name: p.rule["texture"] for p in info.parts.values() if _rule_kind(p.rule) == "texture"}
         if not visual:
             return
@@ -1089,6 +1093,8 @@ class GeometricSegmenter:
             band = np.zeros_like(obj_mask)
             band[rows] = obj_mask[rows]
             band = cv2.morphologyEx(band.astype(np.uint8), cv2.MORPH_CLOSE, np.ones((7, 3), np.uint8)) > 0
+            height_image = np.full(obj_mask.shape, np.nan, np.float32)  # NaN where no point lies
+            height_image[pix[:, 1], pix[:, 0]] = zf
             found["label"] = _label_heights(band & side, height_image) & ~found.get("barcode", np.zeros_like(band))
         for part, kind in visual.items():
             mask = found.get(kind)
