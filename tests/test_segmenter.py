@@ -241,6 +241,21 @@ def test_a_narrow_neck_between_a_colour_change_and_a_width_step_stays_with_the_g
     assert not _neck_between(tf, racket, 0.5, 0.3)  # the throat is wider than the grip: the colour cut stands
 
 
+def test_a_small_end_stays_small_where_the_objects_big_step_lies_far_from_it():
+    # A folded umbrella: a 2 cm tip, the canopy over most of the length, a narrow shaft and handle of another colour
+    # from 70%. The profile's best step (and the colour's) is the canopy's end, but the tip, 6% of the length in the
+    # knowledge base, takes at most END_SHARE_LIMIT times that (without the limit: 70% of the umbrella).
+    from segmenter.geometric import END_SHARE_LIMIT
+    rng = np.random.default_rng(2)
+    t = rng.uniform(0.0, 1.0, 6000)
+    half = np.where(t < 0.03, 0.002, np.where(t < 0.7, 0.04, 0.008))
+    world = np.c_[t * 0.8, rng.uniform(-1, 1, 6000) * half, np.full(6000, 0.02)]
+    colour = np.where((t < 0.7)[:, None], [[50.0, 180.0, 150.0]], [[30.0, 128.0, 128.0]])
+    _, end_sel = GeometricSegmenter._long_axis(world, world[:, 2], colour)
+    tip = end_sel("near", 0.06)
+    assert tip.any() and t[~tip].min() > 0.1 and t[tip].max() <= END_SHARE_LIMIT * 0.06 + 0.01
+
+
 def test_an_umbrellas_handle_is_the_end_far_from_its_bulk_however_many_pixels_it_has():
     rng = np.random.default_rng(1)
     handle = np.c_[rng.uniform(0.0, 0.25, 4000), rng.uniform(-0.01, 0.01, 4000)]  # near the camera: many pixels
@@ -268,6 +283,41 @@ def test_a_labels_elliptic_edges_leave_the_shoulder_and_the_foot_to_the_containe
     shoulder, foot = band & (rows < 10 + sag), band & (rows > 40 + sag)
     assert (got & shoulder).sum() < 0.5 * shoulder.sum() and (got & foot).sum() < 0.5 * foot.sum()  # row bands: all
     assert np.array_equal(_label_heights(band, np.full((H, W), np.nan, np.float32)), band)  # no heights: as found
+
+
+def test_the_container_showing_through_a_labels_top_edge_goes_back_but_the_labels_own_stripes_stay():
+    import cv2
+    from segmenter.geometric import _container_at_edges
+    H, W = 80, 40
+    rows, cols = np.mgrid[0:H, 0:W].astype(float)
+    sag = 8 * (1 - ((cols - 20) / 20) ** 2)  # the label's top edge, an arc sagging most at the middle
+    rgb = np.zeros((H, W, 3), np.uint8)
+    rgb[:] = (200, 40, 40)  # a red container, shaded darker towards its foot
+    rgb[..., 0] = np.clip(200 - rows, 0, 255).astype(np.uint8)
+    label = (rows >= 20 + sag) & (rows < 60)
+    rgb[label] = (230, 230, 220)
+    stripe = label & (rows < 23 + sag)  # the label's own edge stripe, blue
+    rgb[stripe] = (40, 60, 200)
+    lab = cv2.cvtColor(rgb, cv2.COLOR_RGB2LAB).astype(np.float32)
+    obj = np.ones((H, W), bool)
+    band = np.zeros((H, W), bool)
+    band[20:60] = True  # as a row-wise band finds it: the arc's whole span, the container's shoulder in its first rows
+    got = _container_at_edges(band, lab, obj)
+    shoulder = band & ~label
+    assert not (got & shoulder).any() and got[label].all() and got[stripe].all()
+    plain = np.full_like(lab, lab[70, 20])  # nothing of another colour: the band as found
+    assert np.array_equal(_container_at_edges(band, plain, obj), band)
+
+
+def test_a_knob_reaches_down_to_where_the_lid_widens():
+    # A lid knob 2.4 cm wide over the top 14% of the height, on a lid 9 cm wide: the knowledge base's 8% grows to
+    # the knob's 14%; a top with no step (a lid as wide all the way down) keeps the 8%.
+    zf = np.linspace(0.5, 1.0, 2000)
+    half = np.where(zf > 0.86, 0.012, 0.045)
+    lateral = np.concatenate([-half, half])
+    assert GeometricSegmenter._knob_depth(lateral, np.concatenate([zf, zf]), 0.08) == pytest.approx(0.14, abs=0.011)
+    flat = np.concatenate([-np.full_like(zf, 0.045), np.full_like(zf, 0.045)])
+    assert GeometricSegmenter._knob_depth(flat, np.concatenate([zf, zf]), 0.08) == 0.08
 
 
 @pytest.mark.parametrize("spread", ["one above the other", "side by side"])

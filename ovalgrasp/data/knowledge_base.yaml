@@ -21,7 +21,8 @@
 #   part rules (segmenter priors, in the object's gravity-aligned frame):
 #   core                       what no other rule claims (the main body)
 #   top: f                     the top f of the height          bottom: f   the bottom f
-#                              (a part of kind cap or nozzle: only the narrow top within it, when one is seen)
+#                              (a part of kind cap or nozzle: only the narrow top within it, when one is seen;
+#                              of kind knob on an upright object: down to where the lid under it widens, up to 2f)
 #   arch: f                    within the top f, what is thin beside the body's bulk or rises above its top
 #                              (a handle arching over the top and down a side: a watering can's)
 #   narrow_end: f              the top f, or the bottom f where the bottom is clearly the narrower end (a cap)
@@ -29,7 +30,7 @@
 #   protrusion: sel            points outside the core's radius; sel = largest | smallest | highest | lowest |
 #                              farthest | looped (returns to the body at its top) | all; optional tip: f keeps the outer f of it,
 #                              split: upper | lower keeps the half above / below its median height
-#   end: [by, f]               one end of the long axis, f of the length; by = taller | shorter | wider | narrower (cross-section) | bigger (width × height: arms spread apart either way)
+#   end: [by, f]               one end of the long axis, f of the length (cut where the profile steps, at most 3f); by = taller | shorter | wider | narrower (cross-section) | bigger (width × height: arms spread apart either way)
 #   section: thick | thin      along the long axis, the thickest stretch (a rolling pin's roller) or the rest
 #   texture: barcode | label   visual parts found in the RGB image inside the object
 #   Rules claim points in the order the parts are listed; core takes what is left.

@@ -2705,7 +2705,7 @@ objects:
       # folded, the canopy bunches towards the tip: handle and tip lie far from and near the bulk (a straight handle
       # is narrower than the canopy's end, so "wider" took the tip's end)
       handle: {kind: handle, synonyms: [handle, grip, crook, hook], rule: {end: [far, 0.25]}}
-      tip: {kind: tip, synonyms: [tip, ferrule, point, end], rule: {end: [near, 0.1]}}
+      tip: {kind: tip, synonyms: [tip, ferrule, point, end], rule: {end: [near, 0.06]}}
       canopy: {kind: cover, synonyms: [canopy, fabric, cover, ribs], rule: {section: thick}}
       button: {kind: trigger, synonyms: [button, catch, runner, release], rule: {end: [far, 0.25]}}
       shaft: {kind: shaft, synonyms: [shaft, pole, stick], rule: core}

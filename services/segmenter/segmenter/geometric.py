@@ -24,6 +24,7 @@ SURFACE_BANDS = 10  # bands of height in which the body's width across the view 
 ARCH_CLEARANCE = 0.03  # of the height: an arching handle's points this far above the bulk's top (90th percentile)
 FITTING_KINDS = ("cap", "nozzle")  # small fittings on a neck: their top rule shrinks to the narrow top …
 NECK_RATIO = 0.6  # … the heights, from the top down, narrower across the view than this share of the body
+KNOB_STEP = 1.6  # a lid this much wider across the view than the knob on it ends the knob
 NARROW_END_RATIO = 0.7  # a bottom this much narrower than the top holds the cap (the top otherwise) …
 OCCLUDER_GAP_M = 0.02  # … unless beside it, in the image, lies something this much nearer the camera
 OCCLUDED_SHARE = 0.15  # … on this share of the pixels just beside it
@@ -41,6 +42,7 @@ FLAT_BRIGHTNESS = (0.3, 1.3)  # … or brightness outside this share of the tabl
 FLAT_MIN_BRIGHTNESS = 60  # r + g + b below which chromaticity is noise
 FLAT_REACH_M = 0.12  # on the table this close to the clustered object (not a wall's foot in the image beside it)
 FLAT_MAX_GROWTH = 4.0  # a region larger than this many times the clustered object is the table's own pattern
+END_SHARE_LIMIT = 3.0  # an end part takes at most this many times the knowledge base's share of the length
 STEP_PRIOR_WEIGHT = 1.0  # how strongly an end's cut stays near the knowledge base's fraction
 REJOIN_GAP_M = 0.06  # clusters this close on the table may be one object cut by an occluder …
 REJOIN_GAIN = 0.05  # … and are joined when that lowers the prior cost by at least this
@@ -77,6 +79,8 @@ LABEL_MIN_UNLIKE = 0.8  # share of a label's rows unlike the container's colour
 LABEL_WIDE_SHARE = 0.6  # of the side's widest row: the rows a label may wrap
 LABEL_SIDE_MARGIN = 0.05  # of the side's rows left above and below a label (the container shows round it)
 LABEL_HEIGHT_SLACK = 0.03  # of the object's height: depth noise on a label's edge rows
+LABEL_EDGE_SHARE = 0.15  # of a label's rows: its middle, without them at either end, gives its own colour
+LABEL_SHADING = 10.0  # Lab distance (lightness halved): the least shading a container's colour is allowed
 LABEL_PRINT_SLACK = 0.1  # share of a colour band's rows outside the printed rows that still counts as held by them
 LIGHTNESS_HALF = np.array([0.5, 1.0, 1.0], np.float32)  # Lab weights: a label differs in hue more than in shading
 BAR_DENSITY = 0.18  # share of an 11×5 window that is rising edge, and falling edge: many bars side by side
@@ -540,6 +544,43 @@ def _label_heights(band: np.ndarray, height_image: np.ndarray, edge_rows: int = 
     return band & ~off
 
 
+def _container_at_edges(label: np.ndarray, lab: np.ndarray, obj_mask: np.ndarray) -> np.ndarray:
+    """A label less the container showing through its edges, by colour: its edges are ellipses, so its first rows
+    also hold the shoulder and its last ones the foot. Pixels of the colour of the container just beyond an edge
+    (within the spread of its own shading, and closer to it than to the label's middle rows) go back when they reach
+    that edge through each other, where the two colours differ by LABEL_BAND_CONTRAST. A label's own edge stripes,
+    of a third colour, stay (a soup can's)."""
+    rows = np.nonzero(label.any(axis=1))[0]
+    if len(rows) < 20:
+        return label
+    top, bottom = int(rows[0]), int(rows[-1]) + 1
+    edge = max(2, int(LABEL_EDGE_SHARE * (bottom - top)))
+    middle = label.copy()
+    middle[:top + edge] = False
+    middle[bottom - edge:] = False
+    if middle.sum() < 20:
+        return label
+    own = np.median(lab[middle], axis=0) * LIGHTNESS_HALF
+    colour = lab * LIGHTNESS_HALF
+    out = label.copy()
+    for beyond, rim in ((slice(max(0, top - edge), top), slice(top, top + 3)),
+                        (slice(bottom, bottom + edge), slice(bottom - 3, bottom))):
+        outside = obj_mask[beyond] & ~label[beyond]
+        if outside.sum() < 10:
+            continue
+        container = np.median(lab[beyond][outside], axis=0) * LIGHTNESS_HALF
+        if np.linalg.norm(container - own) < LABEL_BAND_CONTRAST:
+            continue
+        to_container = np.linalg.norm(colour - container, axis=2)
+        # as far from that colour as the container's own shading reaches
+        spread = max(float(np.percentile(to_container[beyond][outside], 90)), LABEL_SHADING)
+        like = label & (to_container <= spread) & (to_container < np.linalg.norm(colour - own, axis=2))
+        _, pieces = cv2.connectedComponents(like.astype(np.uint8), connectivity=8)
+        reaching = np.unique(pieces[rim][like[rim]])
+        out &= ~np.isin(pieces, reaching[reaching > 0])
+    return out
+
+
 def _longest_run(flags: np.ndarray, max_gap: int = 0) -> np.ndarray:
     """Only the longest run of True (gaps up to max_gap bridged): a label is one band, not scattered rows."""
     idx = np.nonzero(flags)[0]
@@ -802,6 +843,8 @@ class GeometricSegmenter:
                 frac = rule["top"]
                 if info.parts[part].kind in FITTING_KINDS:
                     frac = min(frac, self._narrow_top(lateral, zf, core_r, frac))
+                elif info.parts[part].kind == "knob" and info.shape == "upright":
+                    frac = self._knob_depth(lateral, zf, frac)
                 sel = zf >= 1 - frac
                 if "inner" in rule:
                     sel &= np.abs(lateral - core_c) <= rule["inner"] * core_r
@@ -880,6 +923,23 @@ class GeometricSegmenter:
         # The body is the narrowest consistent width: protrusions only widen slices.
         k = np.argsort(widths)[len(widths) // 3]
         return lateral, float(centres[k]), float(widths[k]) / 2
+
+    @staticmethod
+    def _knob_depth(lateral: np.ndarray, zf: np.ndarray, frac: float, bins: int = 50) -> float:
+        """Share of the height a knob takes from the top: down to where the lid under it widens (a band across the
+        view KNOB_STEP times the knob's narrowest), within twice `frac` (the knowledge base's share); `frac` when no
+        such step is seen."""
+        edges = np.linspace(1.0, 1.0 - 2 * frac, int(round(2 * bins * frac)) + 1)
+        narrowest = np.inf
+        for k, (hi, lo) in enumerate(zip(edges[:-1], edges[1:])):
+            band = (zf > lo) & ((zf <= hi) | (k == 0))
+            if band.sum() < 5:
+                return frac
+            a, b = np.percentile(lateral[band], [3, 97])
+            if b - a > KNOB_STEP * narrowest:
+                return max(frac, 1.0 - hi)
+            narrowest = min(narrowest, b - a)
+        return frac
 
     @staticmethod
     def _narrow_top(lateral: np.ndarray, zf: np.ndarray, body_half: float, frac: float, bins: int = 50) -> float:
@@ -994,6 +1054,8 @@ class GeometricSegmenter:
             if (by_colour is not None and abs(by_colour - prior) <= COLOUR_CUT_REACH
                     and not _neck_between(tf, np.abs(across), cut, by_colour)):
                 cut = by_colour
+            # a small end (an umbrella's tip) stays small where the object's big step or colour change lies far away
+            cut = min(cut, END_SHARE_LIMIT * frac) if pick_a else max(cut, 1 - END_SHARE_LIMIT * frac)
             return tf <= cut if pick_a else tf >= cut
         return tf, end_sel
 
@@ -1095,7 +1157,8 @@ class GeometricSegmenter:
             band = cv2.morphologyEx(band.astype(np.uint8), cv2.MORPH_CLOSE, np.ones((7, 3), np.uint8)) > 0
             height_image = np.full(obj_mask.shape, np.nan, np.float32)  # NaN where no point lies
             height_image[pix[:, 1], pix[:, 0]] = zf
-            found["label"] = _label_heights(band & side, height_image) & ~found.get("barcode", np.zeros_like(band))
+            found["label"] = (_container_at_edges(_label_heights(band & side, height_image), lab, obj_mask)
+                              & ~found.get("barcode", np.zeros_like(band)))
         for part, kind in visual.items():
             mask = found.get(kind)
             if mask is None:
