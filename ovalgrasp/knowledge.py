@@ -15,7 +15,7 @@ from importlib import resources
 import yaml
 
 SHAPES = ("upright", "elongated", "box")
-RULE_KINDS = ("core", "top", "arch", "bottom", "narrow_end", "band", "section", "protrusion", "end", "texture")
+RULE_KINDS = ("core", "top", "bump", "arch", "bottom", "narrow_end", "band", "section", "protrusion", "end", "texture")
 END_BY = ("wider", "narrower", "taller", "shorter", "bigger", "far", "near")  # which end an `end` rule takes
 FILES = ("data/knowledge_base.yaml", "data/knowledge_objects.yaml")
 

@@ -309,6 +309,48 @@ def test_the_container_showing_through_a_labels_top_edge_goes_back_but_the_label
     assert np.array_equal(_container_at_edges(band, plain, obj), band)
 
 
+def _gable_carton(cap: bool):
+    """Points 2 mm apart on a gable-topped carton 7 cm wide: its front face, two 45° roof slopes, the ridge's fin
+    and (optionally) a round cap 2.4 cm wide standing 1.5 cm out of the front slope; and which points are the cap's."""
+    g = np.arange(0.0, 0.0701, 0.002)
+    xs, zs = np.meshgrid(g, np.arange(0.0, 0.2, 0.002))
+    front = np.c_[xs.ravel(), np.zeros(xs.size), zs.ravel()]
+    xr, tr = np.meshgrid(g, np.arange(0.0, 0.035, 0.002))
+    near = np.c_[xr.ravel(), tr.ravel(), 0.2 + tr.ravel()]  # up to the ridge at y = 3.5 cm
+    far = np.c_[xr.ravel(), 0.07 - tr.ravel(), 0.2 + tr.ravel()]
+    xf, zf = np.meshgrid(g, np.arange(0.235, 0.247, 0.002))
+    fin = np.c_[xf.ravel(), np.full(xf.size, 0.035), zf.ravel()]
+    parts = [front, near, far, fin]
+    if cap:
+        n = np.array([0.0, -1.0, 1.0]) / np.sqrt(2)  # the front slope's outward normal
+        u, v = np.array([1.0, 0.0, 0.0]), np.cross(n, [1.0, 0.0, 0.0])
+        base = np.array([0.035, 0.015, 0.215])
+        angle = np.linspace(0, 2 * np.pi, 40, endpoint=False)
+        r, a = np.meshgrid(np.arange(0.0, 0.0121, 0.002), angle)
+        ring = np.cos(a.ravel())[:, None] * u + np.sin(a.ravel())[:, None] * v
+        disc = base + 0.015 * n + r.ravel()[:, None] * ring
+        h, a = np.meshgrid(np.arange(0.0, 0.0151, 0.002), angle)
+        side = base + h.ravel()[:, None] * n + 0.012 * (np.cos(a.ravel())[:, None] * u + np.sin(a.ravel())[:, None] * v)
+        parts.append(np.r_[disc, side])
+    world = np.concatenate(parts)
+    is_cap = np.zeros(len(world), bool)
+    if cap:
+        is_cap[-len(parts[-1]):] = True
+    return world, is_cap
+
+
+@pytest.mark.parametrize("cap", [True, False], ids=["cap", "no cap"])
+def test_a_cap_on_a_sloping_top_is_the_round_bump_not_the_ridge_or_the_edges(cap):
+    from segmenter.geometric import _bump
+    world, is_cap = _gable_carton(cap)
+    zf = (world[:, 2] - world[:, 2].min()) / np.ptp(world[:, 2])
+    got = _bump(world, zf, 0.5)
+    if cap:
+        assert (got & is_cap).sum() > 0.5 * is_cap.sum() and (got & ~is_cap).sum() <= 0.05 * got.sum()
+    else:
+        assert not got.any()  # the ridge's fin and the box's edges stand out too, but are long
+
+
 def test_a_knob_reaches_down_to_where_the_lid_widens():
     # A lid knob 2.4 cm wide over the top 14% of the height, on a lid 9 cm wide: the knowledge base's 8% grows to
     # the knob's 14%; a top with no step (a lid as wide all the way down) keeps the 8%.

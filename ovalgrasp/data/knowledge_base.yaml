@@ -23,6 +23,9 @@
 #   top: f                     the top f of the height          bottom: f   the bottom f
 #                              (a part of kind cap or nozzle: only the narrow top within it, when one is seen;
 #                              of kind knob on an upright object: down to where the lid under it widens, up to 2f)
+#   bump: f                    within the top f, the highest round bump standing out of the surface round it (a
+#                              cap on a carton's sloping top: a box's edges and ridge stand out too, but are long);
+#                              optional top: g, the top g where none is seen
 #   arch: f                    within the top f, what is thin beside the body's bulk or rises above its top
 #                              (a handle arching over the top and down a side: a watering can's)
 #   narrow_end: f              the top f, or the bottom f where the bottom is clearly the narrower end (a cap)

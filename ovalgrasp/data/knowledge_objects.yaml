@@ -819,7 +819,8 @@ objects:
     footprint_m: [0.09, 0.14]
     height_m: [0.18, 0.28]
     parts:
-      cap: {kind: cap, synonyms: [cap, spout, top, screw cap], rule: {top: 0.08}}
+      cap: {kind: cap, synonyms: [cap, spout, top, screw cap], rule: {bump: 0.5, top: 0.08}}
+      gable: {kind: cover, synonyms: [gable, gable top, roof], rule: {top: 0.18}}
       body: {kind: body, synonyms: [body, side, carton], rule: core}
       label: {kind: label, synonyms: [label, print, brand], rule: {texture: label}}
       barcode: {kind: barcode, synonyms: [barcode, bar code], rule: {texture: barcode}}

@@ -8,7 +8,8 @@ from functools import cache
 import cv2
 import numpy as np
 
-from ovalgrasp.geometry import CLUSTER_MIN_HEIGHT, cluster_objects, flat_floor, pixel_mask, shared_tabletop
+from ovalgrasp.geometry import (CLUSTER_MIN_HEIGHT, cluster_objects, flat_floor, pixel_mask, shared_tabletop,
+                                voxel_groups)
 from ovalgrasp.knowledge import KnowledgeBase, ObjectInfo, load_knowledge_base
 from ovalgrasp.types import MIN_PART_PIXELS, Candidate, Frame, PartMask, Segmentation, TargetHint
 
@@ -42,6 +43,12 @@ FLAT_BRIGHTNESS = (0.3, 1.3)  # … or brightness outside this share of the tabl
 FLAT_MIN_BRIGHTNESS = 60  # r + g + b below which chromaticity is noise
 FLAT_REACH_M = 0.12  # on the table this close to the clustered object (not a wall's foot in the image beside it)
 FLAT_MAX_GROWTH = 4.0  # a region larger than this many times the clustered object is the table's own pattern
+BUMP_VOXEL = 0.004  # m: the surface round each point is fitted on this grid …
+BUMP_RING = (0.02, 0.04)  # m: … over the neighbours this far from it (beyond a cap's own radius)
+BUMP_HEIGHT = 0.008  # m: a bump stands this far out of that surface (a box's edges stand out too: see BUMP_ROUND)
+BUMP_MAX_SPREAD = 0.012  # m: a bump's spread (standard deviation) along its longest axis, at most (a cap 2-4 cm wide)
+BUMP_ROUND = 1.8  # its spread along its longest axis over the next: at most this (edges and ridges are long)
+BUMP_MIN_VOXELS = 8  # a smaller piece is noise
 END_SHARE_LIMIT = 3.0  # an end part takes at most this many times the knowledge base's share of the length
 STEP_PRIOR_WEIGHT = 1.0  # how strongly an end's cut stays near the knowledge base's fraction
 REJOIN_GAP_M = 0.06  # clusters this close on the table may be one object cut by an occluder …
@@ -544,6 +551,59 @@ def _label_heights(band: np.ndarray, height_image: np.ndarray, edge_rows: int = 
     return band & ~off
 
 
+def _bump(world: np.ndarray, zf: np.ndarray, frac: float) -> np.ndarray:
+    """(N,) the points of the highest compact bump within the top `frac` of the height: what stands BUMP_HEIGHT out
+    of a plane fitted to its surroundings (BUMP_RING away) and is round (a cap on a carton's sloping top; a box's
+    edges and a gable's ridge stand out too, but are long and thin). None found: all False."""
+    import scipy.sparse as sparse
+    from scipy.sparse.csgraph import connected_components
+    from scipy.spatial import cKDTree
+    out = np.zeros(len(world), bool)
+    upper = np.nonzero(zf >= 1 - frac)[0]
+    if len(upper) < 50:
+        return out
+    first, voxel = voxel_groups(world[upper], BUMP_VOXEL)
+    q = world[upper][first]
+    if len(q) < 4 * BUMP_MIN_VOXELS:
+        return out
+    tree = cKDTree(q)
+    pairs = tree.sparse_distance_matrix(tree, BUMP_RING[1], output_type="coo_matrix")
+    ring = pairs.data > BUMP_RING[0]
+    adjacency = sparse.csr_matrix((np.ones(int(ring.sum())), (pairs.row[ring], pairs.col[ring])), shape=(len(q),) * 2)
+    count = np.asarray(adjacency.sum(axis=1)).ravel()
+    moments = adjacency @ np.c_[q, q[:, [0, 0, 0, 1, 1, 2]] * q[:, [0, 1, 2, 1, 2, 2]]]
+    mean = moments[:, :3] / np.maximum(count, 1)[:, None]
+    second = moments[:, 3:] / np.maximum(count, 1)[:, None]
+    cov = np.empty((len(q), 3, 3))
+    for k, (i, j) in enumerate(((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))):
+        cov[:, i, j] = cov[:, j, i] = second[:, k] - mean[:, i] * mean[:, j]
+    normal = np.linalg.eigh(cov)[1][:, :, 0]  # the ring's plane: its least-spread direction
+    outward = np.einsum("ij,ij->i", normal, mean - q.mean(axis=0)) < 0
+    normal[outward] *= -1  # away from the object's middle
+    standing = (np.einsum("ij,ij->i", q - mean, normal) > BUMP_HEIGHT) & (count >= 10)
+    idx = np.nonzero(standing)[0]
+    if len(idx) < BUMP_MIN_VOXELS:
+        return out
+    links = cKDTree(q[idx]).sparse_distance_matrix(cKDTree(q[idx]), 2.1 * BUMP_VOXEL, output_type="coo_matrix")
+    _, piece = connected_components(sparse.csr_matrix((np.ones(len(links.data)), (links.row, links.col)),
+                                                      shape=(len(idx),) * 2), directed=False)
+    best, best_top = None, -np.inf
+    for p in np.unique(piece):
+        members = idx[piece == p]
+        if len(members) < BUMP_MIN_VOXELS:
+            continue
+        spread = np.sqrt(np.maximum(np.linalg.eigvalsh(np.cov(q[members].T)), 0))[::-1]
+        if spread[0] > BUMP_MAX_SPREAD or spread[0] > BUMP_ROUND * max(spread[1], 1e-6):
+            continue
+        top = float(q[members, 2].max())
+        if top > best_top:
+            best, best_top = members, top
+    if best is None:
+        return out
+    out[upper[np.isin(voxel, best)]] = True
+    return out
+
+
 def _container_at_edges(label: np.ndarray, lab: np.ndarray, obj_mask: np.ndarray) -> np.ndarray:
     """A label less the container showing through its edges, by colour: its edges are ellipses, so its first rows
     also hold the shoulder and its last ones the foot. Pixels of the colour of the container just beyond an edge
@@ -852,6 +912,10 @@ class GeometricSegmenter:
                 # above the bulk's top where, seen from above, it crosses it
                 bulk_top = np.percentile(zf[~thin], 90) if (~thin).sum() >= 10 else 1.0
                 sel = (thin | (zf > bulk_top + ARCH_CLEARANCE)) & (zf >= 1 - rule["arch"])
+            elif kind == "bump":
+                sel = _bump(world, zf, rule["bump"])
+                if not sel.any() and "top" in rule:
+                    sel = zf >= 1 - rule["top"]
             elif kind == "bottom":
                 sel = zf <= rule["bottom"]
             elif kind == "narrow_end":  # a cap sits on a neck, and a squeeze bottle may stand on it
@@ -1165,5 +1229,7 @@ class GeometricSegmenter:
                 continue
             out[part] = mask
             for other in out:
-                if other != part and other not in visual:
+                # a label wraps the side, not the fittings on it (a carton's cap sits in the rows of its print)
+                fitting = kind == "label" and info.parts[other].kind in (*FITTING_KINDS, "knob")
+                if other != part and other not in visual and not fitting:
                     out[other] = out[other] & ~mask
