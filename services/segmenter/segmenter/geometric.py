@@ -177,6 +177,16 @@ def _angular_span(angles: np.ndarray) -> float:
     return float(2 * np.pi - gaps.max())
 
 
+def _pieces(points: np.ndarray, link: float) -> np.ndarray:
+    """(N,) the piece of each point: points joined through chains of neighbours within `link` metres."""
+    import scipy.sparse as sparse
+    from scipy.sparse.csgraph import connected_components
+    from scipy.spatial import cKDTree
+    pairs = cKDTree(points).query_pairs(link, output_type="ndarray")
+    graph = sparse.coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(len(points),) * 2)
+    return connected_components(graph, directed=False)[1]
+
+
 def _attached(world: np.ndarray, part: np.ndarray, candidates: np.ndarray, reach: float = 0.008,
               hops: int = 10) -> np.ndarray:
     """Candidate points joined to `part` through chains of up to `hops` neighbours within `reach` (hysteresis: a
@@ -556,7 +566,6 @@ def _bump(world: np.ndarray, zf: np.ndarray, frac: float) -> np.ndarray:
     of a plane fitted to its surroundings (BUMP_RING away) and is round (a cap on a carton's sloping top; a box's
     edges and a gable's ridge stand out too, but are long and thin). None found: all False."""
     import scipy.sparse as sparse
-    from scipy.sparse.csgraph import connected_components
     from scipy.spatial import cKDTree
     out = np.zeros(len(world), bool)
     upper = np.nonzero(zf >= 1 - frac)[0]
@@ -584,9 +593,7 @@ def _bump(world: np.ndarray, zf: np.ndarray, frac: float) -> np.ndarray:
     idx = np.nonzero(standing)[0]
     if len(idx) < BUMP_MIN_VOXELS:
         return out
-    links = cKDTree(q[idx]).sparse_distance_matrix(cKDTree(q[idx]), 2.1 * BUMP_VOXEL, output_type="coo_matrix")
-    _, piece = connected_components(sparse.csr_matrix((np.ones(len(links.data)), (links.row, links.col)),
-                                                      shape=(len(idx),) * 2), directed=False)
+    piece = _pieces(q[idx], 2.1 * BUMP_VOXEL)
     best, best_top = None, -np.inf
     for p in np.unique(piece):
         members = idx[piece == p]
@@ -615,11 +622,18 @@ def _container_at_edges(label: np.ndarray, lab: np.ndarray, obj_mask: np.ndarray
         return label
     top, bottom = int(rows[0]), int(rows[-1]) + 1
     edge = max(2, int(LABEL_EDGE_SHARE * (bottom - top)))
+    # Only the label's rows, those just beyond either edge and the object's columns in them are read.
+    r0, r1 = max(0, top - edge), bottom + edge
+    cols = np.nonzero((obj_mask[r0:r1] | label[r0:r1]).any(axis=0))[0]
+    window = (slice(r0, r1), slice(int(cols[0]), int(cols[-1]) + 1))
+    result = label.copy()
+    label, lab, obj_mask = label[window], lab[window], obj_mask[window]
+    top, bottom = top - r0, bottom - r0
     middle = label.copy()
     middle[:top + edge] = False
     middle[bottom - edge:] = False
     if middle.sum() < 20:
-        return label
+        return result
     own = np.median(lab[middle], axis=0) * LIGHTNESS_HALF
     colour = lab * LIGHTNESS_HALF
     out = label.copy()
@@ -638,7 +652,8 @@ def _container_at_edges(label: np.ndarray, lab: np.ndarray, obj_mask: np.ndarray
         _, pieces = cv2.connectedComponents(like.astype(np.uint8), connectivity=8)
         reaching = np.unique(pieces[rim][like[rim]])
         out &= ~np.isin(pieces, reaching[reaching > 0])
-    return out
+    result[window] = out
+    return result
 
 
 def _longest_run(flags: np.ndarray, max_gap: int = 0) -> np.ndarray:
@@ -989,20 +1004,31 @@ class GeometricSegmenter:
         return lateral, float(centres[k]), float(widths[k]) / 2
 
     @staticmethod
-    def _knob_depth(lateral: np.ndarray, zf: np.ndarray, frac: float, bins: int = 50) -> float:
-        """Share of the height a knob takes from the top: down to where the lid under it widens (a band across the
-        view KNOB_STEP times the knob's narrowest), within twice `frac` (the knowledge base's share); `frac` when no
-        such step is seen."""
-        edges = np.linspace(1.0, 1.0 - 2 * frac, int(round(2 * bins * frac)) + 1)
-        narrowest = np.inf
+    def _top_bands(lateral: np.ndarray, zf: np.ndarray, depth: float, bins: int = 50):
+        """Bands of height from the top down over `depth` of it, 1/bins each: (top, bottom, width across the view),
+        the width None where the band holds fewer than 5 points. The top band takes the points above the 99.5th
+        percentile."""
+        edges = np.linspace(1.0, 1.0 - depth, int(round(bins * depth)) + 1)
         for k, (hi, lo) in enumerate(zip(edges[:-1], edges[1:])):
             band = (zf > lo) & ((zf <= hi) | (k == 0))
             if band.sum() < 5:
-                return frac
+                yield hi, lo, None
+                continue
             a, b = np.percentile(lateral[band], [3, 97])
-            if b - a > KNOB_STEP * narrowest:
+            yield hi, lo, b - a
+
+    @staticmethod
+    def _knob_depth(lateral: np.ndarray, zf: np.ndarray, frac: float) -> float:
+        """Share of the height a knob takes from the top: down to where the lid under it widens (a band across the
+        view KNOB_STEP times the knob's narrowest), within twice `frac` (the knowledge base's share); `frac` when no
+        such step is seen."""
+        narrowest = np.inf
+        for hi, _, width in GeometricSegmenter._top_bands(lateral, zf, 2 * frac):
+            if width is None:
+                return frac
+            if width > KNOB_STEP * narrowest:
                 return max(frac, 1.0 - hi)
-            narrowest = min(narrowest, b - a)
+            narrowest = min(narrowest, width)
         return frac
 
     @staticmethod
@@ -1010,16 +1036,13 @@ class GeometricSegmenter:
         """Share of the height, from the top down, narrower across the view than NECK_RATIO of the body: a cap or
         nozzle on its neck, below which a shoulder widens into the body. `frac` (the knowledge base's share) when
         no such top is seen: a top as wide as the body, or too few points to tell."""
-        edges = np.linspace(1.0, 1.0 - frac, int(round(bins * frac)) + 1)
         narrow = 0.0
-        for k, (hi, lo) in enumerate(zip(edges[:-1], edges[1:])):
-            band = (zf > lo) & ((zf <= hi) | (k == 0))  # the top band takes the points above the 99.5th percentile
-            if band.sum() < 5:
+        for _, lo, width in GeometricSegmenter._top_bands(lateral, zf, frac, bins):
+            if width is None:
                 if narrow == 0.0:
                     return frac  # too few points at the very top to tell
                 break
-            a, b = np.percentile(lateral[band], [3, 97])
-            if (b - a) / 2 >= NECK_RATIO * body_half:
+            if width / 2 >= NECK_RATIO * body_half:
                 break
             narrow = 1.0 - lo
         return narrow if narrow > 0.0 else frac
@@ -1135,17 +1158,12 @@ class GeometricSegmenter:
         bowl's flared rim) is the body's; only what sticks out of it (the colander's handles on the rim) protrudes.
         Returns the chosen points and the rim's (N,) bool (no handle grows into it).
         """
-        from scipy.sparse.csgraph import connected_components
-        from scipy.spatial import cKDTree
-        import scipy.sparse as sp
         sel, rim = np.zeros(len(world), bool), np.zeros(len(world), bool)
 
         def components(idx):
-            pairs = cKDTree(world[idx]).query_pairs(0.012, output_type="ndarray")
-            graph = sp.coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(len(idx), len(idx)))
-            ncomp, comp = connected_components(graph, directed=False)
-            sizes = np.bincount(comp, minlength=ncomp)
-            return comp, sizes, [c for c in range(ncomp) if sizes[c] >= 5]
+            comp = _pieces(world[idx], 0.012)
+            sizes = np.bincount(comp)
+            return comp, sizes, [c for c in range(len(sizes)) if sizes[c] >= 5]
 
         idx = np.nonzero(candidates)[0]
         if len(idx) < 5:
