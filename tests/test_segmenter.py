@@ -134,6 +134,25 @@ def test_fragments_of_an_occluded_object_compete_as_one(gap, joined):
     assert choice.margin > 0
 
 
+@pytest.mark.parametrize("gap,joined", [(0.002, True), (0.02, False)])
+def test_clusters_that_touch_are_one_object_unless_that_fits_it_worse(gap, joined):
+    """Clustering splits a thin-walled cup where only its rim joins the handle: touching clusters join even when
+    the handle makes the footprint a little less typical; the same handle 2 cm away is another object."""
+    from ovalgrasp.knowledge import load_knowledge_base
+    from segmenter.geometric import REJOIN_GAIN, _size_cost, choose_target
+    info = load_knowledge_base().objects["measuring cup"]
+    body = _box_points((0.0, 0.0, 0.004), (0.1, 0.1, 0.1))
+    handle = _box_points((0.1 + gap, 0.044, 0.092), (0.14, 0.056, 0.1))
+    world = np.concatenate([body, handle])
+    both = _size_cost(info, world.min(axis=0), world.max(axis=0), len(world))
+    alone = _size_cost(info, body.min(axis=0), body.max(axis=0), len(body))
+    assert alone < both < alone + REJOIN_GAIN  # the join fits the priors a little worse
+    labels = np.repeat([0, 1], [len(body), len(handle)])
+    pixels = np.stack(np.unravel_index(np.arange(len(world)), (480, 640))[::-1], axis=1)
+    choice = choose_target(info, labels, world, np.zeros((480, 640, 3), np.uint8), pixels)
+    assert sorted(choice.members) == ([0, 1] if joined else [0])
+
+
 def test_an_unknown_object_named_by_its_colour_is_the_cluster_of_that_colour():
     """No priors for a "spaceship", but "the red spaceship" is the red cluster, not the biggest one; a
     colour no cluster has → not found."""
@@ -218,6 +237,30 @@ def test_the_thick_section_of_a_rolling_pin_is_its_roller():
     height = np.where((tf > 0.25) & (tf < 0.75), 0.06, 0.03)  # the roller between two thinner handles
     thick = _thick_section(tf, height)
     assert thick[(tf > 0.27) & (tf < 0.73)].all() and not thick[(tf < 0.2) | (tf > 0.8)].any()
+
+
+def test_a_small_end_is_cut_where_its_step_lies_when_the_bins_are_fine_enough():
+    from segmenter.geometric import _step_along
+    tf = np.linspace(0, 1, 3000)
+    width = np.where(tf < 0.05, 0.004, 0.03)  # a ferrule 5% of the length
+    assert _step_along(tf, width, 0.06) >= 0.15  # 20 bins search cuts from 15% only
+    assert abs(_step_along(tf, width, 0.06, bins=50) - 0.05) <= 0.021
+
+
+def test_a_thick_section_follows_its_colour_where_it_tapers():
+    from segmenter.geometric import _thick_section
+    tf = np.linspace(0, 1, 1000)
+    # an umbrella lying down: steel shaft, a fabric canopy thick in its middle and tapering to its steel tip
+    height = np.where(tf < 0.2, 0.01, np.interp(tf, [0.2, 0.5, 1.0], [0.03, 0.06, 0.012]))
+    fabric, steel = np.array([50.0, 40.0, 20.0]), np.array([70.0, 0.0, 0.0])
+    colour = np.where(((tf >= 0.2) & (tf < 0.98))[:, None], fabric, steel)
+    canopy = (tf >= 0.2) & (tf < 0.98)
+    by_height = _thick_section(tf, height)
+    assert not by_height[(tf > 0.85) & canopy].any()  # the taper is thinner than the profile's middle
+    by_colour = _thick_section(tf, height, colour)
+    assert by_colour[canopy & (tf > 0.25)].all() and not by_colour[~canopy].any()
+    # one material throughout (a rolling pin's handles of the roller's wood): thickness alone decides
+    assert (_thick_section(tf, height, np.tile(fabric, (len(tf), 1))) == by_height).all()
 
 
 def test_an_end_of_another_colour_is_cut_where_the_colour_changes():

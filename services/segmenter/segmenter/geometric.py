@@ -53,6 +53,7 @@ END_SHARE_LIMIT = 3.0  # an end part takes at most this many times the knowledge
 STEP_PRIOR_WEIGHT = 1.0  # how strongly an end's cut stays near the knowledge base's fraction
 REJOIN_GAP_M = 0.06  # clusters this close on the table may be one object cut by an occluder …
 REJOIN_GAIN = 0.05  # … and are joined when that lowers the prior cost by at least this
+TOUCH_GAP_M = 0.005  # clusters whose points come this close are joined unless that raises the cost by REJOIN_GAIN
 OCCLUDED_GAP_M = 0.15  # clusters this far apart are neighbours too where a nearer object hides what lies between …
 HIDDEN_SHARE = 0.7  # … on this share of the image between them
 TYPICAL_WEIGHT = 0.3  # pull towards the middle of the size ranges (tuned on seed 0 and seed 1 suites)
@@ -63,6 +64,7 @@ COLOUR_PART_CONTRAST = 25.0  # Lab distance between a protrusion's and the body'
 # tong's grey pincers on red arms, a racket's blue grip. Unseen seeds 1-3: +7 part selections, -4 (a scoop's and a
 # fork's grey neck belong to their handles), public +1 (spatula); 0.15: +1 -1 (session 14).
 COLOUR_CUT_REACH = 0.25
+SECTION_COLOUR_SPREAD = 0.1  # share of a thick section's points off its colour for the colour to be followed
 # … unless what lies between the two cuts is narrower than this share of either side (a neck): seeds 1-3 +2 (the
 # scoop's neck back with its grip), none lost; public identical (session 14).
 NECK_SHARE = 0.8
@@ -354,6 +356,7 @@ def choose_target(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray
         return TargetChoice([ranked[0]], (alone[ranked[1]] - alone[ranked[0]]) if len(ranked) > 1 else 3.0, rivals)
     trees = {i: cKDTree(points[i][::4, :2]) for i in ids}
     near = {i: set() for i in ids}
+    touching = set()  # pairs of clusters whose points touch in 3D: one object split where it is thin (a rim)
     every = None  # all points' pixels, indexed once the first pair needs them
     for k, i in enumerate(ids):
         for j in ids[k + 1:]:  # the gap is symmetric: each pair once
@@ -365,6 +368,10 @@ def choose_target(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray
             if gap <= REJOIN_GAP_M or hidden:
                 near[i].add(j)
                 near[j].add(i)
+            if gap <= REJOIN_GAP_M:
+                closest = cKDTree(points[i]).query(points[j], distance_upper_bound=TOUCH_GAP_M)[0].min()
+                if closest <= TOUCH_GAP_M:
+                    touching |= {(i, j), (j, i)}
     candidates = []
     for seed in (seeds if hint is not None else ids):
         members, best = [seed], alone[seed]
@@ -373,7 +380,8 @@ def choose_target(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray
             grown = False
             for j in sorted(set().union(*(near[m] for m in members)) - set(members), key=alone.get):
                 joined = cost(members + [j])
-                if joined < best - REJOIN_GAIN:
+                touches = any((m, j) in touching for m in members)
+                if joined < best + (REJOIN_GAIN if touches else -REJOIN_GAIN):
                     members, best, grown = members + [j], joined, True
                     break
         candidates.append((best, members))
@@ -717,9 +725,15 @@ def _thick(mask: np.ndarray) -> np.ndarray:
     return out
 
 
-def _thick_section(tf: np.ndarray, height: np.ndarray, bins: int = 20) -> np.ndarray:
+def _thick_section(tf: np.ndarray, height: np.ndarray, colour: np.ndarray | None = None,
+                   free: np.ndarray | None = None, bins: int = 20) -> np.ndarray:
     """Points of the longest run along the long axis whose thickness (height above the support, 90th percentile
-    per bin) is above the middle of the profile's range: a rolling pin's roller, a folded umbrella's canopy."""
+    per bin) is above the middle of the profile's range: a rolling pin's roller, a folded umbrella's canopy.
+    colour: (N,3) Lab, free: (N,) the points no other part took: the run goes on along the axis through the bins
+    whose free points keep its colour (a canopy tapers thinner than the middle towards its tip), when the run is of
+    one colour (at most SECTION_COLOUR_SPREAD of its points COLOUR_PART_CONTRAST from its median) and a stretch of
+    the object is of another (most points of a bin: an umbrella's steel shaft or tip; a wooden rolling pin's shading
+    gives nothing to follow, and its handles stay out)."""
     _, which = _bins_along(tf, bins)
     profile = np.full(bins, np.nan)
     for b in range(bins):
@@ -729,7 +743,33 @@ def _thick_section(tf: np.ndarray, height: np.ndarray, bins: int = 20) -> np.nda
         return np.zeros(len(tf), bool)
     lo, hi = np.nanmin(profile), np.nanmax(profile)
     run = _longest_run(np.nan_to_num(profile, nan=lo) > lo + 0.5 * (hi - lo), max_gap=1)
-    return run[which]
+    sel = run[which]
+    if colour is None:
+        return sel
+    free = np.ones(len(tf), bool) if free is None else free
+    if (sel & free).sum() < 3:
+        return sel
+    weighted = colour * LIGHTNESS_HALF
+    own = np.median(weighted[sel & free], axis=0)
+    unlike = np.linalg.norm(weighted - own, axis=1) >= COLOUR_PART_CONTRAST  # of another material, or shaded
+    unlike_share = [unlike[which == b].mean() if (which == b).sum() >= 3 else 0.0 for b in range(bins)]
+    if unlike[sel & free].mean() > SECTION_COLOUR_SPREAD or max(unlike_share) < 0.5:
+        return sel  # a run of no one colour, or no stretch of another (a wooden pin's shading), gives nothing to follow
+    reached = run.copy()
+    first, last = np.nonzero(run)[0][[0, -1]]
+    for step, b in ((-1, first - 1), (1, last + 1)):
+        while 0 <= b < bins:
+            in_bin = (which == b) & free
+            if (in_bin.sum() < 3
+                    or np.linalg.norm(np.median(weighted[in_bin], axis=0) - own) >= COLOUR_PART_CONTRAST / 2):
+                break
+            reached[b] = True
+            b += step
+    if reached.sum() == run.sum():
+        return sel
+    other = np.median(weighted[unlike], axis=0)
+    nearer = np.linalg.norm(weighted - own, axis=1) < np.linalg.norm(weighted - other, axis=1)
+    return sel | (reached[which] & ~run[which] & nearer)
 
 
 def _occluded(depth: np.ndarray, region: np.ndarray, obj_mask: np.ndarray) -> bool:
@@ -948,7 +988,7 @@ class GeometricSegmenter:
                 by, frac = rule["end"]
                 sel = end_sel(by, frac)
             elif kind == "section":
-                thick = _thick_section(axis_t, z)
+                thick = _thick_section(axis_t, z, lab[pix[:, 1], pix[:, 0]], ~claimed)
                 sel = thick if rule["section"] == "thick" else ~thick
             else:  # protrusion
                 sel, rim = self._protrusion(rule["protrusion"], world, zf, radial,
@@ -1136,7 +1176,8 @@ class GeometricSegmenter:
             pick_a = (va >= vb) if by in ("taller", "wider", "far", "bigger") else (va < vb)
             prior = frac if pick_a else 1 - frac
             size = {"taller": height, "shorter": height, "bigger": height + np.abs(across)}.get(by, np.abs(across))
-            cut = _step_along(tf, size, prior)
+            # bins fine enough that a small end's share lies inside the searched cuts (3 bins from either end)
+            cut = _step_along(tf, size, prior, bins=max(20, int(np.ceil(3 / max(frac, 0.02)))))
             by_colour = colour_cut()
             if (by_colour is not None and abs(by_colour - prior) <= COLOUR_CUT_REACH
                     and not _neck_between(tf, np.abs(across), cut, by_colour)):
