@@ -296,8 +296,10 @@ def _score_supports(candidates: list[dict]) -> None:
                     or ("n" in c and c["n"] @ o["n"] < np.cos(np.radians(15)))):
                 continue
             over &= ~(roof[0] & (o["h"] < -SUPPORT_ROOF_CLEAR))
-        band = over & (c["h"] > 1.2 * SUPPORT_INLIER) & (c["h"] < SUPPORTED_MAX_HEIGHT)
-        over &= ~_large_planes(np.column_stack([c["xy"], c["h"]]), c["h"], band)  # a wall's foot
+        clear = over & (c["h"] > 1.2 * SUPPORT_INLIER)
+        band = clear & (c["h"] < SUPPORTED_MAX_HEIGHT)
+        # a wall's foot: planes sought among all that rises above the candidate, a wall's upper part too
+        over &= ~_large_planes(np.column_stack([c["xy"], c["h"]]), c["h"], clear, foot=band)
         c["score"] = _supported(c["xy"], c["h"], over)
 
 
@@ -322,13 +324,17 @@ def _plausible_table_normal(n: np.ndarray) -> bool:
     return bool(-n[2] >= 0.8 or (n[1] <= 0.3 and abs(n[0]) <= 0.6 and -n[2] >= 0.15))
 
 
-def _large_planes(world: np.ndarray, height: np.ndarray, candidate: np.ndarray, max_planes: int = 3) -> np.ndarray:
+def _large_planes(world: np.ndarray, height: np.ndarray, candidate: np.ndarray, max_planes: int = 3,
+                  foot: np.ndarray | None = None) -> np.ndarray:
     """(N,) bool: candidate points on a large connected plane (a wall, a cabinet side, a shelf): at least
     LARGE_PLANE_AREA and LARGE_PLANE_EXTENT long, larger than any object's face. Planes are sought among
     points clear of the support's noise (above LARGE_PLANE_CLEAR); one parallel to the support within
-    LARGE_PLANE_CLEAR of it is the support's own noise, not a plane of its own."""
+    LARGE_PLANE_CLEAR of it is the support's own noise, not a plane of its own.
+    foot: (N,) bool: these points are out too wherever they lie on an upright plane that is large somewhere (the
+    foot of a wall seen in pieces under a table and between its legs, the wall itself seen whole above it)."""
     import cv2
     out = np.zeros(len(world), bool)
+    feet = np.zeros(len(world), bool)
     idx = np.nonzero(candidate)[0]
     clear = idx[height[idx] > LARGE_PLANE_CLEAR]
     if len(clear) < 200:
@@ -364,8 +370,10 @@ def _large_planes(world: np.ndarray, height: np.ndarray, candidate: np.ndarray, 
         if not large.any():
             break  # RANSAC takes the largest plane first: the rest are smaller still
         out[near[large[comp]]] = True
+        if foot is not None and abs(n[2]) < 0.5:
+            feet |= foot & (np.abs(world @ n + d) < LARGE_PLANE_INLIER)
         pool = pool[~out[pool] & ~inl]
-    return out
+    return out | feet
 
 
 def _beyond_edge(xy: np.ndarray, height: np.ndarray, above: np.ndarray, within: np.ndarray) -> np.ndarray:

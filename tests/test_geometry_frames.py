@@ -213,3 +213,27 @@ def test_a_long_thing_lying_on_the_table_holds_it_up_against_the_floor():
     assert np.nanmax(np.abs(top.height[on_table])) < 0.005
     on_racket = (top.pixels[:, 1] >= 245) & (top.pixels[:, 1] < 265) & (top.pixels[:, 0] >= 120) & (top.pixels[:, 0] < 480)
     assert np.nanmedian(top.height[on_racket]) == pytest.approx(0.02, abs=0.003)
+
+
+def test_a_walls_foot_seen_under_a_table_does_not_make_the_floor_the_support():
+    """A table with only a flat fork on it, in front of a wall: under the table, between its legs, the camera sees
+    the wall's foot in short pieces (cut off above by the table). They stand on the floor like objects would,
+    but lie on the wall's plane, which is large where it shows above the table: the table stays the support."""
+    from ovalgrasp.geometry import _candidates_with_pose, _choose, _score_supports
+    rng = np.random.default_rng(0)
+
+    def patch(x, y, z, n):
+        return np.column_stack([rng.uniform(*x, n), rng.uniform(*y, n), rng.uniform(*z, n)])
+    floor = patch((0.3, 1.3), (-1.0, 1.0), (0.0, 0.0), 12000)
+    table = patch((0.6, 1.1), (-0.4, 0.4), (0.72, 0.72), 12000)
+    fork = patch((0.8, 0.98), (0.0, 0.02), (0.722, 0.725), 300)
+    wall_above = patch((1.3, 1.3), (-1.0, 1.0), (0.74, 1.4), 8000)
+    feet = [patch((1.3, 1.3), (y, y + 0.12), (0.0, 0.2), 700) for y in (-0.6, 0.45)]  # between the legs
+    world = np.concatenate([floor, table, fork, wall_above, *feet]) + rng.normal(0, 0.001, (1, 3))
+    candidates = _candidates_with_pose(world, camera_z=1.1)
+    assert sorted(round(c["table_z"], 2) for c in candidates) == [0.0, 0.72]
+    for c in candidates:
+        c["xy"], c["h"], c["higher"] = world[:, :2], world[:, 2] - c["table_z"], c["table_z"]
+    _score_supports(candidates)
+    assert [c["score"] for c in candidates if abs(c["table_z"]) < 0.01] == [0.0]  # the feet hold nothing up
+    assert _choose(candidates)["table_z"] == pytest.approx(0.72, abs=0.005)
