@@ -263,6 +263,30 @@ def test_a_thick_section_follows_its_colour_where_it_tapers():
     assert (_thick_section(tf, height, np.tile(fabric, (len(tf), 1))) == by_height).all()
 
 
+def test_a_fitting_takes_back_its_sides_by_colour_only_against_what_it_sits_on():
+    from segmenter.geometric import _grow_by_colour, _grown
+    lab = np.zeros((60, 60, 3), np.float32)
+    lab[:] = (60.0, -40.0, 10.0)  # a green lid
+    knob = np.zeros((60, 60), bool)
+    knob[20:32, 25:35] = True  # within COLOUR_GROW_STEPS of the found rows
+    lab[knob] = (30.0, 20.0, 30.0)  # a brown knob
+    found = np.zeros_like(knob)
+    found[20:26, 25:35] = True  # the top rule took its top rows only
+    rest = ~found
+    _grow_by_colour(lab, found, rest, reference=_grown(found, 2) & rest)
+    assert (found == knob).all() and not (rest & knob).any()
+    # a red cap on a carton's red print: the print round it is the cap's colour, so nothing moves
+    lab[:] = (90.0, 0.0, 0.0)  # the carton's white body, most of what is not the cap
+    lab[:20, :] = (45.0, 60.0, 30.0)  # its red print round the cap
+    cap = np.zeros_like(knob)
+    cap[5:11, 25:35] = True
+    before = cap.copy()
+    _grow_by_colour(lab, cap, ~cap, reference=_grown(cap, 2) & ~cap)
+    assert (cap == before).all()
+    _grow_by_colour(lab, cap, ~cap)  # against the whole rest's colour it would take the print
+    assert cap.sum() > before.sum()
+
+
 def test_an_end_of_another_colour_is_cut_where_the_colour_changes():
     from segmenter.geometric import _colour_step
     rng = np.random.default_rng(0)

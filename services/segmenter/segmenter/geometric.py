@@ -681,13 +681,15 @@ def _lab(rgb: np.ndarray) -> np.ndarray:
     return cv2.cvtColor(rgb, cv2.COLOR_RGB2LAB).astype(np.float32)
 
 
-def _grow_by_colour(lab: np.ndarray, part: np.ndarray, core: np.ndarray) -> None:
+def _grow_by_colour(lab: np.ndarray, part: np.ndarray, core: np.ndarray, reference: np.ndarray | None = None) -> None:
     """A protrusion of its own colour (a dark handle on a bright kettle) takes back, from the core, the
     pixels of its colour that it touches: where it meets the body it lies within the geometric margin.
-    Both masks change in place; nothing moves when the two colours are alike (a spout of the body's)."""
-    if part.sum() < MIN_PART_PIXELS or core.sum() < MIN_PART_PIXELS:
+    Both masks change in place; nothing moves when the two colours are alike (a spout of the body's).
+    reference: the pixels whose colour stands for the core's (default: the core)."""
+    reference = core if reference is None else reference
+    if part.sum() < MIN_PART_PIXELS or core.sum() < MIN_PART_PIXELS or reference.sum() < MIN_PART_PIXELS:
         return
-    part_colour, core_colour = np.median(lab[part], axis=0), np.median(lab[core], axis=0)
+    part_colour, core_colour = np.median(lab[part], axis=0), np.median(lab[reference], axis=0)
     if np.linalg.norm(part_colour - core_colour) < COLOUR_PART_CONTRAST:
         return
     closer = np.linalg.norm(lab - part_colour, axis=2) < np.linalg.norm(lab - core_colour, axis=2)
@@ -1015,6 +1017,15 @@ class GeometricSegmenter:
             for part in order:
                 if _rule_kind(geometric[part]) == "protrusion":
                     _grow_by_colour(lab, out[part], out[core])
+        # A fitting of its own colour against what it sits on (a dark knob on a green lid) takes its sides back too;
+        # not one of the colour round it (a red cap on a carton's red print).
+        for part in order:
+            if info.parts[part].kind in (*FITTING_KINDS, "knob"):
+                rest = np.any([out[p] for p in order if p != part], axis=0)
+                _grow_by_colour(lab, out[part], rest, reference=_grown(out[part], 2) & rest)
+                for p in order:
+                    if p != part:
+                        out[p] &= ~out[part]
         # A label wraps the side: the flat top and bottom faces (seen from above) are not label.
         faces = (zf >= 0.96) | (zf <= 0.04)
         side = obj_mask.copy()
