@@ -241,17 +241,18 @@ def test_node_runs_as_its_own_process_with_ros_parameters(ros, orchestrator):
                          stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     master = xmlrpc.client.ServerProxy(os.environ["ROS_MASTER_URI"])
     try:
+        # The node registers its topics one by one: wait for all of them (a loaded machine may take seconds).
+        wanted_subs = ("/test_cam/rgb", "/head_camera/depth_registered/image_raw", "/oval_grasp/estop")
         deadline = time.time() + 30
         while True:
             _, _, (pubs, subs, _) = master.getSystemState("/probe")
             subs, pubs = dict((t, n) for t, n in subs), dict((t, n) for t, n in pubs)
-            if "/oval_grasp_bridge" in subs.get("/test_cam/rgb", []):
+            if (all("/oval_grasp_bridge" in subs.get(t, []) for t in wanted_subs)
+                    and "/oval_grasp_bridge" in pubs.get("/oval_grasp_bridge/grasp", [])):
                 break
-            assert p.poll() is None and time.time() < deadline, "the node did not register"
+            assert p.poll() is None, "the node exited"
+            assert time.time() < deadline, f"the node did not register all its topics: subs {subs}, pubs {pubs}"
             time.sleep(0.2)
-        assert "/oval_grasp_bridge" in subs["/head_camera/depth_registered/image_raw"]
-        assert "/oval_grasp_bridge" in subs["/oval_grasp/estop"]
-        assert "/oval_grasp_bridge" in pubs["/oval_grasp_bridge/grasp"]
     finally:
         p.terminate()
         p.wait(15)
