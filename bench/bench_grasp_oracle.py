@@ -42,23 +42,20 @@ def main():
             continue
         scene = load_scene(args.suite / "scenes" / trial.scene)
         r = runner.result(scene, trial.task, send_pose=getattr(trial, "send_pose", True))
-        outcomes = []  # (default, strict) per executed candidate, in the scorer's order
-        first = None
+        outcomes = []  # (default, strict) GraspOutcome per executed candidate, in the scorer's order
         for i in r.ranked.order[:args.top]:
             world = scene.world()
             T, width = r.grasps.poses[i], min(float(r.grasps.widths[i]), MAX_OPENING)
-            default = world.execute_grasp(T, trial.target, width, physics=DEFAULT_PHYSICS)
-            strict = world.execute_grasp(T, trial.target, width, physics=STRICT_PHYSICS)
+            outcomes.append(tuple(world.execute_grasp(T, trial.target, width, physics=p)
+                                  for p in (DEFAULT_PHYSICS, STRICT_PHYSICS)))
             world.close()
-            first = default if first is None else first
-            outcomes.append((held_by_the_right_part(default, trial), held_by_the_right_part(strict, trial)))
-        a = np.array(outcomes, bool).reshape(-1, 2)
-        top1.append(a[0] if len(a) else np.zeros(2, bool))
-        best.append(a.any(axis=0) if len(a) else np.zeros(2, bool))
-        if not len(a):
+        held = np.array([[held_by_the_right_part(o, trial) for o in pair] for pair in outcomes], bool).reshape(-1, 2)
+        top1.append(held[0] if len(held) else np.zeros(2, bool))
+        best.append(held.any(axis=0))
+        if not len(held):
             failures["no candidate"] += 1
-        elif not a[0, 0]:
-            failures[why(first, trial)] += 1
+        elif not held[0, 0]:
+            failures[why(outcomes[0][0], trial)] += 1
     top1, best = np.array(top1), np.array(best)
     print(f"suite {name} ({args.suite}), kinds {' '.join(args.kinds)}, {len(top1)} trials, top {args.top} executed")
     print(f"top pick:        grasp {100 * top1[:, 0].mean():.1f}% (strict {100 * top1[:, 1].mean():.1f}%)")

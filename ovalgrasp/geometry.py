@@ -330,8 +330,9 @@ def _large_planes(world: np.ndarray, height: np.ndarray, candidate: np.ndarray, 
     LARGE_PLANE_AREA and LARGE_PLANE_EXTENT long, larger than any object's face. Planes are sought among
     points clear of the support's noise (above LARGE_PLANE_CLEAR); one parallel to the support within
     LARGE_PLANE_CLEAR of it is the support's own noise, not a plane of its own.
-    foot: (N,) bool: these points are out too wherever they lie on an upright plane that is large somewhere (the
-    foot of a wall seen in pieces under a table and between its legs, the wall itself seen whole above it)."""
+    foot: (N,) bool, within `candidate`: these points are out too wherever they lie on an upright plane that is
+    large somewhere (the foot of a wall seen in pieces under a table and between its legs, the wall itself seen
+    whole above it)."""
     import cv2
     out = np.zeros(len(world), bool)
     feet = np.zeros(len(world), bool)
@@ -371,7 +372,7 @@ def _large_planes(world: np.ndarray, height: np.ndarray, candidate: np.ndarray, 
             break  # RANSAC takes the largest plane first: the rest are smaller still
         out[near[large[comp]]] = True
         if foot is not None and abs(n[2]) < 0.5:
-            feet |= foot & (np.abs(world @ n + d) < LARGE_PLANE_INLIER)
+            feet[near[foot[near]]] = True
         pool = pool[~out[pool] & ~inl]
     return out | feet
 

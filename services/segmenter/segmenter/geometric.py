@@ -25,6 +25,7 @@ SURFACE_BANDS = 10  # bands of height in which the body's width across the view 
 ARCH_CLEARANCE = 0.03  # of the height: an arching handle's points this far above the bulk's top (90th percentile)
 FITTING_KINDS = ("cap", "nozzle")  # small fittings on a neck: their top rule shrinks to the narrow top …
 NECK_RATIO = 0.6  # … the heights, from the top down, narrower across the view than this share of the body
+SMALL_FITTING_KINDS = (*FITTING_KINDS, "knob")  # on the object, not of it: no label wraps them
 KNOB_STEP = 1.6  # a lid this much wider across the view than the knob on it ends the knob
 NARROW_END_RATIO = 0.7  # a bottom this much narrower than the top holds the cap (the top otherwise) …
 OCCLUDER_GAP_M = 0.02  # … unless beside it, in the image, lies something this much nearer the camera
@@ -357,6 +358,7 @@ def choose_target(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray
     trees = {i: cKDTree(points[i][::4, :2]) for i in ids}
     near = {i: set() for i in ids}
     touching = set()  # pairs of clusters whose points touch in 3D: one object split where it is thin (a rim)
+    solid = {}  # each cluster's 3D KD-tree, built when a first neighbour needs it
     every = None  # all points' pixels, indexed once the first pair needs them
     for k, i in enumerate(ids):
         for j in ids[k + 1:]:  # the gap is symmetric: each pair once
@@ -369,8 +371,9 @@ def choose_target(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray
                 near[i].add(j)
                 near[j].add(i)
             if gap <= REJOIN_GAP_M:
-                closest = cKDTree(points[i]).query(points[j], distance_upper_bound=TOUCH_GAP_M)[0].min()
-                if closest <= TOUCH_GAP_M:
+                if i not in solid:
+                    solid[i] = cKDTree(points[i])
+                if solid[i].query(points[j], distance_upper_bound=TOUCH_GAP_M)[0].min() <= TOUCH_GAP_M:
                     touching |= {(i, j), (j, i)}
     candidates = []
     for seed in (seeds if hint is not None else ids):
@@ -1020,7 +1023,7 @@ class GeometricSegmenter:
         # A fitting of its own colour against what it sits on (a dark knob on a green lid) takes its sides back too;
         # not one of the colour round it (a red cap on a carton's red print).
         for part in order:
-            if info.parts[part].kind in (*FITTING_KINDS, "knob"):
+            if info.parts[part].kind in SMALL_FITTING_KINDS:
                 rest = np.any([out[p] for p in order if p != part], axis=0)
                 _grow_by_colour(lab, out[part], rest, reference=_grown(out[part], 2) & rest)
                 for p in order:
@@ -1300,6 +1303,6 @@ class GeometricSegmenter:
             out[part] = mask
             for other in out:
                 # a label wraps the side, not the fittings on it (a carton's cap sits in the rows of its print)
-                fitting = kind == "label" and info.parts[other].kind in (*FITTING_KINDS, "knob")
+                fitting = kind == "label" and info.parts[other].kind in SMALL_FITTING_KINDS
                 if other != part and other not in visual and not fitting:
                     out[other] = out[other] & ~mask
