@@ -194,6 +194,27 @@ def test_equal_scores_go_to_the_grasp_clear_of_the_undesirable_parts_edge():
                              holding_first=False).order) == [0, 1]
 
 
+def test_equal_scores_go_to_the_grasp_clear_of_the_objects_other_parts_too():
+    """A body to grasp round a label the task does not name: the label is neither desirable nor undesirable, but a
+    finger pad centred on the body's edge presses it too. Of two grasps on full heat, the one 2 px from the label
+    ranks after the one 50 px away."""
+    from ovalgrasp.types import GraspSet, PartMask, Segmentation
+    from scorer.core import score_segmented
+    intr = Intrinsics(500.0, 500.0, 320.0, 240.0, 640, 480)  # full size: the cap is 5 px of a 640-wide image
+    depth = np.full((intr.height, intr.width), 0.5)
+    obj = np.zeros(depth.shape, bool)
+    obj[100:400, 100:500] = True
+    body = obj.copy()
+    body[200:300] = False  # the label's rows
+    contacts = np.array([[0.0, (198 - 240) * 0.001, 0.5], [0.0, (150 - 240) * 0.001, 0.5]])  # rows 198 and 150
+    poses = np.tile(np.eye(4), (2, 1, 1))
+    poses[:, :3, 3] = contacts - [0, 0, 0.1034]
+    grasps = GraspSet(poses, contacts, np.full(2, 0.05), np.ones(2))
+    seg = Segmentation(PartMask("jar", "object", True, 0.9, obj), [PartMask("body", "desirable", True, 0.9, body)])
+    scored, _ = score_segmented(seg, grasps, depth, intr)
+    assert scored.total[0] == scored.total[1] and list(scored.order) == [1, 0]
+
+
 def test_a_part_whose_edge_is_uncertain_keeps_equal_grasps_farther_from_it():
     """A cut placed by a length prior (edge_px): of two grasps on full heat, the one 8 px from the part to avoid
     beats the one 17 px away only while the edge is as drawn; uncertain by 20 px, the farther one ranks first."""

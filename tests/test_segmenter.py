@@ -499,6 +499,16 @@ def test_a_label_is_the_band_of_its_own_colour_with_the_container_above_and_belo
     assert rows is not None and rows[42:78].all() and not rows[:38].any() and not rows[82:].any()
 
 
+def test_a_label_of_several_colours_is_found_whole():
+    """A red label between teal stripes on a white jar: the red alone sets itself apart best, and the label goes on
+    through the stripes next to it, which are unlike the container too."""
+    from segmenter.geometric import _colour_band
+    white, teal, red = (235, 235, 230), (30, 150, 150), (200, 40, 50)
+    lab, side = _side_of_colours([(25, white), (5, teal), (12, red), (4, teal), (25, red), (5, teal), (24, white)])
+    rows = _colour_band(lab, side)
+    assert rows is not None and rows[36:85].all() and not rows[:34].any() and not rows[87:].any()
+
+
 @pytest.mark.parametrize("runs", [
     [(100, (200, 60, 60))],  # a plain side
     [(25, (250, 250, 250)), (25, (215, 215, 215)), (25, (180, 180, 180)), (25, (150, 150, 150))],  # lit from above

@@ -171,9 +171,17 @@ def score_segmented(seg, grasps, depth: np.ndarray, intr: Intrinsics, config: Sc
         points = np.zeros((0, 3))
         undesirable = np.zeros(depth.shape, bool)
     clearance = None
-    if undesirable.any():
+    desirable = np.zeros(depth.shape, bool)
+    for p in seg.parts:
+        if p.found and p.role == "desirable":
+            desirable |= p.mask
+    # Pixels a finger should keep clear of: undesirable parts, and the object's pixels outside every desirable part
+    # (a label round a body the task grasps: the pad is ~2 cm wide, its centre on the desirable part's edge
+    # also presses the neighbour).
+    keep_clear = undesirable | (seg.object.mask & ~desirable if seg.object.found and desirable.any() else False)
+    if np.any(keep_clear):
         cap = max([CLEARANCE_CAP_PX * depth.shape[1] / 640] + [p.edge_px for p in seg.parts if p.found])
-        clearance = np.minimum(cv2.distanceTransform((~undesirable).astype(np.uint8), cv2.DIST_L2, 3), cap)
+        clearance = np.minimum(cv2.distanceTransform((~keep_clear).astype(np.uint8), cv2.DIST_L2, 3), cap)
     return score_grasps(heatmap, intr, grasps.poses, grasps.contacts, points, holding_first=config.order == "ours",
                         avoid=avoid, avoid_policy=config.avoid, avoid_share=config.avoid_share,
                         clearance=clearance), heatmap

@@ -528,6 +528,14 @@ def _colour_band(lab: np.ndarray, side: np.ndarray) -> np.ndarray | None:
     container = np.r_[colour[:i], colour[j:]].mean(axis=0)
     if (np.linalg.norm(colour[i:j] - container, axis=1) >= LABEL_BAND_CONTRAST).mean() < LABEL_MIN_UNLIKE:
         return None  # a stripe padded out with the container's rows to the shortest label
+    # A label of several colours (a red band between teal stripes): the best-set-apart run may be one of them; the
+    # label goes on through the rows next to it that are unlike the container (the median of the rest: most of it).
+    container = np.median(np.r_[colour[:i], colour[j:]], axis=0)
+    unlike = np.linalg.norm(colour - container, axis=1) >= LABEL_BAND_CONTRAST
+    while i > 0 and unlike[i - 1]:
+        i -= 1
+    while j < n and unlike[j]:
+        j += 1
     flags[rows[i]:rows[j - 1] + 1] = True
     return flags
 
