@@ -539,7 +539,9 @@ def test_a_fitting_on_a_neck_takes_only_the_narrow_top(top, expected):
 
 def test_an_arching_handle_is_found_over_the_top_and_down_the_side(tmp_path):
     # Watering cans of the unseen family (seeds no suite uses): the handle arches from the tank's top over to a
-    # side. The top rule it replaced covered 0.78 of it on these scenes (the side of the arch was body).
+    # side. The top rule it replaced covered 0.78 of it on these scenes (the side of the arch was body). Precision
+    # 0.58 while the filler neck rising above the tank's top counted as arch (0.77 since: only the crown round the
+    # axis is).
     from sim.suite import unseen_scene, write_scene
     from sim.world import World
     seg = GeometricSegmenter()
@@ -555,7 +557,7 @@ def test_an_arching_handle_is_found_over_the_top_and_down_the_side(tmp_path):
         truth = s.part_mask(0, "handle")
         coverage.append((handle.mask & truth).sum() / truth.sum())
         precision.append((handle.mask & truth).sum() / handle.mask.sum())
-    assert np.mean(coverage) >= 0.82 and np.mean(precision) >= 0.5, (coverage, precision)
+    assert np.mean(coverage) >= 0.82 and np.mean(precision) >= 0.7, (coverage, precision)
 
 
 def test_confidence_is_lower_for_types_the_suite_did_not_tune():

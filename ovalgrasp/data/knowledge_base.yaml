@@ -27,7 +27,8 @@
 #                              cap on a carton's sloping top: a box's edges and ridge stand out too, but are long);
 #                              optional top: g, the top g where none is seen
 #   arch: f                    within the top f, what is thin beside the body's bulk or rises above its top
-#                              (a handle arching over the top and down a side: a watering can's)
+#                              (round the axis only the crown: a filler neck is the body's), and the grip below
+#                              joined to it (a handle arching over the top and down a side: a watering can's)
 #   narrow_end: f              the top f, or the bottom f where the bottom is clearly the narrower end (a cap)
 #   band: [lo, hi]             a height band, fractions of the height
 #   protrusion: sel            points outside the core's radius; sel = largest | smallest | highest | lowest |

@@ -23,6 +23,7 @@ ATTACHMENT_MARGIN = 0.002  # … and this far out it still belongs to one it tou
 RADIAL_FIT_TOLERANCE = 0.25  # fitted body radius vs half the body's width across the view
 SURFACE_BANDS = 10  # bands of height in which the body's width across the view is measured on its own
 ARCH_CLEARANCE = 0.03  # of the height: an arching handle's points this far above the bulk's top (90th percentile)
+ARCH_CROWN = 0.1  # of the height: round the body's axis an arch is its highest points, this far down
 FITTING_KINDS = ("cap", "nozzle")  # small fittings on a neck: their top rule shrinks to the narrow top …
 NECK_RATIO = 0.6  # … the heights, from the top down, narrower across the view than this share of the body
 SMALL_FITTING_KINDS = (*FITTING_KINDS, "knob")  # on the object, not of it: no label wraps them
@@ -979,7 +980,13 @@ class GeometricSegmenter:
             elif kind == "arch":  # a handle arching over the top and down a side: thin beside the body's bulk, and
                 # above the bulk's top where, seen from above, it crosses it
                 bulk_top = np.percentile(zf[~thin], 90) if (~thin).sum() >= 10 else 1.0
-                sel = (thin | (zf > bulk_top + ARCH_CLEARANCE)) & (zf >= 1 - rule["arch"])
+                sel = (thin | (zf > bulk_top + ARCH_CLEARANCE)) & (zf >= 1 - rule["arch"]) & ~claimed
+                if sel.any() and info.shape == "upright":
+                    # Round the body's axis only its crown: a filler neck or a lid rising above the bulk's top there,
+                    # lower and not thin, is the body's.
+                    sel &= (radial >= NECK_RATIO * surface) | thin | (zf >= zf[sel].max() - ARCH_CROWN)
+                if sel.any():  # the grip the arch comes down to, down the back: thin or sticking out, joined to it
+                    sel |= _attached(world, sel, (thin | protruding) & ~claimed & ~sel)
             elif kind == "bump":
                 sel = _bump(world, zf, rule["bump"])
                 if not sel.any() and "top" in rule:
