@@ -134,10 +134,12 @@ def test_fragments_of_an_occluded_object_compete_as_one(gap, joined):
     assert choice.margin > 0
 
 
-@pytest.mark.parametrize("gap,joined", [(0.002, True), (0.02, False)])
+@pytest.mark.parametrize("gap,joined", [(0.002, True), (0.01, True), (0.02, False)])
 def test_clusters_that_touch_are_one_object_unless_that_fits_it_worse(gap, joined):
     """Clustering splits a thin-walled cup where only its rim joins the handle: touching clusters join even when
-    the handle makes the footprint a little less typical; the same handle 2 cm away is another object."""
+    the handle makes the footprint a little less typical. A rim seen edge-on loses its flying pixels, so a
+    saucepan's wall and its inside come out up to a centimetre apart; the same handle 2 cm away is another
+    object."""
     from ovalgrasp.knowledge import load_knowledge_base
     from segmenter.geometric import REJOIN_GAIN, _size_cost, choose_target
     info = load_knowledge_base().objects["measuring cup"]

@@ -55,7 +55,8 @@ END_SHARE_LIMIT = 3.0  # an end part takes at most this many times the knowledge
 STEP_PRIOR_WEIGHT = 1.0  # how strongly an end's cut stays near the knowledge base's fraction
 REJOIN_GAP_M = 0.06  # clusters this close on the table may be one object cut by an occluder …
 REJOIN_GAIN = 0.05  # … and are joined when that lowers the prior cost by at least this
-TOUCH_GAP_M = 0.005  # clusters whose points come this close are joined unless that raises the cost by REJOIN_GAIN
+TOUCH_GAP_M = 0.012  # clusters whose points come this close are joined unless that raises the cost by REJOIN_GAIN
+# (a saucepan's wall and inside: the rim seen edge-on loses its flying pixels, 1 cm apart; 5 mm took a cup's rim only)
 OCCLUDED_GAP_M = 0.15  # clusters this far apart are neighbours too where a nearer object hides what lies between …
 HIDDEN_SHARE = 0.7  # … on this share of the image between them
 TYPICAL_WEIGHT = 0.3  # pull towards the middle of the size ranges (tuned on seed 0 and seed 1 suites)
