@@ -45,8 +45,7 @@ SUPPORTED_MAX_HEIGHT = 0.4  # m: objects standing on a candidate support are bel
 SUPPORTED_MAX_EXTENT = 0.45  # m: … and this wide (a wall's foot, a table's legs, a counter are not) …
 SUPPORTED_FLAT_HEIGHT = 0.06  # m: … unless lying this low, long and flat (a racket, a broom), up to …
 SUPPORTED_FLAT_EXTENT = 1.6  # m
-SUPPORT_ROOF_AREA = 0.1  # m²: a support this large roofs what stands SUPPORT_ROOF_CLEAR or more under it
-SUPPORT_ROOF_CLEAR = 0.1  # m
+SUPPORT_ROOF_AREA = 0.1  # m²: a support this large roofs what lies in its outline, on it or under it
 SUPPORT_PREFER_HIGHER = 0.2  # a higher support wins when it holds this share of the best one's objects
 LARGE_PLANE_AREA = 0.15  # m²: a connected plane this large, and …
 LARGE_PLANE_EXTENT = 0.5  # m: … this long, above the support, is background (a wall), not an object's face
@@ -279,9 +278,10 @@ def _supported(xy: np.ndarray, h: np.ndarray, over: np.ndarray) -> float:
 
 def _score_supports(candidates: list[dict]) -> None:
     """Sets each candidate's "score" (`_supported`) from its "xy" and "h" (the same scoring points in its own
-    frame); 0 for a patch smaller than SUPPORT_MIN_AREA (an object's top). What stands under a higher,
-    parallel support of at least SUPPORT_ROOF_AREA, SUPPORT_ROOF_CLEAR or more below it (a table's legs on
-    the floor), stands on no lower one; nor does what lies on a large plane (a wall's foot)."""
+    frame); 0 for a patch smaller than SUPPORT_MIN_AREA (an object's top). What lies in the outline of a higher,
+    parallel support of at least SUPPORT_ROOF_AREA, on it or under it (a table's legs on the floor; the table's
+    top and front 5 cm above a robot's base), stands on no lower one; nor does what lies on a large plane (a
+    wall's foot)."""
     for c in candidates:
         c["region"] = _support_region(c["xy"], np.abs(c["h"]) < SUPPORT_INLIER)
     for c in candidates:
@@ -295,7 +295,7 @@ def _score_supports(candidates: list[dict]) -> None:
             if (o is c or roof is None or roof[3] < SUPPORT_ROOF_AREA or o["higher"] <= c["higher"]
                     or ("n" in c and c["n"] @ o["n"] < np.cos(np.radians(15)))):
                 continue
-            over &= ~(roof[0] & (o["h"] < -SUPPORT_ROOF_CLEAR))
+            over &= ~(roof[0] & (o["h"] < SUPPORT_INLIER))
         clear = over & (c["h"] > 1.2 * SUPPORT_INLIER)
         band = clear & (c["h"] < SUPPORTED_MAX_HEIGHT)
         # a wall's foot: planes sought among all that rises above the candidate, a wall's upper part too

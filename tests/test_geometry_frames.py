@@ -237,3 +237,26 @@ def test_a_walls_foot_seen_under_a_table_does_not_make_the_floor_the_support():
     _score_supports(candidates)
     assert [c["score"] for c in candidates if abs(c["table_z"]) < 0.01] == [0.0]  # the feet hold nothing up
     assert _choose(candidates)["table_z"] == pytest.approx(0.72, abs=0.005)
+
+
+def test_a_table_just_above_a_robots_base_is_not_an_object_lying_on_the_base():
+    """A robot's base in view, its top 5 cm below the table in front of it, and a whisk lying on the table: the
+    table's top and its front face, a few centimetres above the base's plane and long and flat, would pass for
+    a flat object lying on the base; they lie in the table's outline, on or under it, and hold nothing up."""
+    from ovalgrasp.geometry import _candidates_with_pose, _choose, _score_supports
+    rng = np.random.default_rng(0)
+
+    def patch(x, y, z, n):
+        return np.column_stack([rng.uniform(*x, n), rng.uniform(*y, n), rng.uniform(*z, n)])
+    base = patch((0.2, 0.48), (-0.3, 0.3), (0.675, 0.675), 4000)
+    table = patch((0.5, 1.1), (-0.45, 0.45), (0.72, 0.72), 12000)
+    front = patch((0.5, 0.5), (-0.45, 0.45), (0.68, 0.72), 2000)  # the table's front face
+    whisk = patch((0.75, 0.98), (0.0, 0.03), (0.722, 0.745), 300)
+    world = np.concatenate([base, table, front, whisk]) + rng.normal(0, 0.001, (1, 3))
+    candidates = _candidates_with_pose(world, camera_z=1.1)
+    assert sorted(round(c["table_z"], 2) for c in candidates) == [0.68, 0.72]
+    for c in candidates:
+        c["xy"], c["h"], c["higher"] = world[:, :2], world[:, 2] - c["table_z"], c["table_z"]
+    _score_supports(candidates)
+    assert [c["score"] for c in candidates if c["table_z"] < 0.7] == [0.0]
+    assert _choose(candidates)["table_z"] == pytest.approx(0.72, abs=0.005)
