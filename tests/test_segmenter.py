@@ -511,6 +511,31 @@ def test_a_label_of_several_colours_is_found_whole():
     assert rows is not None and rows[36:85].all() and not rows[:34].any() and not rows[87:].any()
 
 
+def test_a_glass_jars_own_texture_does_not_make_its_whole_side_the_label():
+    """Print-like texture over the whole side (a glass jar's contents and reflections) and an orange label with
+    print in its middle: the printed rows run far past the label's colour band (2.5 times its rows), so the label
+    is the band, not every row the texture covers."""
+    import cv2
+    from ovalgrasp.knowledge import load_knowledge_base
+    from segmenter.geometric import _lab
+    rng = np.random.default_rng(0)
+    rgb = np.zeros((140, 80, 3), np.uint8)
+    rgb[20:120, 20:60] = rng.integers(120, 230, (100, 40, 1))  # grey glass with texture
+    rgb[60:100, 20:60] = (230, 120, 40)  # the label, with its print
+    rgb[60:100, 20:60][rng.random((40, 40)) < 0.2] = (40, 30, 30)
+    obj = np.zeros(rgb.shape[:2], bool)
+    obj[20:120, 20:60] = True
+    rows, cols = np.nonzero(obj)
+    pix = np.column_stack([cols, rows])
+    zf = 1.0 - (rows - 20) / 100.0
+    out = {"body": obj.copy(), "lid": np.zeros_like(obj)}
+    info = load_knowledge_base().objects["jar"]
+    GeometricSegmenter._visual_parts(info, rgb, _lab(rgb), obj, out, obj.copy(), pix, zf)
+    label_rows = np.nonzero(out["label"].any(axis=1))[0]
+    assert 55 <= label_rows.min() <= 62 and 98 <= label_rows.max() <= 105, (label_rows.min(), label_rows.max())
+    assert out["body"][25:55].any(axis=1).all() and out["body"][105:115].any(axis=1).all()  # the glass stays body
+
+
 @pytest.mark.parametrize("runs", [
     [(100, (200, 60, 60))],  # a plain side
     [(25, (250, 250, 250)), (25, (215, 215, 215)), (25, (180, 180, 180)), (25, (150, 150, 150))],  # lit from above

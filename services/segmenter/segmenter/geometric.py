@@ -94,6 +94,7 @@ LABEL_HEIGHT_SLACK = 0.03  # of the object's height: depth noise on a label's ed
 LABEL_EDGE_SHARE = 0.15  # of a label's rows: its middle, without them at either end, gives its own colour
 LABEL_SHADING = 10.0  # Lab distance (lightness halved): the least shading a container's colour is allowed
 LABEL_PRINT_SLACK = 0.1  # share of a colour band's rows outside the printed rows that still counts as held by them
+LABEL_PRINT_REACH = 1.5  # printed rows up to this many times a colour band's hold it (its edge stripes, curving rows)
 LIGHTNESS_HALF = np.array([0.5, 1.0, 1.0], np.float32)  # Lab weights: a label differs in hue more than in shading
 BAR_DENSITY = 0.18  # share of an 11×5 window that is rising edge, and falling edge: many bars side by side
 
@@ -1303,7 +1304,9 @@ class GeometricSegmenter:
             coloured = _colour_band(lab, away)
             # The band of the label's own colour, unless the printed rows hold it: print also spans the label's
             # edge stripes and the rows where the side curves away, which a band's colour misses.
-            holds = coloured is not None and (coloured & ~printed).sum() <= LABEL_PRINT_SLACK * coloured.sum()
+            # Not when print runs on far past the band (a glass container's own texture above and below it).
+            holds = (coloured is not None and (coloured & ~printed).sum() <= LABEL_PRINT_SLACK * coloured.sum()
+                     and printed.sum() <= LABEL_PRINT_REACH * coloured.sum())
             rows = printed if coloured is None or holds else coloured
             band = np.zeros_like(obj_mask)
             band[rows] = obj_mask[rows]
