@@ -36,7 +36,7 @@ class ScoringConfig:
     """How grasps are ranked (scorer.settings.ScorerSettings builds it from OVALGRASP_SCORER_*).
 
     order: `ours` (grasps whose closing box holds an object point first, then the avoid policy, then S, then the
-    clearance from undesirable pixels, CLEARANCE_CAP_PX) or `paper` (S = S_c + S_z alone, as the paper ranks; the
+    clearance from undesirable pixels and the object's pixels outside the desirable parts, CLEARANCE_CAP_PX) or `paper` (S = S_c + S_z alone, as the paper ranks; the
     avoid policy does not apply).
     avoid: for a grasp whose closing box holds `avoid_share` of its object points on undesirable parts:
     `rank-after` (after every holding grasp that does not), `veto` (never selected: left out of the order) or `off`.
@@ -91,8 +91,9 @@ def score_grasps(heatmap: np.ndarray, intr: Intrinsics, poses: np.ndarray, conta
     `avoid_share` of its object points on them (the fingers would close on a part to keep free) ranks after every
     holding grasp that does not, whatever its score (the heatmap reads two points; the fingers touch all of them);
     avoid_policy "veto" leaves such grasps out of the order instead, "off" ignores them.
-    clearance: (H,W) pixels to the nearest undesirable pixel (capped): with holding_first, equal scores go to the
-    grasp whose contact and z-axis point are clearer of undesirable parts.
+    clearance: (H,W) pixels to the nearest pixel to keep clear of (capped; score_segmented: undesirable parts and
+    the object outside the desirable ones): with holding_first, equal scores go to the grasp whose contact and
+    z-axis point are clearer of them.
 
     heatmap (H,W) float; poses (N,4,4) camera-frame gripper poses (z approach, x closing);
     contacts (N,3) contact points, camera frame, metres; object_points (M,3) object mask ∩ valid
