@@ -104,8 +104,11 @@ def test_a_frozen_redis_costs_one_timeout_and_one_warning_per_cooldown(caplog):
             took.append(time.perf_counter() - start)
             assert result.object == "kettle" and not hit
         warnings = [r for r in caplog.records if r.name == "llm_decomposer.cache"]
-        assert took[0] >= d.cache.client.connection_pool.connection_kwargs["socket_timeout"]  # the one timeout
-        assert max(took[1:]) < 0.05, took  # the breaker is open: Redis is not asked
+        timeout = d.cache.client.connection_pool.connection_kwargs["socket_timeout"]
+        assert took[0] >= timeout  # the one timeout
+        # The breaker is open: Redis is not asked (a request that asked it would wait out the timeout, and count an
+        # error). Not a speed bound: 50 ms failed under a loaded CI run (65 ms).
+        assert max(took[1:]) < timeout, took
         assert len(warnings) == 1 and d.cache.errors == 1
         time.sleep(1.05)
         d.decompose_with_status("pour the tea from the kettle")  # the cooldown is over: tried, and warned, again
