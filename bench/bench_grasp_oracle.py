@@ -41,7 +41,7 @@ def main():
         if trial.kind not in args.kinds:
             continue
         scene = load_scene(args.suite / "scenes" / trial.scene)
-        r = runner.result(scene, trial.task, send_pose=getattr(trial, "send_pose", True))
+        r = runner.result(scene, trial.task, send_pose=trial.send_pose)
         outcomes = []  # (default, strict) GraspOutcome per executed candidate, in the scorer's order
         for i in r.ranked.order[:args.top]:
             world = scene.world()

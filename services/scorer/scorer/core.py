@@ -36,8 +36,8 @@ class ScoringConfig:
     """How grasps are ranked (scorer.settings.ScorerSettings builds it from OVALGRASP_SCORER_*).
 
     order: `ours` (grasps whose closing box holds an object point first, then the avoid policy, then S, then the
-    clearance from undesirable pixels and the object's pixels outside the desirable parts, CLEARANCE_CAP_PX) or `paper` (S = S_c + S_z alone, as the paper ranks; the
-    avoid policy does not apply).
+    clearance from undesirable pixels and the object's pixels outside the desirable parts, CLEARANCE_CAP_PX) or
+    `paper` (S = S_c + S_z alone, as the paper ranks; the avoid policy does not apply).
     avoid: for a grasp whose closing box holds `avoid_share` of its object points on undesirable parts:
     `rank-after` (after every holding grasp that does not), `veto` (never selected: left out of the order) or `off`.
     """
@@ -154,6 +154,15 @@ def heatmap_from_segmentation(seg, shape: tuple[int, int], config: HeatmapConfig
     return build_heatmap(shape, obj, desirable, undesirable, config)
 
 
+def _role_mask(seg, role: str, shape: tuple[int, int]) -> np.ndarray:
+    """(H,W) bool: the union of the found parts of that role."""
+    mask = np.zeros(shape, bool)
+    for p in seg.parts:
+        if p.found and p.role == role:
+            mask |= p.mask
+    return mask
+
+
 def score_segmented(seg, grasps, depth: np.ndarray, intr: Intrinsics, config: ScoringConfig = ScoringConfig()
                     ) -> tuple[ScoredGrasps, np.ndarray]:
     """Heatmap from the segmentation, object cloud from mask ∩ valid depth, then score and rank every grasp as
@@ -163,24 +172,20 @@ def score_segmented(seg, grasps, depth: np.ndarray, intr: Intrinsics, config: Sc
     avoid = None
     if seg.object.found:
         points, pixels = backproject(depth, intr, seg.object.mask)
-        undesirable = np.zeros(depth.shape, bool)
-        for p in seg.parts:
-            if p.found and p.role == "undesirable":
-                undesirable |= p.mask
+        undesirable = _role_mask(seg, "undesirable", depth.shape)
         avoid = undesirable[pixels[:, 1], pixels[:, 0]] if undesirable.any() else None
     else:
         points = np.zeros((0, 3))
         undesirable = np.zeros(depth.shape, bool)
     clearance = None
-    desirable = np.zeros(depth.shape, bool)
-    for p in seg.parts:
-        if p.found and p.role == "desirable":
-            desirable |= p.mask
+    desirable = _role_mask(seg, "desirable", depth.shape)
     # Pixels a finger should keep clear of: undesirable parts, and the object's pixels outside every desirable part
     # (a label round a body the task grasps: the pad is ~2 cm wide, its centre on the desirable part's edge
     # also presses the neighbour).
-    keep_clear = undesirable | (seg.object.mask & ~desirable if seg.object.found and desirable.any() else False)
-    if np.any(keep_clear):
+    keep_clear = undesirable.copy()
+    if seg.object.found and desirable.any():
+        keep_clear |= seg.object.mask & ~desirable
+    if keep_clear.any():
         cap = max([CLEARANCE_CAP_PX * depth.shape[1] / 640] + [p.edge_px for p in seg.parts if p.found])
         clearance = np.minimum(cv2.distanceTransform((~keep_clear).astype(np.uint8), cv2.DIST_L2, 3), cap)
     return score_grasps(heatmap, intr, grasps.poses, grasps.contacts, points, holding_first=config.order == "ours",
