@@ -303,11 +303,17 @@ def test_an_end_of_another_colour_is_cut_where_the_colour_changes():
 
 def test_a_narrow_neck_between_a_colour_change_and_a_width_step_stays_with_the_grip():
     from segmenter.geometric import _neck_between
-    tf = np.linspace(0, 1, 1000)
-    scoop = np.where(tf < 0.5, 0.012, np.where(tf < 0.7, 0.004, 0.025))  # grip, metal neck, bowl (half-widths)
+    rng = np.random.default_rng(3)
+    tf = rng.uniform(0, 1, 3000)
+    side = rng.uniform(-1, 1, len(tf))  # where across its width each point lies
+    scoop = np.where(tf < 0.5, 0.012, np.where(tf < 0.7, 0.004, 0.025)) * side  # grip, metal neck, bowl
     assert _neck_between(tf, scoop, 0.7, 0.5)  # colour changes at 0.5, width at 0.7: the neck lies between
-    racket = np.where(tf < 0.3, 0.015, np.where(tf < 0.5, 0.06, 0.13))  # grip, throat widening, head
+    racket = np.where(tf < 0.3, 0.015, np.where(tf < 0.5, 0.06, 0.13)) * side  # grip, throat widening, head
     assert not _neck_between(tf, racket, 0.5, 0.3)  # the throat is wider than the grip: the colour cut stands
+    # The bowl and neck lie 8 mm to one side of the grip's line (the axis fitted through all of it): the neck's
+    # distance from the axis is the grip's, its own width is still narrow
+    lopsided = np.where(tf < 0.5, 0.012 * side, np.where(tf < 0.7, 0.004 * side, 0.025 * side) + 0.008)
+    assert _neck_between(tf, lopsided, 0.7, 0.5)
 
 
 def test_a_small_end_stays_small_where_the_objects_big_step_lies_far_from_it():

@@ -71,6 +71,7 @@ SECTION_COLOUR_SPREAD = 0.1  # share of a thick section's points off its colour 
 # … unless what lies between the two cuts is narrower than this share of either side (a neck): seeds 1-3 +2 (the
 # scoop's neck back with its grip), none lost; public identical (session 14).
 NECK_SHARE = 0.8
+NECK_REACH = 0.1  # share of the length either side of the stretch that it is compared with
 COLOUR_GROW_STEPS = 6  # pixels a protrusion may grow into the body along its own colour
 BAR_EDGE = 90.0  # horizontal Sobel response of a bar's edge (black on white steps reach ~1000)
 # Where a length rule cuts an elongated object (a handle's end at 0.3 of it), the edge may lie this share of the
@@ -156,15 +157,25 @@ def _colour_step(tf: np.ndarray, colour: np.ndarray, bins: int = 20) -> float | 
     return float(edges[filled[best]]) if strays <= 1 else None  # stripes are not two parts
 
 
-def _neck_between(tf: np.ndarray, width: np.ndarray, a: float, b: float) -> bool:
+def _neck_between(tf: np.ndarray, across: np.ndarray, a: float, b: float, bins: int = 20) -> bool:
     """Whether the stretch between cuts a and b along the length is narrower than what lies either side of it (a
-    scoop's metal neck between its grip and bowl: it belongs with the grip, whatever its colour)."""
+    scoop's metal neck between its grip and bowl: it belongs with the grip, whatever its colour).
+    across: (N,) signed offset across the long axis. Widths are each bin's own spread, not the distance from the
+    axis: a bowl wider to one side tilts the axis off the neck, and the neck then reads as wide as the grip.
+    Either side only within NECK_REACH of the stretch: an umbrella's straight grip between its crook and its
+    shaft is no neck."""
     lo, hi = min(a, b), max(a, b)
-    strip, before, after = (tf >= lo) & (tf < hi), tf < lo, tf >= hi
-    if min(strip.sum(), before.sum(), after.sum()) < 3:
+    edges, which = _bins_along(tf, bins)
+    middle = (edges[:-1] + edges[1:]) / 2
+    spread = np.array([np.subtract(*np.percentile(across[which == k], [90, 10])) if (which == k).sum() >= 3
+                       else np.nan for k in range(bins)])
+    beside = ((middle >= lo) & (middle < hi), (middle < lo) & (middle >= lo - NECK_REACH),
+              (middle >= hi) & (middle < hi + NECK_REACH))
+    sides = [spread[m & ~np.isnan(spread)] for m in beside]
+    if min(len(s) for s in sides) < 1:
         return False
-    across = lambda m: float(np.percentile(width[m], 90))
-    return across(strip) < NECK_SHARE * min(across(before), across(after))
+    strip, before, after = (float(np.median(s)) for s in sides)
+    return strip < NECK_SHARE * min(before, after)
 
 
 def _fit_circle(xy: np.ndarray) -> tuple[np.ndarray, float]:
@@ -1211,7 +1222,7 @@ class GeometricSegmenter:
             cut = _step_along(tf, size, prior, bins=max(20, int(np.ceil(3 / max(frac, 0.02)))))
             by_colour = colour_cut()
             if (by_colour is not None and abs(by_colour - prior) <= COLOUR_CUT_REACH
-                    and not _neck_between(tf, np.abs(across), cut, by_colour)):
+                    and not _neck_between(tf, across, cut, by_colour)):
                 cut = by_colour
             # a small end (an umbrella's tip) stays small where the object's big step or colour change lies far away
             cut = min(cut, END_SHARE_LIMIT * frac) if pick_a else max(cut, 1 - END_SHARE_LIMIT * frac)
