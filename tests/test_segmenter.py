@@ -517,6 +517,32 @@ def test_a_label_of_several_colours_is_found_whole():
     assert rows is not None and rows[36:85].all() and not rows[:34].any() and not rows[87:].any()
 
 
+def test_a_label_reaches_up_and_down_its_curving_edges_and_edge_stripes_but_not_the_lid():
+    """Seen from above at a slant a label's edges are ellipses: at the silhouette's sides it lies above and below the
+    rows of its middle, and its tan edge stripes differ from its blue. Grown column by column from its middle band,
+    it takes both and stops at the grey glass; a lid of the stripes' colour, not on the side, stays out."""
+    from segmenter.geometric import _label_columns, _lab
+    H, W = 90, 60
+    grey, blue, tan = (185, 195, 200), (30, 50, 120), (200, 160, 90)
+    rgb = np.zeros((H, W, 3), np.uint8)
+    side = np.zeros((H, W), bool)
+    side[15:85, 10:50] = True
+    rgb[side] = grey
+    rgb[5:15, 10:50] = tan  # the lid
+    truth = np.zeros((H, W), bool)
+    for x in range(10, 50):
+        sag = int(round(6 * (1 - ((x - 29.5) / 20) ** 2)))  # the edges lie lowest in the middle
+        top, bottom = 30 + sag, 62 + sag
+        truth[top:bottom, x] = True
+        rgb[top:bottom, x] = blue
+        rgb[top:top + 3, x] = rgb[bottom - 3:bottom, x] = tan
+    band = truth.copy()
+    band[:40] = band[64:] = False  # rows that only the label's middle colour fills
+    grown = _label_columns(band, _lab(rgb), side)
+    assert (grown & truth).sum() >= 0.97 * truth.sum()
+    assert (grown & ~truth).sum() <= 0.02 * truth.sum() and not grown[:15].any()
+
+
 def test_a_glass_jars_own_texture_does_not_make_its_whole_side_the_label():
     """Print-like texture over the whole side (a glass jar's contents and reflections) and an orange label with
     print in its middle: the printed rows run far past the label's colour band (2.5 times its rows), so the label

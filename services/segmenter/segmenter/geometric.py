@@ -95,6 +95,7 @@ LABEL_HEIGHT_SLACK = 0.03  # of the object's height: depth noise on a label's ed
 LABEL_EDGE_SHARE = 0.15  # of a label's rows: its middle, without them at either end, gives its own colour
 LABEL_SHADING = 10.0  # Lab distance (lightness halved): the least shading a container's colour is allowed
 LABEL_PRINT_SLACK = 0.1  # share of a colour band's rows outside the printed rows that still counts as held by them
+LABEL_COLUMN_REACH = 0.5  # of a label's rows: how far up or down a column it may grow past its band
 LABEL_PRINT_REACH = 1.5  # printed rows up to this many times a colour band's hold it (its edge stripes, curving rows)
 LIGHTNESS_HALF = np.array([0.5, 1.0, 1.0], np.float32)  # Lab weights: a label differs in hue more than in shading
 BAR_DENSITY = 0.18  # share of an 11×5 window that is rising edge, and falling edge: many bars side by side
@@ -687,6 +688,34 @@ def _container_at_edges(label: np.ndarray, lab: np.ndarray, obj_mask: np.ndarray
         out &= ~np.isin(pieces, reaching[reaching > 0])
     result[window] = out
     return result
+
+
+def _label_columns(label: np.ndarray, lab: np.ndarray, allowed: np.ndarray) -> np.ndarray:
+    """A label grown up and down each column through pixels unlike the container: its edges curve (ellipses in an
+    oblique view), so at the silhouette's sides it reaches rows above and below the band of its middle, and its own
+    edge stripes of a third colour (teal on red, tan on blue) are label too. Container: the median colour of
+    `allowed` (the side, without the fittings on it) outside the label's rows; growth stops at its colour, within the
+    spread of its shading, and at LABEL_COLUMN_REACH of the label's rows."""
+    rows = np.nonzero(label.any(axis=1))[0]
+    if len(rows) < 20:
+        return label
+    outside = allowed.copy()
+    outside[rows[0]:rows[-1] + 1] = False
+    if outside.sum() < 20:
+        return label
+    colour = lab * LIGHTNESS_HALF
+    container = np.median(colour[outside], axis=0)
+    to_container = np.linalg.norm(colour - container, axis=2)
+    # twice its median distance: the label's own curving edges are a good share of the rows outside its band
+    spread = max(2 * float(np.median(to_container[outside])), LABEL_BAND_CONTRAST)
+    open_ = allowed & (to_container > spread)
+    grown = label.copy()
+    for _ in range(max(2, int(LABEL_COLUMN_REACH * len(rows)))):
+        add = (cv2.dilate(grown.astype(np.uint8), np.ones((3, 1), np.uint8)) > 0) & open_ & ~grown
+        if not add.any():
+            break
+        grown |= add
+    return grown
 
 
 def _longest_run(flags: np.ndarray, max_gap: int = 0) -> np.ndarray:
@@ -1324,8 +1353,10 @@ class GeometricSegmenter:
             band = cv2.morphologyEx(band.astype(np.uint8), cv2.MORPH_CLOSE, np.ones((7, 3), np.uint8)) > 0
             height_image = np.full(obj_mask.shape, np.nan, np.float32)  # NaN where no point lies
             height_image[pix[:, 1], pix[:, 0]] = zf
-            found["label"] = (_container_at_edges(_label_heights(band & side, height_image), lab, obj_mask)
-                              & ~found.get("barcode", np.zeros_like(band)))
+            label = _container_at_edges(_label_heights(band & side, height_image), lab, obj_mask)
+            fittings = [out[p.name] for p in info.parts.values() if p.name in out and _rule_kind(p.rule) != "core"]
+            on_side = side & ~np.any(fittings, axis=0) if fittings else side
+            found["label"] = _label_columns(label, lab, on_side | label) & ~found.get("barcode", np.zeros_like(band))
         for part, kind in visual.items():
             mask = found.get(kind)
             if mask is None:
