@@ -301,6 +301,22 @@ def test_an_end_of_another_colour_is_cut_where_the_colour_changes():
     assert _colour_step(tf, stripes) is None
 
 
+def test_a_cap_of_its_own_colour_ends_where_its_colour_does():
+    """A thermos's teal cap over the top 15% of a red flask, the knowledge base's share 20%: the cap ends at the
+    colour step. One colour at the top, or a step below the knowledge base's share (a spray can's label ending under
+    its shoulder), leave the share as it was."""
+    from segmenter.geometric import _fitting_colour_cut
+    rng = np.random.default_rng(5)
+    zf = rng.uniform(0, 1, 4000)
+    red, teal = np.array([60.0, 170.0, 150.0]), np.array([140.0, 100.0, 110.0])  # CIE Lab, OpenCV's 8-bit scale
+    noise = rng.normal(0, 2.0, (len(zf), 3))
+    thermos = np.where((zf >= 0.85)[:, None], teal, red) + noise
+    assert abs(_fitting_colour_cut(zf, thermos, 0.2) - 0.15) <= 0.02
+    assert _fitting_colour_cut(zf, np.tile(red, (len(zf), 1)) + noise, 0.2) is None
+    label_edge = np.where((zf >= 0.7)[:, None], teal, red) + noise
+    assert _fitting_colour_cut(zf, label_edge, 0.2) is None
+
+
 def test_a_narrow_neck_between_a_colour_change_and_a_width_step_stays_with_the_grip():
     from segmenter.geometric import _neck_between
     rng = np.random.default_rng(3)

@@ -179,6 +179,22 @@ def _neck_between(tf: np.ndarray, across: np.ndarray, a: float, b: float, bins: 
     return strip < NECK_SHARE * min(before, after)
 
 
+def _fitting_colour_cut(zf: np.ndarray, colour: np.ndarray, frac: float) -> float | None:
+    """The share of the height, from the top down, that a fitting of its own colour takes (a thermos's teal cap on a
+    red flask): the colour step in the top 2 × `frac` + 0.05 of the height, where it lies above the knowledge base's
+    share `frac`; None when the top shows no such step (one colour, or stripes). Never more than `frac`: below it
+    the step is a label's top edge (a spray can's), not the fitting's."""
+    lo = max(0.0, 1.0 - 2 * frac - 0.05)
+    near = zf >= lo
+    if near.sum() < 30:
+        return None
+    step = _colour_step((zf[near] - lo) / (1.0 - lo), colour[near], bins=40)
+    if step is None:
+        return None
+    share = 1.0 - (lo + step * (1.0 - lo))
+    return share if 0.0 < share < frac else None
+
+
 def _fit_circle(xy: np.ndarray) -> tuple[np.ndarray, float]:
     """Centre (2,) and radius of the circle x² + y² + D x + E y + F = 0 fitted to the points (least squares)."""
     sol, *_ = np.linalg.lstsq(np.c_[xy, np.ones(len(xy))], -(xy ** 2).sum(axis=1), rcond=None)
@@ -1014,6 +1030,7 @@ class GeometricSegmenter:
                 frac = rule["top"]
                 if info.parts[part].kind in FITTING_KINDS:
                     frac = min(frac, self._narrow_top(lateral, zf, core_r, frac))
+                    frac = _fitting_colour_cut(zf, lab[pix[:, 1], pix[:, 0]], frac) or frac
                 elif info.parts[part].kind == "knob" and info.shape == "upright":
                     frac = self._knob_depth(lateral, zf, frac)
                 sel = zf >= 1 - frac
@@ -1042,6 +1059,7 @@ class GeometricSegmenter:
                           and not _occluded(frame.depth, pixel_mask((H, W), pix[low]), obj_mask))
                 if not bottom and info.parts[part].kind in FITTING_KINDS:
                     frac = min(frac, self._narrow_top(lateral, zf, core_r, frac))
+                    frac = _fitting_colour_cut(zf, lab[pix[:, 1], pix[:, 0]], frac) or frac
                 sel = low if bottom else zf >= 1 - frac
             elif kind == "band":
                 lo, hi = rule["band"]
