@@ -301,6 +301,17 @@ def test_an_end_of_another_colour_is_cut_where_the_colour_changes():
     assert _colour_step(tf, stripes) is None
 
 
+def test_an_open_pan_seen_from_above_has_no_lid_a_covered_one_has():
+    """Points well inside a pan's rim lie at its bottom when it is open, at its top under a lid."""
+    from segmenter.geometric import _open_top
+    rng = np.random.default_rng(2)
+    wall = np.c_[np.full(400, 0.08) + rng.normal(0, 0.002, 400), rng.uniform(0, 1, 400)]  # radial, share of height
+    inside = np.c_[rng.uniform(0, 0.04, 200), rng.uniform(0.0, 0.15, 200)]
+    lid = np.c_[rng.uniform(0, 0.04, 200), rng.uniform(0.9, 1.0, 200)]
+    for points, is_open in ((np.r_[wall, inside], True), (np.r_[wall, lid], False), (wall, False)):
+        assert _open_top(points[:, 0], 0.08, points[:, 1]) == is_open
+
+
 def test_a_cap_of_its_own_colour_ends_where_its_colour_does():
     """A thermos's teal cap over the top 15% of a red flask, the knowledge base's share 20%: the cap ends at the
     colour step. One colour at the top, or a step below the knowledge base's share (a spray can's label ending under

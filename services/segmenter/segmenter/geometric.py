@@ -71,6 +71,8 @@ SECTION_COLOUR_SPREAD = 0.1  # share of a thick section's points off its colour 
 # … unless what lies between the two cuts is narrower than this share of either side (a neck): seeds 1-3 +2 (the
 # scoop's neck back with its grip), none lost; public identical (session 14).
 NECK_SHARE = 0.8
+OPEN_TOP_INNER = 0.6  # of the body's radius: points this far inside the rim are its inside or its lid …
+OPEN_TOP_HEIGHT = 0.7  # … and below this share of the height, its inside: the top is open
 NECK_REACH = 0.1  # share of the length either side of the stretch that it is compared with
 COLOUR_GROW_STEPS = 6  # pixels a protrusion may grow into the body along its own colour
 BAR_EDGE = 90.0  # horizontal Sobel response of a bar's edge (black on white steps reach ~1000)
@@ -177,6 +179,13 @@ def _neck_between(tf: np.ndarray, across: np.ndarray, a: float, b: float, bins: 
         return False
     strip, before, after = (float(np.median(s)) for s in sides)
     return strip < NECK_SHARE * min(before, after)
+
+
+def _open_top(radial: np.ndarray, radius: float, zf: np.ndarray) -> bool:
+    """Whether an upright body's top is open, seen from above: the points well inside its rim (OPEN_TOP_INNER of the
+    radius) lie low in its height (its inside, a pan's bottom), where a lid would put them at its top."""
+    inner = radial < OPEN_TOP_INNER * radius
+    return bool(inner.sum() >= 20 and np.median(zf[inner]) < OPEN_TOP_HEIGHT)
 
 
 def _fitting_colour_cut(zf: np.ndarray, colour: np.ndarray, frac: float) -> float | None:
@@ -1034,6 +1043,8 @@ class GeometricSegmenter:
                 elif info.parts[part].kind == "knob" and info.shape == "upright":
                     frac = self._knob_depth(lateral, zf, frac)
                 sel = zf >= 1 - frac
+                if info.parts[part].kind == "lid" and around is not None and _open_top(radial, body_r, zf):
+                    sel = np.zeros(n, bool)  # no lid on it: its rim and inside are the body's
                 if "inner" in rule:
                     sel &= np.abs(lateral - core_c) <= rule["inner"] * core_r
             elif kind == "arch":  # a handle arching over the top and down a side: thin beside the body's bulk, and
