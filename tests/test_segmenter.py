@@ -310,6 +310,13 @@ def test_an_open_pan_seen_from_above_has_no_lid_a_covered_one_has():
     lid = np.c_[rng.uniform(0, 0.04, 200), rng.uniform(0.9, 1.0, 200)]
     for points, is_open in ((np.r_[wall, inside], True), (np.r_[wall, lid], False), (wall, False)):
         assert _open_top(points[:, 0], 0.08, points[:, 1]) == is_open
+    # Seen lower, no point lies well inside the rim: beyond the axis an open pan shows its far wall's inside, low
+    # as well as high; a closed one only its top
+    far_inside = np.r_[np.ones(150, bool), np.zeros(250, bool)]
+    assert _open_top(wall[:, 0], 0.08, wall[:, 1], far_inside)
+    topped = wall[:, 1].copy()
+    topped[:150] = rng.uniform(0.9, 1.0, 150)
+    assert not _open_top(wall[:, 0], 0.08, topped, far_inside)
 
 
 def test_a_cap_of_its_own_colour_ends_where_its_colour_does():

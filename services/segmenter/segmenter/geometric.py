@@ -73,6 +73,7 @@ SECTION_COLOUR_SPREAD = 0.1  # share of a thick section's points off its colour 
 NECK_SHARE = 0.8
 OPEN_TOP_INNER = 0.6  # of the body's radius: points this far inside the rim are its inside or its lid …
 OPEN_TOP_HEIGHT = 0.7  # … and below this share of the height, its inside: the top is open
+OPEN_FAR_SHARE = 0.25  # of the points beyond the axis from the camera, low: the far wall's inside shows
 NECK_REACH = 0.1  # share of the length either side of the stretch that it is compared with
 COLOUR_GROW_STEPS = 6  # pixels a protrusion may grow into the body along its own colour
 BAR_EDGE = 90.0  # horizontal Sobel response of a bar's edge (black on white steps reach ~1000)
@@ -181,11 +182,23 @@ def _neck_between(tf: np.ndarray, across: np.ndarray, a: float, b: float, bins: 
     return strip < NECK_SHARE * min(before, after)
 
 
-def _open_top(radial: np.ndarray, radius: float, zf: np.ndarray) -> bool:
+def _open_top(radial: np.ndarray, radius: float, zf: np.ndarray, beyond: np.ndarray | None = None) -> bool:
     """Whether an upright body's top is open, seen from above: the points well inside its rim (OPEN_TOP_INNER of the
-    radius) lie low in its height (its inside, a pan's bottom), where a lid would put them at its top."""
+    radius) lie low in its height (its inside, a pan's bottom), where a lid would put them at its top; or, seen
+    lower, the far wall's inside shows: points beyond the axis from the camera (`beyond`, (N,) bool), where a closed
+    body shows only its top, lie low on OPEN_FAR_SHARE of them."""
     inner = radial < OPEN_TOP_INNER * radius
-    return bool(inner.sum() >= 20 and np.median(zf[inner]) < OPEN_TOP_HEIGHT)
+    if inner.sum() >= 20 and np.median(zf[inner]) < OPEN_TOP_HEIGHT:
+        return True
+    return bool(beyond is not None and beyond.sum() >= 20 and (zf[beyond] < OPEN_TOP_HEIGHT).mean() >= OPEN_FAR_SHARE)
+
+
+def _beyond_axis(frame: Frame, world: np.ndarray, axis_xy: np.ndarray, radius: float) -> np.ndarray:
+    """(N,) the points on the far side of an upright body's axis from the camera, by a third of its radius."""
+    camera = frame.T_world_cam[:3, 3] if frame.T_world_cam is not None else np.zeros(3)
+    toward = camera[:2] - axis_xy
+    toward = toward / max(float(np.linalg.norm(toward)), 1e-9)
+    return (world[:, :2] - axis_xy) @ toward < -radius / 3
 
 
 def _fitting_colour_cut(zf: np.ndarray, colour: np.ndarray, frac: float) -> float | None:
@@ -1043,7 +1056,8 @@ class GeometricSegmenter:
                 elif info.parts[part].kind == "knob" and info.shape == "upright":
                     frac = self._knob_depth(lateral, zf, frac)
                 sel = zf >= 1 - frac
-                if info.parts[part].kind == "lid" and around is not None and _open_top(radial, body_r, zf):
+                if info.parts[part].kind == "lid" and around is not None and _open_top(
+                        radial, body_r, zf, _beyond_axis(frame, world, axis_xy, body_r)):
                     sel = np.zeros(n, bool)  # no lid on it: its rim and inside are the body's
                 if "inner" in rule:
                     sel &= np.abs(lateral - core_c) <= rule["inner"] * core_r
