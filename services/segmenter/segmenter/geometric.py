@@ -71,10 +71,10 @@ SECTION_COLOUR_SPREAD = 0.1  # share of a thick section's points off its colour 
 # … unless what lies between the two cuts is narrower than this share of either side (a neck): seeds 1-3 +2 (the
 # scoop's neck back with its grip), none lost; public identical (session 14).
 NECK_SHARE = 0.8
+NECK_REACH = 0.1  # share of the length either side of the stretch that it is compared with
 OPEN_TOP_INNER = 0.6  # of the body's radius: points this far inside the rim are its inside or its lid …
 OPEN_TOP_HEIGHT = 0.7  # … and below this share of the height, its inside: the top is open
 OPEN_FAR_SHARE = 0.25  # of the points beyond the axis from the camera, low: the far wall's inside shows
-NECK_REACH = 0.1  # share of the length either side of the stretch that it is compared with
 COLOUR_GROW_STEPS = 6  # pixels a protrusion may grow into the body along its own colour
 BAR_EDGE = 90.0  # horizontal Sobel response of a bar's edge (black on white steps reach ~1000)
 # Where a length rule cuts an elongated object (a handle's end at 0.3 of it), the edge may lie this share of the
@@ -746,10 +746,10 @@ def _label_columns(label: np.ndarray, lab: np.ndarray, allowed: np.ndarray) -> n
     to_container = np.linalg.norm(colour - container, axis=2)
     # twice its median distance: the label's own curving edges are a good share of the rows outside its band
     spread = max(2 * float(np.median(to_container[outside])), LABEL_BAND_CONTRAST)
-    open_ = allowed & (to_container > spread)
+    unlike = allowed & (to_container > spread)
     grown = label.copy()
     for _ in range(max(2, int(LABEL_COLUMN_REACH * len(rows)))):
-        add = (cv2.dilate(grown.astype(np.uint8), np.ones((3, 1), np.uint8)) > 0) & open_ & ~grown
+        add = (cv2.dilate(grown.astype(np.uint8), np.ones((3, 1), np.uint8)) > 0) & unlike & ~grown
         if not add.any():
             break
         grown |= add
@@ -1019,7 +1019,8 @@ class GeometricSegmenter:
         lateral, core_c, core_r = self._lateral_profile(frame, world, zf)
         radial, body_r, axis_xy = self._radial_profile(world, zf)
         around = None  # each point's angle round the body's axis, where the fitted cylinder holds
-        axis_t, end_sel = self._long_axis(world, z, lab[pix[:, 1], pix[:, 0]])
+        colour = lab[pix[:, 1], pix[:, 0]]  # each point's CIE Lab
+        axis_t, end_sel = self._long_axis(world, z, colour)
         geometric = {p: r for p, r in ((p.name, p.rule) for p in info.parts.values()) if _rule_kind(r) != "texture"}
         # Rules claim points in the knowledge base's order; the core takes what is left.
         order = sorted(geometric, key=lambda p: _rule_kind(geometric[p]) == "core")
@@ -1052,7 +1053,7 @@ class GeometricSegmenter:
                 frac = rule["top"]
                 if info.parts[part].kind in FITTING_KINDS:
                     frac = min(frac, self._narrow_top(lateral, zf, core_r, frac))
-                    frac = _fitting_colour_cut(zf, lab[pix[:, 1], pix[:, 0]], frac) or frac
+                    frac = _fitting_colour_cut(zf, colour, frac) or frac
                 elif info.parts[part].kind == "knob" and info.shape == "upright":
                     frac = self._knob_depth(lateral, zf, frac)
                 sel = zf >= 1 - frac
@@ -1084,7 +1085,7 @@ class GeometricSegmenter:
                           and not _occluded(frame.depth, pixel_mask((H, W), pix[low]), obj_mask))
                 if not bottom and info.parts[part].kind in FITTING_KINDS:
                     frac = min(frac, self._narrow_top(lateral, zf, core_r, frac))
-                    frac = _fitting_colour_cut(zf, lab[pix[:, 1], pix[:, 0]], frac) or frac
+                    frac = _fitting_colour_cut(zf, colour, frac) or frac
                 sel = low if bottom else zf >= 1 - frac
             elif kind == "band":
                 lo, hi = rule["band"]
@@ -1093,7 +1094,7 @@ class GeometricSegmenter:
                 by, frac = rule["end"]
                 sel = end_sel(by, frac)
             elif kind == "section":
-                thick = _thick_section(axis_t, z, lab[pix[:, 1], pix[:, 0]], ~claimed)
+                thick = _thick_section(axis_t, z, colour, ~claimed)
                 sel = thick if rule["section"] == "thick" else ~thick
             else:  # protrusion
                 sel, rim = self._protrusion(rule["protrusion"], world, zf, radial,
