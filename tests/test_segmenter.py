@@ -335,6 +335,18 @@ def test_a_cap_of_its_own_colour_ends_where_its_colour_does():
     assert _fitting_colour_cut(zf, label_edge, 0.2) is None
 
 
+def test_a_protrusions_join_reaches_only_a_few_centimetres_along_the_bodys_side():
+    """A spout's points and, touching them, a strip of the body's silhouette side 10 cm long just outside the fitted
+    surface: the join takes the strip's first JOIN_HOPS hops, not the whole side."""
+    from segmenter.geometric import JOIN_HOPS, _attached
+    strip = np.c_[np.zeros(41), np.zeros(41), np.linspace(0.0, 0.10, 41)]  # every 2.5 mm up the side
+    spout = np.array([[0.0, 0.0, -0.005]])
+    world = np.r_[spout, strip]
+    part = np.r_[True, np.zeros(41, bool)]
+    joined = _attached(world, part, ~part, hops=JOIN_HOPS)
+    assert joined[1:].any() and world[joined, 2].max() <= JOIN_HOPS * 0.008
+
+
 def test_a_narrow_neck_between_a_colour_change_and_a_width_step_stays_with_the_grip():
     from segmenter.geometric import _neck_between
     rng = np.random.default_rng(3)
