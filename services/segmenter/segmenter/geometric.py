@@ -736,8 +736,8 @@ def _label_columns(label: np.ndarray, lab: np.ndarray, allowed: np.ndarray) -> n
     """A label grown up and down each column through pixels unlike the container: its edges curve (ellipses in an
     oblique view), so at the silhouette's sides it reaches rows above and below the band of its middle, and its own
     edge stripes of a third colour (teal on red, tan on blue) are label too. Container: the median colour of
-    `allowed` (the side, without the fittings on it) outside the label's rows; growth stops at its colour, within the
-    spread of its shading, and at LABEL_COLUMN_REACH of the label's rows."""
+    `allowed` (the side, without the object's other parts) outside the label's rows; growth stops at its colour,
+    within the spread of its shading, and at LABEL_COLUMN_REACH of the label's rows."""
     rows = np.nonzero(label.any(axis=1))[0]
     if len(rows) < 20:
         return label
@@ -745,19 +745,24 @@ def _label_columns(label: np.ndarray, lab: np.ndarray, allowed: np.ndarray) -> n
     outside[rows[0]:rows[-1] + 1] = False
     if outside.sum() < 20:
         return label
-    colour = lab * LIGHTNESS_HALF
-    container = np.median(colour[outside], axis=0)
+    # Only the box of `allowed` is read and grown (it holds the label): not the whole frame.
+    ys, xs = np.nonzero(allowed)
+    window = (slice(int(ys.min()), int(ys.max()) + 1), slice(int(xs.min()), int(xs.max()) + 1))
+    colour = lab[window] * LIGHTNESS_HALF
+    container = np.median(colour[outside[window]], axis=0)
     to_container = np.linalg.norm(colour - container, axis=2)
     # twice its median distance: the label's own curving edges are a good share of the rows outside its band
-    spread = max(2 * float(np.median(to_container[outside])), LABEL_BAND_CONTRAST)
-    unlike = allowed & (to_container > spread)
-    grown = label.copy()
+    spread = max(2 * float(np.median(to_container[outside[window]])), LABEL_BAND_CONTRAST)
+    unlike = allowed[window] & (to_container > spread)
+    grown = label[window].copy()
     for _ in range(max(2, int(LABEL_COLUMN_REACH * len(rows)))):
         add = (cv2.dilate(grown.astype(np.uint8), np.ones((3, 1), np.uint8)) > 0) & unlike & ~grown
         if not add.any():
             break
         grown |= add
-    return grown
+    result = label.copy()
+    result[window] = grown
+    return result
 
 
 def _longest_run(flags: np.ndarray, max_gap: int = 0) -> np.ndarray:
@@ -1056,8 +1061,7 @@ class GeometricSegmenter:
             elif kind == "top":
                 frac = rule["top"]
                 if info.parts[part].kind in FITTING_KINDS:
-                    frac = min(frac, self._narrow_top(lateral, zf, core_r, frac))
-                    frac = _fitting_colour_cut(zf, colour, frac) or frac
+                    frac = self._fitting_share(lateral, zf, core_r, colour, frac)
                 elif info.parts[part].kind == "knob" and info.shape == "upright":
                     frac = self._knob_depth(lateral, zf, frac)
                 sel = zf >= 1 - frac
@@ -1088,8 +1092,7 @@ class GeometricSegmenter:
                 bottom = (self._bottom_narrower(lateral, zf, frac)  # and not narrow only because something hides it
                           and not _occluded(frame.depth, pixel_mask((H, W), pix[low]), obj_mask))
                 if not bottom and info.parts[part].kind in FITTING_KINDS:
-                    frac = min(frac, self._narrow_top(lateral, zf, core_r, frac))
-                    frac = _fitting_colour_cut(zf, colour, frac) or frac
+                    frac = self._fitting_share(lateral, zf, core_r, colour, frac)
                 sel = low if bottom else zf >= 1 - frac
             elif kind == "band":
                 lo, hi = rule["band"]
@@ -1189,6 +1192,13 @@ class GeometricSegmenter:
                 return max(frac, 1.0 - hi)
             narrowest = min(narrowest, width)
         return frac
+
+    @staticmethod
+    def _fitting_share(lateral: np.ndarray, zf: np.ndarray, body_half: float, colour: np.ndarray, frac: float) -> float:
+        """Share of the height, from the top down, of a cap or nozzle on top: the narrow top (`_narrow_top`), ended
+        higher where its own colour does (`_fitting_colour_cut`); `frac`, the knowledge base's, when neither shows."""
+        frac = min(frac, GeometricSegmenter._narrow_top(lateral, zf, body_half, frac))
+        return _fitting_colour_cut(zf, colour, frac) or frac
 
     @staticmethod
     def _narrow_top(lateral: np.ndarray, zf: np.ndarray, body_half: float, frac: float, bins: int = 50) -> float:
@@ -1402,8 +1412,8 @@ class GeometricSegmenter:
             height_image = np.full(obj_mask.shape, np.nan, np.float32)  # NaN where no point lies
             height_image[pix[:, 1], pix[:, 0]] = zf
             label = _container_at_edges(_label_heights(band & side, height_image), lab, obj_mask)
-            fittings = [out[p.name] for p in info.parts.values() if p.name in out and _rule_kind(p.rule) != "core"]
-            on_side = side & ~np.any(fittings, axis=0) if fittings else side
+            other_parts = [out[p.name] for p in info.parts.values() if p.name in out and _rule_kind(p.rule) != "core"]
+            on_side = side & ~np.any(other_parts, axis=0) if other_parts else side
             found["label"] = _label_columns(label, lab, on_side | label) & ~found.get("barcode", np.zeros_like(band))
         for part, kind in visual.items():
             mask = found.get(kind)
