@@ -155,6 +155,54 @@ def test_clusters_that_touch_are_one_object_unless_that_fits_it_worse(gap, joine
     assert sorted(choice.members) == ([0, 1] if joined else [0])
 
 
+def test_a_hint_on_a_fragment_takes_the_best_candidate_that_holds_it():
+    """Growth is greedy: a ladle's body alone stops short of a stray piece of its handle's end that fits it a
+    little better (less than REJOIN_GAIN), which the piece's own candidate takes in. A hint on the body means
+    the ladle the unhinted choice finds, not the body alone."""
+    from ovalgrasp.knowledge import load_knowledge_base
+    from segmenter.geometric import REJOIN_GAIN, _size_cost, choose_target
+    info = load_knowledge_base().objects["ladle"]
+    body = np.concatenate([_box_points((0.0, 0.0, 0.005), (0.08, 0.07, 0.045)),
+                           _box_points((0.08, 0.03, 0.005), (0.24, 0.05, 0.012))])
+    end = _box_points((0.26, 0.03, 0.005), (0.28, 0.05, 0.012))
+    world = np.concatenate([body, end])
+    gain = _size_cost(info, body.min(axis=0), body.max(axis=0), len(body)) - _size_cost(
+        info, world.min(axis=0), world.max(axis=0), len(world))
+    assert 0 < gain < REJOIN_GAIN
+    labels = np.repeat([0, 1], [len(body), len(end)])
+    pixels = np.stack(np.unravel_index(np.arange(len(world)), (480, 640))[::-1], axis=1)
+    rgb = np.zeros((480, 640, 3), np.uint8)
+    assert sorted(choose_target(info, labels, world, rgb, pixels).members) == [0, 1]
+    click = np.zeros((480, 640), np.float32)
+    click[pixels[10, 1], pixels[10, 0]] = 1.0  # on the body
+    assert sorted(choose_target(info, labels, world, rgb, pixels, hint=click).members) == [0, 1]
+
+
+def test_a_click_inside_an_outline_is_that_object():
+    """A pan seen from above: its floor lies too low to cluster, so a click there covers no point; the hint is
+    the cluster whose outline in the image encloses the click (the innermost), and a click outside every outline
+    finds nothing."""
+    import cv2
+
+    from segmenter.geometric import _hinted_cluster
+    angles = np.linspace(0, 2 * np.pi, 400, endpoint=False)
+    ring = np.c_[200 + 80 * np.cos(angles), 200 + 80 * np.sin(angles)]
+    inner = np.c_[200 + 30 * np.cos(angles), 230 + 30 * np.sin(angles)]  # a spoon left in the pan, also a ring
+    beside = np.c_[np.repeat(np.arange(400, 420), 20), np.tile(np.arange(190, 210), 20)]
+    pixels = np.concatenate([ring, inner, beside]).round().astype(int)
+    labels = np.repeat([0, 1, 2], [len(ring), len(inner), len(beside)])
+    members_of = {i: labels == i for i in range(3)}
+
+    def click(u, v):
+        region = np.zeros((480, 640), np.float32)
+        region[v, u] = 1.0
+        return _hinted_cluster(cv2.GaussianBlur(region, (0, 0), 6.0), [0, 1, 2], members_of, pixels)
+    assert click(200, 160) == 0  # inside the pan, beside the spoon
+    assert click(200, 230) == 1  # inside both outlines: the innermost
+    assert click(410, 200) == 2  # on a cluster's points
+    assert click(600, 50) is None
+
+
 def test_an_unknown_object_named_by_its_colour_is_the_cluster_of_that_colour():
     """No priors for a "spaceship", but "the red spaceship" is the red cluster, not the biggest one; a
     colour no cluster has → not found."""

@@ -361,8 +361,9 @@ def choose_target(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray
     covers no cluster.
 
     world: (N,3) metres, x and y on the table, z the height above the support.
-    hint: (N,) float, per point, how much of the hint's region the point's pixel covers (0 outside): with a hint
-    the object is the cluster the hint covers most, grown by its fragments like any other candidate.
+    hint: (H,W) float, the hint's region (0 outside): with a hint the object is the cluster the hint covers most
+    (none covered: the cluster whose outline in the image encloses it, a click inside a pan) grown by its
+    fragments like any other candidate.
 
     Cost: how badly a cluster misses the object's footprint and height priors, plus the colour the task
     names. An object cut in pieces by an occluder comes out as nearby clusters (within REJOIN_GAP_M): each
@@ -400,15 +401,12 @@ def choose_target(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray
             c += _colour_cost(float(share.min()))
         return c
 
-    if hint is not None:
-        cover = {i: float(hint[members_of[i]].sum()) for i in ids}
-        if max(cover.values()) <= 0:
-            return None
-        seeds = [max(ids, key=cover.get)]
-    else:
-        seeds = ids
+    hinted = None if hint is None else _hinted_cluster(hint, ids, members_of, pixels)
+    if hint is not None and hinted is None:
+        return None
     alone = {i: cost([i]) for i in ids}
     if info is None:  # no priors to join fragments by
+        seeds = [hinted] if hinted is not None else ids
         ranked = sorted(seeds, key=alone.get) + sorted(set(ids) - set(seeds), key=alone.get)
         rivals = [(alone[i], [i]) for i in ranked]
         return TargetChoice([ranked[0]], (alone[ranked[1]] - alone[ranked[0]]) if len(ranked) > 1 else 3.0, rivals)
@@ -433,7 +431,7 @@ def choose_target(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray
                 if solid[i].query(points[j], distance_upper_bound=TOUCH_GAP_M)[0].min() <= TOUCH_GAP_M:
                     touching |= {(i, j), (j, i)}
     candidates = []
-    for seed in (seeds if hint is not None else ids):
+    for seed in ids:
         members, best = [seed], alone[seed]
         grown = True
         while grown:
@@ -446,14 +444,39 @@ def choose_target(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray
                     break
         candidates.append((best, members))
     candidates.sort(key=lambda c: c[0])
-    best_cost, chosen = candidates[0]
-    if hint is not None:  # the hint decides; nothing competes
+    if hinted is not None:  # the hint decides; nothing competes
+        # Growth is greedy, so the hinted cluster's own candidate can stop short of the object a fragment's
+        # candidate reaches through it (an umbrella's crook tip takes in the canopy; the canopy alone stops). A
+        # candidate grown from elsewhere counts where the hinted cluster is its largest member: a larger one is
+        # another object that took the hinted one in (a plunger joined to the box beside it).
+        size = {i: len(points[i]) for i in ids}
+        best_cost, chosen = next(c for c in candidates if c[1][0] == hinted or (
+            hinted in c[1] and all(size[hinted] >= size[m] for m in c[1])))
         return TargetChoice(chosen, 3.0, [(best_cost, chosen)])
+    best_cost, chosen = candidates[0]
     disjoint = [(best_cost, chosen)]
     for c, m in candidates[1:]:
         if not any(set(m) & set(k) for _, k in disjoint):
             disjoint.append((c, m))
     return TargetChoice(chosen, (disjoint[1][0] - best_cost) if len(disjoint) > 1 else 3.0, disjoint)
+
+
+def _hinted_cluster(hint: np.ndarray, ids: list[int], members_of: dict, pixels: np.ndarray) -> int | None:
+    """The cluster the hint covers most; where it covers none (a click on a pan's floor, too low to cluster), the
+    one whose convex outline in the image holds most of it (the innermost of those holding about as much); None
+    when no outline holds any."""
+    cover = {i: float(hint[pixels[members_of[i], 1], pixels[members_of[i], 0]].sum()) for i in ids}
+    if max(cover.values()) > 0:
+        return max(ids, key=cover.get)
+    area = {}
+    for i in ids:
+        outline = np.zeros(hint.shape, np.uint8)
+        cv2.fillConvexPoly(outline, cv2.convexHull(pixels[members_of[i]].astype(np.int32)), 1)
+        cover[i], area[i] = float(hint[outline > 0].sum()), int(outline.sum())
+    most = max(cover.values())
+    if most <= 0:
+        return None
+    return min((i for i in ids if cover[i] >= 0.5 * most), key=area.get)
 
 
 def _hidden_between(i: int, j: int, labels: np.ndarray, pixels: np.ndarray, range_m: np.ndarray, every) -> bool:
@@ -935,10 +958,9 @@ class GeometricSegmenter:
         requested = [(p, "desirable") for p in desirable] + [(p, "undesirable") for p in undesirable]
         hint = None
         if target is not None:
-            region = target.region((H, W)).astype(np.float32)
+            hint = target.region((H, W)).astype(np.float32)
             if target.point is not None:  # a click lands near the object, not always on a depth reading
-                region = cv2.GaussianBlur(region, (0, 0), 6.0)
-            hint = region[top.pixels[:, 1], top.pixels[:, 0]]
+                hint = cv2.GaussianBlur(hint, (0, 0), 6.0)
         # x, y on the table and z = height above the support: an object's height is where its top is, also
         # seen from above, where only the top is visible.
         standing = np.c_[top.points_world[:, :2], top.height]
