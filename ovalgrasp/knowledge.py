@@ -15,7 +15,8 @@ from importlib import resources
 import yaml
 
 SHAPES = ("upright", "elongated", "box")
-RULE_KINDS = ("core", "top", "bump", "arch", "bottom", "narrow_end", "band", "section", "protrusion", "end", "texture")
+RULE_KINDS = ("core", "top", "bump", "arch", "bottom", "narrow_end", "band", "section", "protrusion", "end", "inside",
+              "texture")
 END_BY = ("wider", "narrower", "taller", "shorter", "bigger", "far", "near")  # which end an `end` rule takes
 FILES = ("data/knowledge_base.yaml", "data/knowledge_objects.yaml")
 
@@ -168,6 +169,12 @@ def _check_rule(where: str, rule) -> None:
                 or not isinstance(value[1], (int, float)) or not 0 < value[1] < 1):
             raise KnowledgeBaseError(f"{where}: rule end expects [{' | '.join(END_BY)}, share of the length in (0, 1)],"
                                      f" got {value!r}")
+    if kind == "inside":
+        value = rule["inside"]
+        if (not isinstance(value, (list, tuple)) or len(value) != 2 or not isinstance(value[0], str)
+                or not isinstance(value[1], (int, float)) or not 0 < value[1] < 1):
+            raise KnowledgeBaseError(f"{where}: rule inside expects [a part listed before it, share of its depth in "
+                                     f"(0, 1)], got {value!r}")
 
 
 def _range(where: str, value) -> tuple[float, float]:
@@ -199,6 +206,8 @@ def _object(name: str, raw, kinds: dict[str, PartKind]) -> ObjectInfo:
             raise KnowledgeBaseError(f"{pwhere}: kind {p['kind']!r} is not a part kind ({', '.join(sorted(kinds))})")
         rule = p.get("rule", kinds[p["kind"]].rules[raw["shape"]])
         _check_rule(pwhere, rule)
+        if isinstance(rule, dict) and "inside" in rule and rule["inside"][0] not in parts:
+            raise KnowledgeBaseError(f"{pwhere}: rule inside names {rule['inside'][0]!r}, not a part listed before it")
         parts[pname] = PartInfo(pname, p["kind"], tuple(p.get("synonyms", [pname])), rule)
     if not parts:
         raise KnowledgeBaseError(f"{where}: no parts")

@@ -203,6 +203,31 @@ def test_a_click_inside_an_outline_is_that_object():
     assert click(600, 50) is None
 
 
+def test_a_string_bed_is_what_lies_well_inside_its_frame():
+    """A racket's head seen from above: an oval frame 2 cm wide round a bed of strings. The points farther inside
+    the outline than a quarter of the deepest one's depth are the strings; the frame's are not, nor anything
+    outside the part, and a stray piece of the part beside it changes nothing; a part on a line has no inside."""
+    from segmenter.geometric import _inside_outline
+    a, b = 0.14, 0.10
+    x, y = np.meshgrid(np.arange(-a, a, 0.004), np.arange(-b, b, 0.004))
+    x, y = x.ravel(), y.ravel()
+    r = (x / a) ** 2 + (y / b) ** 2
+    head = r <= 1
+    frame = head & (((x / (a - 0.02)) ** 2 + (y / (b - 0.02)) ** 2) > 1)
+    world = np.c_[x, y, np.full(len(x), 0.015)]
+    strings = _inside_outline(world, head, 0.25)
+    assert not (strings & ~head).any()
+    assert not (strings & frame).any()
+    bed = head & ~frame
+    assert strings[bed].mean() > 0.6  # all but the strings within ~2.5 cm of the outline
+    u, v = np.meshgrid(np.arange(-0.03, 0.03, 0.004), np.arange(-0.03, 0.03, 0.004))
+    stray = np.c_[u.ravel() + 0.22, v.ravel() - 0.12, np.full(u.size, 0.003)]  # a piece of the part beside it
+    with_stray = _inside_outline(np.r_[world, stray], np.r_[head, np.ones(len(stray), bool)], 0.25)
+    assert (with_stray[:len(world)] == strings).all() and not with_stray[len(world):].any()
+    on_a_line = np.c_[x, np.zeros(len(x)), np.zeros(len(x))]
+    assert not _inside_outline(on_a_line, head, 0.25).any()
+
+
 def test_an_unknown_object_named_by_its_colour_is_the_cluster_of_that_colour():
     """No priors for a "spaceship", but "the red spaceship" is the red cluster, not the biggest one; a
     colour no cluster has → not found."""

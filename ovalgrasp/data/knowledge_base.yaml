@@ -36,6 +36,8 @@
 #                              split: upper | lower keeps the half above / below its median height
 #   end: [by, f]               one end of the long axis, f of the length (cut where the profile steps, at most 3f); by = taller | shorter | wider | narrower (cross-section) | bigger (width × height: arms spread apart either way)
 #   section: thick | thin      along the long axis, the thickest stretch (a rolling pin's roller) or the rest
+#   inside: [part, f]          of a part listed before it, the points farther inside its outline on the table than f
+#                              of its deepest point's depth (a racket's string bed inside its frame)
 #   texture: barcode | label   visual parts found in the RGB image inside the object
 #   Rules claim points in the order the parts are listed; core takes what is left.
 #   tasks: the object's own intents matched by keywords (they override the shared intents of the same name).
@@ -47,6 +49,7 @@ part_kinds:
   tip: {synonyms: [tip, point, tines, prongs, nib, bit], rules: {upright: {top: 0.15}, elongated: {end: [narrower, 0.25]}, box: {top: 0.15}}}
   head: {synonyms: [head, working end, jaws], rules: {upright: {top: 0.3}, elongated: {end: [wider, 0.35]}, box: {top: 0.3}}}
   bristles: {synonyms: [bristles, brush, hairs], rules: {upright: {top: 0.3}, elongated: {end: [wider, 0.3]}, box: {top: 0.3}}}
+  strings: {synonyms: [strings, string bed, mesh, netting], rules: {upright: {top: 0.3}, elongated: {end: [wider, 0.3]}, box: {top: 0.3}}}
   bowl: {synonyms: [bowl, scoop], rules: {upright: core, elongated: {end: [wider, 0.3]}, box: core}}
   spout: {synonyms: [spout, lip, snout], rules: {upright: {protrusion: largest}, elongated: {end: [narrower, 0.2]}, box: {top: 0.1}}}
   nozzle: {synonyms: [nozzle, outlet, sprayer], rules: {upright: {top: 0.12}, elongated: {end: [narrower, 0.2]}, box: {top: 0.1}}}

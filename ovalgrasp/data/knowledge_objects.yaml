@@ -2597,11 +2597,12 @@ objects:
     footprint_m: [0.55, 0.72]
     height_m: [0.02, 0.04]
     parts:
-      head: {kind: head, synonyms: [head, strings, frame, face, string bed], rule: {end: [wider, 0.45]}}
+      head: {kind: head, synonyms: [head, frame, face], rule: {end: [wider, 0.45]}}
+      strings: {kind: strings, synonyms: [strings, string bed], rule: {inside: [head, 0.25]}}
       handle: {kind: handle, synonyms: [handle, grip], rule: {end: [narrower, 0.3]}}
       throat: {kind: shaft, synonyms: [throat, neck, shaft], rule: core}
     tasks:
-      use: {desirable: [handle], undesirable: [head], keywords: [swing, tennis, rally, forehand]}
+      use: {desirable: [handle], undesirable: [head, strings], keywords: [swing, tennis, rally, forehand]}
   ping pong paddle:
     synonyms: [ping pong paddle, table tennis bat, ping pong bat, table tennis racket, paddle]
     description: a small round wooden table tennis bat covered in rubber on both faces with a short handle

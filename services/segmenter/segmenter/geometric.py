@@ -228,6 +228,30 @@ def _fit_circle(xy: np.ndarray) -> tuple[np.ndarray, float]:
     return centre, float(np.sqrt(max(float(centre @ centre - sol[2]), 0.0)))
 
 
+def _inside_outline(world: np.ndarray, within: np.ndarray, frac: float, cell: float = 0.004) -> np.ndarray:
+    """(N,) bool: the points of `within` farther inside its outline on the table than `frac` of its deepest point's
+    depth: a racket's string bed inside its frame. The outline is that of the part's footprint (cells of `cell`
+    metres in x, y, closed, holes filled: the gaps between strings), its piece holding the deepest point only, so a
+    stray piece beside it changes nothing."""
+    out = np.zeros(len(world), bool)
+    if within.sum() < 30:
+        return out
+    xy = world[within, :2]
+    cells = np.floor((xy - xy.min(axis=0)) / cell).astype(int) + 2
+    footprint = np.zeros(tuple(cells.max(axis=0)[::-1] + 3), np.uint8)
+    footprint[cells[:, 1], cells[:, 0]] = 1
+    footprint = cv2.morphologyEx(footprint, cv2.MORPH_CLOSE, np.ones((3, 3), np.uint8))
+    outside = footprint.copy()
+    cv2.floodFill(outside, None, (0, 0), 2)  # the border is clear of the part by construction
+    filled = (outside != 2).astype(np.uint8)
+    depth_map = cv2.distanceTransform(filled, cv2.DIST_L2, 5)
+    _, piece = cv2.connectedComponents(filled)
+    main = piece == piece.flat[int(depth_map.argmax())]  # the footprint's piece holding its deepest point
+    depth = np.where(main, depth_map, 0.0)[cells[:, 1], cells[:, 0]]
+    out[np.nonzero(within)[0][depth > max(frac * depth.max(), 2.0)]] = True  # a line has no inside
+    return out
+
+
 def _angular_span(angles: np.ndarray) -> float:
     """Radians of the smallest arc that holds every angle (2π less the widest gap between neighbours)."""
     a = np.sort(np.mod(angles, 2 * np.pi))
@@ -1125,6 +1149,12 @@ class GeometricSegmenter:
             elif kind == "section":
                 thick = _thick_section(axis_t, z, colour, ~claimed)
                 sel = thick if rule["section"] == "thick" else ~thick
+            elif kind == "inside":  # taken out of a part listed before it, which gives them up
+                host, frac = rule["inside"]
+                sel = _inside_outline(world, point_masks.get(host, np.zeros(n, bool)), frac)
+                if sel.any():
+                    point_masks[host] = point_masks[host] & ~sel
+                    claimed &= ~sel
             else:  # protrusion
                 sel, rim = self._protrusion(rule["protrusion"], world, zf, radial,
                                             protruding & ~claimed, rule.get("tip"), rule.get("split"), around)
