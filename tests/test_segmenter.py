@@ -334,6 +334,10 @@ def test_a_thick_section_follows_its_colour_where_it_tapers():
     assert not by_height[(tf > 0.85) & canopy].any()  # the taper is thinner than the profile's middle
     by_colour = _thick_section(tf, height, colour)
     assert by_colour[canopy & (tf > 0.25)].all() and not by_colour[~canopy].any()
+    # its strap, a band of another colour on 15% of the thick run, leaves the fabric the colour to follow
+    strapped = colour.copy()
+    strapped[(tf >= 0.45) & (tf < 0.53)] = (30.0, 10.0, 5.0)
+    assert (_thick_section(tf, height, strapped) == by_colour).all()
     # one material throughout (a rolling pin's handles of the roller's wood): thickness alone decides
     assert (_thick_section(tf, height, np.tile(fabric, (len(tf), 1))) == by_height).all()
 

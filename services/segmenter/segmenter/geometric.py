@@ -71,7 +71,9 @@ COLOUR_PART_CONTRAST = 25.0  # Lab distance between a protrusion's and the body'
 # tong's grey pincers on red arms, a racket's blue grip. Unseen seeds 1-3: +7 part selections, -4 (a scoop's and a
 # fork's grey neck belong to their handles), public +1 (spatula); 0.15: +1 -1 (session 14).
 COLOUR_CUT_REACH = 0.25
-SECTION_COLOUR_SPREAD = 0.1  # share of a thick section's points off its colour for the colour to be followed
+# Share of a thick section's points off its colour for the colour still to be followed: a folded canopy's strap and
+# its ridges' shading are 13% of it (0.1 left its taper to the shaft). Seeds 1-7 +1, none lost; public identical.
+SECTION_COLOUR_SPREAD = 0.2
 # … unless what lies between the two cuts is narrower than this share of either side (a neck): seeds 1-3 +2 (the
 # scoop's neck back with its grip), none lost; public identical (session 14).
 NECK_SHARE = 0.8
