@@ -241,3 +241,29 @@ def test_a_part_whose_edge_is_uncertain_keeps_equal_grasps_farther_from_it():
         return list(scored.order)
     assert order(0.0) == [0, 1]  # both past the 5 px cap: the proposer's order stands
     assert order(20.0) == [1, 0]
+
+
+def test_where_no_grasp_holds_the_part_asked_for_the_nearest_one_to_it_ranks_first():
+    """A fork handed over by its tines, lying flat: no candidate closes on the tines, and every one on the handle
+    reads the same heat and no clearance. The one nearest the tines ranks first, leaving most of the handle to the
+    guest; the paper's order keeps the proposer's."""
+    from ovalgrasp.types import GraspSet, PartMask, Segmentation
+    from scorer.core import ScoringConfig, score_segmented
+    depth = np.full((INTR.height, INTR.width), 0.5)
+    obj = np.zeros(depth.shape, bool)
+    obj[20:28, 4:60] = True
+    tines, handle = obj.copy(), obj.copy()
+    tines[:, :44] = False
+    handle[:, 44:] = False
+    contacts = np.array([[(20 - 32) * 0.005, 0.0, 0.5], [(38 - 32) * 0.005, 0.0, 0.5]])  # columns 20 and 38
+    poses = np.tile(np.eye(4), (2, 1, 1))
+    poses[:, :3, :3] = [[0, -1, 0], [1, 0, 0], [0, 0, 1]]
+    poses[:, :3, 3] = contacts - [0, 0, 0.1034]
+    grasps = GraspSet(poses, contacts, np.full(2, 0.05), np.ones(2))
+    seg = Segmentation(PartMask("fork", "object", True, 0.9, obj),
+                       [PartMask("tines", "desirable", True, 0.9, tines),
+                        PartMask("handle", "undesirable", True, 0.9, handle)])
+    scored, _ = score_segmented(seg, grasps, depth, INTR)
+    assert scored.total[0] == scored.total[1] and list(scored.order) == [1, 0]
+    paper, _ = score_segmented(seg, grasps, depth, INTR, ScoringConfig(order="paper"))
+    assert list(paper.order) == [0, 1]

@@ -81,7 +81,8 @@ def _lookup(heatmap: np.ndarray, intr: Intrinsics, points: np.ndarray) -> np.nda
 def score_grasps(heatmap: np.ndarray, intr: Intrinsics, poses: np.ndarray, contacts: np.ndarray,
                  object_points: np.ndarray, chunk: int = 256, holding_first: bool = True,
                  avoid: np.ndarray | None = None, avoid_policy: str = "rank-after",
-                 avoid_share: float = AVOID_SHARE, clearance: np.ndarray | None = None) -> ScoredGrasps:
+                 avoid_share: float = AVOID_SHARE, clearance: np.ndarray | None = None,
+                 reach: np.ndarray | None = None) -> ScoredGrasps:
     """Score grasps on the heatmap.
 
     holding_first: grasps whose closing box holds an object point rank before those that hold none (the z-axis
@@ -94,6 +95,9 @@ def score_grasps(heatmap: np.ndarray, intr: Intrinsics, poses: np.ndarray, conta
     clearance: (H,W) pixels to the nearest pixel to keep clear of (capped; score_segmented: undesirable parts and
     the object outside the desirable ones): with holding_first, equal scores go to the grasp whose contact and
     z-axis point are clearer of them.
+    reach: (H,W) pixels to the nearest desirable pixel: with holding_first, equal scores and clearances go to the
+    grasp whose contact lies nearer a desirable part (where none can hold it, a fork's flat tines, the nearest
+    grasp that can: the rest of the object stays as free as it can).
 
     heatmap (H,W) float; poses (N,4,4) camera-frame gripper poses (z approach, x closing);
     contacts (N,3) contact points, camera frame, metres; object_points (M,3) object mask ∩ valid
@@ -136,13 +140,14 @@ def score_grasps(heatmap: np.ndarray, intr: Intrinsics, poses: np.ndarray, conta
     clear = np.zeros(n)
     if clearance is not None and n:
         clear = np.minimum(_lookup(clearance, intr, contacts), _lookup(clearance, intr, np.nan_to_num(z_pts)))
+    near = np.zeros(n) if reach is None or not n else _lookup(reach, intr, contacts)
     if not holding_first:
         order = np.argsort(-total, kind="stable")
     elif avoid_policy == "veto":
-        order = np.lexsort((-clear, -total, fallback))
+        order = np.lexsort((near, -clear, -total, fallback))
         order = order[~touches_avoid[order]]
     else:
-        order = np.lexsort((-clear, -total, touches_avoid, fallback))
+        order = np.lexsort((near, -clear, -total, touches_avoid, fallback))
     return ScoredGrasps(order, total, s_c, s_z, fallback, z_pts)
 
 
@@ -188,6 +193,7 @@ def score_segmented(seg, grasps, depth: np.ndarray, intr: Intrinsics, config: Sc
     if keep_clear.any():
         cap = max([CLEARANCE_CAP_PX * depth.shape[1] / 640] + [p.edge_px for p in seg.parts if p.found])
         clearance = np.minimum(cv2.distanceTransform((~keep_clear).astype(np.uint8), cv2.DIST_L2, 3), cap)
+    reach = cv2.distanceTransform((~desirable).astype(np.uint8), cv2.DIST_L2, 3) if desirable.any() else None
     return score_grasps(heatmap, intr, grasps.poses, grasps.contacts, points, holding_first=config.order == "ours",
                         avoid=avoid, avoid_policy=config.avoid, avoid_share=config.avoid_share,
-                        clearance=clearance), heatmap
+                        clearance=clearance, reach=reach), heatmap
