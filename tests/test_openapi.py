@@ -143,7 +143,9 @@ def test_the_client_follows_the_models(client):
     assert bad.value.field == "options.target"
 
 
-def test_schema_driven_fuzz_meets_only_documented_statuses(client):
-    report = fuzz(client.app, cases=120, seed=1, frame_cases=30)  # and 30 on a real frame, which reach 200
+def test_schema_driven_fuzz_meets_only_documented_statuses():
+    # An app of its own: schemathesis runs the app's lifespan in its own event loop, and two lifespans of one app at
+    # once (the module client's and this one) once left the client's shutdown waiting forever in CI.
+    report = fuzz(create_app(LocalStages()), cases=120, seed=1, frame_cases=30)  # and 30 on a real frame: 200s
     assert report.cases >= 150 and report.statuses_of(200) > 0
     assert report.ok, (report.server_errors, report.undocumented, dict(report.failures), report.examples)
