@@ -199,7 +199,7 @@ def _cells(xy: np.ndarray, origin: np.ndarray, cell: float) -> tuple[np.ndarray,
             np.floor((xy[:, 1] - origin[1]) / cell).astype(np.int64))
 
 
-def _grid(xy: np.ndarray, cell: float) -> tuple[np.ndarray, np.ndarray, tuple[int, int]]:
+def grid_cells(xy: np.ndarray, cell: float) -> tuple[np.ndarray, np.ndarray, tuple[int, int]]:
     """Cell indices (N,2) int (ix, iy) of xy points, the grid origin, and its shape (ny, nx)."""
     origin = np.array([xy[:, 0].min(), xy[:, 1].min()]) - 2 * cell
     ix, iy = _cells(xy, origin, cell)
@@ -217,7 +217,7 @@ def _support_region(xy: np.ndarray, on_plane: np.ndarray, cell: float = SUPPORT_
     import cv2
     if on_plane.sum() < 10:
         return None
-    idx, origin, shape = _grid(xy, cell)
+    idx, origin, shape = grid_cells(xy, cell)
     occ = np.zeros(shape, np.uint8)
     occ[idx[on_plane, 1], idx[on_plane, 0]] = 1
     occ = cv2.morphologyEx(occ, cv2.MORPH_CLOSE, np.ones((3, 3), np.uint8))
@@ -258,7 +258,7 @@ def _supported(xy: np.ndarray, h: np.ndarray, over: np.ndarray) -> float:
     above = over & (h > 1.2 * SUPPORT_INLIER) & (h < SUPPORTED_MAX_HEIGHT)
     if above.sum() < 10:
         return 0.0
-    idx, _, shape = _grid(xy[above], SUPPORT_CELL)
+    idx, _, shape = grid_cells(xy[above], SUPPORT_CELL)
     occ = np.zeros(shape, np.uint8)
     occ[idx[:, 1], idx[:, 0]] = 1
     n, lab, stats, _ = cv2.connectedComponentsWithStats(occ, connectivity=8)
@@ -358,7 +358,7 @@ def _large_planes(world: np.ndarray, height: np.ndarray, candidate: np.ndarray, 
         a /= np.linalg.norm(a)
         b = np.cross(n, a)
         uv = np.stack([world[near] @ a, world[near] @ b], axis=1)
-        cell_idx, _, shape = _grid(uv, SUPPORT_CELL)
+        cell_idx, _, shape = grid_cells(uv, SUPPORT_CELL)
         occ = np.zeros(shape, np.uint8)
         occ[cell_idx[:, 1], cell_idx[:, 0]] = 1
         occ = cv2.morphologyEx(occ, cv2.MORPH_CLOSE, np.ones((3, 3), np.uint8))
@@ -387,7 +387,7 @@ def _beyond_edge(xy: np.ndarray, height: np.ndarray, above: np.ndarray, within: 
     idx = np.nonzero(above & (height > LARGE_PLANE_CLEAR / 2))[0]
     if len(idx) == 0 or within[idx].all():
         return out
-    cells, _, shape = _grid(xy[idx], SUPPORT_CELL)
+    cells, _, shape = grid_cells(xy[idx], SUPPORT_CELL)
     occ = np.zeros(shape, np.uint8)
     occ[cells[:, 1], cells[:, 0]] = 1
     n, lab = cv2.connectedComponents(occ, connectivity=8)

@@ -8,8 +8,8 @@ from functools import cache
 import cv2
 import numpy as np
 
-from ovalgrasp.geometry import (CLUSTER_MIN_HEIGHT, cluster_objects, flat_floor, pixel_mask, shared_tabletop,
-                                voxel_groups)
+from ovalgrasp.geometry import (CLUSTER_MIN_HEIGHT, cluster_objects, flat_floor, grid_cells, pixel_mask,
+                                shared_tabletop, voxel_groups)
 from ovalgrasp.knowledge import KnowledgeBase, ObjectInfo, load_knowledge_base
 from ovalgrasp.types import MIN_PART_PIXELS, Candidate, Frame, PartMask, Segmentation, TargetHint
 
@@ -238,9 +238,8 @@ def _inside_outline(world: np.ndarray, within: np.ndarray, frac: float, cell: fl
     out = np.zeros(len(world), bool)
     if within.sum() < 30:
         return out
-    xy = world[within, :2]
-    cells = np.floor((xy - xy.min(axis=0)) / cell).astype(int) + 2
-    footprint = np.zeros(tuple(cells.max(axis=0)[::-1] + 3), np.uint8)
+    cells, _, shape = grid_cells(world[within, :2], cell)
+    footprint = np.zeros(shape, np.uint8)
     footprint[cells[:, 1], cells[:, 0]] = 1
     footprint = cv2.morphologyEx(footprint, cv2.MORPH_CLOSE, np.ones((3, 3), np.uint8))
     outside = footprint.copy()
