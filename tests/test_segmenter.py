@@ -467,6 +467,38 @@ def test_an_umbrellas_handle_is_the_end_far_from_its_bulk_however_many_pixels_it
     assert not near[is_handle].any() and near[~is_handle].any()
 
 
+def test_an_umbrellas_handle_starts_past_the_shaft_that_joins_it_to_the_canopy():
+    # Folded, lying down: the canopy over 60% of the length, a bare shaft, the straight grip, then the crook curving
+    # sideways. The grip is as dark as the canopy (no colour cut) and the crook is the profile's big step.
+    rng = np.random.default_rng(3)
+    t = rng.uniform(0.0, 1.0, 8000)
+    half = np.select([t < 0.6, t < 0.68, t < 0.85], [0.03, 0.004, 0.012], 0.04)
+    height = np.select([t < 0.6, t < 0.68, t < 0.85], [0.04, 0.01, 0.025], 0.03)
+    world = np.c_[t * 0.8, rng.uniform(-1, 1, len(t)) * half, height]
+    _, end_sel = GeometricSegmenter._long_axis(world, height, np.zeros((len(t), 3)))
+    handle = end_sel("far", 0.25)
+    grip = (t >= 0.69) & (t < 0.85)
+    assert handle[grip].mean() > 0.95 and handle[t >= 0.85].all() and not handle[t < 0.6].any()
+
+
+def test_a_thick_section_between_parts_taken_before_follows_its_colour_into_its_taper():
+    from segmenter.geometric import _thick_section
+    tf = np.linspace(0, 1, 2000)
+    # A folded umbrella: its tip (taken), the canopy tapering from its middle to the tip, a short steel shaft and the
+    # crook (taken), taller than the canopy and of its colour.
+    height = np.select([tf < 0.04, tf < 0.7, tf < 0.72], [0.005, np.interp(tf, [0.04, 0.5, 0.7], [0.015, 0.05, 0.045]),
+                                                          0.01], 0.065)
+    fabric, steel = np.array([30.0, 130.0, 120.0]), np.array([110.0, 128.0, 128.0])
+    colour = np.where(((tf >= 0.7) & (tf < 0.72))[:, None], steel, fabric)
+    free = (tf >= 0.04) & (tf < 0.72)
+    canopy = (tf >= 0.04) & (tf < 0.7)
+    got = _thick_section(tf, height, colour, free)
+    assert got[canopy & (tf >= 0.1)].all() and not got[(tf >= 0.7) & (tf < 0.72)].any()
+    # nothing taken beside it and no stretch of another colour (a rolling pin's wood): thickness alone decides
+    pin = np.where((tf > 0.25) & (tf < 0.75), 0.06, 0.03)
+    assert (_thick_section(tf, pin, np.tile(fabric, (len(tf), 1))) == _thick_section(tf, pin)).all()
+
+
 def test_a_labels_elliptic_edges_leave_the_shoulder_and_the_foot_to_the_container():
     from segmenter.geometric import _label_heights
     H, W = 60, 40

@@ -72,8 +72,9 @@ COLOUR_PART_CONTRAST = 25.0  # Lab distance between a protrusion's and the body'
 # fork's grey neck belong to their handles), public +1 (spatula); 0.15: +1 -1 (session 14).
 COLOUR_CUT_REACH = 0.25
 # Share of a thick section's points off its colour for the colour still to be followed: a folded canopy's strap and
-# its ridges' shading are 13% of it (0.1 left its taper to the shaft). Seeds 1-7 +1, none lost; public identical.
-SECTION_COLOUR_SPREAD = 0.2
+# its ridges' shading are 13% of it (0.1 left its taper to the shaft), another's ridge shading 22% (0.2 did).
+# Seeds 1-7 +1 at 0.2, +1 more at 0.25, none lost; public identical (sessions 20, 21).
+SECTION_COLOUR_SPREAD = 0.25
 # … unless what lies between the two cuts is narrower than this share of either side (a neck): seeds 1-3 +2 (the
 # scoop's neck back with its grip), none lost; public identical (session 14).
 NECK_SHARE = 0.8
@@ -879,17 +880,20 @@ def _thick(mask: np.ndarray) -> np.ndarray:
 def _thick_section(tf: np.ndarray, height: np.ndarray, colour: np.ndarray | None = None,
                    free: np.ndarray | None = None, bins: int = 20) -> np.ndarray:
     """Points of the longest run along the long axis whose thickness (height above the support, 90th percentile
-    per bin) is above the middle of the profile's range: a rolling pin's roller, a folded umbrella's canopy.
-    colour: (N,3) Lab, free: (N,) the points no other part took: the run goes on along the axis through the bins
-    whose free points keep its colour (a canopy tapers thinner than the middle towards its tip), when the run is of
-    one colour (at most SECTION_COLOUR_SPREAD of its points COLOUR_PART_CONTRAST from its median) and a stretch of
-    the object is of another (most points of a bin: an umbrella's steel shaft or tip; a wooden rolling pin's shading
-    gives nothing to follow, and its handles stay out)."""
+    per bin, of the points no other part took) is above the middle of the profile's range: a rolling pin's roller,
+    a folded umbrella's canopy. colour: (N,3) Lab, free: (N,) the points no other part took: the run goes on along
+    the axis through the bins whose free points keep its colour (a canopy tapers thinner than the middle towards its
+    tip), when the run is of one colour (at most SECTION_COLOUR_SPREAD of its points COLOUR_PART_CONTRAST from its
+    median) and either a stretch of the object is of another (most points of a bin: an umbrella's steel shaft or
+    tip) or parts taken before bound it (its crook and tip); a wooden rolling pin's shading gives nothing to follow,
+    and its handles stay out."""
     _, which = _bins_along(tf, bins)
+    # On the points no part took: an umbrella's crook, taller than its canopy, sets no canopy's thickness.
+    measured = np.ones(len(tf), bool) if free is None or free.sum() < 3 else free
     profile = np.full(bins, np.nan)
     for b in range(bins):
-        if (which == b).sum() >= 3:
-            profile[b] = np.percentile(height[which == b], 90)
+        if (measured & (which == b)).sum() >= 3:
+            profile[b] = np.percentile(height[measured & (which == b)], 90)
     if np.isnan(profile).all():
         return np.zeros(len(tf), bool)
     lo, hi = np.nanmin(profile), np.nanmax(profile)
@@ -904,8 +908,10 @@ def _thick_section(tf: np.ndarray, height: np.ndarray, colour: np.ndarray | None
     own = np.median(weighted[sel & free], axis=0)
     unlike = np.linalg.norm(weighted - own, axis=1) >= COLOUR_PART_CONTRAST  # of another material, or shaded
     unlike_share = [unlike[which == b].mean() if (which == b).sum() >= 3 else 0.0 for b in range(bins)]
-    if unlike[sel & free].mean() > SECTION_COLOUR_SPREAD or max(unlike_share) < 0.5:
-        return sel  # a run of no one colour, or no stretch of another (a wooden pin's shading), gives nothing to follow
+    # A run of no one colour gives nothing to follow; nor does one with no stretch of another colour (a wooden pin's
+    # shading) unless parts taken before bound it (an umbrella's crook and tip: the following stops at them).
+    if unlike[sel & free].mean() > SECTION_COLOUR_SPREAD or (max(unlike_share) < 0.5 and free.all()):
+        return sel
     reached = run.copy()
     first, last = np.nonzero(run)[0][[0, -1]]
     for step, b in ((-1, first - 1), (1, last + 1)):
@@ -918,8 +924,9 @@ def _thick_section(tf: np.ndarray, height: np.ndarray, colour: np.ndarray | None
             b += step
     if reached.sum() == run.sum():
         return sel
-    other = np.median(weighted[unlike], axis=0)
-    nearer = np.linalg.norm(weighted - own, axis=1) < np.linalg.norm(weighted - other, axis=1)
+    to_own = np.linalg.norm(weighted - own, axis=1)
+    nearer = (to_own < np.linalg.norm(weighted - np.median(weighted[unlike], axis=0), axis=1) if unlike.any()
+              else to_own < COLOUR_PART_CONTRAST)
     return sel | (reached[which] & ~run[which] & nearer)
 
 
@@ -1334,6 +1341,20 @@ class GeometricSegmenter:
         def colour_cut() -> float | None:
             return _colour_step(tf, colour)
 
+        def neck_cut(prior: float, cut: float, bins: int = 40) -> float:
+            """The middle of the narrowest stretch within COLOUR_CUT_REACH of `prior`, where it is narrower than
+            either side (`_neck_between`: an umbrella's bare shaft between its canopy and its grip); else `cut` (the
+            width step, which on an umbrella is its crook's, leaving the straight grip to the canopy)."""
+            edges, which = _bins_along(tf, bins)
+            middle = (edges[:-1] + edges[1:]) / 2
+            spread = np.array([np.subtract(*np.percentile(across[which == k], [90, 10])) if (which == k).sum() >= 3
+                               else np.inf for k in range(bins)])
+            spread[np.abs(middle - prior) > COLOUR_CUT_REACH] = np.inf
+            k = int(np.argmin(spread))
+            if np.isfinite(spread[k]) and _neck_between(tf, across, edges[k], edges[k + 1], bins):
+                return float(middle[k])
+            return cut
+
         @cache
         def bulk() -> float:  # per 5 mm cell of the table, not per pixel: a part nearer the camera has more pixels
             _, cell = np.unique(np.floor(world[:, :2] / 0.005).astype(np.int64), axis=0, return_index=True)
@@ -1360,6 +1381,8 @@ class GeometricSegmenter:
             size = {"taller": height, "shorter": height, "bigger": height + np.abs(across)}.get(by, np.abs(across))
             # bins fine enough that a small end's share lies inside the searched cuts (3 bins from either end)
             cut = _step_along(tf, size, prior, bins=max(20, int(np.ceil(3 / max(frac, 0.02)))))
+            if by == "far":  # the end beyond the narrow stretch that joins it to the bulk (an umbrella's shaft)
+                cut = neck_cut(prior, cut)
             by_colour = colour_cut()
             if (by_colour is not None and abs(by_colour - prior) <= COLOUR_CUT_REACH
                     and not _neck_between(tf, across, cut, by_colour)):
