@@ -267,6 +267,33 @@ def test_a_part_lying_flat_joins_the_object_and_its_shadow_does_not():
     assert not flat_extension(mask, rgb, table, np.zeros_like(mask)).any()
 
 
+def test_a_flat_part_within_the_planes_noise_joins_the_object_by_its_height():
+    # A pizza wheel lying flat, 3 mm thick, steel on a grey table: no colour of its own and each point's height
+    # within the plane's noise (σ 1.5 mm), but its area's median stands clear of the table's.
+    from ovalgrasp.geometry import Tabletop
+    from segmenter.geometric import TABLE_HEIGHT, raised_flat
+    rng = np.random.default_rng(5)
+    H, W = 80, 120
+    v, u = np.mgrid[0:H, 0:W]
+    height = rng.normal(0.0, 0.0015, (H, W))
+    handle = (v >= 30) & (v < 50) & (u >= 20) & (u < 60)
+    wheel = (v >= 28) & (v < 52) & (u >= 60) & (u < 88)
+    apart = (v >= 5) & (v < 20) & (u >= 95) & (u < 115)  # another flat thing, not touching the object
+    height[handle] = 0.03
+    height[wheel | apart] += 0.003
+    pixels = np.c_[u.ravel(), v.ravel()]
+    top = Tabletop(np.eye(4), 0.0, pixels, np.zeros((H * W, 3)), np.zeros((H * W, 3)), height.ravel(), False)
+    table = height < TABLE_HEIGHT
+    got = raised_flat(handle, top, table, np.zeros((H, W), bool))
+    assert (got & wheel).sum() >= 0.9 * wheel.sum()
+    assert not got[apart].any() and not got[handle].any() and (got & ~wheel).sum() <= 0.05 * wheel.sum()
+    assert not raised_flat(handle, top, table, wheel).any()  # another object's pixels stay its own
+    flat_table = rng.normal(0.0, 0.0015, (H, W))
+    flat_table[handle] = 0.03
+    top_plain = Tabletop(np.eye(4), 0.0, pixels, top.points_cam, top.points_world, flat_table.ravel(), False)
+    assert raised_flat(handle, top_plain, flat_table < TABLE_HEIGHT, np.zeros((H, W), bool)).sum() <= 20
+
+
 def test_the_thick_part_of_a_silhouette_drops_a_handle_and_keeps_the_body():
     from segmenter.geometric import _thick
     mask = np.zeros((200, 200), bool)
@@ -802,3 +829,29 @@ def test_a_cut_placed_along_the_length_says_how_uncertain_its_edge_is(kettle, su
         assert part.found and 0.6 * EDGE_SHARE * length <= part.edge_px <= 1.1 * EDGE_SHARE * length
     kettle_seg = GeometricSegmenter().segment(kettle[1], "kettle", ["handle"], ["spout"])
     assert all(p.edge_px == 0.0 for p in kettle_seg.parts)
+
+
+def test_a_blurred_barcode_is_found_and_a_side_face_between_two_edges_is_no_barcode():
+    # A carton at 640×480 from a robot's head: its barcode's bars a pixel wide or less, averaged over the sensor's
+    # pixels (edges too weak for the sharp-bar search), and its side face a 5-pixel stripe between two strong edges
+    # at the silhouette.
+    import cv2
+    from segmenter.geometric import _code_mask
+    rng = np.random.default_rng(4)
+    gray = np.full((120, 180), 40, np.uint8)  # the background
+    gray[10:110, 20:120] = 200  # the front face
+    gray[10:110, 120:126] = 250  # the side face, lit
+    obj = np.zeros(gray.shape, bool)
+    obj[10:110, 20:126] = True
+    fine = np.full((100, 128), 200, np.uint8)  # the code, 4x finer than the sensor
+    x, dark = 0, True
+    while x < 128:
+        w = int(rng.integers(2, 7))
+        fine[:, x:x + w] = 160 if dark else 200  # printed grey on the carton's white, dimly lit
+        x, dark = x + w, not dark
+    gray[70:95, 40:72] = cv2.resize(fine, (32, 25), interpolation=cv2.INTER_AREA)
+    rgb = np.repeat(gray[..., None], 3, axis=2)
+    found = _code_mask(rgb, gray, obj)
+    code = np.zeros_like(obj)
+    code[70:95, 40:72] = True
+    assert (found & code).sum() >= 0.6 * code.sum() and not found[:, 115:].any()

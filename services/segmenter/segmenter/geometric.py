@@ -48,6 +48,7 @@ FLAT_CHROMATICITY = 0.02  # chromaticity distance from the table's that marks a 
 FLAT_BRIGHTNESS = (0.3, 1.3)  # … or brightness outside this share of the table's (darker than any shadow, or brighter)
 FLAT_MIN_BRIGHTNESS = 60  # r + g + b below which chromaticity is noise
 FLAT_REACH_M = 0.12  # on the table this close to the clustered object (not a wall's foot in the image beside it)
+FLAT_RAISED_M = 0.0015  # 5×5-point median height that marks a pixel on the support as a flat part's
 FLAT_MAX_GROWTH = 4.0  # a region larger than this many times the clustered object is the table's own pattern
 BUMP_VOXEL = 0.004  # m: the surface round each point is fitted on this grid …
 BUMP_RING = (0.02, 0.04)  # m: … over the neighbours this far from it (beyond a cap's own radius)
@@ -84,6 +85,8 @@ OPEN_TOP_HEIGHT = 0.7  # … and below this share of the height, its inside: the
 OPEN_FAR_SHARE = 0.25  # of the points beyond the axis from the camera, low: the far wall's inside shows
 COLOUR_GROW_STEPS = 6  # pixels a protrusion may grow into the body along its own colour
 BAR_EDGE = 90.0  # horizontal Sobel response of a bar's edge (black on white steps reach ~1000)
+BAR_EDGE_WEAK = 40.0  # … and of a blurred one (a 640×480 view: bars a pixel wide)
+BAR_ALTERNATIONS = 3.5  # edges per 15 pixels of row: bars side by side (a stripe has two)
 # Where a length rule cuts an elongated object (a handle's end at 0.3 of it), the edge may lie this share of the
 # object's length off: the masks say so (PartMask.edge_px), and the scorer keeps grasps that far from parts to
 # avoid where it can. Unseen seeds 1-3: +3 part selections, none lost; 0.25 gave the same (session 13).
@@ -344,6 +347,29 @@ def flat_extension(mask: np.ndarray, rgb: np.ndarray, table: np.ndarray, others:
     return np.isin(comp, keep) if keep else np.zeros_like(mask)
 
 
+def raised_flat(mask: np.ndarray, top, table: np.ndarray, others: np.ndarray) -> np.ndarray:
+    """Pixels joined to the object's mask whose height above the support, median-filtered over 5×5 lifted points,
+    is FLAT_RAISED_M or more (parts lying flat, 2-5 mm thick: a pizza wheel, a tong's lower arm, a fork's tines):
+    too low for clustering and for one point's height, with the plane's noise ~1.5 mm, but not for an area's; steel
+    on a grey table has no colour of its own either. top: the frame's Tabletop."""
+    H, W = mask.shape
+    step = top.stride
+    grid = np.zeros(((H + step - 1) // step, (W + step - 1) // step), np.float32)  # one cell per lifted pixel
+    seen = ~np.isnan(top.height)
+    grid[top.pixels[seen, 1] // step, top.pixels[seen, 0] // step] = np.clip(top.height[seen], -0.05, 0.05)
+    median = cv2.medianBlur(grid, 5)
+    cells = lambda m: m[::step, ::step][:grid.shape[0], :grid.shape[1]]
+    raised = (median >= FLAT_RAISED_M) & cells(table & ~others & ~mask)
+    n, comp, stats, _ = cv2.connectedComponentsWithStats(raised.astype(np.uint8), connectivity=8)
+    touching = np.unique(comp[cells(_grown(mask, 2 * step)) & (comp > 0)])
+    min_cells = MIN_PART_PIXELS / step ** 2
+    keep = [c for c in touching if min_cells <= stats[c, cv2.CC_STAT_AREA] <= FLAT_MAX_GROWTH * mask.sum() / step ** 2]
+    if not keep:
+        return np.zeros_like(mask)
+    full = np.repeat(np.repeat(np.isin(comp, keep), step, axis=0), step, axis=1)[:H, :W]
+    return full & table & ~others & ~mask
+
+
 def _from_typical(value: float, bounds: tuple[float, float]) -> float:
     """Log-distance from the range's geometric middle: among clusters inside the range, the typical one wins."""
     return abs(float(np.log(max(value, 1e-3) / np.sqrt(bounds[0] * bounds[1]))))
@@ -572,10 +598,23 @@ def _opencv_codes(rgb: np.ndarray) -> list[np.ndarray]:
     return quads
 
 
+def _edge_alternations(gray: np.ndarray, gx: np.ndarray) -> np.ndarray:
+    """(H,W) float32: the vertical edges (peaks of the horizontal gradient above BAR_EDGE_WEAK, where it outweighs
+    the vertical one) per 15 pixels of row, averaged over 7 rows. Bars side by side give one per edge; a stripe
+    gives two; print's strokes run both ways."""
+    gy = cv2.Sobel(gray.astype(np.float32), cv2.CV_32F, 0, 1, ksize=3)
+    a = np.abs(gx)
+    peaks = (a > BAR_EDGE_WEAK) & (a >= np.roll(a, 1, axis=1)) & (a > np.roll(a, -1, axis=1))
+    along = cv2.blur(a, (15, 7)) > 2 * cv2.blur(np.abs(gy), (15, 7))
+    return cv2.blur(peaks.astype(np.float32), (15, 7)) * 15 * along
+
+
 def _code_mask(rgb: np.ndarray, gray: np.ndarray, obj_mask: np.ndarray) -> np.ndarray:
     """The object's barcode or QR code: where OpenCV's detectors localise one on the object; else (codes too
     small for them, as at 640×480 from a robot's head) the densest run of bars: rising and falling
-    black-white edges close together, filled to their enclosing rectangle."""
+    black-white edges close together, filled to their enclosing rectangle; where that run is no row of many bars
+    (a stripe between two edges) or none is sharp, the largest patch of many weak edges side by side
+    (`_edge_alternations`)."""
     on_object = []
     for quad in _opencv_codes(rgb):
         area = np.zeros(obj_mask.shape, np.uint8)
@@ -589,11 +628,22 @@ def _code_mask(rgb: np.ndarray, gray: np.ndarray, obj_mask: np.ndarray) -> np.nd
     rising = cv2.blur((gx > BAR_EDGE).astype(np.float32), (11, 5))
     falling = cv2.blur((gx < -BAR_EDGE).astype(np.float32), (11, 5))
     inner = cv2.erode(obj_mask.astype(np.uint8), np.ones((3, 3), np.uint8)) > 0
+    alternations = _edge_alternations(gray, gx)
     bars = (np.minimum(rising, falling) >= BAR_DENSITY) & inner
     bars = cv2.morphologyEx(bars.astype(np.uint8), cv2.MORPH_CLOSE, np.ones((5, 5), np.uint8)) > 0
-    if bars.sum() < MIN_PART_PIXELS:
-        return np.zeros_like(obj_mask)
-    ys, xs = np.nonzero(_largest_component(bars))
+    if bars.sum() >= MIN_PART_PIXELS:
+        bars = _largest_component(bars)
+    if bars.sum() < MIN_PART_PIXELS or np.median(alternations[bars]) < BAR_ALTERNATIONS:
+        # No run of sharp bars, or one that is a single stripe (a carton's side face between two edges): where the
+        # most bar edges lie side by side, blurred as a code is at 640×480 from a robot's head.
+        bars = cv2.morphologyEx(((alternations >= BAR_ALTERNATIONS) & inner).astype(np.uint8), cv2.MORPH_CLOSE,
+                                np.ones((5, 5), np.uint8)) > 0
+        if bars.sum() < MIN_PART_PIXELS:
+            return np.zeros_like(obj_mask)
+        bars = _largest_component(bars)
+        if bars.sum() < MIN_PART_PIXELS:
+            return np.zeros_like(obj_mask)
+    ys, xs = np.nonzero(bars)
     box = cv2.boxPoints(cv2.minAreaRect(np.c_[xs, ys].astype(np.float32)))
     out = np.zeros(obj_mask.shape, np.uint8)
     cv2.fillConvexPoly(out, np.round(box).astype(np.int32), 1)
@@ -1016,6 +1066,7 @@ class GeometricSegmenter:
         lab = _lab(frame.rgb)  # once per frame: the silhouette completion and the parts' colours use it
         obj_mask = complete_silhouette(obj_mask, lab, table, others & ~clustered)
         flat = flat_extension(obj_mask, frame.rgb, table, others & ~clustered)
+        flat |= raised_flat(obj_mask | flat, top, table, others & ~clustered)
         on_flat = (np.abs(top.height) < TABLE_HEIGHT) & flat[top.pixels[:, 1], top.pixels[:, 0]]
         if on_flat.any():  # its points join the object's, so that the part rules see the whole length
             from scipy.spatial import cKDTree
