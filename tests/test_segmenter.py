@@ -526,6 +526,27 @@ def test_a_thick_section_between_parts_taken_before_follows_its_colour_into_its_
     assert (_thick_section(tf, pin, np.tile(fabric, (len(tf), 1))) == _thick_section(tf, pin)).all()
 
 
+def test_a_front_rim_seen_over_a_quarter_turn_is_the_bowls_and_the_handle_beyond_its_lip_is_the_handle():
+    # A colander seen from the front: its flared rim sticks out of the cylinder fitted lower down over 80° only, and
+    # a side handle joins it; the rim lies on one circle round the axis, the handle does not.
+    rng = np.random.default_rng(6)
+    angle = np.radians(rng.uniform(-40, 40, 600))
+    lip = 0.10 + rng.normal(0, 0.0008, 600)
+    rim = np.c_[lip * np.cos(angle), lip * np.sin(angle), np.full(600, 0.095)]
+    r = rng.uniform(0.10, 0.135, 150)
+    handle = np.c_[r * np.cos(np.radians(30)), r * np.sin(np.radians(30)) + rng.uniform(-0.006, 0.006, 150),
+                   np.full(150, 0.095)]
+    world = np.r_[rim, handle]
+    zf = np.full(len(world), 0.95)
+    reach = np.linalg.norm(world[:, :2], axis=1)
+    around = np.arctan2(world[:, 1], world[:, 0])
+    is_handle = np.arange(len(world)) >= 600
+    sel, on_rim = GeometricSegmenter._protrusion("all", world, zf, reach, np.ones(len(world), bool), None, None,
+                                                 around, np.zeros(2))
+    assert not sel[~is_handle].any() and sel[is_handle & (reach > 0.11)].all()
+    assert on_rim[~is_handle].all()
+
+
 def test_a_labels_elliptic_edges_leave_the_shoulder_and_the_foot_to_the_container():
     from segmenter.geometric import _label_heights
     H, W = 60, 40

@@ -19,6 +19,14 @@ PROTRUSION_MARGIN = 0.006  # beyond the body's surface: part of a handle or spou
 # A protruding component wrapping farther round the body's axis is a rim (a colander flaring above the heights its
 # cylinder was fitted on), not a handle: unseen seeds 1-3 +2 part selections (colander), none lost; public identical.
 RIM_SPAN = np.radians(150)
+# … and so is one most of which (RIM_ON_SHARE) lies on a circle round about the body's axis (within RIM_AXIS_OFFSET
+# of its radius), over RIM_MIN_SPAN of it at least: a front rim seen over 80°, joined to a handle.
+RIM_ON_SHARE = 0.5
+RIM_AXIS_OFFSET = 0.3
+RIM_MIN_SPAN = np.radians(45)
+RIM_MIN_POINTS = 30
+CIRCLE_INLIER = 0.003  # m: a point this close to a fitted circle lies on it (depth noise, facets)
+CIRCLE_MAX_RADIUS = 0.5  # m: circles through three nearly collinear points are no rim
 ATTACHMENT_MARGIN = 0.002  # … and this far out it still belongs to one it touches, …
 # … within this many 8 mm hops of it: a body's silhouette sides, where a fitted cylinder runs a little inside them,
 # lie that far out too, and a spout's join walked 8 cm up a watering can's side. Seeds 1-5: coverage up on 11
@@ -232,6 +240,32 @@ def _fit_circle(xy: np.ndarray) -> tuple[np.ndarray, float]:
     sol, *_ = np.linalg.lstsq(np.c_[xy, np.ones(len(xy))], -(xy ** 2).sum(axis=1), rcond=None)
     centre = -sol[:2] / 2
     return centre, float(np.sqrt(max(float(centre @ centre - sol[2]), 0.0)))
+
+
+def _consensus_circle(xy: np.ndarray, tolerance: float = CIRCLE_INLIER, tries: int = 256,
+                      scored: int = 2000) -> tuple[np.ndarray, float]:
+    """Centre (2,) and radius of the circle the most points lie within `tolerance` of, among circles through
+    random triples (seeded: the same points give the same circle), refitted on those points: a least-squares fit to
+    all of them is pulled off by what is not on the circle (a handle joined to a rim)."""
+    if len(xy) < 3:
+        return (xy.mean(axis=0) if len(xy) else np.zeros(2)), 0.0
+    rng = np.random.default_rng(0)
+    sample = xy[rng.choice(len(xy), min(len(xy), scored), replace=False)]
+    a, b, c = (xy[rng.integers(0, len(xy), tries)] for _ in range(3))
+    d = 2 * (a[:, 0] * (b[:, 1] - c[:, 1]) + b[:, 0] * (c[:, 1] - a[:, 1]) + c[:, 0] * (a[:, 1] - b[:, 1]))
+    sa, sb, sc = ((p * p).sum(axis=1) for p in (a, b, c))
+    with np.errstate(divide="ignore", invalid="ignore"):  # collinear triples: no circle, dropped below
+        centres = np.c_[sa * (b[:, 1] - c[:, 1]) + sb * (c[:, 1] - a[:, 1]) + sc * (a[:, 1] - b[:, 1]),
+                        sa * (c[:, 0] - b[:, 0]) + sb * (a[:, 0] - c[:, 0]) + sc * (b[:, 0] - a[:, 0])] / d[:, None]
+    radii = np.linalg.norm(a - centres, axis=1)
+    ok = np.isfinite(radii) & (radii > 0) & (radii < CIRCLE_MAX_RADIUS)
+    if not ok.any():
+        return _fit_circle(xy)
+    centres, radii = centres[ok], radii[ok]
+    off = np.abs(np.linalg.norm(sample[None] - centres[:, None], axis=2) - radii[:, None])
+    best = int((off < tolerance).sum(axis=1).argmax())
+    on = np.abs(np.linalg.norm(xy - centres[best], axis=1) - radii[best]) < tolerance
+    return _fit_circle(xy[on]) if on.sum() >= 3 else (centres[best], float(radii[best]))
 
 
 def _inside_outline(world: np.ndarray, within: np.ndarray, frac: float, cell: float = 0.004) -> np.ndarray:
@@ -1216,7 +1250,7 @@ class GeometricSegmenter:
                     claimed &= ~sel
             else:  # protrusion
                 sel, rim = self._protrusion(rule["protrusion"], world, zf, radial,
-                                            protruding & ~claimed, rule.get("tip"), rule.get("split"), around)
+                                            protruding & ~claimed, rule.get("tip"), rule.get("split"), around, axis_xy)
                 if sel.any() and "tip" not in rule and "split" not in rule:
                     sel |= _attached(world, sel, touching & ~claimed & ~rim, hops=JOIN_HOPS)
                     sel |= _attached(world, sel, touching & ~claimed & rim, hops=2)  # where it meets the rim
@@ -1445,17 +1479,37 @@ class GeometricSegmenter:
 
     @staticmethod
     def _protrusion(selector: str, world: np.ndarray, zf: np.ndarray, reach: np.ndarray, candidates: np.ndarray,
-                    tip: float | None = None, split: str | None = None, around: np.ndarray | None = None
-                    ) -> tuple[np.ndarray, np.ndarray]:
+                    tip: float | None = None, split: str | None = None, around: np.ndarray | None = None,
+                    axis_xy: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
         """Points of the protruding component(s) chosen by `selector`; `tip` keeps only their outer fraction,
         `split` (upper | lower) the half above or below their median height.
 
         reach: (N,) distance from the core's axis across the view.
         around: (N,) each point's angle round the body's axis, or None: a component that wraps round the body (a
         bowl's flared rim) is the body's; only what sticks out of it (the colander's handles on the rim) protrudes.
+        axis_xy: (2,) the body's axis, where `around` is given: a component lying on a circle round it is a rim too.
         Returns the chosen points and the rim's (N,) bool (no handle grows into it).
         """
         sel, rim = np.zeros(len(world), bool), np.zeros(len(world), bool)
+
+        def rim_lip(pts):
+            """(centre, radius of its outer lip) where the component is a rim, else None: it wraps round the body's
+            axis (its own centre: the body's was fitted lower down), or most of it lies on one circle centred near
+            that axis, however little of it is in view (a colander's front rim joined to a handle)."""
+            if around is None:
+                return None
+            xy = world[pts, :2]
+            if _angular_span(around[pts]) > RIM_SPAN:  # its outer lip: the farthest tenth are a handle's or beyond
+                centre = _fit_circle(xy)[0]
+                return centre, float(np.percentile(np.linalg.norm(xy - centre, axis=1), 90))
+            if axis_xy is None or len(pts) < RIM_MIN_POINTS:
+                return None
+            centre, radius = _consensus_circle(xy)
+            on = np.abs(np.linalg.norm(xy - centre, axis=1) - radius) < CIRCLE_INLIER
+            if (on.mean() >= RIM_ON_SHARE and np.linalg.norm(centre - axis_xy) <= RIM_AXIS_OFFSET * radius
+                    and _angular_span(around[pts[on]]) >= RIM_MIN_SPAN):
+                return centre, radius
+            return None
 
         def components(idx):
             comp = _pieces(world[idx], 0.012)
@@ -1466,14 +1520,14 @@ class GeometricSegmenter:
         if len(idx) < 5:
             return sel, rim
         comp, sizes, big = components(idx)
-        wraps = {c: around is not None and _angular_span(around[idx[comp == c]]) > RIM_SPAN for c in big}
-        if any(wraps.values()):
+        lips = {c: rim_lip(idx[comp == c]) for c in big}
+        if any(lip is not None for lip in lips.values()):
             keep = []
             for c in big:
                 pts = idx[comp == c]
-                if wraps[c]:  # round its own axis: the body's was fitted lower down
-                    out = np.linalg.norm(world[pts, :2] - _fit_circle(world[pts, :2])[0], axis=1)
-                    beyond = out > np.percentile(out, 90) + PROTRUSION_MARGIN  # the rim's outer lip and beyond
+                if lips[c] is not None:
+                    centre, lip = lips[c]
+                    beyond = np.linalg.norm(world[pts, :2] - centre, axis=1) > lip + PROTRUSION_MARGIN
                     rim[pts[~beyond]] = True
                     pts = pts[beyond]
                 keep.append(pts)
