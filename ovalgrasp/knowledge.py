@@ -18,6 +18,7 @@ SHAPES = ("upright", "elongated", "box")
 RULE_KINDS = ("core", "top", "bump", "arch", "bottom", "narrow_end", "band", "section", "protrusion", "end", "inside",
               "texture")
 END_BY = ("wider", "narrower", "taller", "shorter", "bigger", "far", "near")  # which end an `end` rule takes
+END_CUTS = ("colour", "width")  # an end's cut moves to a colour change near it (default), or stays at the width step
 FILES = ("data/knowledge_base.yaml", "data/knowledge_objects.yaml")
 
 
@@ -163,6 +164,8 @@ def _check_rule(where: str, rule) -> None:
     kind = rule if isinstance(rule, str) else (next(iter(rule)) if isinstance(rule, dict) and rule else None)
     if kind not in RULE_KINDS:
         raise KnowledgeBaseError(f"{where}: rule {rule!r} is not one of {', '.join(RULE_KINDS)}")
+    if isinstance(rule, dict) and "cut" in rule and (kind != "end" or rule["cut"] not in END_CUTS):
+        raise KnowledgeBaseError(f"{where}: cut: is for end rules only, one of {' | '.join(END_CUTS)}; got {rule!r}")
     if kind == "end":
         value = rule["end"]
         if (not isinstance(value, (list, tuple)) or len(value) != 2 or value[0] not in END_BY

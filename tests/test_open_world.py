@@ -29,6 +29,8 @@ def _documents():
     (lambda d: d["objects"]["knife"]["parts"]["handle"].update(rule={"end": ["widest", 0.4]}), "rule end expects"),
     (lambda d: d["objects"]["mug"]["parts"]["body"].update(rule={"inside": ["handle", 1.5]}), "rule inside expects"),
     (lambda d: d["objects"]["mug"]["parts"]["handle"].update(rule={"inside": ["body", 0.2]}), "not a part listed before"),
+    (lambda d: d["objects"]["knife"]["parts"]["handle"].update(rule={"end": ["wider", 0.4], "cut": "shape"}), "cut:"),
+    (lambda d: d["objects"]["mug"]["parts"]["handle"].update(rule={"protrusion": "largest", "cut": "width"}), "cut:"),
 ])
 def test_malformed_knowledge_fails_loudly_naming_the_entry(corrupt, message):
     docs = copy.deepcopy(_documents())

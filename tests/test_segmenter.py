@@ -547,6 +547,23 @@ def test_a_front_rim_seen_over_a_quarter_turn_is_the_bowls_and_the_handle_beyond
     assert on_rim[~is_handle].all()
 
 
+def test_a_forks_tines_start_where_it_widens_and_its_steel_neck_stays_with_the_handle():
+    # A fork seen from above: a plastic grip, then steel: a neck flaring from 8 to 22 mm, then the tines, 24 mm wide.
+    # The colour changes where the neck starts; the knowledge base's `cut: width` keeps the cut at the tines.
+    rng = np.random.default_rng(7)
+    t = rng.uniform(0.0, 1.0, 6000)
+    half = np.select([t < 0.55, t < 0.75], [0.006, np.interp(t, [0.55, 0.75], [0.004, 0.011])], 0.012)
+    world = np.c_[t * 0.18, rng.uniform(-1, 1, len(t)) * half, np.full(len(t), 0.004)]
+    colour = np.where((t < 0.55)[:, None], [[60.0, 170.0, 150.0]], [[160.0, 128.0, 128.0]])
+    _, end_sel = GeometricSegmenter._long_axis(world, world[:, 2], colour)
+    neck, tines = (t >= 0.58) & (t < 0.68), t >= 0.78
+    assert end_sel("wider", 0.3)[neck].all()  # by default the cut moves to the colour change
+    by_width = end_sel("wider", 0.3, by_colour=False)
+    assert by_width[tines].mean() > 0.95 and not by_width[neck].any()
+    from ovalgrasp.knowledge import load_knowledge_base
+    assert load_knowledge_base().objects["fork"].parts["tines"].rule == {"end": ["wider", 0.3], "cut": "width"}
+
+
 def test_a_labels_elliptic_edges_leave_the_shoulder_and_the_foot_to_the_container():
     from segmenter.geometric import _label_heights
     H, W = 60, 40

@@ -666,7 +666,8 @@ objects:
     footprint_m: [0.14, 0.22]
     height_m: [0.005, 0.03]
     parts:
-      tines: {kind: tip, synonyms: [tines, prongs, points, head], rule: {end: [wider, 0.3]}}
+      # the steel neck between grip and tines is the handle's, whatever its colour: the cut stays where it widens
+      tines: {kind: tip, synonyms: [tines, prongs, points, head], rule: {end: [wider, 0.3], cut: width}}
       handle: {kind: handle, synonyms: [handle, grip], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [tines], keywords: [spear, stab, twirl, pasta]}

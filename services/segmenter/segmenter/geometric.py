@@ -1238,7 +1238,7 @@ class GeometricSegmenter:
                 sel = (zf >= lo) & (zf <= hi) & ~protruding
             elif kind == "end":
                 by, frac = rule["end"]
-                sel = end_sel(by, frac)
+                sel = end_sel(by, frac, by_colour=rule.get("cut", "colour") == "colour")
             elif kind == "section":
                 thick = _thick_section(axis_t, z, colour, ~claimed)
                 sel = thick if rule["section"] == "thick" else ~thick
@@ -1410,10 +1410,11 @@ class GeometricSegmenter:
 
     @staticmethod
     def _long_axis(world: np.ndarray, height: np.ndarray, colour: np.ndarray):
-        """Each point's place along the object's long axis (0..1) and `end_sel(by, frac)`: the points of the end
+        """Each point's place along the object's long axis (0..1) and `end_sel(by, frac, by_colour)`: the points of the end
         that `by` picks (wider, narrower, taller, shorter, bigger in both; far from or near the bulk: an umbrella's
         handle and tip either side of its folded canopy), cut where the cross-section steps near `frac` of the
-        length, or where the colour changes (a blue handle, grey tines) within COLOUR_CUT_REACH of it.
+        length, or where the colour changes (a blue handle, grey tines) within COLOUR_CUT_REACH of it unless
+        `by_colour` is False (the knowledge base's `cut: width`: a fork's steel neck is its handle's).
         colour: (N,3) each point's CIE Lab."""
         xy = world[:, :2] - world[:, :2].mean(axis=0)
         _, _, vt = np.linalg.svd(xy, full_matrices=False)
@@ -1455,7 +1456,7 @@ class GeometricSegmenter:
         measures = {"taller": tall, "shorter": tall, "wider": wide, "narrower": wide,
                     "bigger": lambda end: wide(end) * tall(end)}
 
-        def end_sel(by: str, frac: float) -> np.ndarray:
+        def end_sel(by: str, frac: float, by_colour: bool = True) -> np.ndarray:
             a, b = tf <= 0.2, tf >= 0.8
             if by in ("far", "near"):  # from the bulk: half the object's area on the table lies either side
                 va, vb = bulk(), 1.0 - bulk()
@@ -1468,10 +1469,10 @@ class GeometricSegmenter:
             cut = _step_along(tf, size, prior, bins=max(20, int(np.ceil(3 / max(frac, 0.02)))))
             if by == "far":  # the end beyond the narrow stretch that joins it to the bulk (an umbrella's shaft)
                 cut = neck_cut(prior, cut)
-            by_colour = colour_cut()
-            if (by_colour is not None and abs(by_colour - prior) <= COLOUR_CUT_REACH
-                    and not _neck_between(tf, across, cut, by_colour)):
-                cut = by_colour
+            colour_at = colour_cut() if by_colour else None
+            if (colour_at is not None and abs(colour_at - prior) <= COLOUR_CUT_REACH
+                    and not _neck_between(tf, across, cut, colour_at)):
+                cut = colour_at
             # a small end (an umbrella's tip) stays small where the object's big step or colour change lies far away
             cut = min(cut, END_SHARE_LIMIT * frac) if pick_a else max(cut, 1 - END_SHARE_LIMIT * frac)
             return tf <= cut if pick_a else tf >= cut
