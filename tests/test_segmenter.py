@@ -180,27 +180,33 @@ def test_a_hint_on_a_fragment_takes_the_best_candidate_that_holds_it():
 
 def test_a_click_inside_an_outline_is_that_object():
     """A pan seen from above: its floor lies too low to cluster, so a click there covers no point; the hint is
-    the cluster whose outline in the image encloses the click (the innermost), and a click outside every outline
-    finds nothing."""
+    the cluster whose outline in the image encloses the click (the innermost). A click on a part lying flat beyond
+    a cluster's end (a fork's tines), inside no outline, is the cluster nearest it on the table; a click on the table
+    far from every cluster finds nothing."""
     import cv2
 
-    from segmenter.geometric import _hinted_cluster
+    from segmenter.geometric import HINT_REACH_M, _hinted_cluster
     angles = np.linspace(0, 2 * np.pi, 400, endpoint=False)
     ring = np.c_[200 + 80 * np.cos(angles), 200 + 80 * np.sin(angles)]
     inner = np.c_[200 + 30 * np.cos(angles), 230 + 30 * np.sin(angles)]  # a spoon left in the pan, also a ring
     beside = np.c_[np.repeat(np.arange(400, 420), 20), np.tile(np.arange(190, 210), 20)]
-    pixels = np.concatenate([ring, inner, beside]).round().astype(int)
-    labels = np.repeat([0, 1, 2], [len(ring), len(inner), len(beside)])
+    flat = np.c_[np.repeat(np.arange(440, 470), 20), np.tile(np.arange(190, 210), 30)]  # the tines, on the table
+    table = np.c_[np.repeat(np.arange(560, 620), 20), np.tile(np.arange(390, 410), 60)]
+    pixels = np.concatenate([ring, inner, beside, flat, table]).round().astype(int)
+    labels = np.repeat([0, 1, 2, -1, -1], [len(ring), len(inner), len(beside), len(flat), len(table)])
+    world = np.c_[pixels * 0.001, np.where(labels >= 0, 0.02, 0.0)]  # 1 mm per pixel on the table
     members_of = {i: labels == i for i in range(3)}
 
     def click(u, v):
         region = np.zeros((480, 640), np.float32)
         region[v, u] = 1.0
-        return _hinted_cluster(cv2.GaussianBlur(region, (0, 0), 6.0), [0, 1, 2], members_of, pixels)
+        return _hinted_cluster(cv2.GaussianBlur(region, (0, 0), 6.0), [0, 1, 2], members_of, pixels, world)
     assert click(200, 160) == 0  # inside the pan, beside the spoon
     assert click(200, 230) == 1  # inside both outlines: the innermost
     assert click(410, 200) == 2  # on a cluster's points
-    assert click(600, 50) is None
+    assert click(460, 200) == 2 and 0.021 < HINT_REACH_M  # on the tines, 21-50 mm beyond the handle's end
+    assert click(590, 400) is None  # on the table, 15 cm from everything
+    assert click(600, 50) is None  # on no lifted point
 
 
 def test_a_string_bed_is_what_lies_well_inside_its_frame():

@@ -55,6 +55,7 @@ COMPLETION_TABLE_DISTANCE = 30.0  # Lab distance from the table's colour that ma
 FLAT_CHROMATICITY = 0.02  # chromaticity distance from the table's that marks a pixel on the support as an object's …
 FLAT_BRIGHTNESS = (0.3, 1.3)  # … or brightness outside this share of the table's (darker than any shadow, or brighter)
 FLAT_MIN_BRIGHTNESS = 60  # r + g + b below which chromaticity is noise
+HINT_REACH_M = 0.05  # a click on the table this close to a cluster (a part lying flat beside it) is that object's
 FLAT_REACH_M = 0.12  # on the table this close to the clustered object (not a wall's foot in the image beside it)
 FLAT_RAISED_M = 0.0015  # 5×5-point median height that marks a pixel on the support as a flat part's
 FLAT_MAX_GROWTH = 4.0  # a region larger than this many times the clustered object is the table's own pattern
@@ -487,7 +488,7 @@ def choose_target(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray
             c += _colour_cost(float(share.min()))
         return c
 
-    hinted = None if hint is None else _hinted_cluster(hint, ids, members_of, pixels)
+    hinted = None if hint is None else _hinted_cluster(hint, ids, members_of, pixels, world)
     if hint is not None and hinted is None:
         return None
     alone = {i: cost([i]) for i in ids}
@@ -547,10 +548,12 @@ def choose_target(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray
     return TargetChoice(chosen, (disjoint[1][0] - best_cost) if len(disjoint) > 1 else 3.0, disjoint)
 
 
-def _hinted_cluster(hint: np.ndarray, ids: list[int], members_of: dict, pixels: np.ndarray) -> int | None:
+def _hinted_cluster(hint: np.ndarray, ids: list[int], members_of: dict, pixels: np.ndarray,
+                    world: np.ndarray) -> int | None:
     """The cluster the hint covers most; where it covers none (a click on a pan's floor, too low to cluster), the
-    one whose convex outline in the image holds most of it (the innermost of those holding about as much); None
-    when no outline holds any."""
+    one whose convex outline in the image holds most of it (the innermost of those holding about as much); where no
+    outline holds any (a click on a fork's tines, lying flat beyond its handle's end), the cluster nearest the
+    clicked points on the table, within HINT_REACH_M; else None. pixels, world: (N,2), (N,≥2) every lifted point."""
     cover = {i: float(hint[pixels[members_of[i], 1], pixels[members_of[i], 0]].sum()) for i in ids}
     if max(cover.values()) > 0:
         return max(ids, key=cover.get)
@@ -560,9 +563,15 @@ def _hinted_cluster(hint: np.ndarray, ids: list[int], members_of: dict, pixels: 
         cv2.fillConvexPoly(outline, cv2.convexHull(pixels[members_of[i]].astype(np.int32)), 1)
         cover[i], area[i] = float(hint[outline > 0].sum()), int(outline.sum())
     most = max(cover.values())
-    if most <= 0:
+    if most > 0:
+        return min((i for i in ids if cover[i] >= 0.5 * most), key=area.get)
+    clicked = world[hint[pixels[:, 1], pixels[:, 0]] > 0, :2]
+    if not len(clicked):
         return None
-    return min((i for i in ids if cover[i] >= 0.5 * most), key=area.get)
+    from scipy.spatial import cKDTree
+    gap = {i: float(cKDTree(world[members_of[i], :2]).query(clicked)[0].min()) for i in ids}
+    nearest = min(ids, key=gap.get)
+    return nearest if gap[nearest] <= HINT_REACH_M else None
 
 
 def _hidden_between(i: int, j: int, labels: np.ndarray, pixels: np.ndarray, range_m: np.ndarray, every) -> bool:
