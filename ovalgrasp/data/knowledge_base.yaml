@@ -36,7 +36,8 @@
 #                              split: upper | lower keeps the half above / below its median height
 #   end: [by, f]               one end of the long axis, f of the length (cut where the profile steps, at most 3f); by = taller | shorter | wider | narrower (cross-section) | bigger (width × height: arms spread apart either way)
 #                              far | near (from the bulk; far: past the neck that joins it); it moves to a colour change
-#                              near f unless cut: width (a fork's steel neck is its handle's: its tines start where it widens)
+#                              near f unless cut: width (a fork's steel neck is its handle's: its tines start where
+#                              it widens)
 #   section: thick | thin      along the long axis, the thickest stretch (a rolling pin's roller) or the rest
 #   inside: [part, f]          of a part listed before it, the points farther inside its outline on the table than f
 #                              of its deepest point's depth (a racket's string bed inside its frame)

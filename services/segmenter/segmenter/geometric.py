@@ -1419,10 +1419,10 @@ class GeometricSegmenter:
 
     @staticmethod
     def _long_axis(world: np.ndarray, height: np.ndarray, colour: np.ndarray):
-        """Each point's place along the object's long axis (0..1) and `end_sel(by, frac, by_colour)`: the points of the end
-        that `by` picks (wider, narrower, taller, shorter, bigger in both; far from or near the bulk: an umbrella's
-        handle and tip either side of its folded canopy), cut where the cross-section steps near `frac` of the
-        length, or where the colour changes (a blue handle, grey tines) within COLOUR_CUT_REACH of it unless
+        """Each point's place along the object's long axis (0..1) and `end_sel(by, frac, by_colour)`: the points of
+        the end that `by` picks (wider, narrower, taller, shorter, bigger in both; far from or near the bulk: an
+        umbrella's handle and tip either side of its folded canopy), cut where the cross-section steps near `frac`
+        of the length, or where the colour changes (a blue handle, grey tines) within COLOUR_CUT_REACH of it unless
         `by_colour` is False (the knowledge base's `cut: width`: a fork's steel neck is its handle's).
         colour: (N,3) each point's CIE Lab."""
         xy = world[:, :2] - world[:, :2].mean(axis=0)
