@@ -180,6 +180,15 @@ def _colour_step(tf: np.ndarray, colour: np.ndarray, bins: int = 20) -> float | 
     return float(edges[filled[best]]) if strays <= 1 else None  # stripes are not two parts
 
 
+def _bin_spreads(tf: np.ndarray, across: np.ndarray, bins: int) -> tuple[np.ndarray, np.ndarray]:
+    """Bins along the length: their edges (bins + 1,) and each bin's own width across (90th - 10th percentile of
+    the signed offset), NaN where it holds fewer than 3 points."""
+    edges, which = _bins_along(tf, bins)
+    spread = np.array([np.subtract(*np.percentile(across[which == k], [90, 10])) if (which == k).sum() >= 3
+                       else np.nan for k in range(bins)])
+    return edges, spread
+
+
 def _neck_between(tf: np.ndarray, across: np.ndarray, a: float, b: float, bins: int = 20) -> bool:
     """Whether the stretch between cuts a and b along the length is narrower than what lies either side of it (a
     scoop's metal neck between its grip and bowl: it belongs with the grip, whatever its colour).
@@ -188,10 +197,8 @@ def _neck_between(tf: np.ndarray, across: np.ndarray, a: float, b: float, bins: 
     Either side only within NECK_REACH of the stretch: an umbrella's straight grip between its crook and its
     shaft is no neck."""
     lo, hi = min(a, b), max(a, b)
-    edges, which = _bins_along(tf, bins)
+    edges, spread = _bin_spreads(tf, across, bins)
     middle = (edges[:-1] + edges[1:]) / 2
-    spread = np.array([np.subtract(*np.percentile(across[which == k], [90, 10])) if (which == k).sum() >= 3
-                       else np.nan for k in range(bins)])
     beside = ((middle >= lo) & (middle < hi), (middle < lo) & (middle >= lo - NECK_REACH),
               (middle >= hi) & (middle < hi + NECK_REACH))
     sides = [spread[m & ~np.isnan(spread)] for m in beside]
@@ -375,11 +382,15 @@ def flat_extension(mask: np.ndarray, rgb: np.ndarray, table: np.ndarray, others:
     odd = ((np.linalg.norm(chromaticity - ref_chromaticity, axis=2) > FLAT_CHROMATICITY)
            & (brightness >= FLAT_MIN_BRIGHTNESS)) | (ratio < FLAT_BRIGHTNESS[0]) | (ratio > FLAT_BRIGHTNESS[1])
     candidates = (table & odd & ~others & ~mask).astype(np.uint8)
-    n, comp, stats, _ = cv2.connectedComponentsWithStats(candidates, connectivity=8)
-    touching = np.unique(comp[_grown(mask, 2) & (comp > 0)])
-    limit = FLAT_MAX_GROWTH * mask.sum()
-    keep = [c for c in touching if MIN_PART_PIXELS <= stats[c, cv2.CC_STAT_AREA] <= limit]
-    return np.isin(comp, keep) if keep else np.zeros_like(mask)
+    return _touching_components(candidates, _grown(mask, 2), MIN_PART_PIXELS, FLAT_MAX_GROWTH * mask.sum())
+
+
+def _touching_components(candidates: np.ndarray, near: np.ndarray, min_area: float, max_area: float) -> np.ndarray:
+    """The 8-connected components of `candidates` that reach into `near`, of min_area to max_area pixels."""
+    _, comp, stats, _ = cv2.connectedComponentsWithStats(candidates.astype(np.uint8), connectivity=8)
+    touching = np.unique(comp[near & (comp > 0)])
+    keep = [c for c in touching if min_area <= stats[c, cv2.CC_STAT_AREA] <= max_area]
+    return np.isin(comp, keep) if keep else np.zeros(candidates.shape, bool)
 
 
 def raised_flat(mask: np.ndarray, top, table: np.ndarray, others: np.ndarray) -> np.ndarray:
@@ -395,13 +406,9 @@ def raised_flat(mask: np.ndarray, top, table: np.ndarray, others: np.ndarray) ->
     median = cv2.medianBlur(grid, 5)
     cells = lambda m: m[::step, ::step][:grid.shape[0], :grid.shape[1]]
     raised = (median >= FLAT_RAISED_M) & cells(table & ~others & ~mask)
-    n, comp, stats, _ = cv2.connectedComponentsWithStats(raised.astype(np.uint8), connectivity=8)
-    touching = np.unique(comp[cells(_grown(mask, 2 * step)) & (comp > 0)])
-    min_cells = MIN_PART_PIXELS / step ** 2
-    keep = [c for c in touching if min_cells <= stats[c, cv2.CC_STAT_AREA] <= FLAT_MAX_GROWTH * mask.sum() / step ** 2]
-    if not keep:
-        return np.zeros_like(mask)
-    full = np.repeat(np.repeat(np.isin(comp, keep), step, axis=0), step, axis=1)[:H, :W]
+    joined = _touching_components(raised, cells(_grown(mask, 2 * step)), MIN_PART_PIXELS / step ** 2,
+                                  FLAT_MAX_GROWTH * mask.sum() / step ** 2)
+    full = np.repeat(np.repeat(joined, step, axis=0), step, axis=1)[:H, :W]
     return full & table & ~others & ~mask
 
 
@@ -672,18 +679,13 @@ def _code_mask(rgb: np.ndarray, gray: np.ndarray, obj_mask: np.ndarray) -> np.nd
     falling = cv2.blur((gx < -BAR_EDGE).astype(np.float32), (11, 5))
     inner = cv2.erode(obj_mask.astype(np.uint8), np.ones((3, 3), np.uint8)) > 0
     alternations = _edge_alternations(gray, gx)
-    bars = (np.minimum(rising, falling) >= BAR_DENSITY) & inner
-    bars = cv2.morphologyEx(bars.astype(np.uint8), cv2.MORPH_CLOSE, np.ones((5, 5), np.uint8)) > 0
-    if bars.sum() >= MIN_PART_PIXELS:
-        bars = _largest_component(bars)
+    patch = lambda m: _largest_component(cv2.morphologyEx(m.astype(np.uint8), cv2.MORPH_CLOSE,
+                                                          np.ones((5, 5), np.uint8)) > 0)
+    bars = patch((np.minimum(rising, falling) >= BAR_DENSITY) & inner)
     if bars.sum() < MIN_PART_PIXELS or np.median(alternations[bars]) < BAR_ALTERNATIONS:
         # No run of sharp bars, or one that is a single stripe (a carton's side face between two edges): where the
         # most bar edges lie side by side, blurred as a code is at 640×480 from a robot's head.
-        bars = cv2.morphologyEx(((alternations >= BAR_ALTERNATIONS) & inner).astype(np.uint8), cv2.MORPH_CLOSE,
-                                np.ones((5, 5), np.uint8)) > 0
-        if bars.sum() < MIN_PART_PIXELS:
-            return np.zeros_like(obj_mask)
-        bars = _largest_component(bars)
+        bars = patch((alternations >= BAR_ALTERNATIONS) & inner)
         if bars.sum() < MIN_PART_PIXELS:
             return np.zeros_like(obj_mask)
     ys, xs = np.nonzero(bars)
@@ -1440,11 +1442,9 @@ class GeometricSegmenter:
             """The middle of the narrowest stretch within COLOUR_CUT_REACH of `prior`, where it is narrower than
             either side (`_neck_between`: an umbrella's bare shaft between its canopy and its grip); else `cut` (the
             width step, which on an umbrella is its crook's, leaving the straight grip to the canopy)."""
-            edges, which = _bins_along(tf, bins)
+            edges, spread = _bin_spreads(tf, across, bins)
             middle = (edges[:-1] + edges[1:]) / 2
-            spread = np.array([np.subtract(*np.percentile(across[which == k], [90, 10])) if (which == k).sum() >= 3
-                               else np.inf for k in range(bins)])
-            spread[np.abs(middle - prior) > COLOUR_CUT_REACH] = np.inf
+            spread[np.isnan(spread) | (np.abs(middle - prior) > COLOUR_CUT_REACH)] = np.inf
             k = int(np.argmin(spread))
             if np.isfinite(spread[k]) and _neck_between(tf, across, edges[k], edges[k + 1], bins):
                 return float(middle[k])
