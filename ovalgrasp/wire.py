@@ -1,6 +1,9 @@
 """Conversion between protobuf messages and domain types: the only place frames cross the wire boundary."""
 from __future__ import annotations
 
+import threading
+from collections import OrderedDict
+
 import numpy as np
 
 from .camera import Intrinsics
@@ -113,8 +116,38 @@ def check_frame(frame: Frame) -> Frame:
     return frame
 
 
-def frame_from_pb(msg: pb.Frame, need_rgb: bool = True) -> Frame:
-    depth = depth_from_pb(msg.depth, "frame.depth")
+class RecentDepths:
+    """The last `size` depth images a stage decoded, by content: a stage asked twice about one frame (the proposer's
+    call on the parts to grasp, after its first on the whole frame) gets the same array object back, and with it the
+    tabletop analysis its process made the first time (`geometry.shared_tabletop` is keyed by the array). Arrays
+    given out are read-only: callers share them."""
+
+    def __init__(self, size: int = 2):
+        self.size = size
+        self.lock = threading.Lock()
+        self.entries: OrderedDict[tuple, tuple[bytes, np.ndarray]] = OrderedDict()
+
+    def decode(self, msg: pb.Image, field: str = "depth") -> np.ndarray:
+        kind = msg.WhichOneof("data")
+        payload = msg.raw.data if kind == "raw" else msg.png
+        key = (kind, msg.raw.dtype, tuple(msg.raw.shape), msg.depth_scale, len(payload), hash(payload))
+        with self.lock:
+            entry = self.entries.get(key)
+            if entry is not None and entry[0] == payload:  # the bytes compared too: a hash is no proof
+                self.entries.move_to_end(key)
+                return entry[1]
+        depth = depth_from_pb(msg, field)
+        depth.flags.writeable = False
+        with self.lock:
+            self.entries[key] = (payload, depth)
+            while len(self.entries) > self.size:
+                self.entries.popitem(last=False)
+        return depth
+
+
+def frame_from_pb(msg: pb.Frame, need_rgb: bool = True, depths: RecentDepths | None = None) -> Frame:
+    """depths: decode the depth through this memo (a stage that may be asked twice about one frame)."""
+    depth = depths.decode(msg.depth, "frame.depth") if depths is not None else depth_from_pb(msg.depth, "frame.depth")
     rgb = image_rgb_from_pb(msg.rgb, "frame.rgb") if need_rgb else np.zeros((*depth.shape, 3), np.uint8)
     T = transform_from_pb(msg.T_world_cam, "frame.T_world_cam") if msg.has_T_world_cam else None
     return check_frame(Frame(rgb, depth, intrinsics_from_pb(msg.intrinsics, "frame.intrinsics"), T))

@@ -69,6 +69,28 @@ def test_a_heatmap_is_converted_at_most_once():
         Heatmap()
 
 
+def test_a_frame_sent_twice_is_decoded_once_and_its_tabletop_lifted_once(scene):
+    """The proposer's second call on a frame (the parts to grasp) finds the array, and so the tabletop analysis, of
+    its first; another frame is decoded anew, and only the last two are kept."""
+    from ovalgrasp.geometry import shared_tabletop
+    from ovalgrasp.wire import RecentDepths, frame_from_pb
+    depths = RecentDepths(size=2)
+    msg = frame_to_pb(Frame(scene.rgb, scene.depth, scene.intrinsics, scene.T_world_cam), rgb=False)
+    first = frame_from_pb(msg, need_rgb=False, depths=depths)
+    again = frame_from_pb(msg, need_rgb=False, depths=depths)
+    assert again.depth is first.depth and not first.depth.flags.writeable  # shared: nobody writes to it
+    assert shared_tabletop(again.depth, again.intrinsics, again.T_world_cam) is shared_tabletop(
+        first.depth, first.intrinsics, first.T_world_cam)
+    other = frame_to_pb(Frame(scene.rgb, scene.depth + np.float32(0.001), scene.intrinsics, scene.T_world_cam),
+                        rgb=False)
+    moved = frame_from_pb(other, need_rgb=False, depths=depths)
+    assert moved.depth is not first.depth and np.allclose(moved.depth, first.depth + 0.001)
+    third = frame_to_pb(Frame(scene.rgb, scene.depth + np.float32(0.002), scene.intrinsics), rgb=False)
+    frame_from_pb(third, need_rgb=False, depths=depths)  # pushes the first frame out (two are kept)
+    assert frame_from_pb(msg, need_rgb=False, depths=depths).depth is not first.depth
+    assert np.array_equal(frame_from_pb(msg, need_rgb=False).depth, scene.depth)  # without the memo: as before
+
+
 def test_scores_over_grpc_are_the_in_process_scores(scene):
     """The scorer answers order and per-grasp scores only; the orchestrator joins them to the grasps it holds."""
     from orchestrator.stages import GrpcStages, LocalStages
