@@ -155,6 +155,59 @@ def test_clusters_that_touch_are_one_object_unless_that_fits_it_worse(gap, joine
     assert sorted(choice.members) == ([0, 1] if joined else [0])
 
 
+@pytest.mark.parametrize("colour,joined", [((60, 140, 60), True), ((200, 40, 40), False)])
+def test_pieces_either_side_of_an_occluder_join_when_they_are_one_colour(colour, joined):
+    """A teapot cut by the bottle in front of it: its handle comes out as a cluster 3 cm from the body, not touching
+    it. Joining it fits the priors a little worse (less than REJOIN_GAIN), so as a mere neighbour it stayed out;
+    seen on the far side of a nearer object and of the body's colour it joins as a touching piece does. A red piece
+    there is something else."""
+    from ovalgrasp.knowledge import load_knowledge_base
+    from segmenter.geometric import REJOIN_GAIN, _size_cost, choose_target
+    info = load_knowledge_base().objects["teapot"]
+    body = _box_points((0.0, 0.0, 0.004), (0.16, 0.14, 0.14))
+    handle = _box_points((0.19, 0.06, 0.03), (0.22, 0.08, 0.11))
+    bottle = _box_points((0.16, -0.1, 0.004), (0.19, -0.06, 0.2))  # nearer the camera, in front of the gap
+    both = np.concatenate([body, handle])
+    alone = _size_cost(info, body.min(axis=0), body.max(axis=0), len(body))
+    assert alone < _size_cost(info, both.min(axis=0), both.max(axis=0), len(both)) < alone + REJOIN_GAIN
+    world = np.concatenate([body, handle, bottle])
+    labels = np.repeat([0, 1, 2], [len(body), len(handle), len(bottle)])
+
+    def block(n, u0, u1):  # n pixels filling columns u0..u1 from row 100 down
+        k = np.arange(n)
+        return np.c_[u0 + k % (u1 - u0), 100 + k // (u1 - u0)]
+    pixels = np.concatenate([block(len(body), 100, 300), block(len(handle), 360, 380), block(len(bottle), 300, 360)])
+    assert pixels[:, 1].max() < 480
+    range_m = np.where(labels == 2, 0.8, 1.0)
+    rgb = np.zeros((480, 640, 3), np.uint8)
+    rgb[pixels[labels == 0, 1], pixels[labels == 0, 0]] = (60, 140, 60)
+    rgb[pixels[labels == 1, 1], pixels[labels == 1, 0]] = colour
+    rgb[pixels[labels == 2, 1], pixels[labels == 2, 0]] = (230, 230, 230)
+    choice = choose_target(info, labels, world, rgb, pixels, range_m=range_m)
+    assert sorted(choice.members) == ([0, 1] if joined else [0])
+    hinted = np.zeros((480, 640), np.float32)
+    hinted[150, 150] = 1.0  # a click on the body: the same answer
+    assert sorted(choose_target(info, labels, world, rgb, pixels, hint=hinted, range_m=range_m).members) == sorted(
+        choice.members)
+
+
+def test_a_looped_handle_is_one_of_the_larger_protrusions():
+    """A teapot's handle returns to the body at its top, its spout does not. A few points beside the lid's knob
+    that stick out past a body surface narrowed by an occluder return even more: they are no handle."""
+    from segmenter.geometric import LOOP_MIN_SHARE, GeometricSegmenter
+    s = np.linspace(0, 1, 120)
+    handle = np.c_[-0.06 - 0.03 * np.sin(np.pi * s), np.zeros_like(s), 0.03 + 0.08 * s]  # out and back in
+    spout = np.c_[0.06 + 0.06 * s, np.zeros_like(s), 0.04 + 0.07 * s]  # out to a free tip at the top
+    k = np.linspace(0, 1, 12)
+    knob = np.c_[0.01 + 0.02 * (1 - k), np.full_like(k, 0.05), 0.13 + 0.01 * k]  # narrowing to the top
+    assert len(knob) < LOOP_MIN_SHARE * len(handle)
+    world = np.concatenate([handle, spout, knob])
+    zf = world[:, 2] / world[:, 2].max()
+    reach = np.abs(world[:, 0])
+    sel, _ = GeometricSegmenter._protrusion("looped", world, zf, reach, np.ones(len(world), bool))
+    assert np.array_equal(sel, np.r_[np.ones(len(handle), bool), np.zeros(len(spout) + len(knob), bool)])
+
+
 def test_a_hint_on_a_fragment_takes_the_best_candidate_that_holds_it():
     """Growth is greedy: a ladle's body alone stops short of a stray piece of its handle's end that fits it a
     little better (less than REJOIN_GAIN), which the piece's own candidate takes in. A hint on the body means

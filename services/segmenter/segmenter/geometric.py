@@ -25,6 +25,9 @@ RIM_ON_SHARE = 0.5
 RIM_AXIS_OFFSET = 0.3
 RIM_MIN_SPAN = np.radians(45)
 RIM_MIN_POINTS = 30
+# A looped handle is among the larger protrusions: one with under this share of the largest's points (a knob's top,
+# a strip beside an occluder) is no candidate
+LOOP_MIN_SHARE = 0.2
 CIRCLE_INLIER = 0.003  # m: a point this close to a fitted circle lies on it (depth noise, facets)
 CIRCLE_MAX_RADIUS = 0.5  # m: circles through three nearly collinear points are no rim
 ATTACHMENT_MARGIN = 0.002  # … and this far out it still belongs to one it touches, …
@@ -72,7 +75,10 @@ REJOIN_GAIN = 0.05  # … and are joined when that lowers the prior cost by at l
 TOUCH_GAP_M = 0.012  # clusters whose points come this close are joined unless that raises the cost by REJOIN_GAIN
 # (a saucepan's wall and inside: the rim seen edge-on loses its flying pixels, 1 cm apart; 5 mm took a cup's rim only)
 OCCLUDED_GAP_M = 0.15  # clusters this far apart are neighbours too where a nearer object hides what lies between …
-HIDDEN_SHARE = 0.7  # … on this share of the image between them
+HIDDEN_SHARE = 0.7  # … on this share of the image between them; of one colour (SHADED_CONTRAST), they join like
+# touching pieces: a teapot's handle beyond the bottle in front of it adds little to its footprint's cost
+SHADED_CONTRAST = 25.0  # Lab distance, lightness at half weight (one surface lit and in shade), that parts two colours
+SHADE_WEIGHT = 0.5
 TYPICAL_WEIGHT = 0.3  # pull towards the middle of the size ranges (tuned on seed 0 and seed 1 suites)
 COLOUR_WEIGHT = 2.0  # a colour the task names outweighs any size prior
 MIN_COLOUR_SHARE = 0.1  # below this share of pixels no cluster is "the red one"
@@ -464,7 +470,8 @@ def choose_target(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray
     cluster is tried as the seed of a candidate that takes in neighbours while that lowers the cost by
     REJOIN_GAIN, so that fragments compete as the object they belong to, not piece by piece. With `range_m` (N,)
     (each point's distance along the camera's axis) clusters farther apart, up to OCCLUDED_GAP_M, are neighbours
-    too where what lies between them in the image is another cluster nearer the camera (the occluder).
+    too where what lies between them in the image is another cluster nearer the camera (the occluder); such pieces
+    of one colour join as touching ones do (a handle beyond the bottle in front of its teapot).
     (Whether parts stick out, e.g. a handle, was tried as a further cue: occlusion made it noisier than useful.)"""
     from scipy.spatial import cKDTree
 
@@ -509,21 +516,27 @@ def choose_target(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray
     touching = set()  # pairs of clusters whose points touch in 3D: one object split where it is thin (a rim)
     solid = {}  # each cluster's 3D KD-tree, built when a first neighbour needs it
     every = None  # all points' pixels, indexed once the first pair needs them
+    colour = None  # each cluster's median Lab colour, once a hidden pair needs it
     for k, i in enumerate(ids):
         for j in ids[k + 1:]:  # the gap is symmetric: each pair once
             gap = trees[i].query(points[j][::4, :2], distance_upper_bound=OCCLUDED_GAP_M)[0].min()
+            touch = False
+            if gap <= REJOIN_GAP_M:
+                if i not in solid:
+                    solid[i] = cKDTree(points[i])
+                touch = solid[i].query(points[j], distance_upper_bound=TOUCH_GAP_M)[0].min() <= TOUCH_GAP_M
             hidden = False
-            if REJOIN_GAP_M < gap <= OCCLUDED_GAP_M and range_m is not None:
+            if not touch and gap <= OCCLUDED_GAP_M and range_m is not None:
                 every = every if every is not None else cKDTree(pixels.astype(np.float32))
                 hidden = _hidden_between(i, j, labels, pixels, range_m, every)
             if gap <= REJOIN_GAP_M or hidden:
                 near[i].add(j)
                 near[j].add(i)
-            if gap <= REJOIN_GAP_M:
-                if i not in solid:
-                    solid[i] = cKDTree(points[i])
-                if solid[i].query(points[j], distance_upper_bound=TOUCH_GAP_M)[0].min() <= TOUCH_GAP_M:
-                    touching |= {(i, j), (j, i)}
+            if hidden:
+                colour = colour if colour is not None else _cluster_colours(rgb, pixels, members_of)
+                touch = _shaded_distance(colour[i], colour[j]) < SHADED_CONTRAST
+            if touch:
+                touching |= {(i, j), (j, i)}
     candidates = []
     for seed in ids:
         members, best = [seed], alone[seed]
@@ -579,6 +592,17 @@ def _hinted_cluster(hint: np.ndarray, ids: list[int], members_of: dict, pixels: 
     gap = {i: float(cKDTree(world[members_of[i], :2]).query(clicked)[0].min()) for i in ids}
     nearest = min(ids, key=gap.get)
     return nearest if gap[nearest] <= HINT_REACH_M else None
+
+
+def _cluster_colours(rgb: np.ndarray, pixels: np.ndarray, members_of: dict) -> dict[int, np.ndarray]:
+    """Each cluster's median CIE Lab colour."""
+    lab = _lab(rgb)
+    return {i: np.median(lab[pixels[m, 1], pixels[m, 0]], axis=0) for i, m in members_of.items()}
+
+
+def _shaded_distance(a: np.ndarray, b: np.ndarray) -> float:
+    """Lab distance with lightness at SHADE_WEIGHT: one surface in light and in shade stays one colour."""
+    return float(np.linalg.norm((a - b) * (SHADE_WEIGHT, 1.0, 1.0)))
 
 
 def _hidden_between(i: int, j: int, labels: np.ndarray, pixels: np.ndarray, range_m: np.ndarray, every) -> bool:
@@ -1552,6 +1576,8 @@ class GeometricSegmenter:
         elif selector in ("largest", "smallest"):
             chosen = [max(big, key=lambda c: sizes[c]) if selector == "largest" else min(big, key=lambda c: sizes[c])]
         elif selector == "looped":  # a handle returns to the body at its top; a spout's top is its free tip
+            big = [c for c in big if sizes[c] >= LOOP_MIN_SHARE * max(sizes[b] for b in big)]
+
             def top_reach(c):
                 pts = idx[comp == c]
                 top = pts[zf[pts] >= np.percentile(zf[pts], 80)]
