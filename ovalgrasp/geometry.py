@@ -47,6 +47,10 @@ SUPPORTED_FLAT_HEIGHT = 0.06  # m: … unless lying this low, long and flat (a r
 SUPPORTED_FLAT_EXTENT = 1.6  # m
 SUPPORT_ROOF_AREA = 0.1  # m²: a support this large roofs what lies in its outline, on it or under it
 SUPPORT_PREFER_HIGHER = 0.2  # a higher support wins when it holds this share of the best one's objects
+# A support holding fewer points than this holds nothing: a robot's base standing on the floor beside a table with
+# only flat things on it (a fork lying down) made the floor the support, and the table top one huge object
+SUPPORT_MIN_HELD = 50
+PARALLEL_COS = np.cos(np.radians(15))  # planes whose normals are this close are parallel (a table and the floor)
 LARGE_PLANE_AREA = 0.15  # m²: a connected plane this large, and …
 LARGE_PLANE_EXTENT = 0.5  # m: … this long, above the support, is background (a wall), not an object's face
 LARGE_PLANE_INLIER = 0.015  # m
@@ -281,19 +285,24 @@ def _score_supports(candidates: list[dict]) -> None:
     frame); 0 for a patch smaller than SUPPORT_MIN_AREA (an object's top). What lies in the outline of a higher,
     parallel support of at least SUPPORT_ROOF_AREA, on it or under it (a table's legs on the floor; the table's
     top and front 5 cm above a robot's base), stands on no lower one; nor does what lies on a large plane (a
-    wall's foot)."""
+    wall's foot). "tilted": a plane (without a pose) lying across two large parallel ones, which scores 0."""
     for c in candidates:
         c["region"] = _support_region(c["xy"], np.abs(c["h"]) < SUPPORT_INLIER)
+    # Without a pose, two large parallel planes (a table and the floor below it) show which way is up: a plane
+    # across them (through a stripe of the table, a roller's top and a robot's base) is no support.
+    large = [c for c in candidates if "n" in c and c["region"] is not None and c["region"][3] >= SUPPORT_ROOF_AREA]
+    level = next((a["n"] for a in large for b in large if a is not b and a["n"] @ b["n"] >= PARALLEL_COS), None)
     for c in candidates:
         region = c["region"]
-        if region is None or region[3] < SUPPORT_MIN_AREA:
+        c["tilted"] = level is not None and bool(c["n"] @ level < PARALLEL_COS)
+        if region is None or region[3] < SUPPORT_MIN_AREA or c["tilted"]:
             c["score"] = 0.0
             continue
         over = region[0].copy()
         for o in candidates:
             roof = o["region"]
             if (o is c or roof is None or roof[3] < SUPPORT_ROOF_AREA or o["higher"] <= c["higher"]
-                    or ("n" in c and c["n"] @ o["n"] < np.cos(np.radians(15)))):
+                    or ("n" in c and c["n"] @ o["n"] < PARALLEL_COS)):
                 continue
             over &= ~(roof[0] & (o["h"] < SUPPORT_INLIER))
         clear = over & (c["h"] > 1.2 * SUPPORT_INLIER)
@@ -307,9 +316,10 @@ def _choose(candidates: list[dict]) -> dict:
     """The support under the objects: the candidate holding most ("score"), unless a higher one ("higher")
     comparable with it ("comparable": parallel) holds at least SUPPORT_PREFER_HIGHER of that (a robot's
     base or the floor with a few things on it lies below the table). When none holds anything that stands clear
-    of it (only flat things: a fork lying down), the highest of the large patches: a table seen above the floor."""
+    of it (only flat things: a fork lying down), or the best only a few points (under SUPPORT_MIN_HELD: a robot's
+    base on the floor), the highest of the large patches: a table seen above the floor."""
     best = max(candidates, key=lambda c: c["score"])
-    if best["score"] <= 0:
+    if best["score"] < SUPPORT_MIN_HELD:
         large = [c for c in candidates if c.get("region") is not None and c["region"][3] >= SUPPORT_MIN_AREA
                  and c.get("comparable", True)]
         return max(large, key=lambda c: c["higher"]) if large else candidates[0]
@@ -488,9 +498,10 @@ def lift_tabletop(depth: np.ndarray, intr: Intrinsics, T_world_cam: np.ndarray |
                 c["xy"], c["h"] = w[:, :2], w[:, 2]
                 c["higher"] = -c["d"]  # parallel planes: the one nearer the camera is higher
             _score_supports(candidates)
+            candidates = [c for c in candidates if not c["tilted"]]  # two level ones remain where any is tilted
             best = max(candidates, key=lambda c: c["score"])
             for c in candidates:  # only planes parallel to the best one compare by height
-                c["comparable"] = bool(c["n"] @ best["n"] > np.cos(np.radians(15)))
+                c["comparable"] = bool(c["n"] @ best["n"] > PARALLEL_COS)
             choice = _choose(candidates)
         else:
             choice = candidates[0]

@@ -260,3 +260,44 @@ def test_a_table_just_above_a_robots_base_is_not_an_object_lying_on_the_base():
     _score_supports(candidates)
     assert [c["score"] for c in candidates if c["table_z"] < 0.7] == [0.0]
     assert _choose(candidates)["table_z"] == pytest.approx(0.72, abs=0.005)
+
+
+def test_a_few_points_on_the_floor_do_not_make_it_the_support_under_a_table_with_only_flat_things():
+    """Seen from above without a pose: a fork lying flat on the table (nothing stands clear of it) and a small thing
+    on the floor beside the table (a robot's base at the frame's edge). The floor holds a few points; that is
+    holding nothing, and the support is the table above it."""
+    from ovalgrasp.camera import Intrinsics
+    from ovalgrasp.geometry import lift_tabletop
+    H, W = 480, 640
+    depth = np.full((H, W), 1.5, np.float32)
+    depth[150:330, 200:440] = 0.8  # the table's top
+    depth[230:236, 260:380] = 0.795  # the fork
+    depth[440:452, 300:312] = 1.42  # 8 cm tall, on the floor
+    top = lift_tabletop(depth, Intrinsics(500.0, 500.0, 320.0, 240.0, W, H))
+    on_fork = (top.pixels[:, 1] >= 231) & (top.pixels[:, 1] < 235) & (top.pixels[:, 0] >= 265) & (top.pixels[:, 0] < 375)
+    assert np.nanmedian(top.height[on_fork]) == pytest.approx(0.005, abs=0.002)
+
+
+def test_a_plane_across_the_table_and_the_floor_is_no_support():
+    """Seen from above without a pose: a table and the floor below it, parallel, and a tilted plane (here a ramp
+    holding a box, in a frame one RANSAC plane can cut through a stripe of the table, a roller's top and a robot's
+    base): two large parallel planes show which way is up, and the tilted one is no support, however much it holds."""
+    from ovalgrasp.camera import Intrinsics
+    from ovalgrasp.geometry import lift_tabletop
+    H, W = 480, 640
+    intr = Intrinsics(500.0, 500.0, 320.0, 240.0, W, H)
+    depth = np.full((H, W), 1.5, np.float32)
+    depth[40:300, 40:420] = 0.8  # the table's top
+    depth[150:156, 100:300] = 0.795  # a fork lying on it
+    v, u = np.mgrid[0:H, 0:W]
+    rays = np.stack([(u - intr.cx) / intr.fx, (v - intr.cy) / intr.fy, np.ones((H, W))], axis=-1)
+    n = np.array([0.0, np.sin(np.radians(35)), -np.cos(np.radians(35))])  # the ramp, towards the camera
+    ramp = -1.0 / (rays @ n)  # the plane n·p + 1.0 = 0
+    region = (u >= 440) & (v >= 40) & (v < 460) & (ramp > 0.5) & (ramp < 1.45)
+    depth[region] = ramp[region]
+    box = region & (u >= 480) & (u < 560) & (v >= 200) & (v < 280)
+    depth[box] -= 0.08  # standing on the ramp
+    top = lift_tabletop(depth, intr)
+    table = (top.pixels[:, 1] >= 60) & (top.pixels[:, 1] < 140) & (top.pixels[:, 0] >= 60) & (top.pixels[:, 0] < 400)
+    assert np.nanmax(np.abs(top.height[table])) < 0.005
+    assert top.T_world_cam[:3, 2] @ np.array([0.0, 0.0, 1.0]) < -0.99  # up is the table's normal
