@@ -52,10 +52,13 @@ async def measure(stages, frame, parallel, runs):
     from orchestrator.pipeline import run_pipeline
     totals, per_stage = [], {}
     await run_pipeline(stages, frame, TASK, parallel=parallel)  # warm-up
-    for _ in range(runs):
-        # A new depth array per request, as the API decodes one: the in-process tabletop memo is keyed by the array,
-        # and the same array every run would serve every run's lift from the first (it did: 2× too fast).
-        request = dataclasses.replace(frame, depth=frame.depth.copy())
+    for run in range(runs):
+        # A new frame per request: the in-process tabletop memo is keyed by the array, and the same array every run
+        # would serve every run's lift from the first (it did: 2× too fast); the proposer service keeps the last
+        # frames it decoded by content, so over gRPC the same bytes would do the same. One corner value changes.
+        depth = frame.depth.copy()
+        depth[0, 0] += np.float32(1e-4 * (run + 1))
+        request = dataclasses.replace(frame, depth=depth)
         r = await run_pipeline(stages, request, TASK, parallel=parallel)
         totals.append(r.timings["total"])
         for k, v in r.timings.items():
