@@ -8,6 +8,7 @@ Each run sends a new frame (one depth value changed), so that no run is served b
 """
 import ovalgrasp  # first, as every service: its math-library thread defaults precede numpy's load
 import argparse
+import dataclasses
 import time
 
 import numpy as np
@@ -39,7 +40,7 @@ def main():
                 for run in range(args.runs + 1):  # the first run warms the channel and the server
                     depth = frame.depth.copy()
                     depth[0, 0] += np.float32(1e-4 * (run + 1))  # a new frame each run
-                    msg = frame_to_pb(frame.__class__(frame.rgb, depth, frame.intrinsics, frame.T_world_cam), rgb=False)
+                    msg = frame_to_pb(dataclasses.replace(frame, depth=depth), rgb=False)
                     t0 = time.perf_counter()
                     stub.Propose(proposer_pb2.ProposeRequest(request_id="b", frame=msg), timeout=60)
                     t1 = time.perf_counter()

@@ -274,7 +274,8 @@ def test_a_few_points_on_the_floor_do_not_make_it_the_support_under_a_table_with
     depth[230:236, 260:380] = 0.795  # the fork
     depth[440:452, 300:312] = 1.42  # 8 cm tall, on the floor
     top = lift_tabletop(depth, Intrinsics(500.0, 500.0, 320.0, 240.0, W, H))
-    on_fork = (top.pixels[:, 1] >= 231) & (top.pixels[:, 1] < 235) & (top.pixels[:, 0] >= 265) & (top.pixels[:, 0] < 375)
+    u, v = top.pixels[:, 0], top.pixels[:, 1]
+    on_fork = (v >= 231) & (v < 235) & (u >= 265) & (u < 375)
     assert np.nanmedian(top.height[on_fork]) == pytest.approx(0.005, abs=0.002)
 
 
