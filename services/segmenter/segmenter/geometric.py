@@ -595,9 +595,9 @@ def _hinted_cluster(hint: np.ndarray, ids: list[int], members_of: dict, pixels: 
 
 
 def _cluster_colours(rgb: np.ndarray, pixels: np.ndarray, members_of: dict) -> dict[int, np.ndarray]:
-    """Each cluster's median CIE Lab colour."""
-    lab = _lab(rgb)
-    return {i: np.median(lab[pixels[m, 1], pixels[m, 0]], axis=0) for i, m in members_of.items()}
+    """Each cluster's median CIE Lab colour, converting its pixels only (the frame's Lab image is made later, for
+    the chosen object's parts)."""
+    return {i: np.median(_lab(rgb[pixels[m, 1], pixels[m, 0]][None])[0], axis=0) for i, m in members_of.items()}
 
 
 def _shaded_distance(a: np.ndarray, b: np.ndarray) -> float:
