@@ -5,7 +5,8 @@ from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
 from ovalgrasp.camera import Intrinsics
-from scorer.core import CLOSING_BOX_HALF, Z_SEGMENT, HeatmapConfig, build_heatmap, score_grasps
+from scorer.core import (CLOSING_BOX_HALF, HOLD_SHORTLIST, Z_SEGMENT, HeatmapConfig, _fewest_held_first,
+                         build_heatmap, score_grasps)
 
 INTR = Intrinsics(100.0, 100.0, 32.0, 24.0, 64, 48)
 
@@ -267,3 +268,30 @@ def test_where_no_grasp_holds_the_part_asked_for_the_nearest_one_to_it_ranks_fir
     assert scored.total[0] == scored.total[1] and list(scored.order) == [1, 0]
     paper, _ = score_segmented(seg, grasps, depth, INTR, ScoringConfig(order="paper"))
     assert list(paper.order) == [0, 1]
+
+
+def test_equal_scores_go_to_the_grasp_that_holds_the_least_of_the_object_between_its_fingers():
+    """Both grasps read the same heat and no clearance: one closes round a thin rod whose section ends within its
+    fingers, the other presses a stretch of a slab that goes on past them. The rod's ranks first; the paper's order
+    keeps the proposer's."""
+    heatmap = np.full((INTR.height, INTR.width), 255.0, np.float32)
+    ys = np.linspace(-0.01, 0.01, 3)
+    slab = np.array([[x, y, 0.5] for x in np.linspace(-0.13, -0.03, 11) for y in ys])
+    rod = np.array([[x, y, 0.5] for x in (0.075, 0.085) for y in ys])
+    poses = np.tile(np.eye(4), (2, 1, 1))
+    poses[:, :3, 3] = [[-0.08, 0.0, 0.5 - 0.1034], [0.08, 0.0, 0.5 - 0.1034]]
+    contacts = np.array([[-0.08, 0.0, 0.5], [0.08, 0.0, 0.5]])
+    scored = score_grasps(heatmap, INTR, poses, contacts, np.concatenate([slab, rod]))
+    assert scored.total[0] == scored.total[1] and not scored.z_fallback.any()
+    assert list(scored.order) == [1, 0]
+    paper = score_grasps(heatmap, INTR, poses, contacts, np.concatenate([slab, rod]), holding_first=False)
+    assert list(paper.order) == [0, 1]
+    # Only the proposer's first few level grasps are reordered: a rod grasp after a dozen slab grasps stays last.
+    many = np.concatenate([np.repeat(poses[:1], HOLD_SHORTLIST, axis=0), poses[1:]])
+    many_contacts = np.concatenate([np.repeat(contacts[:1], HOLD_SHORTLIST, axis=0), contacts[1:]])
+    late = score_grasps(heatmap, INTR, many, many_contacts, np.concatenate([slab, rod]))
+    assert list(late.order) == list(range(HOLD_SHORTLIST + 1))
+    # Holds within HOLD_MARGIN of the fewest are one tier, in the proposer's order: a few points are the view.
+    level = [np.zeros(3)]
+    assert list(_fewest_held_first(np.arange(3), level, np.array([30, 27, 10]))) == [2, 0, 1]
+    assert list(_fewest_held_first(np.arange(3), level, np.array([30, 27, 26]))) == [0, 1, 2]

@@ -21,6 +21,17 @@ AVOID_SHARE = 0.1  # of a closing box's object points on undesirable parts: the 
 # Instead a segmenter that placed an edge by a length prior says how far off it may be (PartMask.edge_px), and the
 # cap rises to that (session 13: ground-truth masks carry none, so their figures stand).
 CLEARANCE_CAP_PX = 5.0
+# Of the grasps level on every ranking key (score_grasps), the proposer's first few (its order ranks holds well
+# centred and filled first) go fewest object points in the closing box first: such a grasp closes on a thin section,
+# or round a part whose end lies within its fingers, where the others press a stretch of a larger surface that goes
+# on past them (a cereal box's face, a pan's handle lengthwise) and slip. Counts within HOLD_MARGIN of the fewest
+# are one tier (set beforehand, not tuned): 271 against 278 points is the view, and the fewest of three level
+# mug-handle grasps closed on nothing. Executed, session 23 (public seeds 1-2 and unseen seed 1 to choose; public
+# 3-4, unseen 2-3 and public seed 0 held out): grasps held 122 -> 142 of 211 chosen on, 172 -> 189 of 288 held
+# out, 44 -> 45 of 67 on seed 0 (strict physics 91 -> 105, 108 -> 127, 33 -> 36); a shortlist of 6 gained less;
+# every level grasp reordered (no shortlist) lost, 122 -> 111: it took grazes at the object's edge.
+HOLD_SHORTLIST = 12
+HOLD_MARGIN = 1.25
 ORDERS = ("ours", "paper")
 AVOID_POLICIES = ("rank-after", "veto", "off")
 
@@ -98,6 +109,8 @@ def score_grasps(heatmap: np.ndarray, intr: Intrinsics, poses: np.ndarray, conta
     reach: (H,W) pixels to the nearest desirable pixel: with holding_first, equal scores and clearances go to the
     grasp whose contact lies nearer a desirable part (where none can hold it, a fork's flat tines, the nearest
     grasp that can: the rest of the object stays as free as it can).
+    With holding_first, the first HOLD_SHORTLIST grasps of that order which rank level with the first are reordered
+    by the object points their closing boxes hold, fewest first (_fewest_held_first).
 
     heatmap (H,W) float; poses (N,4,4) camera-frame gripper poses (z approach, x closing);
     contacts (N,3) contact points, camera frame, metres; object_points (M,3) object mask ∩ valid
@@ -110,6 +123,7 @@ def score_grasps(heatmap: np.ndarray, intr: Intrinsics, poses: np.ndarray, conta
     z_pts = np.full((n, 3), np.nan)
     fallback = np.zeros(n, bool)
     touches_avoid = np.zeros(n, bool)
+    held = np.zeros(n, np.int64)  # object points in each closing box
     P = np.asarray(object_points, np.float64).reshape(-1, 3)
     avoid = np.zeros(len(P), bool) if avoid is None else np.asarray(avoid, bool)
     if len(P) and n:
@@ -129,9 +143,10 @@ def score_grasps(heatmap: np.ndarray, intr: Intrinsics, poses: np.ndarray, conta
             best = np.where(has_box, np.where(in_box, dist2, np.inf).argmin(axis=1), dist2.argmin(axis=1))
             z_pts[start:start + chunk] = P[best]
             fallback[start:start + chunk] = ~has_box
+            held[start:start + chunk] = in_box.sum(axis=1)
             if avoid.any() and avoid_policy != "off":
-                held = in_box.sum(axis=1)
-                touches_avoid[start:start + chunk] = (in_box & avoid).sum(axis=1) >= avoid_share * np.maximum(held, 1)
+                on_avoid = (in_box & avoid).sum(axis=1)
+                touches_avoid[start:start + chunk] = on_avoid >= avoid_share * np.maximum(held[start:start + chunk], 1)
         s_z = _lookup(heatmap, intr, z_pts)
     else:
         s_z = np.full(n, float(heatmap.min()), np.float32)
@@ -143,12 +158,32 @@ def score_grasps(heatmap: np.ndarray, intr: Intrinsics, poses: np.ndarray, conta
     near = np.zeros(n) if reach is None or not n else _lookup(reach, intr, contacts)
     if not holding_first:
         order = np.argsort(-total, kind="stable")
-    elif avoid_policy == "veto":
-        order = np.lexsort((near, -clear, -total, fallback))
-        order = order[~touches_avoid[order]]
     else:
-        order = np.lexsort((near, -clear, -total, touches_avoid, fallback))
+        keys = [near, -clear, -total, touches_avoid, fallback]  # np.lexsort's: the last is the first key
+        order = np.lexsort(keys)
+        if avoid_policy == "veto":
+            order = order[~touches_avoid[order]]
+        order = _fewest_held_first(order, keys, held)
     return ScoredGrasps(order, total, s_c, s_z, fallback, z_pts)
+
+
+def _fewest_held_first(order: np.ndarray, keys: list[np.ndarray], held: np.ndarray,
+                       shortlist: int = HOLD_SHORTLIST) -> np.ndarray:
+    """`order` with its first `shortlist` grasps that rank level with the first on every one of `keys` (each sorted
+    ascending in `order`) reordered by `held`, the object points in each closing box, fewest first in tiers of
+    HOLD_MARGIN from the fewest (the proposer's order within a tier); the rest as they were."""
+    if not len(order):
+        return order
+    head = order[:shortlist]
+    level = np.ones(len(head), bool)
+    for key in keys:
+        level &= key[head] <= key[head[0]] + 1e-6
+    group = head[level]
+    counts = np.maximum(held[group], 1)
+    # Counts within HOLD_MARGIN of each other are one: a few points more or less is the view, not the hold.
+    tier = np.floor(np.log(counts / counts.min()) / np.log(HOLD_MARGIN) + 1e-9)
+    group = group[np.argsort(tier, kind="stable")]
+    return np.concatenate([group, order[~np.isin(order, group)]])
 
 
 def heatmap_from_segmentation(seg, shape: tuple[int, int], config: HeatmapConfig = HeatmapConfig()) -> np.ndarray:
