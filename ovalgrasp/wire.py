@@ -79,21 +79,34 @@ def depth_from_pb(msg: pb.Image, field: str = "depth") -> np.ndarray:
     return decode_depth(msg.png, field, scale)
 
 
-def depth_to_pb(depth: np.ndarray) -> pb.Image:
+def depth_to_pb(depth: np.ndarray, into: pb.Image | None = None) -> pb.Image:
+    """`into`: fill that field of a request in place (a message passed to a constructor or CopyFrom is copied
+    whole: 3.7 MB at 1280×720, each time)."""
+    msg = pb.Image() if into is None else into
     d = np.ascontiguousarray(depth, np.float32)
-    return pb.Image(raw=pb.RawArray(dtype="float32", shape=list(d.shape), data=d.tobytes()))
+    msg.raw.dtype = "float32"
+    msg.raw.shape[:] = d.shape
+    msg.raw.data = d.tobytes()
+    return msg
+
+
+def _rgb_bytes(frame: Frame) -> bytes:
+    """The client's bytes when the frame has them, else the image encoded once as PNG."""
+    return frame.rgb_encoded if frame.rgb_encoded is not None else encode_png(frame.rgb)
 
 
 def rgb_to_pb(frame: Frame) -> pb.Image:
-    """The frame's colour image: the client's bytes when it has them, else encoded once as PNG."""
-    return pb.Image(png=frame.rgb_encoded if frame.rgb_encoded is not None else encode_png(frame.rgb))
+    return pb.Image(png=_rgb_bytes(frame))
 
 
-def frame_to_pb(frame: Frame, rgb: bool = True) -> pb.Frame:
-    """rgb=False: depth, intrinsics and pose only (what the proposer reads)."""
-    msg = pb.Frame(depth=depth_to_pb(frame.depth), intrinsics=intrinsics_to_pb(frame.intrinsics))
+def frame_to_pb(frame: Frame, rgb: bool = True, into: pb.Frame | None = None) -> pb.Frame:
+    """rgb=False: depth, intrinsics and pose only (what the proposer reads). `into`: a request's frame field,
+    filled in place (see depth_to_pb)."""
+    msg = pb.Frame() if into is None else into
+    depth_to_pb(frame.depth, into=msg.depth)
+    msg.intrinsics.CopyFrom(intrinsics_to_pb(frame.intrinsics))
     if rgb:
-        msg.rgb.CopyFrom(rgb_to_pb(frame))
+        msg.rgb.png = _rgb_bytes(frame)
     if frame.T_world_cam is not None:
         msg.T_world_cam.CopyFrom(transform_to_pb(frame.T_world_cam))
         msg.has_T_world_cam = True

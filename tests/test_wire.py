@@ -28,6 +28,21 @@ def test_the_clients_image_is_forwarded_as_sent_and_the_proposer_gets_depth_only
     assert np.array_equal(decode_rgb(frame_to_pb(Frame(scene.rgb, scene.depth, scene.intrinsics)).rgb.png), scene.rgb)
 
 
+def test_a_requests_frame_is_filled_in_place_with_what_a_whole_message_carries(scene):
+    """The stage clients fill a request's frame and depth fields in place: a message handed to a constructor is
+    copied whole (3.7 MB of depth at 1280×720, per stage). Same bytes on the wire either way."""
+    from ovalgrasp.v1 import proposer_pb2, scorer_pb2, segmenter_pb2
+    from ovalgrasp.wire import depth_from_pb, depth_to_pb
+    frame = Frame(scene.rgb, scene.depth, scene.intrinsics, scene.T_world_cam, rgb_encoded=b"client bytes")
+    for make, rgb in ((segmenter_pb2.SegmentRequest, True), (proposer_pb2.ProposeRequest, False)):
+        filled = make(request_id="r")
+        frame_to_pb(frame, rgb=rgb, into=filled.frame)
+        assert filled.SerializeToString() == make(request_id="r", frame=frame_to_pb(frame, rgb=rgb)).SerializeToString()
+    score = scorer_pb2.ScoreRequest(request_id="r")
+    depth_to_pb(scene.depth, into=score.depth)
+    assert np.array_equal(depth_from_pb(score.depth), scene.depth.astype(np.float32))
+
+
 def test_a_mask_goes_on_as_it_came():
     mask = np.zeros((48, 64), bool)
     mask[10:20, 5:30] = True

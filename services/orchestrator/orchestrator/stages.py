@@ -203,8 +203,9 @@ class GrpcStages:
 
     async def segment(self, rid: str, frame: Frame, d: Decomposition, target: TargetHint | None = None
                       ) -> Segmentation:
-        request = segmenter_pb2.SegmentRequest(request_id=rid, frame=frame_to_pb(frame),
-                                               decomposition=decomposition_to_pb(d), has_target=target is not None)
+        request = segmenter_pb2.SegmentRequest(request_id=rid, decomposition=decomposition_to_pb(d),
+                                               has_target=target is not None)
+        frame_to_pb(frame, into=request.frame)
         if target is not None:
             request.target.CopyFrom(target_to_pb(target))
         r = await self._call("segment", self._segmenter.Segment, request)
@@ -212,7 +213,8 @@ class GrpcStages:
         return segmentation_from_pb(r.object, r.parts, frame.depth.shape, r.ambiguous, r.candidates)
 
     async def propose(self, rid: str, frame: Frame, focus: np.ndarray | None = None) -> GraspSet:
-        request = proposer_pb2.ProposeRequest(request_id=rid, frame=frame_to_pb(frame, rgb=False))
+        request = proposer_pb2.ProposeRequest(request_id=rid)
+        frame_to_pb(frame, rgb=False, into=request.frame)
         if focus is not None:
             request.object_mask_png = encode_mask_png(focus)
         r = await self._call("propose", self._proposer.Propose, request)
@@ -221,9 +223,11 @@ class GrpcStages:
 
     async def score(self, rid: str, frame: Frame, seg: Segmentation, grasps: GraspSet
                     ) -> tuple[ScoredGrasps, Heatmap]:
-        r = await self._call("score", self._scorer.Score, scorer_pb2.ScoreRequest(
-            request_id=rid, intrinsics=intrinsics_to_pb(frame.intrinsics), depth=depth_to_pb(frame.depth),
-            object=part_to_pb(seg.object), parts=[part_to_pb(p) for p in seg.parts], grasps=grasps_to_pb(grasps)))
+        request = scorer_pb2.ScoreRequest(request_id=rid, intrinsics=intrinsics_to_pb(frame.intrinsics),
+                                          object=part_to_pb(seg.object), parts=[part_to_pb(p) for p in seg.parts],
+                                          grasps=grasps_to_pb(grasps))
+        depth_to_pb(frame.depth, into=request.depth)
+        r = await self._call("score", self._scorer.Score, request)
         self.backends["score"] = "heatmap"
         n = len(grasps)
         scores = [np.array(v, float) for v in (r.total_score, r.contact_score, r.z_axis_score)]
