@@ -47,8 +47,9 @@ class ScoringConfig:
     """How grasps are ranked (scorer.settings.ScorerSettings builds it from OVALGRASP_SCORER_*).
 
     order: `ours` (grasps whose closing box holds an object point first, then the avoid policy, then S, then the
-    clearance from undesirable pixels and the object's pixels outside the desirable parts, CLEARANCE_CAP_PX) or
-    `paper` (S = S_c + S_z alone, as the paper ranks; the avoid policy does not apply).
+    clearance from undesirable pixels and the object's pixels outside the desirable parts, CLEARANCE_CAP_PX, then
+    of the proposer's first HOLD_SHORTLIST level grasps the fewest object points held) or `paper` (S = S_c + S_z
+    alone, as the paper ranks; the avoid policy does not apply).
     avoid: for a grasp whose closing box holds `avoid_share` of its object points on undesirable parts:
     `rank-after` (after every holding grasp that does not), `veto` (never selected: left out of the order) or `off`.
     """
@@ -180,7 +181,7 @@ def _fewest_held_first(order: np.ndarray, keys: list[np.ndarray], held: np.ndarr
         level &= key[head] <= key[head[0]] + 1e-6
     group = head[level]
     counts = np.maximum(held[group], 1)
-    # Counts within HOLD_MARGIN of each other are one: a few points more or less is the view, not the hold.
+    # Tiers of HOLD_MARGIN from the fewest: a few points more or less is the view, not the hold.
     tier = np.floor(np.log(counts / counts.min()) / np.log(HOLD_MARGIN) + 1e-9)
     group = group[np.argsort(tier, kind="stable")]
     return np.concatenate([group, order[~np.isin(order, group)]])
