@@ -73,8 +73,12 @@ def depth_from_pb(msg: pb.Image, field: str = "depth") -> np.ndarray:
         arr = _raw_array(msg.raw, field)
         if arr.ndim != 2:
             raise InvalidInput(field, "raw depth must be 2-D (H,W)")
-        depth = arr.astype(np.float32) * (scale or (0.001 if arr.dtype == np.uint16 else 1.0))
-        depth[~np.isfinite(depth) | (depth < 0)] = 0
+        factor = scale or (0.001 if arr.dtype == np.uint16 else 1.0)
+        # `arr` is this call's own copy: metres as float32 already need no second and third one.
+        depth = arr if arr.dtype == np.float32 and factor == 1.0 else arr.astype(np.float32) * np.float32(factor)
+        bad = ~np.isfinite(depth)
+        bad |= depth < 0
+        depth[bad] = 0
         return depth
     return decode_depth(msg.png, field, scale)
 

@@ -162,3 +162,23 @@ def _bad_focus_masks_are_refused_by_name(address, frame):
                                             object_mask_png=encode_mask_png(np.zeros((H, W), bool)))
         from ovalgrasp.wire import grasps_from_pb
         assert len(grasps_from_pb(stub.Propose(empty, timeout=30).grasps)) == 0  # nothing to focus on: not an error
+
+
+def test_raw_depth_off_the_wire_is_metres_with_invalid_pixels_zero_and_its_own_array():
+    """float32 metres are taken as sent (one copy), 16-bit as millimetres unless `depth_scale` says otherwise; NaN,
+    inf and negative values read 0 (no return); the array is the caller's to write."""
+    from ovalgrasp.v1 import common_pb2 as pb
+    from ovalgrasp.wire import depth_from_pb
+    metres = np.array([[0.5, np.nan], [np.inf, -1.0]], np.float32)
+    msg = pb.Image(raw=pb.RawArray(dtype="float32", shape=[2, 2], data=metres.tobytes()))
+    depth = depth_from_pb(msg)
+    assert depth.dtype == np.float32 and depth.tolist() == [[0.5, 0.0], [0.0, 0.0]]
+    depth[0, 0] = 9.0
+    assert depth_from_pb(msg)[0, 0] == np.float32(0.5)
+    mm = np.array([[500, 0], [1234, 65535]], np.uint16)
+    msg = pb.Image(raw=pb.RawArray(dtype="uint16", shape=[2, 2], data=mm.tobytes()))
+    np.testing.assert_allclose(depth_from_pb(msg), mm * np.float32(0.001))
+    msg.depth_scale = 0.0005
+    np.testing.assert_allclose(depth_from_pb(msg), mm * np.float32(0.0005))
+    msg = pb.Image(raw=pb.RawArray(dtype="float32", shape=[2, 2], data=metres.tobytes()), depth_scale=2.0)
+    assert depth_from_pb(msg).tolist() == [[1.0, 0.0], [0.0, 0.0]]
