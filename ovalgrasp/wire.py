@@ -94,13 +94,9 @@ def depth_to_pb(depth: np.ndarray, into: pb.Image | None = None) -> pb.Image:
     return msg
 
 
-def _rgb_bytes(frame: Frame) -> bytes:
-    """The client's bytes when the frame has them, else the image encoded once as PNG."""
+def rgb_bytes(frame: Frame) -> bytes:
+    """The frame's colour image as sent on: the client's bytes when it has them, else encoded once as PNG."""
     return frame.rgb_encoded if frame.rgb_encoded is not None else encode_png(frame.rgb)
-
-
-def rgb_to_pb(frame: Frame) -> pb.Image:
-    return pb.Image(png=_rgb_bytes(frame))
 
 
 def frame_to_pb(frame: Frame, rgb: bool = True, into: pb.Frame | None = None) -> pb.Frame:
@@ -110,7 +106,7 @@ def frame_to_pb(frame: Frame, rgb: bool = True, into: pb.Frame | None = None) ->
     depth_to_pb(frame.depth, into=msg.depth)
     msg.intrinsics.CopyFrom(intrinsics_to_pb(frame.intrinsics))
     if rgb:
-        msg.rgb.png = _rgb_bytes(frame)
+        msg.rgb.png = rgb_bytes(frame)
     if frame.T_world_cam is not None:
         msg.T_world_cam.CopyFrom(transform_to_pb(frame.T_world_cam))
         msg.has_T_world_cam = True

@@ -18,7 +18,7 @@ from ovalgrasp.types import Decomposition, Frame, GraspSet, Heatmap, ScoredGrasp
 from ovalgrasp.v1 import (decomposer_pb2, decomposer_pb2_grpc, proposer_pb2, proposer_pb2_grpc, scorer_pb2,
                           scorer_pb2_grpc, segmenter_pb2, segmenter_pb2_grpc)
 from ovalgrasp.wire import (decomposition_from_pb, decomposition_to_pb, depth_to_pb, frame_to_pb, grasps_from_pb,
-                            grasps_to_pb, intrinsics_to_pb, part_to_pb, rgb_to_pb, segmentation_from_pb, target_to_pb)
+                            grasps_to_pb, intrinsics_to_pb, part_to_pb, rgb_bytes, segmentation_from_pb, target_to_pb)
 
 STAGES = ("decompose", "segment", "propose", "score")
 # time.monotonic() by which the current request must be answered; every stage call gets what is left of it.
@@ -69,8 +69,7 @@ class LocalStages:
         from llm_decomposer.core import UnknownTask
         from llm_decomposer.llm import LLMUnavailable
         from llm_decomposer.validation import DecompositionRejected
-        from ovalgrasp.wire import rgb_to_pb
-        image = rgb_to_pb(frame).png if self.decomposer_image and frame is not None else None
+        image = rgb_bytes(frame) if self.decomposer_image and frame is not None else None
         try:
             return await asyncio.to_thread(self.decomposer.decompose, task, image)
         except (UnknownTask, DecompositionRejected) as exc:
@@ -196,7 +195,7 @@ class GrpcStages:
     async def decompose(self, rid: str, task: str, frame: Frame | None = None) -> Decomposition:
         request = decomposer_pb2.DecomposeRequest(request_id=rid, task=task)
         if self.decomposer_image and frame is not None:
-            request.image.CopyFrom(rgb_to_pb(frame))
+            request.image.png = rgb_bytes(frame)
         r = await self._call("decompose", self._decomposer.Decompose, request)
         self.backends["decompose"] = r.backend
         return decomposition_from_pb(r.decomposition)
