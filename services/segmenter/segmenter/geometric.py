@@ -1576,7 +1576,8 @@ class GeometricSegmenter:
         elif selector in ("largest", "smallest"):
             chosen = [max(big, key=lambda c: sizes[c]) if selector == "largest" else min(big, key=lambda c: sizes[c])]
         elif selector == "looped":  # a handle returns to the body at its top; a spout's top is its free tip
-            big = [c for c in big if sizes[c] >= LOOP_MIN_SHARE * max(sizes[b] for b in big)]
+            largest = max(sizes[c] for c in big)
+            big = [c for c in big if sizes[c] >= LOOP_MIN_SHARE * largest]
 
             def top_reach(c):
                 pts = idx[comp == c]
