@@ -822,6 +822,26 @@ def test_a_label_reaches_up_and_down_its_curving_edges_and_edge_stripes_but_not_
     assert (grown & ~truth).sum() <= 0.02 * truth.sum() and not grown[:15].any()
 
 
+def test_a_lid_above_a_shoulder_of_the_containers_colour_does_not_make_that_shoulder_the_label(tmp_path):
+    # Unseen-family jars (seeds no suite uses): lid, a shoulder of the jar's colour, the label, the jar's foot. With
+    # the lid's rows in the search, the shoulder was a band with "the container" (lid above, the rest below) round it:
+    # the label (0.97 and 0.12 of it covered on two of these) and the body taken out of it (0.76, 0.37).
+    from sim.suite import unseen_scene, write_scene
+    from sim.world import World
+    seg = GeometricSegmenter()
+    body_cover, label_cover = [], []
+    for seed in (104, 105, 109):
+        world = World(unseen_scene(f"jar-{seed}", "single", "jar", seed))
+        write_scene(tmp_path / str(seed), world, world.render(), depth_noise=True, seed=1)
+        world.close()
+        s = load_scene(tmp_path / str(seed))
+        body, label = seg.segment(Frame(s.rgb, s.depth, s.intrinsics, s.T_world_cam), "jar", ["body"], ["label"]).parts
+        assert body.found and label.found
+        for part, mask, out in ((body, s.part_mask(0, "body"), body_cover), (label, s.part_mask(0, "label"), label_cover)):
+            out.append((part.mask & mask).sum() / mask.sum())
+    assert np.mean(body_cover) >= 0.9 and np.mean(label_cover) >= 0.9, (body_cover, label_cover)
+
+
 def test_a_glass_jars_own_texture_does_not_make_its_whole_side_the_label():
     """Print-like texture over the whole side (a glass jar's contents and reflections) and an orange label with
     print in its middle: the printed rows run far past the label's colour band (2.5 times its rows), so the label
@@ -896,6 +916,47 @@ def test_an_arching_handle_is_found_over_the_top_and_down_the_side(tmp_path):
         coverage.append((handle.mask & truth).sum() / truth.sum())
         precision.append((handle.mask & truth).sum() / handle.mask.sum())
     assert np.mean(coverage) >= 0.82 and np.mean(precision) >= 0.7, (coverage, precision)
+
+
+def test_a_wall_seen_all_round_its_axis_is_one_seen_from_above():
+    """Seen from above a pan's wall lies on its circle all round; seen from the side only the near half does, and a
+    top's ring (a shoulder, high up) going all round does not count."""
+    from segmenter.geometric import _walls_round
+    rng = np.random.default_rng(0)
+    angle = rng.uniform(-np.pi, np.pi, 600)
+    radial = 0.08 + rng.normal(0, 0.002, 600)
+    low = rng.uniform(0.15, 0.6, 600)
+    assert _walls_round(radial, 0.08, low, angle)
+    near_half = np.abs(angle) < np.pi / 2
+    high = rng.uniform(0.7, 0.85, 600)  # the top's ring
+    side = np.where(near_half, low, high)
+    assert not _walls_round(radial, 0.08, side, angle)
+    assert not _walls_round(radial + 0.03, 0.08, low, angle)  # nothing on the fitted circle
+    # Limbs crossing a circle fitted to a body go round it, but most points at those heights lie off it
+    limbs = np.r_[radial[:150], rng.uniform(0.0, 0.2, 450)]
+    assert not _walls_round(limbs, 0.08, low, angle)
+
+
+def test_a_pans_handle_seen_from_above_without_a_pose_stops_at_its_wall(tmp_path):
+    # Top-down 1280×720 RealSense-like frames, no camera pose, of the unseen family's saucepans (seeds no suite
+    # uses). The fitted circle disagreed with the width across the view (a ring's thick part), so protrusions were
+    # measured across the view and the wall beside the handle's root was handle: precision 0.64 and 0.71 on two of
+    # these (mean 0.81 over the four), 0.88 since the wall seen all round the axis keeps the circle.
+    from sim.suite import unseen_scene, write_scene
+    from sim.world import World
+    seg = GeometricSegmenter()
+    coverage, precision = [], []
+    for seed in (104, 105, 106, 107):
+        world = World(unseen_scene(f"pan-{seed}", "topdown", "saucepan", seed))
+        write_scene(tmp_path / str(seed), world, world.render(), depth_noise=True, seed=1, sensor="realsense-d4xx")
+        world.close()
+        s = load_scene(tmp_path / str(seed))
+        handle = seg.segment(Frame(s.rgb, s.depth, s.intrinsics, None), "saucepan", ["handle"], ["body"]).parts[0]
+        assert handle.found
+        truth = s.part_mask(0, "handle")
+        coverage.append((handle.mask & truth).sum() / truth.sum())
+        precision.append((handle.mask & truth).sum() / handle.mask.sum())
+    assert np.mean(coverage) >= 0.88 and np.mean(precision) >= 0.85, (coverage, precision)
 
 
 def test_confidence_is_lower_for_types_the_suite_did_not_tune():

@@ -36,6 +36,10 @@ ATTACHMENT_MARGIN = 0.002  # … and this far out it still belongs to one it tou
 # trials (bodies 0.85 -> 0.98), none down, no pass changes; public identical (session 19).
 JOIN_HOPS = 3
 RADIAL_FIT_TOLERANCE = 0.25  # fitted body radius vs half the body's width across the view
+WALL_BAND = 0.1  # of the fitted radius: points this close to the circle lie on the body's wall
+WALL_ROUND_TOP = 0.6  # of the height: the wall below it, seen all round the axis (from above) …
+WALL_ROUND_SPAN = np.radians(270)  # … over at least this arc; a side view sees about half of it …
+WALL_ROUND_SHARE = 0.6  # … and holding this share of the points at those heights (a pan's: 0.97-0.99; a bear's 0.22)
 SURFACE_BANDS = 10  # bands of height in which the body's width across the view is measured on its own
 ARCH_CLEARANCE = 0.03  # of the height: an arching handle's points this far above the bulk's top (90th percentile)
 ARCH_CROWN = 0.1  # of the height: round the body's axis an arch is its highest points, this far down
@@ -312,6 +316,18 @@ def _angular_span(angles: np.ndarray) -> float:
         return 0.0
     gaps = np.diff(np.r_[a, a[0] + 2 * np.pi])
     return float(2 * np.pi - gaps.max())
+
+
+def _walls_round(radial: np.ndarray, radius: float, zf: np.ndarray, angle: np.ndarray) -> bool:
+    """Whether the body's wall, below its top (a shoulder's ring seen from above goes round any body), lies on the
+    fitted circle all round the axis: a pan seen from above, whose fit then holds whatever its width across the view
+    says (that width, from the thick part of a ring, is off). radial, zf, angle (N,): each point's distance from the
+    axis, share of the height and angle round it. Most of the points at those heights lie on the circle: a teddy
+    bear's arms and legs crossing a circle fitted to its body go round it too."""
+    band = (zf >= 0.15) & (zf <= WALL_ROUND_TOP)
+    on_wall = (np.abs(radial - radius) < WALL_BAND * radius) & band
+    return (on_wall.sum() >= max(RIM_MIN_POINTS, WALL_ROUND_SHARE * band.sum())
+            and _angular_span(angle[on_wall]) >= WALL_ROUND_SPAN)
 
 
 def _pieces(points: np.ndarray, link: float) -> np.ndarray:
@@ -1216,9 +1232,10 @@ class GeometricSegmenter:
             # in most heights of a side view, would otherwise widen every slice.
             centre, half = self._thick_lateral(lateral, zf, ~thin)
             body_half = float(np.median(half)) if half is not None else core_r
-            if abs(body_r - body_half) <= RADIAL_FIT_TOLERANCE * body_half:
+            angle = np.arctan2(world[:, 1] - axis_xy[1], world[:, 0] - axis_xy[0])
+            if _walls_round(radial, body_r, zf, angle) or abs(body_r - body_half) <= RADIAL_FIT_TOLERANCE * body_half:
                 surface = body_r
-                around = np.arctan2(world[:, 1] - axis_xy[1], world[:, 0] - axis_xy[0])
+                around = angle
             elif half is not None:
                 radial, surface = np.abs(lateral - centre), half
             else:
@@ -1614,8 +1631,13 @@ class GeometricSegmenter:
         if "barcode" in visual.values():
             found["barcode"] = _code_mask(rgb, gray, obj_mask)
         if "label" in visual.values():
-            # Away from the silhouette and the rims of the end faces: their edges are contrast, not print.
-            away = cv2.erode(side.astype(np.uint8), np.ones((9, 9), np.uint8)) > 0
+            other_parts = [out[p.name] for p in info.parts.values() if p.name in out and _rule_kind(p.rule) != "core"]
+            on_side = side & ~np.any(other_parts, axis=0) if other_parts else side
+            lids = [out[p.name] for p in info.parts.values() if p.name in out and p.kind == "lid"]
+            # Away from the silhouette, the rims of the end faces and a lid (its rows would be "the container" above
+            # a shoulder of the container's colour, which then looked like the label): edges are contrast, not print.
+            searched = side & ~np.any(lids, axis=0) if lids else side
+            away = cv2.erode(searched.astype(np.uint8), np.ones((9, 9), np.uint8)) > 0
             printed = _printed_rows(contrast, away, obj_mask)
             coloured = _colour_band(lab, away)
             # The band of the label's own colour, unless the printed rows hold it: print also spans the label's
@@ -1630,8 +1652,6 @@ class GeometricSegmenter:
             height_image = np.full(obj_mask.shape, np.nan, np.float32)  # NaN where no point lies
             height_image[pix[:, 1], pix[:, 0]] = zf
             label = _container_at_edges(_label_heights(band & side, height_image), lab, obj_mask)
-            other_parts = [out[p.name] for p in info.parts.values() if p.name in out and _rule_kind(p.rule) != "core"]
-            on_side = side & ~np.any(other_parts, axis=0) if other_parts else side
             found["label"] = _label_columns(label, lab, on_side | label) & ~found.get("barcode", np.zeros_like(band))
         for part, kind in visual.items():
             mask = found.get(kind)
