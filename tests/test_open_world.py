@@ -93,6 +93,16 @@ def test_open_opens_the_cap_and_shared_intents_reach_types_without_their_own():
     assert d.decompose("pass the hammer to the carpenter").desirable == ("head",)
 
 
+def test_a_handover_holds_a_racket_by_its_frame_and_throat_and_a_hairbrush_by_its_paddle_not_its_pins():
+    from llm_decomposer.core import KnowledgeBaseDecomposer
+    d = KnowledgeBaseDecomposer(embeddings=False)
+    racket = d.decompose("pass the tennis racket to the player")
+    assert set(racket.desirable) == {"head", "throat"} and racket.undesirable == ("handle",)
+    brush = d.decompose("pass her the hairbrush")
+    assert brush.desirable == ("head",) and set(brush.undesirable) == {"handle", "bristles"}
+    assert d.decompose("brush out the tangles with the hairbrush").desirable == ("handle",)
+
+
 def _two_mugs():
     from sim.world import Placement, SceneSpec, World
     w = World(SceneSpec("two-mugs", [Placement("mug", 3, 0.85, -0.12, 1.5), Placement("mug", 3, 0.85, 0.12, 1.5)]))

@@ -1307,10 +1307,12 @@ objects:
     footprint_m: [0.18, 0.28]
     height_m: [0.03, 0.07]
     parts:
-      bristles: {kind: bristles, synonyms: [bristles, pins, pad, head], rule: {end: [wider, 0.5]}}
+      bristles: {kind: bristles, synonyms: [bristles, pins, pad, cushion], rule: {top: 0.4}}  # standing above the paddle
+      head: {kind: head, synonyms: [head, paddle, back], rule: {end: [wider, 0.5]}}
       handle: {kind: handle, synonyms: [handle, grip], rule: core}
     tasks:
-      use: {desirable: [handle], undesirable: [bristles], keywords: [brush my hair, brush hair, tangles, hairstyle]}
+      use: {desirable: [handle], undesirable: [bristles, head], keywords: [brush my hair, brush hair, tangles, hairstyle]}
+      handover: {desirable: [head], undesirable: [handle, bristles]}  # held by the paddle's sides, not the pins
   comb:
     synonyms: [comb, hair comb, pocket comb, wide-tooth comb]
     description: a thin flat strip of plastic with a row of narrow teeth along a solid spine for combing hair
@@ -2604,6 +2606,7 @@ objects:
       throat: {kind: shaft, synonyms: [throat, neck, shaft], rule: core}
     tasks:
       use: {desirable: [handle], undesirable: [head, strings], keywords: [swing, tennis, rally, forehand]}
+      handover: {desirable: [head, throat], undesirable: [handle]}  # held by its frame and throat, the grip offered
   ping pong paddle:
     synonyms: [ping pong paddle, table tennis bat, ping pong bat, table tennis racket, paddle]
     description: a small round wooden table tennis bat covered in rubber on both faces with a short handle
