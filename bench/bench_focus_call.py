@@ -40,7 +40,7 @@ def main():
                 for run in range(args.runs + 1):  # the first run warms the channel and the server
                     depth = frame.depth.copy()
                     depth[0, 0] += np.float32(1e-4 * (run + 1))  # a new frame each run
-                    msg = frame_to_pb(dataclasses.replace(frame, depth=depth), rgb=False)
+                    msg = frame_to_pb(dataclasses.replace(frame, depth=depth), rgb=None)
                     t0 = time.perf_counter()
                     stub.Propose(proposer_pb2.ProposeRequest(request_id="b", frame=msg), timeout=60)
                     t1 = time.perf_counter()

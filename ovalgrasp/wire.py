@@ -99,14 +99,23 @@ def rgb_bytes(frame: Frame) -> bytes:
     return frame.rgb_encoded if frame.rgb_encoded is not None else encode_png(frame.rgb)
 
 
-def frame_to_pb(frame: Frame, rgb: bool = True, into: pb.Frame | None = None) -> pb.Frame:
-    """rgb=False: depth, intrinsics and pose only (what the proposer reads). `into`: a request's frame field,
-    filled in place (see depth_to_pb)."""
+def frame_to_pb(frame: Frame, rgb: str | None = "encoded", into: pb.Frame | None = None) -> pb.Frame:
+    """rgb: "encoded", the colour image as the client sent it (`rgb_bytes`: compressed, for a stage on another
+    host); "raw", its pixels (for one on this host: copying 2.7 MB at 1280×720 costs a quarter of decoding the PNG
+    again); None, depth, intrinsics and pose only (what the proposer reads). `into`: a request's frame field, filled
+    in place (see depth_to_pb)."""
+    if rgb not in ("encoded", "raw", None):
+        raise ValueError(f"rgb must be 'encoded', 'raw' or None, not {rgb!r}")
     msg = pb.Frame() if into is None else into
     depth_to_pb(frame.depth, into=msg.depth)
     msg.intrinsics.CopyFrom(intrinsics_to_pb(frame.intrinsics))
-    if rgb:
+    if rgb == "encoded":
         msg.rgb.png = rgb_bytes(frame)
+    elif rgb == "raw":
+        pixels = np.ascontiguousarray(frame.rgb, np.uint8)
+        msg.rgb.raw.dtype = "uint8"
+        msg.rgb.raw.shape[:] = pixels.shape
+        msg.rgb.raw.data = pixels.tobytes()
     if frame.T_world_cam is not None:
         msg.T_world_cam.CopyFrom(transform_to_pb(frame.T_world_cam))
         msg.has_T_world_cam = True

@@ -54,6 +54,14 @@ def _wait_until_busy(pid: int, timeout_s: float) -> bool:
     return False
 
 
+def test_only_replicas_all_on_this_host_get_raw_pixels():
+    from orchestrator.stages import on_this_host
+    for here in ("127.0.0.1:50052", "localhost:1", "[::1]:1,[::1]:2", "127.0.0.2:1, 127.0.0.1:2", "unix:/run/seg.sock"):
+        assert on_this_host(here), here
+    for there in ("segmenter:50052", "10.0.0.5:1", "127.0.0.1:1,10.0.0.5:2", "gpu-node.lab:50052"):
+        assert not on_this_host(there), there
+
+
 def test_addresses_become_round_robin_targets():
     assert stage_target("segmenter:50052") == "dns:///segmenter:50052"  # a headless Service: every pod
     assert stage_target("127.0.0.1:1, 127.0.0.1:2") == "ipv4:127.0.0.1:1,127.0.0.1:2"

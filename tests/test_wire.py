@@ -8,7 +8,7 @@ import pytest
 from ovalgrasp.codecs import decode_rgb, encode_mask_png
 from ovalgrasp.launcher import start_stage
 from ovalgrasp.types import Frame, Heatmap, PartMask
-from ovalgrasp.wire import frame_to_pb, part_from_pb, part_to_pb
+from ovalgrasp.wire import frame_from_pb, frame_to_pb, part_from_pb, part_to_pb
 from sim.suite import load_scene
 
 
@@ -22,10 +22,16 @@ def test_the_clients_image_is_forwarded_as_sent_and_the_proposer_gets_depth_only
     jpeg = cv2.imencode(".jpg", cv2.cvtColor(scene.rgb, cv2.COLOR_RGB2BGR))[1].tobytes()
     frame = Frame(decode_rgb(jpeg), scene.depth, scene.intrinsics, scene.T_world_cam, rgb_encoded=jpeg)
     assert frame_to_pb(frame).rgb.png == jpeg
-    depth_only = frame_to_pb(frame, rgb=False)
+    depth_only = frame_to_pb(frame, rgb=None)
     assert not depth_only.HasField("rgb") and depth_only.depth.raw.data and depth_only.has_T_world_cam
     # A frame made in process (no client bytes) is encoded once, losslessly.
     assert np.array_equal(decode_rgb(frame_to_pb(Frame(scene.rgb, scene.depth, scene.intrinsics)).rgb.png), scene.rgb)
+    # For a stage on this host the decoded pixels go as they are: the same frame comes out of the message.
+    raw = frame_to_pb(frame, rgb="raw")
+    assert raw.rgb.WhichOneof("data") == "raw"
+    assert np.array_equal(frame_from_pb(raw).rgb, frame.rgb)
+    with pytest.raises(ValueError, match="rgb"):
+        frame_to_pb(frame, rgb=True)
 
 
 def test_a_requests_frame_is_filled_in_place_with_what_a_whole_message_carries(scene):
@@ -34,7 +40,8 @@ def test_a_requests_frame_is_filled_in_place_with_what_a_whole_message_carries(s
     from ovalgrasp.v1 import proposer_pb2, scorer_pb2, segmenter_pb2
     from ovalgrasp.wire import depth_from_pb, depth_to_pb
     frame = Frame(scene.rgb, scene.depth, scene.intrinsics, scene.T_world_cam, rgb_encoded=b"client bytes")
-    for make, rgb in ((segmenter_pb2.SegmentRequest, True), (proposer_pb2.ProposeRequest, False)):
+    for make, rgb in ((segmenter_pb2.SegmentRequest, "encoded"), (segmenter_pb2.SegmentRequest, "raw"),
+                      (proposer_pb2.ProposeRequest, None)):
         filled = make(request_id="r")
         frame_to_pb(frame, rgb=rgb, into=filled.frame)
         assert filled.SerializeToString() == make(request_id="r", frame=frame_to_pb(frame, rgb=rgb)).SerializeToString()
@@ -90,17 +97,17 @@ def test_a_frame_sent_twice_is_decoded_once_and_its_tabletop_lifted_once(scene):
     from ovalgrasp.geometry import shared_tabletop
     from ovalgrasp.wire import RecentDepths, frame_from_pb
     depths = RecentDepths(size=2)
-    msg = frame_to_pb(Frame(scene.rgb, scene.depth, scene.intrinsics, scene.T_world_cam), rgb=False)
+    msg = frame_to_pb(Frame(scene.rgb, scene.depth, scene.intrinsics, scene.T_world_cam), rgb=None)
     first = frame_from_pb(msg, need_rgb=False, depths=depths)
     again = frame_from_pb(msg, need_rgb=False, depths=depths)
     assert again.depth is first.depth and not first.depth.flags.writeable  # shared: nobody writes to it
     assert shared_tabletop(again.depth, again.intrinsics, again.T_world_cam) is shared_tabletop(
         first.depth, first.intrinsics, first.T_world_cam)
     other = frame_to_pb(Frame(scene.rgb, scene.depth + np.float32(0.001), scene.intrinsics, scene.T_world_cam),
-                        rgb=False)
+                        rgb=None)
     moved = frame_from_pb(other, need_rgb=False, depths=depths)
     assert moved.depth is not first.depth and np.allclose(moved.depth, first.depth + 0.001)
-    third = frame_to_pb(Frame(scene.rgb, scene.depth + np.float32(0.002), scene.intrinsics), rgb=False)
+    third = frame_to_pb(Frame(scene.rgb, scene.depth + np.float32(0.002), scene.intrinsics), rgb=None)
     frame_from_pb(third, need_rgb=False, depths=depths)  # pushes the first frame out (two are kept)
     assert frame_from_pb(msg, need_rgb=False, depths=depths).depth is not first.depth
     assert np.array_equal(frame_from_pb(msg, need_rgb=False).depth, scene.depth)  # without the memo: as before
@@ -152,13 +159,13 @@ def _bad_focus_masks_are_refused_by_name(address, frame):
     with grpc.insecure_channel(address) as channel:
         stub = proposer_pb2_grpc.GraspProposerStub(channel)
         for bad in (b"not a png", encode_mask_png(np.ones((H // 2, W), bool))):
-            request = proposer_pb2.ProposeRequest(request_id="t", frame=frame_to_pb(frame, rgb=False),
+            request = proposer_pb2.ProposeRequest(request_id="t", frame=frame_to_pb(frame, rgb=None),
                                                   object_mask_png=bad)
             with pytest.raises(grpc.RpcError) as err:
                 stub.Propose(request, timeout=30)
             assert err.value.code() == grpc.StatusCode.INVALID_ARGUMENT
             assert err.value.details().startswith("object_mask_png")
-        empty = proposer_pb2.ProposeRequest(request_id="t", frame=frame_to_pb(frame, rgb=False),
+        empty = proposer_pb2.ProposeRequest(request_id="t", frame=frame_to_pb(frame, rgb=None),
                                             object_mask_png=encode_mask_png(np.zeros((H, W), bool)))
         from ovalgrasp.wire import grasps_from_pb
         assert len(grasps_from_pb(stub.Propose(empty, timeout=30).grasps)) == 0  # nothing to focus on: not an error

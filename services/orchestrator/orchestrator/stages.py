@@ -124,6 +124,24 @@ def stage_target(addresses: str) -> str:
     return f"ipv{versions.pop()}:{','.join(entries)}"
 
 
+def on_this_host(addresses: str) -> bool:
+    """Whether every replica an address setting names is on this host (loopback or a Unix socket): no network
+    between them, so a frame's pixels cost less to copy than to encode or decode."""
+    for entry in addresses.split(","):
+        entry = entry.strip()
+        if entry.startswith("unix:"):
+            continue
+        host = entry.rpartition(":")[0].strip("[]")
+        if host == "localhost":
+            continue
+        try:
+            if not ipaddress.ip_address(host).is_loopback:
+                return False
+        except ValueError:  # a DNS name: a Service, a compose service, another machine
+            return False
+    return True
+
+
 def _service_config(service: str) -> str:
     # Round robin over every replica the target resolves to. UNAVAILABLE (a replica killed mid-call, refusing,
     # restarting) is retried with backoff, declared here rather than in a hand-written loop: the retry is picked
@@ -164,6 +182,9 @@ class GrpcStages:
                 self.channels[s] = grpc.aio.secure_channel(stage_target(a), credentials,
                                                            options=[*options, *tls.channel_options()])
         self.deadlines = deadlines
+        # The segmenter on this host gets the pixels this process decoded (not the client's PNG to decode again:
+        # 13 ms at 1280×720); one elsewhere the client's compressed bytes.
+        self.segmenter_rgb = "raw" if on_this_host(segmenter) else "encoded"
         self._decomposer = decomposer_pb2_grpc.DecomposerStub(self.channels["decompose"])
         self._segmenter = segmenter_pb2_grpc.SegmenterStub(self.channels["segment"])
         self._proposer = proposer_pb2_grpc.GraspProposerStub(self.channels["propose"])
@@ -204,7 +225,7 @@ class GrpcStages:
                       ) -> Segmentation:
         request = segmenter_pb2.SegmentRequest(request_id=rid, decomposition=decomposition_to_pb(d),
                                                has_target=target is not None)
-        frame_to_pb(frame, into=request.frame)
+        frame_to_pb(frame, rgb=self.segmenter_rgb, into=request.frame)
         if target is not None:
             request.target.CopyFrom(target_to_pb(target))
         r = await self._call("segment", self._segmenter.Segment, request)
@@ -213,7 +234,7 @@ class GrpcStages:
 
     async def propose(self, rid: str, frame: Frame, focus: np.ndarray | None = None) -> GraspSet:
         request = proposer_pb2.ProposeRequest(request_id=rid)
-        frame_to_pb(frame, rgb=False, into=request.frame)
+        frame_to_pb(frame, rgb=None, into=request.frame)
         if focus is not None:
             request.object_mask_png = encode_mask_png(focus)
         r = await self._call("propose", self._proposer.Propose, request)
