@@ -959,6 +959,27 @@ def test_a_pans_handle_seen_from_above_without_a_pose_stops_at_its_wall(tmp_path
     assert np.mean(coverage) >= 0.88 and np.mean(precision) >= 0.85, (coverage, precision)
 
 
+def test_a_pizza_cutters_shank_is_its_handles_where_a_box_hides_its_grip(tmp_path):
+    # An unseen-family clutter scene as the suite builds it (seed 7: not the frozen one), its grip's end hidden by a
+    # box. A "guard" part (the wider half less the wheel) took the steel shank there, though most cutters have no
+    # guard: 0.79 of the handle covered with it, 0.90 without.
+    import zlib
+
+    from sim.evaluate import target_hint
+    from sim.suite import build_unseen_scene, write_scene
+    from sim.tasks_unseen import UNSEEN_TASKS
+    scene_id = "clutter-06-pizza_cutter"
+    world, render, _, _ = build_unseen_scene(scene_id, "clutter", "pizza cutter", UNSEEN_TASKS["pizza cutter"][0],
+                                             7 * 100003 + zlib.crc32(scene_id.encode()) % 100000)
+    write_scene(tmp_path / "s", world, render, depth_noise=True, seed=7)
+    world.close()
+    s = load_scene(tmp_path / "s")
+    handle = GeometricSegmenter().segment(Frame(s.rgb, s.depth, s.intrinsics, s.T_world_cam), "pizza cutter",
+                                          ["handle"], ["wheel"], target=target_hint(s, 0, "point")).parts[0]
+    truth = s.part_mask(0, "handle")
+    assert handle.found and (handle.mask & truth).sum() / truth.sum() >= 0.85
+
+
 def test_confidence_is_lower_for_types_the_suite_did_not_tune():
     from ovalgrasp.knowledge import load_knowledge_base
     from segmenter.calibration import fit

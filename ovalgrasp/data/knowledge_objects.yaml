@@ -657,8 +657,7 @@ objects:
     height_m: [0.02, 0.1]
     parts:
       wheel: {kind: blade, synonyms: [wheel, blade, cutting wheel, disc], rule: {end: [wider, 0.4]}}
-      guard: {kind: trigger, synonyms: [guard, thumb guard], rule: {end: [wider, 0.5]}}
-      handle: {kind: handle, synonyms: [handle, grip], rule: core}
+      handle: {kind: handle, synonyms: [handle, grip, guard, thumb guard, shank], rule: core}
   fork:
     synonyms: [fork, dinner fork, table fork, dessert fork, salad fork]
     description: an eating utensil with a handle and three or four pointed tines for spearing food
