@@ -101,7 +101,7 @@ def rgb_bytes(frame: Frame) -> bytes:
 
 def frame_to_pb(frame: Frame, rgb: str | None = "encoded", into: pb.Frame | None = None) -> pb.Frame:
     """rgb: "encoded", the colour image as the client sent it (`rgb_bytes`: compressed, for a stage on another
-    host); "raw", its pixels (for one on this host: copying 2.7 MB at 1280×720 costs a quarter of decoding the PNG
+    host); "raw", its pixels (for one on this host: copying 2.7 MB at 1280×720 costs a third of decoding the PNG
     again); None, depth, intrinsics and pose only (what the proposer reads). `into`: a request's frame field, filled
     in place (see depth_to_pb)."""
     if rgb not in ("encoded", "raw", None):

@@ -125,13 +125,10 @@ def stage_target(addresses: str) -> str:
 
 
 def on_this_host(addresses: str) -> bool:
-    """Whether every replica an address setting names is on this host (loopback or a Unix socket): no network
-    between them, so a frame's pixels cost less to copy than to encode or decode."""
+    """Whether every replica an address setting names is on this host (loopback): no network between them, so a
+    frame's pixels cost less to copy than to encode or decode."""
     for entry in addresses.split(","):
-        entry = entry.strip()
-        if entry.startswith("unix:"):
-            continue
-        host = entry.rpartition(":")[0].strip("[]")
+        host = entry.strip().rpartition(":")[0].strip("[]")
         if host == "localhost":
             continue
         try:

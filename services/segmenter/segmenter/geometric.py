@@ -1631,8 +1631,6 @@ class GeometricSegmenter:
         if "barcode" in visual.values():
             found["barcode"] = _code_mask(rgb, gray, obj_mask)
         if "label" in visual.values():
-            other_parts = [out[p.name] for p in info.parts.values() if p.name in out and _rule_kind(p.rule) != "core"]
-            on_side = side & ~np.any(other_parts, axis=0) if other_parts else side
             lids = [out[p.name] for p in info.parts.values() if p.name in out and p.kind == "lid"]
             # Away from the silhouette, the rims of the end faces and a lid (its rows would be "the container" above
             # a shoulder of the container's colour, which then looked like the label): edges are contrast, not print.
@@ -1652,6 +1650,8 @@ class GeometricSegmenter:
             height_image = np.full(obj_mask.shape, np.nan, np.float32)  # NaN where no point lies
             height_image[pix[:, 1], pix[:, 0]] = zf
             label = _container_at_edges(_label_heights(band & side, height_image), lab, obj_mask)
+            other_parts = [out[p.name] for p in info.parts.values() if p.name in out and _rule_kind(p.rule) != "core"]
+            on_side = side & ~np.any(other_parts, axis=0) if other_parts else side
             found["label"] = _label_columns(label, lab, on_side | label) & ~found.get("barcode", np.zeros_like(band))
         for part, kind in visual.items():
             mask = found.get(kind)
