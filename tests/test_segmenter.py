@@ -980,6 +980,30 @@ def test_a_pizza_cutters_shank_is_its_handles_where_a_box_hides_its_grip(tmp_pat
     assert handle.found and (handle.mask & truth).sum() / truth.sum() >= 0.85
 
 
+def test_an_arching_handle_coming_down_the_tanks_back_is_found_where_it_merges_with_the_tank_in_the_image(tmp_path):
+    # Two unseen-family scenes as the suites of seeds 3 and 7 build them (tuning seeds): the grip comes down right
+    # behind the tank, one silhouette with it, and the tank's fitted circle (shrunk by its top's points) left it
+    # inside the body: 0.55 and 0.53 of the handle covered; measured against the circle most of the tank's middle
+    # heights lie on, 0.86 and 0.83.
+    import zlib
+
+    from sim.suite import build_unseen_scene, write_scene
+    from sim.tasks_unseen import UNSEEN_TASKS
+    seg = GeometricSegmenter()
+    coverage = []
+    for seed, scene_id, task in ((3, "single-06-watering_can-0", 0), (7, "single-07-watering_can-1", 1)):
+        world, render, used, _ = build_unseen_scene(scene_id, "single", "watering can", UNSEEN_TASKS["watering can"][task],
+                                                    seed * 100003 + zlib.crc32(scene_id.encode()) % 100000)
+        write_scene(tmp_path / scene_id, world, render, True, used)
+        world.close()
+        s = load_scene(tmp_path / scene_id)
+        handle = seg.segment(Frame(s.rgb, s.depth, s.intrinsics, s.T_world_cam), "watering can", ["handle"],
+                             ["spout"]).parts[0]
+        truth = s.part_mask(0, "handle")
+        coverage.append((handle.mask & truth).sum() / truth.sum())
+    assert min(coverage) >= 0.8, coverage
+
+
 def test_confidence_is_lower_for_types_the_suite_did_not_tune():
     from ovalgrasp.knowledge import load_knowledge_base
     from segmenter.calibration import fit

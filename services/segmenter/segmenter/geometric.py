@@ -29,6 +29,7 @@ RIM_MIN_POINTS = 30
 # a strip beside an occluder) is no candidate
 LOOP_MIN_SHARE = 0.2
 CIRCLE_INLIER = 0.003  # m: a point this close to a fitted circle lies on it (depth noise, facets)
+WALL_CIRCLE_INLIER = 0.004  # m: the same for a body's wall over its middle heights (a taper of a few mm)
 CIRCLE_MAX_RADIUS = 0.5  # m: circles through three nearly collinear points are no rim
 ATTACHMENT_MARGIN = 0.002  # … and this far out it still belongs to one it touches, …
 # … within this many 8 mm hops of it: a body's silhouette sides, where a fitted cylinder runs a little inside them,
@@ -1270,7 +1271,8 @@ class GeometricSegmenter:
                     # lower and not thin, is the body's.
                     sel &= (radial >= NECK_RATIO * surface) | thin | (zf >= zf[sel].max() - ARCH_CROWN)
                 if sel.any():  # the grip the arch comes down to, down the back: thin or sticking out, joined to it
-                    sel |= _attached(world, sel, (thin | protruding) & ~claimed & ~sel)
+                    out_of_body = protruding | self._outside_wall(world, zf) if info.shape == "upright" else protruding
+                    sel |= _attached(world, sel, (thin | out_of_body) & ~claimed & ~sel)
             elif kind == "bump":
                 sel = _bump(world, zf, rule["bump"])
                 if not sel.any() and "top" in rule:
@@ -1438,6 +1440,18 @@ class GeometricSegmenter:
         nearest = valid[np.abs(np.arange(SURFACE_BANDS)[:, None] - valid[None]).argmin(axis=1)]
         lo, hi = lo[nearest], hi[nearest]
         return ((lo + hi) / 2)[band], ((hi - lo) / 2)[band]
+
+    @staticmethod
+    def _outside_wall(world: np.ndarray, zf: np.ndarray) -> np.ndarray:
+        """(N,) bool: points beyond the circle most of the middle heights' points lie on (`_consensus_circle`), by
+        PROTRUSION_MARGIN: a grip coming down the back of a tank, joined to it in the image, where `protruding`
+        (measured against `_radial_profile`'s fit, which the points of a top inside it shrink: 0.044 m for a 0.068 m
+        watering can, or across the view) misses it."""
+        mid = (zf >= 0.15) & (zf <= 0.85)
+        if mid.sum() < RIM_MIN_POINTS:
+            return np.zeros(len(world), bool)
+        centre, radius = _consensus_circle(world[mid, :2], tolerance=WALL_CIRCLE_INLIER)
+        return np.linalg.norm(world[:, :2] - centre, axis=1) > radius + PROTRUSION_MARGIN
 
     @staticmethod
     def _radial_profile(world: np.ndarray, zf: np.ndarray, rounds: int = 4):
