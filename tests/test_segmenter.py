@@ -980,6 +980,18 @@ def test_a_pizza_cutters_shank_is_its_handles_where_a_box_hides_its_grip(tmp_pat
     assert handle.found and (handle.mask & truth).sum() / truth.sum() >= 0.85
 
 
+def test_what_lies_outside_the_wall_is_read_off_the_circle_most_of_it_lies_on_unless_that_is_smaller_than_the_fit():
+    rng = np.random.default_rng(3)
+    a = rng.uniform(-np.pi / 2, np.pi / 2, 800)  # the half of the wall in view
+    wall = np.c_[0.07 * np.cos(a), 0.07 * np.sin(a), rng.uniform(0, 0.2, 800)]
+    grip = np.c_[np.full(60, -0.1), rng.uniform(-0.01, 0.01, 60), rng.uniform(0.05, 0.15, 60)]  # 3 cm behind it
+    world = np.r_[wall, grip]
+    zf = world[:, 2] / 0.2
+    outside = GeometricSegmenter._outside_wall(world, zf, fitted_radius=0.045)  # a shrunk fit
+    assert outside[800:].mean() > 0.9 and outside[:800].mean() < 0.05
+    assert not GeometricSegmenter._outside_wall(world, zf, fitted_radius=0.09).any()
+
+
 def test_an_arching_handle_coming_down_the_tanks_back_is_found_where_it_merges_with_the_tank_in_the_image(tmp_path):
     # Two unseen-family scenes as the suites of seeds 3 and 7 build them (tuning seeds): the grip comes down right
     # behind the tank, one silhouette with it, and the tank's fitted circle (shrunk by its top's points) left it

@@ -1271,7 +1271,7 @@ class GeometricSegmenter:
                     # lower and not thin, is the body's.
                     sel &= (radial >= NECK_RATIO * surface) | thin | (zf >= zf[sel].max() - ARCH_CROWN)
                 if sel.any():  # the grip the arch comes down to, down the back: thin or sticking out, joined to it
-                    out_of_body = protruding | self._outside_wall(world, zf) if info.shape == "upright" else protruding
+                    out_of_body = protruding | self._outside_wall(world, zf, body_r) if info.shape == "upright" else protruding
                     sel |= _attached(world, sel, (thin | out_of_body) & ~claimed & ~sel)
             elif kind == "bump":
                 sel = _bump(world, zf, rule["bump"])
@@ -1442,15 +1442,19 @@ class GeometricSegmenter:
         return ((lo + hi) / 2)[band], ((hi - lo) / 2)[band]
 
     @staticmethod
-    def _outside_wall(world: np.ndarray, zf: np.ndarray) -> np.ndarray:
+    def _outside_wall(world: np.ndarray, zf: np.ndarray, fitted_radius: float) -> np.ndarray:
         """(N,) bool: points beyond the circle most of the middle heights' points lie on (`_consensus_circle`), by
         PROTRUSION_MARGIN: a grip coming down the back of a tank, joined to it in the image, where `protruding`
         (measured against `_radial_profile`'s fit, which the points of a top inside it shrink: 0.044 m for a 0.068 m
-        watering can, or across the view) misses it."""
+        watering can, or across the view) misses it. None when that circle is smaller than the fit (`fitted_radius`),
+        which only shrinks: it is then some part's own curve, not the wall."""
+        none = np.zeros(len(world), bool)
         mid = (zf >= 0.15) & (zf <= 0.85)
         if mid.sum() < RIM_MIN_POINTS:
-            return np.zeros(len(world), bool)
+            return none
         centre, radius = _consensus_circle(world[mid, :2], tolerance=WALL_CIRCLE_INLIER)
+        if radius < fitted_radius:
+            return none
         return np.linalg.norm(world[:, :2] - centre, axis=1) > radius + PROTRUSION_MARGIN
 
     @staticmethod
