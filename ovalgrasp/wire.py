@@ -58,6 +58,13 @@ def _raw_array(msg: pb.RawArray, field: str) -> np.ndarray:
     return np.frombuffer(msg.data, dtype).reshape(shape).copy()
 
 
+def _raw_to_pb(array: np.ndarray, into: pb.RawArray) -> None:
+    """Fill a RawArray field in place with a C-order array (the twin of _raw_array)."""
+    into.dtype = array.dtype.name
+    into.shape[:] = array.shape
+    into.data = array.tobytes()
+
+
 def image_rgb_from_pb(msg: pb.Image, field: str = "rgb") -> np.ndarray:
     if msg.WhichOneof("data") == "raw":
         arr = _raw_array(msg.raw, field)
@@ -87,10 +94,7 @@ def depth_to_pb(depth: np.ndarray, into: pb.Image | None = None) -> pb.Image:
     """`into`: fill that field of a request in place (a message passed to a constructor or CopyFrom is copied
     whole: 3.7 MB at 1280×720, each time)."""
     msg = pb.Image() if into is None else into
-    d = np.ascontiguousarray(depth, np.float32)
-    msg.raw.dtype = "float32"
-    msg.raw.shape[:] = d.shape
-    msg.raw.data = d.tobytes()
+    _raw_to_pb(np.ascontiguousarray(depth, np.float32), msg.raw)
     return msg
 
 
@@ -112,10 +116,7 @@ def frame_to_pb(frame: Frame, rgb: str | None = "encoded", into: pb.Frame | None
     if rgb == "encoded":
         msg.rgb.png = rgb_bytes(frame)
     elif rgb == "raw":
-        pixels = np.ascontiguousarray(frame.rgb, np.uint8)
-        msg.rgb.raw.dtype = "uint8"
-        msg.rgb.raw.shape[:] = pixels.shape
-        msg.rgb.raw.data = pixels.tobytes()
+        _raw_to_pb(np.ascontiguousarray(frame.rgb, np.uint8), msg.rgb.raw)
     if frame.T_world_cam is not None:
         msg.T_world_cam.CopyFrom(transform_to_pb(frame.T_world_cam))
         msg.has_T_world_cam = True

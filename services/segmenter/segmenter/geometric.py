@@ -37,6 +37,7 @@ ATTACHMENT_MARGIN = 0.002  # … and this far out it still belongs to one it tou
 # trials (bodies 0.85 -> 0.98), none down, no pass changes; public identical (session 19).
 JOIN_HOPS = 3
 RADIAL_FIT_TOLERANCE = 0.25  # fitted body radius vs half the body's width across the view
+MIDDLE_HEIGHTS = (0.15, 0.85)  # shares of the height a body's circle is fitted over: no foot, no top
 WALL_BAND = 0.1  # of the fitted radius: points this close to the circle lie on the body's wall
 WALL_ROUND_TOP = 0.6  # of the height: the wall below it, seen all round the axis (from above) …
 WALL_ROUND_SPAN = np.radians(270)  # … over at least this arc; a side view sees about half of it …
@@ -325,7 +326,7 @@ def _walls_round(radial: np.ndarray, radius: float, zf: np.ndarray, angle: np.nd
     says (that width, from the thick part of a ring, is off). radial, zf, angle (N,): each point's distance from the
     axis, share of the height and angle round it. Most of the points at those heights lie on the circle: a teddy
     bear's arms and legs crossing a circle fitted to its body go round it too."""
-    band = (zf >= 0.15) & (zf <= WALL_ROUND_TOP)
+    band = (zf >= MIDDLE_HEIGHTS[0]) & (zf <= WALL_ROUND_TOP)
     on_wall = (np.abs(radial - radius) < WALL_BAND * radius) & band
     return (on_wall.sum() >= max(RIM_MIN_POINTS, WALL_ROUND_SHARE * band.sum())
             and _angular_span(angle[on_wall]) >= WALL_ROUND_SPAN)
@@ -1271,7 +1272,9 @@ class GeometricSegmenter:
                     # lower and not thin, is the body's.
                     sel &= (radial >= NECK_RATIO * surface) | thin | (zf >= zf[sel].max() - ARCH_CROWN)
                 if sel.any():  # the grip the arch comes down to, down the back: thin or sticking out, joined to it
-                    out_of_body = protruding | self._outside_wall(world, zf, body_r) if info.shape == "upright" else protruding
+                    out_of_body = protruding
+                    if info.shape == "upright":
+                        out_of_body = protruding | self._outside_wall(world, zf, body_r)
                     sel |= _attached(world, sel, (thin | out_of_body) & ~claimed & ~sel)
             elif kind == "bump":
                 sel = _bump(world, zf, rule["bump"])
@@ -1449,7 +1452,7 @@ class GeometricSegmenter:
         watering can, or across the view) misses it. None when that circle is smaller than the fit (`fitted_radius`),
         which only shrinks: it is then some part's own curve, not the wall."""
         none = np.zeros(len(world), bool)
-        mid = (zf >= 0.15) & (zf <= 0.85)
+        mid = (zf >= MIDDLE_HEIGHTS[0]) & (zf <= MIDDLE_HEIGHTS[1])
         if mid.sum() < RIM_MIN_POINTS:
             return none
         centre, radius = _consensus_circle(world[mid, :2], tolerance=WALL_CIRCLE_INLIER)
@@ -1462,7 +1465,7 @@ class GeometricSegmenter:
         """Distance of each point from the body's vertical axis, the body's radius and the axis (x, y): a circle
         fitted to the visible arc of the middle heights, refitted without the points that stick out (handles, spouts)."""
         xy = world[:, :2]
-        use = (zf >= 0.15) & (zf <= 0.85)
+        use = (zf >= MIDDLE_HEIGHTS[0]) & (zf <= MIDDLE_HEIGHTS[1])
         if use.sum() < 10:
             use = np.ones(len(xy), bool)
         centre, radius = np.median(xy[use], axis=0), float(np.percentile(np.ptp(xy[use], axis=0), 50) / 2)
