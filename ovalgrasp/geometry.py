@@ -645,9 +645,16 @@ _MEMO = _FrameMemo()
 def shared_tabletop(depth: np.ndarray, intr: Intrinsics, T_world_cam: np.ndarray | None = None) -> Tabletop:
     """`lift_tabletop` at stride 1, computed once per depth array in a process: the segmenter and the proposer share
     it when they run in one (the proposer takes `coarser(2)` of it and clusters those points itself, as it did on
-    its own stride-2 lift). The result is shared: its arrays are read-only."""
+    its own stride-2 lift); with `host_share` set up, so do the stage processes of one host. The result is shared:
+    its arrays are read-only."""
+    from .host_share import host_tabletops
+    host = host_tabletops()
+
+    def lift():
+        return lift_tabletop(depth, intr, T_world_cam)
+
     def compute():
-        top = lift_tabletop(depth, intr, T_world_cam)
+        top = lift() if host is None else host.get(depth, intr, T_world_cam, lift)
         for a in (top.pixels, top.points_cam, top.points_world, top.height, top.background):
             if a is not None:
                 a.flags.writeable = False  # shared between stages: a write would change the other's input

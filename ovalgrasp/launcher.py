@@ -5,13 +5,17 @@ from __future__ import annotations
 import json
 import logging
 import os
+import shutil
 import signal
 import subprocess
 import sys
+import tempfile
 import time
 from dataclasses import dataclass, field
 
 import httpx
+
+from .host_share import SHARE_DIR_VARIABLE
 
 STAGE_MODULES = {"decomposer": "llm_decomposer.server", "segmenter": "segmenter.server",
                  "proposer": "grasp_proposer.server", "scorer": "scorer.server"}
@@ -40,6 +44,7 @@ class Cluster:
     _streak: dict[str, int] = field(default_factory=dict)
     _started: dict[str, float] = field(default_factory=dict)
     _due: dict[str, float] = field(default_factory=dict)
+    tabletop_share: str | None = None  # the folder this cluster's stages share their tabletop lifts in, made for them
 
     def supervise(self) -> None:
         """Restart any process that has exited, after a backoff, on the port it had (its clients keep their
@@ -75,6 +80,8 @@ class Cluster:
             except subprocess.TimeoutExpired:
                 p.kill()
                 p.wait()
+        if self.tabletop_share:
+            shutil.rmtree(self.tabletop_share, ignore_errors=True)
 
     def kill_stage(self, name: str) -> None:
         p = self.processes[name]
@@ -127,6 +134,10 @@ def start_cluster(http_port: int = 0, host: str = "127.0.0.1", startup_timeout: 
             raise ValueError(f"replicas of {stage} must be an integer from 1 to 16, got {n!r}")
     env = {**os.environ, **(env or {})}
     cluster = Cluster(env=env, log_to=log_to)
+    if not env.get(SHARE_DIR_VARIABLE, "").strip():  # the stages all run here: one tabletop lift per frame
+        cluster.tabletop_share = tempfile.mkdtemp(prefix="ovalgrasp-tabletops-",
+                                                  dir="/dev/shm" if os.access("/dev/shm", os.W_OK) else None)
+        env[SHARE_DIR_VARIABLE] = cluster.tabletop_share
     try:
         of_stage = {}  # process name → (stage, module, metrics port)
         for stage, module in STAGE_MODULES.items():

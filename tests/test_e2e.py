@@ -2,6 +2,7 @@
 import asyncio
 import io
 import json
+from pathlib import Path
 
 import httpx
 import numpy as np
@@ -136,3 +137,30 @@ def test_a_stage_down_is_503_naming_it(suite_dir):
         assert ready.status_code == 503 and ready.json()["stages"]["segment"] is False
     finally:
         c.stop()
+
+
+def _lifts(metrics_address: str) -> dict[str, float]:
+    text = httpx.get(f"http://{metrics_address}/metrics").text
+    return {how: sum(float(line.split()[-1]) for line in text.splitlines()
+                     if line.startswith(f'ovalgrasp_tabletop_lifts_total{{how="{how}"}}')) for how in ("lifted", "mapped")}
+
+
+def test_the_segmenter_and_the_proposer_on_one_host_lift_a_frame_once(cluster, suite_dir):
+    scene = load_scene(suite_dir / "scenes" / SCENE)
+    depth = scene.depth.copy()
+    depth[0, 0] += np.float32(0.001)  # a frame not sent before (the share keeps the last lifts)
+    before = {s: _lifts(cluster.metrics[s]) for s in ("segmenter", "proposer")}
+    assert _post(cluster.url, scene, "drink coffee from the mug", depth=_npy(depth)).status_code == 200
+    after = {s: _lifts(cluster.metrics[s]) for s in ("segmenter", "proposer")}
+    lifted = sum(after[s]["lifted"] - before[s]["lifted"] for s in after)
+    mapped = sum(after[s]["mapped"] - before[s]["mapped"] for s in after)
+    assert (lifted, mapped) == (1, 1), (before, after)  # one lifted it, the other mapped that lift
+    assert list(Path(cluster.tabletop_share).glob("*.top"))
+
+
+def test_a_clusters_tabletop_folder_goes_with_it():
+    c = start_cluster()
+    folder = Path(c.tabletop_share)
+    assert folder.is_dir() and list(folder.glob("*.top"))  # the stages' warm-up frame
+    c.stop()
+    assert not folder.exists()

@@ -1,0 +1,99 @@
+"""The tabletop lift shared by the stage processes of one host (ovalgrasp.host_share), with real processes."""
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from ovalgrasp import host_share
+from ovalgrasp.contracts import warm_up_frame
+from ovalgrasp.geometry import lift_tabletop
+from ovalgrasp.host_share import SHARE_DIR_VARIABLE, HostTabletops
+
+ROOT = Path(__file__).resolve().parents[1]
+FIELDS = ("pixels", "points_cam", "points_world", "height", "background", "extent", "T_world_cam")
+
+# A stage process: lifts the saved frame through geometry.shared_tabletop, as the segmenter and the proposer do.
+CHILD = """
+import ovalgrasp, json, pickle, sys
+import numpy as np
+from ovalgrasp.geometry import shared_tabletop
+from ovalgrasp.host_share import host_tabletops
+depth = np.load(sys.argv[1])
+intr = pickle.load(open(sys.argv[2], "rb"))
+top = shared_tabletop(depth, intr)
+share = host_tabletops()
+print(json.dumps({"lifted": share.lifted, "mapped": share.mapped,
+                  "sums": [float(np.nansum(getattr(top, k))) for k in %r]}))
+""" % (FIELDS,)
+
+
+def _same(a, b):
+    for k in FIELDS:
+        x, y = getattr(a, k), getattr(b, k)
+        assert (x is None and y is None) or np.array_equal(x, y, equal_nan=True), k
+    assert (a.table_z, a.stride, a.estimated_gravity) == (b.table_z, b.stride, b.estimated_gravity)
+
+
+def test_two_processes_on_one_host_lift_a_frame_once(tmp_path):
+    import pickle
+    frame = warm_up_frame()
+    np.save(tmp_path / "depth.npy", frame.depth)
+    pickle.dump(frame.intrinsics, open(tmp_path / "intr.pkl", "wb"))
+    env = {**os.environ, SHARE_DIR_VARIABLE: str(tmp_path / "share"),
+           "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
+    children = [subprocess.Popen([sys.executable, "-c", CHILD, str(tmp_path / "depth.npy"), str(tmp_path / "intr.pkl")],
+                                 stdout=subprocess.PIPE, env=env, text=True) for _ in range(2)]  # side by side
+    answers = [json.loads(c.communicate(timeout=120)[0]) for c in children]
+    assert sorted((a["lifted"], a["mapped"]) for a in answers) == [(0, 1), (1, 0)]
+    ref = lift_tabletop(frame.depth, frame.intrinsics)
+    expected = [float(np.nansum(getattr(ref, k))) for k in FIELDS]
+    assert answers[0]["sums"] == answers[1]["sums"] == expected
+
+
+def test_a_mapped_lift_is_the_lift_read_only(tmp_path):
+    frame = warm_up_frame()
+    share = HostTabletops(tmp_path)
+    share.get(frame.depth, frame.intrinsics, None, lambda: lift_tabletop(frame.depth, frame.intrinsics))
+    mapped = share.get(frame.depth.copy(), frame.intrinsics, None, lambda: 1 / 0)  # not lifted again
+    assert (share.lifted, share.mapped) == (1, 1)
+    _same(mapped, lift_tabletop(frame.depth, frame.intrinsics))
+    assert not mapped.points_world.flags.writeable
+
+
+def test_another_frame_under_the_same_file_name_is_lifted_not_taken(tmp_path, monkeypatch):
+    monkeypatch.setattr(host_share, "_checksum", lambda *args: "same")  # two frames colliding
+    frame = warm_up_frame()
+    other = frame.depth.copy()
+    other[100:140, 140:180] -= 0.03  # the box 3 cm taller
+    share = HostTabletops(tmp_path)
+    share.get(frame.depth, frame.intrinsics, None, lambda: lift_tabletop(frame.depth, frame.intrinsics))
+    top = share.get(other, frame.intrinsics, None, lambda: lift_tabletop(other, frame.intrinsics))
+    assert (share.lifted, share.mapped) == (2, 0)
+    _same(top, lift_tabletop(other, frame.intrinsics))
+    # nor another camera or pose for the same depth
+    shifted = frame.intrinsics.__class__(**{**frame.intrinsics.__dict__, "cx": frame.intrinsics.cx + 1})
+    share.get(frame.depth, shifted, None, lambda: lift_tabletop(frame.depth, shifted))
+    share.get(frame.depth, shifted, np.eye(4), lambda: lift_tabletop(frame.depth, shifted, np.eye(4)))
+    assert (share.lifted, share.mapped) == (4, 0)
+
+
+def test_the_folder_keeps_the_last_frames(tmp_path):
+    frame = warm_up_frame()
+    share = HostTabletops(tmp_path, keep=2)
+    for k in range(4):
+        depth = frame.depth + np.float32(0.001 * k)
+        share.get(depth, frame.intrinsics, None, lambda: lift_tabletop(depth, frame.intrinsics))
+    assert len(list(tmp_path.glob("*.top"))) == 2 and len(list(tmp_path.glob("*.lock"))) == 2
+    assert not list(tmp_path.glob("*.tmp*"))
+
+
+def test_a_folder_that_cannot_be_written_only_costs_the_sharing(tmp_path, caplog):
+    frame = warm_up_frame()
+    (tmp_path / "a-file").write_text("")
+    share = HostTabletops(tmp_path / "a-file")  # a file where the folder should be
+    top = share.get(frame.depth, frame.intrinsics, None, lambda: lift_tabletop(frame.depth, frame.intrinsics))
+    _same(top, lift_tabletop(frame.depth, frame.intrinsics))
+    assert "not shared" in caplog.text
