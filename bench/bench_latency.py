@@ -2,10 +2,10 @@
 Fetch-head frame (mug) and a 1280×720 top-down RealSense-like frame sent without a camera pose.
 
 Run: .venv/bin/python bench/bench_latency.py [--runs 10] [--baseline main]
-Prints the median of each configuration's total time and of each stage. In one process the segmenter and the
-proposer share the frame's tabletop lift (`ovalgrasp.geometry.shared_tabletop`); the rows "serial, tabletop
-not shared" do the same work as the gRPC stages (each its own), so gRPC serial over them is what transport costs. `--baseline REF` measures that git ref
-too, in the same run (a temporary worktree whose packages this script imports in a child process), and adds
+Prints the median of each configuration's total time and of each stage; in-process and gRPC requests are taken in
+turn. In one process the segmenter and the proposer share the frame's tabletop lift
+(`ovalgrasp.geometry.shared_tabletop`), in two on one host too (`ovalgrasp.host_share`); the rows "serial, tabletop
+not shared" show what a second lift costs. `--baseline REF` measures that git ref too, in the same run (a temporary worktree whose packages this script imports in a child process), and adds
 its p50 and the ratio baseline / now.
 """
 import os
@@ -48,64 +48,67 @@ def sample_frames() -> dict:
     return frames
 
 
-async def measure(stages, frame, parallel, runs):
+async def measure(transports: dict, frame, parallel, runs) -> dict:
+    """Each transport's (p50 total, p50 per stage), their requests taken in turn (which goes first alternates), so
+    that the machine's drift over a run (its speed moves ±20% within minutes) falls on all of them alike."""
     from orchestrator.pipeline import run_pipeline
-    totals, per_stage = [], {}
-    await run_pipeline(stages, frame, TASK, parallel=parallel)  # warm-up
+    totals = {name: [] for name in transports}
+    per_stage = {name: {} for name in transports}
+    for stages in transports.values():
+        await run_pipeline(stages, frame, TASK, parallel=parallel)  # warm-up
+    names = list(transports)
     for run in range(runs):
-        # A new frame per request: the in-process tabletop memo is keyed by the array, and the same array every run
-        # would serve every run's lift from the first (it did: 2× too fast); the proposer service keeps the last
-        # frames it decoded by content, so over gRPC the same bytes would do the same. One corner value changes.
-        depth = frame.depth.copy()
-        depth[0, 0] += np.float32(1e-4 * (run + 1))
-        request = dataclasses.replace(frame, depth=depth)
-        r = await run_pipeline(stages, request, TASK, parallel=parallel)
-        totals.append(r.timings["total"])
-        for k, v in r.timings.items():
-            per_stage.setdefault(k, []).append(v)
-    return float(np.median(totals)), {k: round(float(np.median(v)), 3) for k, v in per_stage.items()}
+        for turn, name in enumerate(names if run % 2 == 0 else names[::-1]):
+            # A new frame per request: the in-process tabletop memo is keyed by the array, and the same array every
+            # run would serve every run's lift from the first (it did: 2× too fast); the stage services keep the
+            # last frames they lifted by content, so over gRPC the same bytes would do the same. One corner changes.
+            depth = frame.depth.copy()
+            depth[0, 0] += np.float32(1e-4 * (run * len(names) + turn + 1))
+            r = await run_pipeline(transports[name], dataclasses.replace(frame, depth=depth), TASK, parallel=parallel)
+            totals[name].append(r.timings["total"])
+            for k, v in r.timings.items():
+                per_stage[name].setdefault(k, []).append(v)
+    return {name: (float(np.median(totals[name])), {k: round(float(np.median(v)), 3) for k, v in per_stage[name].items()})
+            for name in transports}
 
 
 def measure_all(runs: int) -> list[dict]:
-    """One row per (frame, transport, fan-out): p50 total and per stage, seconds."""
+    """One row per (frame, transport, fan-out): p50 total and per stage, seconds. In-process and gRPC requests
+    alternate; then in-process with each stage lifting the tabletop itself (the work the gRPC stages did before
+    they shared it on the host: `ovalgrasp.host_share`)."""
     from orchestrator.stages import GrpcStages, LocalStages
     from ovalgrasp import geometry
     from ovalgrasp.launcher import start_cluster
     frames = sample_frames()
     rows = []
     local = LocalStages()
-    for frame_name, frame in frames.items():
-        for parallel in (False, True):
-            med, stages = asyncio.run(measure(local, frame, parallel, runs))
-            rows.append({"frame": frame_name, "transport": "in-process", "mode": "parallel" if parallel else "serial",
-                         "p50": med, "stages": stages})
-    memo = getattr(geometry, "_MEMO", None)
-    if memo is not None:  # the same work as over gRPC: each stage lifts the tabletop itself (what transport costs)
-        size, memo.size = memo.size, 0
-        try:
-            for frame_name, frame in frames.items():
-                med, stages = asyncio.run(measure(local, frame, False, runs))
-                rows.append({"frame": frame_name, "transport": "in-process", "mode": "serial, tabletop not shared",
-                             "p50": med, "stages": stages})
-        finally:
-            memo.size = size
     cluster = start_cluster()
     try:
         a = cluster.addresses
 
-        async def grpc_run(frame, parallel):
+        async def both(frame, parallel):
             g = GrpcStages(a["decomposer"], a["segmenter"], a["proposer"], a["scorer"])
             try:
-                return await measure(g, frame, parallel, runs)
+                return await measure({"in-process": local, "gRPC": g}, frame, parallel, runs)
             finally:
                 await g.close()
         for frame_name, frame in frames.items():
             for parallel in (False, True):
-                med, stages = asyncio.run(grpc_run(frame, parallel))
-                rows.append({"frame": frame_name, "transport": "gRPC", "mode": "parallel" if parallel else "serial",
-                             "p50": med, "stages": stages})
+                for transport, (med, stages) in asyncio.run(both(frame, parallel)).items():
+                    rows.append({"frame": frame_name, "transport": transport,
+                                 "mode": "parallel" if parallel else "serial", "p50": med, "stages": stages})
     finally:
         cluster.stop()
+    memo = getattr(geometry, "_MEMO", None)
+    if memo is not None:  # each stage lifts the tabletop itself
+        size, memo.size = memo.size, 0
+        try:
+            for frame_name, frame in frames.items():
+                med, stages = asyncio.run(measure({"in-process": local}, frame, False, runs))["in-process"]
+                rows.append({"frame": frame_name, "transport": "in-process", "mode": "serial, tabletop not shared",
+                             "p50": med, "stages": stages})
+        finally:
+            memo.size = size
     return rows
 
 
@@ -153,13 +156,9 @@ def main():
     for frame in dict.fromkeys(r["frame"] for r in rows):
         grpc_serial, grpc_parallel = p50.get((frame, "gRPC", "serial")), p50.get((frame, "gRPC", "parallel"))
         local_serial, local_parallel = p50.get((frame, "in-process", "serial")), p50.get((frame, "in-process", "parallel"))
-        unshared = p50.get((frame, "in-process", "serial, tabletop not shared"))
         if grpc_serial and local_serial and grpc_parallel and local_parallel:
-            line = (f"{frame}: gRPC over in-process {100 * (grpc_serial / local_serial - 1):+.0f}% serial, "
-                    f"{100 * (grpc_parallel / local_parallel - 1):+.0f}% parallel")
-            if unshared:
-                line += f"; transport alone (gRPC serial over in-process not shared) {100 * (grpc_serial / unshared - 1):+.0f}%"
-            print(line)
+            print(f"{frame}: gRPC over in-process {100 * (grpc_serial / local_serial - 1):+.0f}% serial, "
+                  f"{100 * (grpc_parallel / local_parallel - 1):+.0f}% parallel")
 
 
 if __name__ == "__main__":

@@ -65,6 +65,37 @@ def test_a_mask_goes_on_as_it_came():
     assert part_to_pb(made_here).mask_png == encode_mask_png(mask)
 
 
+def test_masks_between_processes_of_one_host_cross_as_packed_bits_and_go_elsewhere_as_png():
+    from ovalgrasp.errors import InvalidInput
+    mask = np.zeros((47, 63), bool)  # pixels not a multiple of 8
+    mask[10:20, 5:30] = True
+    mask[-1, -1] = True
+    sent = part_to_pb(PartMask("handle", "desirable", True, 0.8, mask), as_bits=True)
+    assert sent.mask_bits and not sent.mask_png
+    received = part_from_pb(sent, mask.shape)
+    assert np.array_equal(received.mask, mask) and received.png is None
+    assert part_to_pb(received).mask_png == encode_mask_png(mask)  # on to another host: a PNG, made once
+    sent.mask_bits = sent.mask_bits[:-1]
+    with pytest.raises(InvalidInput) as err:
+        part_from_pb(sent, mask.shape, "parts[0]")
+    assert err.value.field == "parts[0].mask_bits" and "371 bytes" in str(err.value)
+
+
+def test_stages_on_this_host_are_sent_packed_masks():
+    import asyncio
+    from orchestrator.stages import GrpcStages
+
+    async def flags(segmenter, scorer):
+        g = GrpcStages("127.0.0.1:1", segmenter, "127.0.0.1:1", scorer)
+        try:
+            return g.segmenter_bits, g.scorer_bits
+        finally:
+            await g.close()
+    assert asyncio.run(flags("127.0.0.1:1,127.0.0.1:2", "localhost:3")) == (True, True)
+    assert asyncio.run(flags("gpu-node.lab:50052", "127.0.0.1:3")) == (False, True)
+    assert asyncio.run(flags("127.0.0.1:1", "10.0.0.5:3")) == (True, False)
+
+
 def test_a_parts_edge_uncertainty_crosses_the_wire_and_is_checked():
     from ovalgrasp.errors import InvalidInput
     from ovalgrasp.v1 import common_pb2

@@ -117,20 +117,22 @@ class Candidate(_message.Message):
     def __init__(self, box: _Optional[_Union[Box, _Mapping]] = ..., cost: _Optional[float] = ...) -> None: ...
 
 class PartMask(_message.Message):
-    __slots__ = ("name", "role", "found", "confidence", "mask_png", "edge_px")
+    __slots__ = ("name", "role", "found", "confidence", "mask_png", "edge_px", "mask_bits")
     NAME_FIELD_NUMBER: _ClassVar[int]
     ROLE_FIELD_NUMBER: _ClassVar[int]
     FOUND_FIELD_NUMBER: _ClassVar[int]
     CONFIDENCE_FIELD_NUMBER: _ClassVar[int]
     MASK_PNG_FIELD_NUMBER: _ClassVar[int]
     EDGE_PX_FIELD_NUMBER: _ClassVar[int]
+    MASK_BITS_FIELD_NUMBER: _ClassVar[int]
     name: str
     role: str
     found: bool
     confidence: float
     mask_png: bytes
     edge_px: float
-    def __init__(self, name: _Optional[str] = ..., role: _Optional[str] = ..., found: _Optional[bool] = ..., confidence: _Optional[float] = ..., mask_png: _Optional[bytes] = ..., edge_px: _Optional[float] = ...) -> None: ...
+    mask_bits: bytes
+    def __init__(self, name: _Optional[str] = ..., role: _Optional[str] = ..., found: _Optional[bool] = ..., confidence: _Optional[float] = ..., mask_png: _Optional[bytes] = ..., edge_px: _Optional[float] = ..., mask_bits: _Optional[bytes] = ...) -> None: ...
 
 class Grasps(_message.Message):
     __slots__ = ("T_cam_grasp", "contact_m", "width_m", "proposer_score", "source")

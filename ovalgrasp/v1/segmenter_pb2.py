@@ -25,7 +25,7 @@ _sym_db = _symbol_database.Default()
 from ovalgrasp.v1 import common_pb2 as ovalgrasp_dot_v1_dot_common__pb2
 
 
-DESCRIPTOR = _descriptor_pool.Default().AddSerializedFile(b'\n\x1covalgrasp/v1/segmenter.proto\x12\x0covalgrasp.v1\x1a\x19ovalgrasp/v1/common.proto\"\xba\x01\n\x0eSegmentRequest\x12\x12\n\nrequest_id\x18\x01 \x01(\t\x12\"\n\x05\x66rame\x18\x02 \x01(\x0b\x32\x13.ovalgrasp.v1.Frame\x12\x32\n\rdecomposition\x18\x03 \x01(\x0b\x32\x1b.ovalgrasp.v1.Decomposition\x12(\n\x06target\x18\x04 \x01(\x0b\x32\x18.ovalgrasp.v1.TargetHint\x12\x12\n\nhas_target\x18\x05 \x01(\x08\"\xb1\x01\n\x0fSegmentResponse\x12&\n\x06object\x18\x01 \x01(\x0b\x32\x16.ovalgrasp.v1.PartMask\x12%\n\x05parts\x18\x02 \x03(\x0b\x32\x16.ovalgrasp.v1.PartMask\x12\x0f\n\x07\x62\x61\x63kend\x18\x03 \x01(\t\x12\x11\n\tambiguous\x18\x04 \x01(\x08\x12+\n\ncandidates\x18\x05 \x03(\x0b\x32\x17.ovalgrasp.v1.Candidate2S\n\tSegmenter\x12\x46\n\x07Segment\x12\x1c.ovalgrasp.v1.SegmentRequest\x1a\x1d.ovalgrasp.v1.SegmentResponseb\x06proto3')
+DESCRIPTOR = _descriptor_pool.Default().AddSerializedFile(b'\n\x1covalgrasp/v1/segmenter.proto\x12\x0covalgrasp.v1\x1a\x19ovalgrasp/v1/common.proto\"\xd1\x01\n\x0eSegmentRequest\x12\x12\n\nrequest_id\x18\x01 \x01(\t\x12\"\n\x05\x66rame\x18\x02 \x01(\x0b\x32\x13.ovalgrasp.v1.Frame\x12\x32\n\rdecomposition\x18\x03 \x01(\x0b\x32\x1b.ovalgrasp.v1.Decomposition\x12(\n\x06target\x18\x04 \x01(\x0b\x32\x18.ovalgrasp.v1.TargetHint\x12\x12\n\nhas_target\x18\x05 \x01(\x08\x12\x15\n\rmasks_as_bits\x18\x06 \x01(\x08\"\xb1\x01\n\x0fSegmentResponse\x12&\n\x06object\x18\x01 \x01(\x0b\x32\x16.ovalgrasp.v1.PartMask\x12%\n\x05parts\x18\x02 \x03(\x0b\x32\x16.ovalgrasp.v1.PartMask\x12\x0f\n\x07\x62\x61\x63kend\x18\x03 \x01(\t\x12\x11\n\tambiguous\x18\x04 \x01(\x08\x12+\n\ncandidates\x18\x05 \x03(\x0b\x32\x17.ovalgrasp.v1.Candidate2S\n\tSegmenter\x12\x46\n\x07Segment\x12\x1c.ovalgrasp.v1.SegmentRequest\x1a\x1d.ovalgrasp.v1.SegmentResponseb\x06proto3')
 
 _globals = globals()
 _builder.BuildMessageAndEnumDescriptors(DESCRIPTOR, _globals)
@@ -33,9 +33,9 @@ _builder.BuildTopDescriptorsAndMessages(DESCRIPTOR, 'ovalgrasp.v1.segmenter_pb2'
 if not _descriptor._USE_C_DESCRIPTORS:
   DESCRIPTOR._loaded_options = None
   _globals['_SEGMENTREQUEST']._serialized_start=74
-  _globals['_SEGMENTREQUEST']._serialized_end=260
-  _globals['_SEGMENTRESPONSE']._serialized_start=263
-  _globals['_SEGMENTRESPONSE']._serialized_end=440
-  _globals['_SEGMENTER']._serialized_start=442
-  _globals['_SEGMENTER']._serialized_end=525
+  _globals['_SEGMENTREQUEST']._serialized_end=283
+  _globals['_SEGMENTRESPONSE']._serialized_start=286
+  _globals['_SEGMENTRESPONSE']._serialized_end=463
+  _globals['_SEGMENTER']._serialized_start=465
+  _globals['_SEGMENTER']._serialized_end=548
 # @@protoc_insertion_point(module_scope)

@@ -8,18 +8,20 @@ from typing import ClassVar as _ClassVar, Optional as _Optional, Union as _Union
 DESCRIPTOR: _descriptor.FileDescriptor
 
 class SegmentRequest(_message.Message):
-    __slots__ = ("request_id", "frame", "decomposition", "target", "has_target")
+    __slots__ = ("request_id", "frame", "decomposition", "target", "has_target", "masks_as_bits")
     REQUEST_ID_FIELD_NUMBER: _ClassVar[int]
     FRAME_FIELD_NUMBER: _ClassVar[int]
     DECOMPOSITION_FIELD_NUMBER: _ClassVar[int]
     TARGET_FIELD_NUMBER: _ClassVar[int]
     HAS_TARGET_FIELD_NUMBER: _ClassVar[int]
+    MASKS_AS_BITS_FIELD_NUMBER: _ClassVar[int]
     request_id: str
     frame: _common_pb2.Frame
     decomposition: _common_pb2.Decomposition
     target: _common_pb2.TargetHint
     has_target: bool
-    def __init__(self, request_id: _Optional[str] = ..., frame: _Optional[_Union[_common_pb2.Frame, _Mapping]] = ..., decomposition: _Optional[_Union[_common_pb2.Decomposition, _Mapping]] = ..., target: _Optional[_Union[_common_pb2.TargetHint, _Mapping]] = ..., has_target: _Optional[bool] = ...) -> None: ...
+    masks_as_bits: bool
+    def __init__(self, request_id: _Optional[str] = ..., frame: _Optional[_Union[_common_pb2.Frame, _Mapping]] = ..., decomposition: _Optional[_Union[_common_pb2.Decomposition, _Mapping]] = ..., target: _Optional[_Union[_common_pb2.TargetHint, _Mapping]] = ..., has_target: _Optional[bool] = ..., masks_as_bits: _Optional[bool] = ...) -> None: ...
 
 class SegmentResponse(_message.Message):
     __slots__ = ("object", "parts", "backend", "ambiguous", "candidates")

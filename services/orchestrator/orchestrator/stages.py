@@ -182,6 +182,8 @@ class GrpcStages:
         # The segmenter on this host gets the pixels this process decoded (not the client's PNG to decode again:
         # 13 ms at 1280×720); one elsewhere the client's compressed bytes.
         self.segmenter_rgb = "raw" if on_this_host(segmenter) else "encoded"
+        # Masks cross between processes of this host as packed bits: no PNG encoded and decoded at each boundary.
+        self.segmenter_bits, self.scorer_bits = on_this_host(segmenter), on_this_host(scorer)
         self._decomposer = decomposer_pb2_grpc.DecomposerStub(self.channels["decompose"])
         self._segmenter = segmenter_pb2_grpc.SegmenterStub(self.channels["segment"])
         self._proposer = proposer_pb2_grpc.GraspProposerStub(self.channels["propose"])
@@ -221,7 +223,7 @@ class GrpcStages:
     async def segment(self, rid: str, frame: Frame, d: Decomposition, target: TargetHint | None = None
                       ) -> Segmentation:
         request = segmenter_pb2.SegmentRequest(request_id=rid, decomposition=decomposition_to_pb(d),
-                                               has_target=target is not None)
+                                               has_target=target is not None, masks_as_bits=self.segmenter_bits)
         frame_to_pb(frame, rgb=self.segmenter_rgb, into=request.frame)
         if target is not None:
             request.target.CopyFrom(target_to_pb(target))
@@ -241,7 +243,8 @@ class GrpcStages:
     async def score(self, rid: str, frame: Frame, seg: Segmentation, grasps: GraspSet
                     ) -> tuple[ScoredGrasps, Heatmap]:
         request = scorer_pb2.ScoreRequest(request_id=rid, intrinsics=intrinsics_to_pb(frame.intrinsics),
-                                          object=part_to_pb(seg.object), parts=[part_to_pb(p) for p in seg.parts],
+                                          object=part_to_pb(seg.object, self.scorer_bits),
+                                          parts=[part_to_pb(p, self.scorer_bits) for p in seg.parts],
                                           grasps=grasps_to_pb(grasps))
         depth_to_pb(frame.depth, into=request.depth)
         r = await self._call("score", self._scorer.Score, request)

@@ -27,7 +27,9 @@ class SegmenterServicer(segmenter_pb2_grpc.SegmenterServicer):
         target = target_from_pb(request.target, frame.depth.shape) if request.has_target else None
         seg = await self.batcher.submit(SegmentRequest(frame, d.object, d.desirable, d.undesirable, d.attributes,
                                                        d.analogy_of, target))
-        return segmenter_pb2.SegmentResponse(object=part_to_pb(seg.object), parts=[part_to_pb(p) for p in seg.parts],
+        bits = request.masks_as_bits
+        return segmenter_pb2.SegmentResponse(object=part_to_pb(seg.object, bits),
+                                             parts=[part_to_pb(p, bits) for p in seg.parts],
                                              backend=self.backend.name, ambiguous=seg.ambiguous,
                                              candidates=candidates_to_pb(seg.candidates))
 
