@@ -980,6 +980,41 @@ def test_a_pizza_cutters_shank_is_its_handles_where_a_box_hides_its_grip(tmp_pat
     assert handle.found and (handle.mask & truth).sum() / truth.sum() >= 0.85
 
 
+def test_a_hairbrushs_head_is_measured_on_its_types_length_where_its_handle_goes_on_behind_a_bottle(tmp_path):
+    # Unseen-family clutter scenes as the suites of seeds 5 and 6 build them (tuning seeds): the handle hidden behind
+    # a bottle, the head and a stub of handle in view. The head's share of the length (half) was taken of what is
+    # seen, and half the head became handle: 0.73 and 0.61 of it covered; of the type's shortest length, 0.99.
+    import zlib
+
+    from sim.evaluate import target_hint
+    from sim.suite import build_unseen_scene, write_scene
+    from sim.tasks_unseen import UNSEEN_TASKS
+    scene_id = "clutter-02-hairbrush"
+    for seed in (5, 6):
+        world, render, _, _ = build_unseen_scene(scene_id, "clutter", "hairbrush", UNSEEN_TASKS["hairbrush"][2],
+                                                 seed * 100003 + zlib.crc32(scene_id.encode()) % 100000)
+        write_scene(tmp_path / str(seed), world, render, depth_noise=True, seed=seed)
+        world.close()
+        s = load_scene(tmp_path / str(seed))
+        head = GeometricSegmenter().segment(Frame(s.rgb, s.depth, s.intrinsics, s.T_world_cam), "hairbrush",
+                                            ["head"], ["handle", "bristles"], target=target_hint(s, 0, "point")).parts[0]
+        truth = s.part_mask(0, "head")
+        assert head.found and (head.mask & truth).sum() / truth.sum() >= 0.9, seed
+
+
+def test_an_end_goes_on_behind_something_only_where_something_nearer_borders_it():
+    from segmenter.geometric import _end_hidden
+    depth = np.full((60, 80), 1.0, np.float32)
+    obj = np.zeros((60, 80), bool)
+    obj[28:32, 10:50] = True  # a handle lying across the view, 1 m away
+    depth[obj] = 0.95
+    end = obj & (np.arange(80) >= 42)[None]
+    assert not _end_hidden(depth, end, obj)  # the table beyond it
+    depth[20:40, 50:60] = 0.6  # a bottle in front, where the handle stops
+    assert _end_hidden(depth, end, obj)
+    assert not _end_hidden(depth, obj & (np.arange(80) < 18)[None], obj)  # its other end is free
+
+
 def test_what_lies_outside_the_wall_is_read_off_the_circle_most_of_it_lies_on_unless_that_is_smaller_than_the_fit():
     rng = np.random.default_rng(3)
     a = rng.uniform(-np.pi / 2, np.pi / 2, 800)  # the half of the wall in view

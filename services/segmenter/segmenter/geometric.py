@@ -1067,6 +1067,21 @@ def _thick_section(tf: np.ndarray, height: np.ndarray, colour: np.ndarray | None
     return sel | (reached[which] & ~run[which] & nearer)
 
 
+def _end_hidden(depth: np.ndarray, end: np.ndarray, obj_mask: np.ndarray, ring: int = 7) -> bool:
+    """Whether something nearer the camera borders an object's end (`end`: its pixels) in the image: the object goes
+    on behind it (a hairbrush's handle behind a bottle). Nearer than the end's nearest pixel within the ring, by
+    OCCLUDER_GAP_M, on OCCLUDED_SHARE of the pixels round it: the table just in front of an end lying along the
+    view is nearer than the end's far side, not than its near edge."""
+    if not end.any():
+        return False
+    kernel = np.ones((ring, ring), np.uint8)
+    beside = (cv2.dilate(end.astype(np.uint8), kernel) > 0) & ~obj_mask & (depth > 0)
+    if not beside.any():
+        return False
+    nearest_end = cv2.erode(np.where(end & (depth > 0), depth, np.float32(1e4)).astype(np.float32), kernel)
+    return bool((depth[beside] < nearest_end[beside] - OCCLUDER_GAP_M).mean() >= OCCLUDED_SHARE)
+
+
 def _occluded(depth: np.ndarray, region: np.ndarray, obj_mask: np.ndarray) -> bool:
     """Whether something nearer the camera borders `region` (part of the object's mask) in the image: the
     object goes on behind it."""
@@ -1221,7 +1236,10 @@ class GeometricSegmenter:
         radial, body_r, axis_xy = self._radial_profile(world, zf)
         around = None  # each point's angle round the body's axis, where the fitted cylinder holds
         colour = lab[pix[:, 1], pix[:, 0]]  # each point's CIE Lab
-        axis_t, end_sel = self._long_axis(world, z, colour)
+
+        def end_hidden(end: np.ndarray) -> bool:  # the object goes on behind something nearer beyond this end
+            return _end_hidden(frame.depth, pixel_mask((H, W), pix[end]), obj_mask)
+        axis_t, end_sel = self._long_axis(world, z, colour, end_hidden, float(info.footprint_m[0]))
         geometric = {p: r for p, r in ((p.name, p.rule) for p in info.parts.values()) if _rule_kind(r) != "texture"}
         # Rules claim points in the knowledge base's order; the core takes what is left.
         order = sorted(geometric, key=lambda p: _rule_kind(geometric[p]) == "core")
@@ -1482,19 +1500,23 @@ class GeometricSegmenter:
         return np.linalg.norm(xy - centre, axis=1), radius, centre
 
     @staticmethod
-    def _long_axis(world: np.ndarray, height: np.ndarray, colour: np.ndarray):
+    def _long_axis(world: np.ndarray, height: np.ndarray, colour: np.ndarray, end_hidden=None,
+                   shortest: float | None = None):
         """Each point's place along the object's long axis (0..1) and `end_sel(by, frac, by_colour)`: the points of
         the end that `by` picks (wider, narrower, taller, shorter, bigger in both; far from or near the bulk: an
         umbrella's handle and tip either side of its folded canopy), cut where the cross-section steps near `frac`
         of the length, or where the colour changes (a blue handle, grey tines) within COLOUR_CUT_REACH of it unless
         `by_colour` is False (the knowledge base's `cut: width`: a fork's steel neck is its handle's).
-        colour: (N,3) each point's CIE Lab."""
+        colour: (N,3) each point's CIE Lab. end_hidden(end points (N,) bool) → whether the object goes on behind
+        something beyond that end; shortest: its type's shortest length (m): an end part of an object seen shorter,
+        its other end hidden, takes its share of that length."""
         xy = world[:, :2] - world[:, :2].mean(axis=0)
         _, _, vt = np.linalg.svd(xy, full_matrices=False)
         t = xy @ vt[0]
         across = xy @ vt[1]
         t0, t1 = np.percentile(t, [1, 99])
-        tf = (t - t0) / max(t1 - t0, 1e-3)
+        length = max(t1 - t0, 1e-3)
+        tf = (t - t0) / length
 
         @cache  # only objects with end rules need these, once each
         def colour_cut() -> float | None:
@@ -1534,6 +1556,12 @@ class GeometricSegmenter:
             else:
                 va, vb = measures[by](a), measures[by](b)
             pick_a = (va >= vb) if by in ("taller", "wider", "far", "bigger") else (va < vb)
+            seen_frac = frac
+            if end_hidden is not None and shortest and length < shortest and end_hidden(b if pick_a else a):
+                # shorter than any of its type, its other end going on behind an occluder: the part's share is of
+                # the shortest length, not of what is seen (a colour change still cuts only near the seen share:
+                # a pizza cutter's grip and shank differ in colour)
+                frac = min(frac * shortest / length, 1.0)
             prior = frac if pick_a else 1 - frac
             size = {"taller": height, "shorter": height, "bigger": height + np.abs(across)}.get(by, np.abs(across))
             # bins fine enough that a small end's share lies inside the searched cuts (3 bins from either end)
@@ -1541,7 +1569,8 @@ class GeometricSegmenter:
             if by == "far":  # the end beyond the narrow stretch that joins it to the bulk (an umbrella's shaft)
                 cut = neck_cut(prior, cut)
             colour_at = colour_cut() if by_colour else None
-            if (colour_at is not None and abs(colour_at - prior) <= COLOUR_CUT_REACH
+            if (colour_at is not None
+                    and abs(colour_at - (seen_frac if pick_a else 1 - seen_frac)) <= COLOUR_CUT_REACH
                     and not _neck_between(tf, across, cut, colour_at)):
                 cut = colour_at
             # a small end (an umbrella's tip) stays small where the object's big step or colour change lies far away
