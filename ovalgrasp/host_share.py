@@ -28,10 +28,21 @@ SHARE_DIR_VARIABLE = "OVALGRASP_TABLETOP_SHARE_DIR"
 KEEP_FRAMES = 4  # lifts kept in the folder (~17 MB each at 1280×720): the frames in flight on the host
 _ARRAYS = ("pixels", "points_cam", "points_world", "height", "background", "extent")
 _HEADER = 8  # bytes: the JSON header's length
+_ALIGN = 16  # arrays start on this boundary: aligned for every dtype
 
 log = logging.getLogger("ovalgrasp.host_share")
 LIFTS = Counter("ovalgrasp_tabletop_lifts_total", "Frames' tabletop lifts through the host's share: lifted here "
                 "and written, or mapped from another process's file", ["how"])
+
+
+def _aligned(offset: int) -> int:
+    return -(-offset // _ALIGN) * _ALIGN
+
+
+def _data_start(header_size: int) -> int:
+    """Where a file's arrays begin: after the header's length and the header, aligned (the writer's and the reader's
+    one rule)."""
+    return _aligned(_HEADER + header_size)
 
 
 def _checksum(depth: np.ndarray, intr: Intrinsics, pose: np.ndarray | None) -> str:
@@ -95,7 +106,7 @@ class HostTabletops:
                                      if getattr(top, k) is not None}}
         layout, offset = {}, 0
         for key, a in arrays.items():
-            offset = -(-offset // 16) * 16  # aligned for every dtype
+            offset = _aligned(offset)
             layout[key] = [a.dtype.str, list(a.shape), offset]
             offset += a.nbytes
         header = json.dumps({"intrinsics": dataclasses.astuple(intr),
@@ -103,7 +114,7 @@ class HostTabletops:
                              "T_world_cam": np.asarray(top.T_world_cam, float).ravel().tolist(),
                              "table_z": float(top.table_z), "estimated_gravity": bool(top.estimated_gravity),
                              "stride": int(top.stride), "arrays": layout}).encode()
-        start = -(-(_HEADER + len(header)) // 16) * 16
+        start = _data_start(len(header))
         tmp = path.with_suffix(f".tmp{os.getpid()}-{threading.get_ident()}")
         try:
             with open(tmp, "wb") as f:
@@ -128,7 +139,7 @@ class HostTabletops:
             header = json.loads(mapped[_HEADER:_HEADER + size])
         except ValueError:  # not a file this module wrote
             return None
-        start = -(-(_HEADER + size) // 16) * 16
+        start = _data_start(size)
 
         def array(key):
             dtype, shape, offset = header["arrays"][key]
