@@ -221,7 +221,8 @@ def synthetic_frame(name: str = "oblique", width: int = 1280, seed: int = 0, rea
 # ---------------------------------------------------------------------------------------------- bench
 
 
-def _p50(fn, runs: int) -> float:
+def p50(fn, runs: int) -> float:
+    """Median wall time of `runs` calls of fn, seconds."""
     times = []
     for _ in range(runs):
         start = time.perf_counter()
@@ -293,8 +294,8 @@ def main():
         geo, full = [], []
         for name, rgb, depth, intr, T in scenes:
             _geometry_step(depth, intr, T)  # warm (imports, open3d)
-            g = _p50(lambda: _geometry_step(depth, intr, T), args.runs)
-            s = _p50(lambda: seg.segment(Frame(rgb, depth, intr, T), "mug", ["handle"], ["body"]), args.runs)
+            g = p50(lambda: _geometry_step(depth, intr, T), args.runs)
+            s = p50(lambda: seg.segment(Frame(rgb, depth, intr, T), "mug", ["handle"], ["body"]), args.runs)
             geo.append(g)
             full.append(s)
             print(f"  {size} {name}: support + clustering {g * 1e3:.0f} ms, segmenter {s * 1e3:.0f} ms")

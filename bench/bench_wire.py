@@ -12,21 +12,14 @@ import argparse
 import asyncio
 import dataclasses
 import sys
-import time
 from pathlib import Path
 
-import numpy as np
-
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+from bench_frames import p50  # noqa: E402
 
 
 def median_ms(f, runs: int) -> float:
-    times = []
-    for _ in range(runs):
-        t0 = time.perf_counter()
-        f()
-        times.append(time.perf_counter() - t0)
-    return round(float(np.median(times)) * 1e3, 2)
+    return round(p50(f, runs) * 1e3, 2)
 
 
 def main():
