@@ -128,17 +128,21 @@ class HostTabletops:
 
     @staticmethod
     def _read(path: Path, depth: np.ndarray, intr: Intrinsics, pose: np.ndarray | None):
-        from .geometry import Tabletop
         try:
             with open(path, "rb") as f:
                 mapped = mmap.mmap(f.fileno(), 0, prot=mmap.PROT_READ)
         except (FileNotFoundError, ValueError):  # none yet (ValueError: an empty file)
             return None
         try:
-            size = int.from_bytes(mapped[:_HEADER], "little")
-            header = json.loads(mapped[_HEADER:_HEADER + size])
-        except ValueError:  # not a file this module wrote
+            return HostTabletops._parse(mapped, depth, intr, pose)
+        except (ValueError, KeyError, TypeError):  # not a file this version wrote whole: lifted here and replaced
             return None
+
+    @staticmethod
+    def _parse(mapped: mmap.mmap, depth: np.ndarray, intr: Intrinsics, pose: np.ndarray | None):
+        from .geometry import Tabletop
+        size = int.from_bytes(mapped[:_HEADER], "little")
+        header = json.loads(mapped[_HEADER:_HEADER + size])
         start = _data_start(size)
 
         def array(key):

@@ -97,3 +97,16 @@ def test_a_folder_that_cannot_be_written_only_costs_the_sharing(tmp_path, caplog
     top = share.get(frame.depth, frame.intrinsics, None, lambda: lift_tabletop(frame.depth, frame.intrinsics))
     _same(top, lift_tabletop(frame.depth, frame.intrinsics))
     assert "not shared" in caplog.text
+
+
+def test_a_file_this_version_did_not_write_whole_is_lifted_again_and_replaced(tmp_path, monkeypatch):
+    monkeypatch.setattr(host_share, "_checksum", lambda *args: "same")
+    frame = warm_up_frame()
+    share = HostTabletops(tmp_path)
+    for junk in (b"\x05\x00\x00\x00\x00\x00\x00\x00{\"a\":", b"\x02\x00\x00\x00\x00\x00\x00\x00{}",
+                 (30).to_bytes(8, "little") + b'{"arrays": {"depth": [1, 2]}}'):  # cut short, an old layout
+        (tmp_path / "same.top").write_bytes(junk)
+        top = share.get(frame.depth, frame.intrinsics, None, lambda: lift_tabletop(frame.depth, frame.intrinsics))
+        _same(top, lift_tabletop(frame.depth, frame.intrinsics))
+    assert (share.lifted, share.mapped) == (3, 0)
+    assert share.get(frame.depth, frame.intrinsics, None, lambda: 1 / 0) is not None  # the replacement is read
