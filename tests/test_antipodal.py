@@ -39,3 +39,17 @@ def test_one_of_the_best_grasps_lifts_the_object(world_and_grasps):
     name, w, _, grasps = world_and_grasps  # a 1 cm tall pair of scissors lying flat included
     outcomes = [w.execute_grasp(grasps.poses[i], 0, min(grasps.widths[i], 0.1)) for i in range(min(3, len(grasps)))]
     assert any(o.lifted for o in outcomes), [o.reason for o in outcomes]
+
+
+def test_the_terms_of_each_hold_are_the_grasps_own(world_and_grasps):
+    """propose_explained (bench_grasp_oracle --dump) answers propose's grasps, each with the terms of its hold: the
+    grip within the object's height, levers within its reach, the approach as the pose says."""
+    name, w, r, grasps = world_and_grasps
+    explained, terms = AntipodalSampler().propose_explained(r.depth, r.intrinsics, r.T_world_cam)
+    assert np.array_equal(explained.poses, grasps.poses) and np.array_equal(explained.widths, grasps.widths)
+    assert all(len(v) == len(grasps) for v in terms.values())
+    assert np.array_equal(terms["width"], grasps.widths)
+    assert np.all(terms["lever"] <= 0.15) and np.all(terms["twist_arm"] <= np.linalg.norm([0.15, 0.15]))
+    assert np.all(terms["grip_height"] > 0) and np.all(terms["grip_height"] <= terms["body_height"] + 0.01)
+    assert np.all(terms["seen_points"] <= terms["held_points"]) and np.all(terms["body_volume"] > 0)
+    assert np.allclose(terms["down"], -np.einsum("ij,nj->ni", r.T_world_cam[:3, :3], grasps.poses[:, :3, 2])[:, 2])

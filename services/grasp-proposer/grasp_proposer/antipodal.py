@@ -43,12 +43,13 @@ class AntipodalConfig:
     max_grasps: int = 300
 
 
-def _spread_centres(world: np.ndarray, labels: np.ndarray, total: int) -> np.ndarray:
-    """Surface points to grasp at: every cluster gets a share (at least 12), spread by farthest-point sampling."""
+def _spread_centres(world: np.ndarray, labels: np.ndarray, total: int) -> tuple[np.ndarray, np.ndarray]:
+    """Surface points to grasp at, and the cluster of each: every cluster gets a share (at least 12), spread by
+    farthest-point sampling."""
     ids = [int(c) for c in np.unique(labels) if c >= 0]
     if not ids:
-        return np.zeros((0, 3))
-    out = []
+        return np.zeros((0, 3)), np.zeros(0, np.int64)
+    out, of = [], []
     for c in ids:
         pts = voxel_downsample(world[labels == c], 0.008)
         k = min(len(pts), max(12, total // len(ids)))
@@ -58,7 +59,8 @@ def _spread_centres(world: np.ndarray, labels: np.ndarray, total: int) -> np.nda
             chosen.append(int(np.argmax(dist)))
             dist = np.minimum(dist, np.linalg.norm(pts - pts[chosen[-1]], axis=1))
         out.append(pts[chosen])
-    return np.concatenate(out)
+        of.append(np.full(len(chosen), c))
+    return np.concatenate(out), np.concatenate(of)
 
 
 def _frame_set(view_h: np.ndarray) -> dict[str, np.ndarray]:
@@ -115,6 +117,14 @@ def _csr(neighbours) -> tuple[np.ndarray, np.ndarray]:
     return np.concatenate([np.asarray(n, np.int64) for n in neighbours]), offsets
 
 
+HOLD_TERMS = ("held_points", "seen_points", "pad_depth", "width", "down", "closing_tilt", "off_centre", "twist_arm",
+              "lever", "grip_height", "body_height", "body_volume")
+
+
+def _no_terms() -> dict[str, np.ndarray]:
+    return {k: np.zeros(0) for k in HOLD_TERMS}
+
+
 class AntipodalSampler:
     name = "antipodal"
 
@@ -132,6 +142,15 @@ class AntipodalSampler:
                 object_mask: np.ndarray | None = None) -> GraspSet:
         """depth (H,W) metres → grasps (camera frame). `object_mask`: only grasps centred there and with their contact
         there (the orchestrator's second pass on a small part to grasp)."""
+        return self._propose(depth, intr, T_world_cam, object_mask, explain=False)[0]
+
+    def propose_explained(self, depth: np.ndarray, intr: Intrinsics, T_world_cam: np.ndarray | None = None,
+                          object_mask: np.ndarray | None = None) -> tuple[GraspSet, dict[str, np.ndarray]]:
+        """`propose`'s grasps and, per grasp, the terms of its hold (HOLD_TERMS, gravity frame, metres), for
+        `bench/bench_grasp_oracle.py --dump`: what a hold's outcome is measured against."""
+        return self._propose(depth, intr, T_world_cam, object_mask, explain=True)
+
+    def _propose(self, depth, intr, T_world_cam, object_mask, explain: bool):
         cfg = self.config
         # The segmenter's lift when it runs in this process (computed once), on every other pixel: the gripper
         # needs no finer. Clusters down to the plane's noise floor, so that flat objects (scissors lying down) are
@@ -142,25 +161,26 @@ class AntipodalSampler:
         if object_mask is not None:
             on_object &= object_mask[top.pixels[:, 1], top.pixels[:, 0]]
         if not on_object.any():
-            return GraspSet.empty()
+            return GraspSet.empty(), _no_terms()
         camera = top.T_world_cam[:3, 3]  # camera centre in the world frame
         seen = top.points_world[labels >= 0]
         view = seen.mean(axis=0) - camera
         view_h = np.array([view[0], view[1], 0.0]) / max(np.hypot(view[0], view[1]), 1e-9)
-        seen_pts, hidden_pts = self._with_occluded(top.points_world, labels, camera, view_h, top.table_z)
+        bodies = {} if explain else None
+        seen_pts, hidden_pts = self._with_occluded(top.points_world, labels, camera, view_h, top.table_z, bodies)
         # Seen surfaces keep thin parts (handles); the hidden volume only needs to be coarse.
         seen_pts = voxel_downsample(seen_pts, 0.006)
         solid = np.concatenate([seen_pts, voxel_downsample(hidden_pts, 0.012)])
         solid_seen = np.arange(len(solid)) < len(seen_pts)
         coarse = voxel_downsample(solid, 0.012)
-        centres = _spread_centres(top.points_world, np.where(on_object, labels, -1), cfg.samples)
+        centres, centre_body = _spread_centres(top.points_world, np.where(on_object, labels, -1), cfg.samples)
         if len(centres) == 0:
-            return GraspSet.empty()
+            return GraspSet.empty(), _no_terms()
         frames = _table_limited(_frame_set(view_h), centres, top.table_z, cfg)
         # Every point: a dropped one is a missed collision. The coarse cloud covers the whole gripper's sweep.
         fine_idx, fine_off = _csr(cKDTree(solid).query_ball_point(centres, 0.085))
         reach_idx, reach_off = _csr(cKDTree(coarse).query_ball_point(centres, 0.26))
-        ok, width, fill, offset, touched, flip = _judge_frames(
+        ok, width, count, seen_count, pad_z, offset, touched, flip = _judge_frames(
             centres, frames["centre"], frames["x"], frames["y"], frames["z"], frames["depth_in"],
             solid, solid_seen, fine_idx, fine_off, coarse, reach_idx, reach_off, top.table_z,
             cfg.max_width, cfg.clearance, cfg.extra_opening, cfg.table_clearance, _GRIPPER)
@@ -170,7 +190,7 @@ class AntipodalSampler:
             near_mask = cv2.dilate(object_mask.astype(np.uint8), np.ones((5, 5), np.uint8)) > 0
             ok &= seen_ok & near_mask[pix[:, 1], pix[:, 0]]
         if not ok.any():
-            return GraspSet.empty()
+            return GraspSet.empty(), _no_terms()
         at = frames["centre"][ok]
         X, Z, depth_in = frames["x"][ok], frames["z"][ok], frames["depth_in"][ok]
         p = centres[at]
@@ -185,7 +205,9 @@ class AntipodalSampler:
         centred = np.clip(1.0 - np.linalg.norm(grip_point[:, :2] - nearest[:, :2], axis=1) / 0.15, 0.2, 1.0)
         top_down = 0.6 + 0.4 * np.maximum(0.0, -Z[:, 2])
         level = 1.0 - 0.5 * np.abs(X[:, 2])  # closing across gravity holds upright shapes squarely
-        score = fill[ok] * top_down * centred * level
+        # More held material along the pads grips better; contact near the fingertips only is fragile.
+        fill = np.minimum(1.0, count[ok] / 120.0) * np.clip(1.0 - np.abs(pad_z[ok] - 0.092) / 0.05, 0.05, 1.0)
+        score = fill * top_down * centred * level
         # A few per centre keep the set spread over the scene: best first within each centre, then the best overall.
         by_centre = np.lexsort((-score, at))
         rank = np.arange(len(at)) - np.searchsorted(at[by_centre], at[by_centre])
@@ -193,11 +215,30 @@ class AntipodalSampler:
         order = kept[np.argsort(-score[kept], kind="stable")[: cfg.max_grasps]]
         poses = T_cam_world @ T_world[order]
         contacts = solid[touched[ok][order]] @ T_cam_world[:3, :3].T + T_cam_world[:3, 3]
-        return GraspSet(poses, contacts, width[ok][order], score[order] / max(float(score[order].max()), 1e-9))
+        grasps = GraspSet(poses, contacts, width[ok][order], score[order] / max(float(score[order].max()), 1e-9))
+        if not explain:
+            return grasps, None
+        body = [bodies[int(c)] for c in centre_body[at[order]]]
+        com = np.array([b[0] for b in body]).reshape(-1, 3)
+        lever = com - grip_point[order]
+        terms = {"held_points": count[ok][order], "seen_points": seen_count[ok][order],
+                 "pad_depth": pad_z[ok][order], "width": width[ok][order], "down": -Z[order, 2],
+                 "closing_tilt": np.abs(X[order, 2]),
+                 "off_centre": np.linalg.norm(grip_point[order, :2] - nearest[order, :2], axis=1),
+                 # Gravity about the closing line turns the object between the pads, which only their friction
+                 # resists; about any other axis the two pads resist it as a couple.
+                 "twist_arm": np.abs(np.einsum("ij,ij->i", lever, np.cross([0.0, 0.0, 1.0], X[order]))),
+                 "lever": np.linalg.norm(lever[:, :2], axis=1),
+                 "grip_height": grip_point[order, 2] - top.table_z,
+                 "body_height": np.array([b[2] for b in body]) - top.table_z,
+                 "body_volume": np.array([b[1] for b in body])}
+        return grasps, terms
 
     def _with_occluded(self, world: np.ndarray, labels: np.ndarray, camera: np.ndarray, view_h: np.ndarray,
-                       table_z: float) -> np.ndarray:
-        """Seen object points plus samples of the space each hides along its viewing ray, above the table.
+                       table_z: float, bodies: dict | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Seen object points plus samples of the space each hides along its viewing ray, above the table; into
+        `bodies`, when given, per cluster (centroid of both, volume of both at 12 mm voxels, top height): the body
+        a grasp lifts.
 
         An object is assumed about as deep as it is wide across the view (capped), so the hidden
         space behind each cluster extends that far.
@@ -213,8 +254,12 @@ class AntipodalSampler:
             rays /= np.linalg.norm(rays, axis=1, keepdims=True)
             steps = np.arange(0.01, depth + 1e-9, 0.01)
             hidden = (seen[None, :, :] + steps[:, None, None] * rays[None, :, :]).reshape(-1, 3)
+            hidden = hidden[hidden[:, 2] > table_z + 0.004]
             seen_all.append(seen)
-            hidden_all.append(hidden[hidden[:, 2] > table_z + 0.004])
+            hidden_all.append(hidden)
+            if bodies is not None:
+                volume = voxel_downsample(np.concatenate([seen, hidden]), 0.012)
+                bodies[int(c)] = (volume.mean(axis=0), len(volume) * 0.012 ** 3, float(seen[:, 2].max()))
         return np.concatenate(seen_all), np.concatenate(hidden_all)
 
 
@@ -222,8 +267,9 @@ class AntipodalSampler:
 def _judge_frames(centres, frame_centre, X, Y, Z, depth_in, fine, fine_seen, fine_idx, fine_off, coarse, reach_idx,
                   reach_off, table_z, max_width, clearance, extra_opening, table_clearance, gripper):
     """Per candidate frame (its surface point p = centres[frame_centre], frames grouped by centre): (ok, width,
-    fill, offset of the hold's centre along x, index into `fine` of the contact, whether the contact finger is
-    the one at +x).
+    points in the closing region, the seen ones within 7 cm of p among them, the points' mean depth along z in the
+    gripper frame, offset of the hold's centre along x, index into `fine` of the contact, whether the contact finger
+    is the one at +x).
 
     A frame is kept when its closing region holds ≥ 4 seen points within 7 cm of p and ≥ 6 points in all, at
     most the opening less both clearances and at least 8 mm across; no point lies where an open finger would be;
@@ -240,7 +286,9 @@ def _judge_frames(centres, frame_centre, X, Y, Z, depth_in, fine, fine_seen, fin
     n = len(frame_centre)
     ok = np.zeros(n, np.bool_)
     width = np.zeros(n)
-    fill = np.zeros(n)
+    count_held = np.zeros(n)
+    seen_held = np.zeros(n)
+    pad_z = np.zeros(n)
     offset = np.zeros(n)
     touched = np.zeros(n, np.int64)
     flip = np.zeros(n, np.bool_)
@@ -357,6 +405,7 @@ def _judge_frames(centres, frame_centre, X, Y, Z, depth_in, fine, fine_seen, fin
                 offset[f] = mid
                 flip[f] = gap_hi_min < gap_lo_min
                 touched[f] = at_hi if flip[f] else at_lo
-                # More held material along the pads grips better; contact near the fingertips only is fragile.
-                fill[f] = min(1.0, count / 120.0) * min(1.0, max(0.05, 1.0 - abs(sum_z / count - 0.092) / 0.05))
-    return ok, width, fill, offset, touched, flip
+                count_held[f] = count
+                seen_held[f] = held
+                pad_z[f] = sum_z / count
+    return ok, width, count_held, seen_held, pad_z, offset, touched, flip
