@@ -297,8 +297,15 @@ def _judge_frames(centres, frame_centre, X, Y, Z, depth_in, fine, fine_seen, fin
     slab = 2.5 * FINGER_HALF_Y  # the grasp plane's neighbourhood: where anything below can happen
     palm_back = PALM_Z - 0.04 - APPROACH_TRAVEL
     largest = int(np.max(np.diff(fine_off))) if len(fine_off) > 1 else 0
-    in_slab = np.empty(largest, np.int64)
-    slab_x, slab_y, slab_z = np.empty(largest), np.empty(largest), np.empty(largest)
+    # A direction's slab, split: points between the fingers' side faces (what they enclose, where an open finger
+    # may hit) and those beyond them (only whether the object goes on past the fingers on both sides).
+    in_k = np.empty(largest, np.int64)
+    in_x, in_z = np.empty(largest), np.empty(largest)
+    in_held, in_seen = np.empty(largest, np.bool_), np.empty(largest, np.bool_)
+    out_x, out_y, out_z = np.empty(largest), np.empty(largest), np.empty(largest)
+    largest_reach = int(np.max(np.diff(reach_off))) if len(reach_off) > 1 else 0
+    sweep_x, sweep_y, sweep_z = np.empty(largest_reach), np.empty(largest_reach), np.empty(largest_reach)
+    sweep_half_y = max(PALM_HALF_Y, FINGER_HALF_Y)
     f_end = 0
     while f_end < n:
         # One centre's frames share its neighbourhood, gathered once, relative to p.
@@ -323,28 +330,41 @@ def _judge_frames(centres, frame_centre, X, Y, Z, depth_in, fine, fine_seen, fin
             xx, xy, xz = X[g_start, 0], X[g_start, 1], X[g_start, 2]
             yx, yy, yz = Y[g_start, 0], Y[g_start, 1], Y[g_start, 2]
             zx, zy, zz = Z[g_start, 0], Z[g_start, 1], Z[g_start, 2]
-            m = 0
+            # Every test below reads a point only between a frame's palm and fingertips along z: of the direction's
+            # reaches, from the deepest palm to the farthest fingertip (a hair wider: the tests decide).
+            z_lo = np.min(depth_in[g_start:g_end]) - (FINGERTIP_Z - PALM_Z) - 1e-9
+            z_hi = np.max(depth_in[g_start:g_end]) + 1e-9
+            m_sweep = -1  # the reach points the direction's approach may sweep: gathered for its first frame in pass 3
+            m_in = m_out = 0
             for k in range(len(near)):
+                lz = rel[k, 0] * zx + rel[k, 1] * zy + rel[k, 2] * zz
+                if lz < z_lo or lz > z_hi:
+                    continue
                 ly = rel[k, 0] * yx + rel[k, 1] * yy + rel[k, 2] * yz
-                if abs(ly) < slab:
-                    in_slab[m] = k
-                    slab_y[m] = ly
-                    slab_x[m] = rel[k, 0] * xx + rel[k, 1] * xy + rel[k, 2] * xz
-                    slab_z[m] = rel[k, 0] * zx + rel[k, 1] * zy + rel[k, 2] * zz
-                    m += 1
+                if abs(ly) <= FINGER_HALF_Y:
+                    in_k[m_in] = k
+                    in_x[m_in] = rel[k, 0] * xx + rel[k, 1] * xy + rel[k, 2] * xz
+                    in_z[m_in] = lz
+                    in_held[m_in] = seen[k] and close[k]
+                    in_seen[m_in] = seen[k]
+                    m_in += 1
+                elif abs(ly) < slab:
+                    out_y[m_out] = ly
+                    out_x[m_out] = rel[k, 0] * xx + rel[k, 1] * xy + rel[k, 2] * xz
+                    out_z[m_out] = lz
+                    m_out += 1
             for f in range(g_start, g_end):
                 back = FINGERTIP_Z - depth_in[f]  # the gripper's origin is p − back·z: fingertips reach depth_in past p
                 # Pass 1: what the open fingers enclose.
                 held = 0
                 count = 0
                 x_lo, x_hi, sum_z = np.inf, -np.inf, 0.0
-                for i in range(m):
-                    lz = slab_z[i] + back
-                    if abs(slab_y[i]) > FINGER_HALF_Y or lz < PALM_Z or lz > FINGERTIP_Z:
+                for i in range(m_in):
+                    lz = in_z[i] + back
+                    if lz < PALM_Z or lz > FINGERTIP_Z:
                         continue
-                    lx = slab_x[i]
-                    k = in_slab[i]
-                    if seen[k] and close[k] and abs(lx) <= 0.05:
+                    lx = in_x[i]
+                    if in_held[i] and abs(lx) <= 0.05:
                         held += 1
                     if abs(lx) <= half:
                         count += 1
@@ -363,35 +383,56 @@ def _judge_frames(centres, frame_centre, X, Y, Z, depth_in, fine, fine_seen, fin
                 beyond_pos = beyond_neg = False
                 gap_lo_min, gap_hi_min = np.inf, np.inf
                 at_lo, at_hi = -1, -1
-                for i in range(m):
-                    lz = slab_z[i] + back
+                for i in range(m_in):
+                    lz = in_z[i] + back
                     if lz < PALM_Z or lz > FINGERTIP_Z:
                         continue
-                    lx, ly = slab_x[i], slab_y[i]
-                    if abs(ly) <= FINGER_HALF_Y:
-                        from_mid = abs(lx - mid)
-                        if from_mid >= half - 0.005 and from_mid <= half + FINGER_THICKNESS:
-                            blocked = True
-                            break
-                        if seen[in_slab[i]] and abs(lx) <= half:
-                            if lx - x_lo < gap_lo_min:
-                                gap_lo_min, at_lo = lx - x_lo, near[in_slab[i]]
-                            if x_hi - lx < gap_hi_min:
-                                gap_hi_min, at_hi = x_hi - lx, near[in_slab[i]]
-                    elif lx >= x_lo and lx <= x_hi:
-                        if ly > 0:
-                            beyond_pos = True
-                        else:
-                            beyond_neg = True
+                    lx = in_x[i]
+                    from_mid = abs(lx - mid)
+                    if from_mid >= half - 0.005 and from_mid <= half + FINGER_THICKNESS:
+                        blocked = True
+                        break
+                    if in_seen[i] and abs(lx) <= half:
+                        if lx - x_lo < gap_lo_min:
+                            gap_lo_min, at_lo = lx - x_lo, near[in_k[i]]
+                        if x_hi - lx < gap_hi_min:
+                            gap_hi_min, at_hi = x_hi - lx, near[in_k[i]]
+                if blocked:
+                    continue
+                for i in range(m_out):
+                    lz = out_z[i] + back
+                    if lz < PALM_Z or lz > FINGERTIP_Z or out_x[i] < x_lo or out_x[i] > x_hi:
+                        continue
+                    if out_y[i] > 0:
+                        beyond_pos = True
+                    else:
+                        beyond_neg = True
+                    if beyond_pos and beyond_neg:
+                        break
                 if blocked or not (beyond_pos and beyond_neg) or at_lo < 0:
                     continue
                 # Pass 3: palm and fingers free over the whole approach, not only at the grasp.
-                for k in range(len(reach)):
-                    cz = reach[k, 0] * zx + reach[k, 1] * zy + reach[k, 2] * zz + back
+                if m_sweep < 0:
+                    sweep_lo = palm_back - (FINGERTIP_Z - np.min(depth_in[g_start:g_end])) - 1e-9
+                    sweep_hi = PALM_Z - (FINGERTIP_Z - np.max(depth_in[g_start:g_end])) + 1e-9
+                    m_sweep = 0
+                    for k in range(len(reach)):
+                        rz = reach[k, 0] * zx + reach[k, 1] * zy + reach[k, 2] * zz
+                        if rz <= sweep_lo or rz >= sweep_hi:
+                            continue
+                        cy = reach[k, 0] * yx + reach[k, 1] * yy + reach[k, 2] * yz
+                        if abs(cy) > sweep_half_y:
+                            continue
+                        sweep_z[m_sweep] = rz
+                        sweep_y[m_sweep] = cy
+                        sweep_x[m_sweep] = reach[k, 0] * xx + reach[k, 1] * xy + reach[k, 2] * xz
+                        m_sweep += 1
+                for k in range(m_sweep):
+                    cz = sweep_z[k] + back
                     if cz >= PALM_Z or cz <= palm_back:
                         continue
-                    cy = reach[k, 0] * yx + reach[k, 1] * yy + reach[k, 2] * yz
-                    from_mid = abs(reach[k, 0] * xx + reach[k, 1] * xy + reach[k, 2] * xz - mid)
+                    cy = sweep_y[k]
+                    from_mid = abs(sweep_x[k] - mid)
                     in_palm = abs(cy) <= PALM_HALF_Y and from_mid <= PALM_HALF_X
                     in_finger_sweep = (cz >= PALM_Z - APPROACH_TRAVEL and abs(cy) <= FINGER_HALF_Y
                                        and from_mid >= half and from_mid <= half + FINGER_THICKNESS)
