@@ -1105,3 +1105,15 @@ def test_a_blurred_barcode_is_found_and_a_side_face_between_two_edges_is_no_barc
     code = np.zeros_like(obj)
     code[70:95, 40:72] = True
     assert (found & code).sum() >= 0.6 * code.sum() and not found[:, 115:].any()
+
+
+@pytest.mark.parametrize("dtype", [np.float32, np.float64])
+def test_colour_distances_are_numpys_norm_to_the_bit(dtype):
+    """The segmenter's per-pixel colour distance (faster) answers np.linalg.norm(image - colour, axis=2) exactly:
+    the masks cut by it stay the same."""
+    from segmenter.geometric import _colour_distance
+    rng = np.random.default_rng(3)
+    image = (rng.random((97, 131, 3)) * 100).astype(dtype)
+    colour = np.median(image[:20, :20].reshape(-1, 3), axis=0)
+    assert np.array_equal(_colour_distance(image, colour), np.linalg.norm(image - colour, axis=2))
+    assert _colour_distance(image, colour).dtype == np.linalg.norm(image - colour, axis=2).dtype
