@@ -46,7 +46,7 @@ class AntipodalConfig:
 def _spread_centres(world: np.ndarray, labels: np.ndarray, total: int) -> tuple[np.ndarray, np.ndarray]:
     """Surface points to grasp at, and the cluster of each: every cluster gets a share (at least 12), spread by
     farthest-point sampling."""
-    ids = [int(c) for c in np.unique(labels) if c >= 0]
+    ids = [int(c) for c in np.unique(labels[labels >= 0])]
     if not ids:
         return np.zeros((0, 3)), np.zeros(0, np.int64)
     out, of = [], []

@@ -377,8 +377,12 @@ def complete_silhouette(mask: np.ndarray, lab: np.ndarray, table: np.ndarray,
     so do shadows without depth that look like the table (a grasp there would be behind the object).
     lab: the frame in CIE Lab, float32 (`_lab`)."""
     around = _grown(mask, 12) & ~_grown(mask, 4) & table
-    not_table = (_colour_distance(lab, np.median(lab[around], axis=0)) > COMPLETION_TABLE_DISTANCE
-                 if around.sum() > 20 else ~table)
+    if around.sum() > 20:  # read only where the silhouette can grow: its box and COMPLETION_STEPS around it
+        box = _box(mask, COMPLETION_STEPS)
+        not_table = np.zeros(mask.shape, bool)
+        not_table[box] = _colour_distance(lab[box], np.median(lab[around], axis=0)) > COMPLETION_TABLE_DISTANCE
+    else:
+        not_table = ~table
     out = mask.copy()
     for _ in range(COMPLETION_STEPS):
         ring = _grown(out, 1) & ~out & ~others
@@ -494,7 +498,7 @@ def choose_target(info: ObjectInfo | None, labels: np.ndarray, world: np.ndarray
     from scipy.spatial import cKDTree
 
     from ovalgrasp.colours import colour_share
-    ids = [int(i) for i in np.unique(labels) if i >= 0]
+    ids = [int(i) for i in np.unique(labels[labels >= 0])]  # the objects' points only: a sort of every point cost 5 ms
     members_of = {i: labels == i for i in ids}
     points = {i: world[members_of[i]] for i in ids}
     shares = {i: np.zeros(len(colours)) for i in ids}
@@ -968,6 +972,14 @@ def _lab(rgb: np.ndarray) -> np.ndarray:
     return cv2.cvtColor(rgb, cv2.COLOR_RGB2LAB).astype(np.float32)
 
 
+def _box(mask: np.ndarray, margin: int) -> tuple[slice, slice]:
+    """The rows and columns of a non-empty mask's bounding box, `margin` pixels wider on every side (within the
+    image)."""
+    rows, cols = np.nonzero(mask.any(axis=1))[0], np.nonzero(mask.any(axis=0))[0]
+    return (slice(max(0, int(rows[0]) - margin), int(rows[-1]) + 1 + margin),
+            slice(max(0, int(cols[0]) - margin), int(cols[-1]) + 1 + margin))
+
+
 def _colour_distance(image: np.ndarray, colour: np.ndarray) -> np.ndarray:
     """Per pixel, the Euclidean distance of an (H,W,3) image's colours from `colour`: np.linalg.norm(image - colour,
     axis=2) to the bit (the same products, summed in the same order), without its strided reduction over the last
@@ -987,7 +999,9 @@ def _grow_by_colour(lab: np.ndarray, part: np.ndarray, core: np.ndarray, referen
     part_colour, core_colour = np.median(lab[part], axis=0), np.median(lab[reference], axis=0)
     if np.linalg.norm(part_colour - core_colour) < COLOUR_PART_CONTRAST:
         return
-    closer = _colour_distance(lab, part_colour) < _colour_distance(lab, core_colour)
+    box = _box(core, 0)  # only the core's pixels can change hands
+    closer = np.zeros(core.shape, bool)
+    closer[box] = _colour_distance(lab[box], part_colour) < _colour_distance(lab[box], core_colour)
     for _ in range(COLOUR_GROW_STEPS):
         add = _grown(part, 1) & core & closer
         if not add.any():
