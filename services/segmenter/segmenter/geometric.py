@@ -936,8 +936,7 @@ def _label_columns(label: np.ndarray, lab: np.ndarray, allowed: np.ndarray) -> n
     if outside.sum() < 20:
         return label
     # Only the box of `allowed` is read and grown (it holds the label): not the whole frame.
-    ys, xs = np.nonzero(allowed)
-    window = (slice(int(ys.min()), int(ys.max()) + 1), slice(int(xs.min()), int(xs.max()) + 1))
+    window = _box(allowed, 0)
     colour = lab[window] * LIGHTNESS_HALF
     container = np.median(colour[outside[window]], axis=0)
     to_container = _colour_distance(colour, container)
@@ -1015,14 +1014,9 @@ def _thick(mask: np.ndarray) -> np.ndarray:
     (handles, spouts and knobs are thin beside a body). Computed in the mask's box with a margin of empty pixels
     wide enough that the result is the whole frame's: the disc grows with the object (a 1280×720 frame took
     160 ms whole)."""
-    ys, xs = np.nonzero(mask)
-    if len(xs) == 0:
+    if not mask.any():
         return mask.copy()
-
-    def window(margin: int) -> tuple[slice, slice]:
-        return (slice(max(0, ys.min() - margin), ys.max() + margin + 1),
-                slice(max(0, xs.min() - margin), xs.max() + margin + 1))
-    near = window(1)  # a ring of empty pixels holds every pixel's nearest one
+    near = _box(mask, 1)  # a ring of empty pixels holds every pixel's nearest one
     if mask[near].all():  # the whole frame: no empty pixel to measure from, and nothing is thin beside it
         return mask.copy()
     inscribed = float(cv2.distanceTransform(mask[near].astype(np.uint8), cv2.DIST_L2, 5).max())
@@ -1030,7 +1024,7 @@ def _thick(mask: np.ndarray) -> np.ndarray:
     if r < 1:
         return mask.copy()
     disc = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * r + 1, 2 * r + 1))
-    box = window(r + 1)  # the disc sees no farther
+    box = _box(mask, r + 1)  # the disc sees no farther
     out = np.zeros_like(mask, dtype=bool)
     out[box] = cv2.morphologyEx(mask[box].astype(np.uint8), cv2.MORPH_OPEN, disc) > 0
     return out
