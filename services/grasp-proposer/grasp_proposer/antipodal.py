@@ -316,7 +316,7 @@ def _judge_frames(centres, frame_centre, X, Y, Z, depth_in, fine, fine_seen, fin
         near = fine_idx[fine_off[c]:fine_off[c + 1]]
         rel = fine[near] - centres[c]
         seen = fine_seen[near]
-        close = (rel ** 2).sum(axis=1) <= held_r2
+        seen_close = seen & ((rel ** 2).sum(axis=1) <= held_r2)  # seen points that count as held
         reach = coarse[reach_idx[reach_off[c]:reach_off[c + 1]]] - centres[c]
         g_end = c_start
         while g_end < f_end:
@@ -345,7 +345,7 @@ def _judge_frames(centres, frame_centre, X, Y, Z, depth_in, fine, fine_seen, fin
                     in_k[m_in] = k
                     in_x[m_in] = rel[k, 0] * xx + rel[k, 1] * xy + rel[k, 2] * xz
                     in_z[m_in] = lz
-                    in_held[m_in] = seen[k] and close[k]
+                    in_held[m_in] = seen_close[k]
                     in_seen[m_in] = seen[k]
                     m_in += 1
                 elif abs(ly) < slab:
@@ -409,7 +409,7 @@ def _judge_frames(centres, frame_centre, X, Y, Z, depth_in, fine, fine_seen, fin
                         beyond_neg = True
                     if beyond_pos and beyond_neg:
                         break
-                if blocked or not (beyond_pos and beyond_neg) or at_lo < 0:
+                if not (beyond_pos and beyond_neg) or at_lo < 0:
                     continue
                 # Pass 3: palm and fingers free over the whole approach, not only at the grasp.
                 if m_sweep < 0:
