@@ -16,6 +16,7 @@ import ovalgrasp  # first, as every service: its math-library thread defaults pr
 import argparse
 import asyncio
 import dataclasses
+import inspect
 import json
 import subprocess
 import sys
@@ -86,8 +87,12 @@ def measure_all(runs: int) -> list[dict]:
     try:
         a = cluster.addresses
 
+        # As the orchestrator `ovalgrasp up` starts gets it: the cluster's share folder (on code that takes one).
+        share = cluster.env.get("OVALGRASP_TABLETOP_SHARE_DIR")
+        sharing = {"frame_share": share} if "frame_share" in inspect.signature(GrpcStages).parameters else {}
+
         async def both(frame, parallel):
-            g = GrpcStages(a["decomposer"], a["segmenter"], a["proposer"], a["scorer"])
+            g = GrpcStages(a["decomposer"], a["segmenter"], a["proposer"], a["scorer"], **sharing)
             try:
                 return await measure({"in-process": local, "gRPC": g}, frame, parallel, runs)
             finally:

@@ -65,9 +65,23 @@ def _raw_to_pb(array: np.ndarray, into: pb.RawArray) -> None:
     into.data = array.tobytes()
 
 
+def _shared_array(msg: pb.SharedArray, field: str) -> np.ndarray:
+    from .host_share import shared_array
+    return shared_array(msg.file, msg.dtype, tuple(msg.shape), msg.offset, f"{field}.shared")
+
+
+def _shared_to_pb(shared, key: str, array: np.ndarray, into: pb.SharedArray) -> None:
+    """`into` names `key` of a host_share.SharedFrame (written from `array`)."""
+    into.file = shared.file
+    into.dtype = array.dtype.name
+    into.shape[:] = array.shape
+    into.offset = shared.offsets[key]
+
+
 def image_rgb_from_pb(msg: pb.Image, field: str = "rgb") -> np.ndarray:
-    if msg.WhichOneof("data") == "raw":
-        arr = _raw_array(msg.raw, field)
+    kind = msg.WhichOneof("data")
+    if kind in ("raw", "shared"):
+        arr = _raw_array(msg.raw, field) if kind == "raw" else _shared_array(msg.shared, field)
         if arr.dtype != np.uint8 or arr.ndim != 3 or arr.shape[2] != 3:
             raise InvalidInput(field, "raw RGB must be uint8 (H,W,3)")
         return arr
@@ -76,6 +90,16 @@ def image_rgb_from_pb(msg: pb.Image, field: str = "rgb") -> np.ndarray:
 
 def depth_from_pb(msg: pb.Image, field: str = "depth") -> np.ndarray:
     scale = msg.depth_scale or None
+    if msg.WhichOneof("data") == "shared":
+        depth = _shared_array(msg.shared, field)
+        if depth.dtype != np.float32 or depth.ndim != 2 or scale not in (None, 1.0):
+            raise InvalidInput(f"{field}.shared", "shared depth must be float32 metres (H,W)")
+        with np.errstate(invalid="ignore"):
+            if (depth >= 0).all() and (depth < np.inf).all():  # as its writer checked it: the mapping itself
+                return depth
+        depth = depth.copy()  # else cleaned as a raw one is
+        depth[~np.isfinite(depth) | (depth < 0)] = 0
+        return depth
     if msg.WhichOneof("data") == "raw":
         arr = _raw_array(msg.raw, field)
         if arr.ndim != 2:
@@ -90,11 +114,16 @@ def depth_from_pb(msg: pb.Image, field: str = "depth") -> np.ndarray:
     return decode_depth(msg.png, field, scale)
 
 
-def depth_to_pb(depth: np.ndarray, into: pb.Image | None = None) -> pb.Image:
+def depth_to_pb(depth: np.ndarray, into: pb.Image | None = None, shared=None) -> pb.Image:
     """`into`: fill that field of a request in place (a message passed to a constructor or CopyFrom is copied
-    whole: 3.7 MB at 1280×720, each time)."""
+    whole: 3.7 MB at 1280×720, each time). `shared`: the frame's host_share.SharedFrame, named instead of the
+    bytes (for a stage on this host)."""
     msg = pb.Image() if into is None else into
-    _raw_to_pb(np.ascontiguousarray(depth, np.float32), msg.raw)
+    depth = np.ascontiguousarray(depth, np.float32)
+    if shared is not None:
+        _shared_to_pb(shared, "depth", depth, msg.shared)
+    else:
+        _raw_to_pb(depth, msg.raw)
     return msg
 
 
@@ -103,18 +132,21 @@ def rgb_bytes(frame: Frame) -> bytes:
     return frame.rgb_encoded if frame.rgb_encoded is not None else encode_png(frame.rgb)
 
 
-def frame_to_pb(frame: Frame, rgb: str | None = "encoded", into: pb.Frame | None = None) -> pb.Frame:
+def frame_to_pb(frame: Frame, rgb: str | None = "encoded", into: pb.Frame | None = None, shared=None) -> pb.Frame:
     """rgb: "encoded", the colour image as the client sent it (`rgb_bytes`: compressed, for a stage on another
     host); "raw", its pixels (for one on this host: copying 2.7 MB at 1280×720 costs a third of decoding the PNG
     again); None, depth, intrinsics and pose only (what the proposer reads). `into`: a request's frame field, filled
-    in place (see depth_to_pb)."""
+    in place (see depth_to_pb). `shared`: the frame's host_share.SharedFrame (its "depth" and "rgb"), named instead
+    of the raw bytes."""
     if rgb not in ("encoded", "raw", None):
         raise ValueError(f"rgb must be 'encoded', 'raw' or None, not {rgb!r}")
     msg = pb.Frame() if into is None else into
-    depth_to_pb(frame.depth, into=msg.depth)
+    depth_to_pb(frame.depth, into=msg.depth, shared=shared)
     msg.intrinsics.CopyFrom(intrinsics_to_pb(frame.intrinsics))
     if rgb == "encoded":
         msg.rgb.png = rgb_bytes(frame)
+    elif rgb == "raw" and shared is not None:
+        _shared_to_pb(shared, "rgb", np.ascontiguousarray(frame.rgb, np.uint8), msg.rgb.shared)
     elif rgb == "raw":
         _raw_to_pb(np.ascontiguousarray(frame.rgb, np.uint8), msg.rgb.raw)
     if frame.T_world_cam is not None:
@@ -152,8 +184,12 @@ class RecentDepths:
 
     def decode(self, msg: pb.Image, field: str = "depth") -> np.ndarray:
         kind = msg.WhichOneof("data")
-        payload = msg.raw.data if kind == "raw" else msg.png
-        key = (kind, msg.raw.dtype, tuple(msg.raw.shape), msg.depth_scale, len(payload), hash(payload))
+        if kind == "shared":  # a shared file's name stands for one content: a reused file is renamed
+            payload = msg.shared.SerializeToString()
+            key = (kind, payload)
+        else:
+            payload = msg.raw.data if kind == "raw" else msg.png
+            key = (kind, msg.raw.dtype, tuple(msg.raw.shape), msg.depth_scale, len(payload), hash(payload))
         with self.lock:
             entry = self.entries.get(key)
             if entry is not None and entry[0] == payload:  # the bytes compared too: a hash is no proof

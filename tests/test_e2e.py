@@ -156,6 +156,7 @@ def test_the_segmenter_and_the_proposer_on_one_host_lift_a_frame_once(cluster, s
     mapped = sum(after[s]["mapped"] - before[s]["mapped"] for s in after)
     assert (lifted, mapped) == (1, 1), (before, after)  # one lifted it, the other mapped that lift
     assert list(Path(cluster.tabletop_share).glob("*.top"))
+    assert list(Path(cluster.tabletop_share).glob("*.frame"))  # the orchestrator named its frames, not sent them
 
 
 def test_a_clusters_tabletop_folder_goes_with_it():

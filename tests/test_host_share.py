@@ -110,3 +110,48 @@ def test_a_file_this_version_did_not_write_whole_is_lifted_again_and_replaced(tm
         _same(top, lift_tabletop(frame.depth, frame.intrinsics))
     assert (share.lifted, share.mapped) == (3, 0)
     assert share.get(frame.depth, frame.intrinsics, None, lambda: 1 / 0) is not None  # the replacement is read
+
+
+def test_a_writer_reuses_old_files_but_never_one_that_is_mapped(tmp_path):
+    frame = warm_up_frame()
+    share, reader = HostTabletops(tmp_path, keep=2), HostTabletops(tmp_path)
+    depths = [frame.depth + np.float32(0.001 * k) for k in range(5)]
+
+    def lift(k):  # the inode of the file frame k went to (the newest)
+        share.get(depths[k], frame.intrinsics, None, lambda: lift_tabletop(depths[k], frame.intrinsics))
+        return max((p.stat().st_mtime_ns, p.stat().st_ino) for p in tmp_path.glob("*.top"))[1]
+    inodes = [lift(0), lift(1)]
+    held = reader.get(depths[0], frame.intrinsics, None, lambda: 1 / 0)  # frame 0 mapped
+    inodes.append(lift(2))
+    assert inodes[2] not in inodes[:2]  # frame 0's file was the oldest, but mapped: a new one
+    _same(held, lift_tabletop(depths[0], frame.intrinsics))  # and the mapping reads what it read
+    inodes.append(lift(3))
+    assert inodes[3] == inodes[1]  # frame 1's file, mapped by none, holds frame 3 now
+    _same(reader.get(depths[3], frame.intrinsics, None, lambda: 1 / 0), lift_tabletop(depths[3], frame.intrinsics))
+    inodes.append(lift(4))  # that mapping went with its Tabletop: frame 2's file, the oldest, is reused
+    assert inodes[4] == inodes[2]
+    assert len(list(tmp_path.glob("*.top"))) == 2 and not list(tmp_path.glob("*.tmp*"))
+
+
+def test_a_frames_file_is_reused_only_once_no_request_holds_it_and_no_stage_maps_it(tmp_path, monkeypatch):
+    from ovalgrasp.host_share import HostFrames, shared_array
+    monkeypatch.setenv(SHARE_DIR_VARIABLE, str(tmp_path))
+    frames = HostFrames(tmp_path, keep=2)
+    depths = [np.full((48, 64), 0.5 + k, np.float32) for k in range(5)]
+    shared, inodes = [], []
+
+    def put(k):
+        shared.append(frames.put({"depth": depths[k]}))
+        inodes.append((tmp_path / shared[k].file).stat().st_ino)
+    put(0), put(1)
+    mapped = shared_array(shared[0].file, "float32", (48, 64), shared[0].offsets["depth"], "depth.shared")
+    shared[0].close()  # frame 0's request is done, but a stage still maps its file
+    put(2)
+    assert inodes[2] not in inodes[:2] and np.array_equal(mapped, depths[0])  # nothing free: a new file
+    shared[1].close()
+    put(3)
+    assert inodes[3] == inodes[1]  # frame 1's file: neither held nor mapped
+    put(4)  # frames 2 and 3 held by their requests: a new file
+    assert inodes[4] not in inodes[2:4]
+    assert np.array_equal(shared_array(shared[3].file, "float32", (48, 64), 0, "d"), depths[3])
+    assert len(list(tmp_path.glob("*.frame"))) == 2 and not list(tmp_path.glob("*.tmp*"))

@@ -220,3 +220,104 @@ def test_raw_depth_off_the_wire_is_metres_with_invalid_pixels_zero_and_its_own_a
     np.testing.assert_allclose(depth_from_pb(msg), mm * np.float32(0.0005))
     msg = pb.Image(raw=pb.RawArray(dtype="float32", shape=[2, 2], data=metres.tobytes()), depth_scale=2.0)
     assert depth_from_pb(msg).tolist() == [[1.0, 0.0], [0.0, 0.0]]
+
+
+def _put_frame(folder, frame):
+    from ovalgrasp.host_share import HostFrames
+    return HostFrames(folder).put({"depth": frame.depth, "rgb": frame.rgb})
+
+
+def test_a_frame_through_the_share_folder_is_named_not_carried_and_read_as_sent(scene, tmp_path, monkeypatch):
+    from ovalgrasp.host_share import SHARE_DIR_VARIABLE
+    monkeypatch.setenv(SHARE_DIR_VARIABLE, str(tmp_path))
+    frame = Frame(scene.rgb, scene.depth, scene.intrinsics, scene.T_world_cam)
+    shared = _put_frame(tmp_path, frame)
+    msg = frame_to_pb(frame, rgb="raw", shared=shared)
+    assert msg.depth.WhichOneof("data") == msg.rgb.WhichOneof("data") == "shared"
+    assert msg.ByteSize() < 1000  # no pixel on the wire
+    got = frame_from_pb(msg)
+    assert np.array_equal(got.depth, frame.depth) and np.array_equal(got.rgb, frame.rgb)
+    assert not got.depth.flags.writeable and not got.rgb.flags.writeable  # the mapping itself, shared
+    # A depth with holes written by another client is cleaned as raw depth is: its own copy, invalid pixels 0.
+    holes = frame.depth.copy()
+    holes[0, :3] = [np.nan, -1.0, np.inf]
+    dirty = frame_to_pb(Frame(frame.rgb, holes, frame.intrinsics), rgb=None,
+                        shared=_put_frame(tmp_path, Frame(frame.rgb, holes, frame.intrinsics)))
+    cleaned = frame_from_pb(dirty, need_rgb=False).depth
+    assert np.array_equal(cleaned, frame_from_pb(frame_to_pb(Frame(frame.rgb, holes, frame.intrinsics))).depth)
+    assert cleaned.flags.writeable and (cleaned[0, :3] == 0).all()
+
+
+@pytest.mark.parametrize("change, problem", [
+    (dict(file="../../etc/passwd"), "file must be a name"),
+    (dict(file="0" * 32 + ".frame"), "no file"),
+    (dict(shape=[4000, 4000]), "fewer than"),
+    (dict(dtype="float64"), "dtype must be"),
+    (dict(offset=3), "offset"),
+    (None, "no share folder"),
+])
+def test_a_shared_array_that_cannot_be_read_is_refused_naming_the_field(scene, tmp_path, monkeypatch, change, problem):
+    from ovalgrasp.errors import InvalidInput
+    from ovalgrasp.host_share import SHARE_DIR_VARIABLE
+    frame = Frame(scene.rgb, scene.depth, scene.intrinsics, scene.T_world_cam)
+    msg = frame_to_pb(frame, rgb=None, shared=_put_frame(tmp_path, frame))
+    if change is None:
+        monkeypatch.delenv(SHARE_DIR_VARIABLE, raising=False)  # a stage without the folder (another host's)
+    else:
+        monkeypatch.setenv(SHARE_DIR_VARIABLE, str(tmp_path))
+        for key, value in change.items():
+            if key == "shape":
+                msg.depth.shared.shape[:] = value
+            else:
+                setattr(msg.depth.shared, key, value)
+    with pytest.raises(InvalidInput) as err:
+        frame_from_pb(msg, need_rgb=False)
+    assert err.value.field == "frame.depth.shared"
+    assert problem in err.value.problem
+
+
+def test_stages_on_this_host_take_each_frame_through_the_share_folder_or_inline(scene, tmp_path):
+    """Same answers either way: through the folder the stages were started with, and inline (after each stage
+    answered it could not find the file) when the client names another."""
+    import os
+
+    from orchestrator.stages import SHARE_MISSES, GrpcStages, LocalStages
+    from ovalgrasp.host_share import SHARE_DIR_VARIABLE
+    from ovalgrasp.types import Decomposition
+    frame = Frame(scene.rgb, scene.depth, scene.intrinsics, scene.T_world_cam)
+    local = LocalStages()
+    d = Decomposition("mug", ("handle",), ("body",))
+    want_seg = asyncio.run(local.segment("t", frame, d))
+    want_grasps = asyncio.run(local.propose("t", frame))
+    want = asyncio.run(local.score("t", frame, want_seg, want_grasps))[0]
+    env = {**os.environ, SHARE_DIR_VARIABLE: str(tmp_path / "share")}
+    servers = [start_stage(m, env=env) for m in ("segmenter.server", "grasp_proposer.server", "scorer.server")]
+    (tmp_path / "elsewhere").mkdir()
+    try:
+        async def remote(folder):
+            stages = GrpcStages("127.0.0.1:1", servers[0][1], servers[1][1], servers[2][1], frame_share=str(folder))
+            answers = []
+            try:
+                for _ in range(SHARE_MISSES):
+                    seg = await stages.segment("t", frame, d)
+                    grasps = await stages.propose("t", frame)
+                    answers.append((seg, grasps, (await stages.score("t", frame, seg, grasps))[0],
+                                    set(s for s, on in stages.sharing.items() if on)))
+                return answers
+            finally:
+                await stages.close()
+        answers = {name: asyncio.run(remote(tmp_path / name)) for name in ("share", "elsewhere")}
+    finally:
+        for p, _ in servers:
+            p.terminate()
+            p.wait(10)
+    every = {"segment", "propose", "score"}
+    assert [a[3] for a in answers["share"]] == [every] * SHARE_MISSES
+    # Inline each time; sharing stops after SHARE_MISSES misses in a row (one may be a frame let go too early).
+    assert [a[3] for a in answers["elsewhere"]] == [every] * (SHARE_MISSES - 1) + [set()]
+    assert len(list((tmp_path / "share").glob("*.frame"))) == 1  # one file for the three stages
+    for seg, grasps, scored, _ in [*answers["share"], *answers["elsewhere"]]:
+        for got, expected in zip([seg.object, *seg.parts], [want_seg.object, *want_seg.parts]):
+            assert np.array_equal(got.mask, expected.mask) and got.confidence == pytest.approx(expected.confidence)
+        np.testing.assert_allclose(grasps.poses, want_grasps.poses, atol=1e-9)
+        assert list(scored.order) == list(want.order)

@@ -24,39 +24,41 @@ _sym_db = _symbol_database.Default()
 
 
 
-DESCRIPTOR = _descriptor_pool.Default().AddSerializedFile(b'\n\x19ovalgrasp/v1/common.proto\x12\x0covalgrasp.v1\"Z\n\x05Image\x12\r\n\x03png\x18\x01 \x01(\x0cH\x00\x12%\n\x03raw\x18\x02 \x01(\x0b\x32\x16.ovalgrasp.v1.RawArrayH\x00\x12\x13\n\x0b\x64\x65pth_scale\x18\x03 \x01(\x02\x42\x06\n\x04\x64\x61ta\"6\n\x08RawArray\x12\r\n\x05\x64type\x18\x01 \x01(\t\x12\r\n\x05shape\x18\x02 \x03(\x05\x12\x0c\n\x04\x64\x61ta\x18\x03 \x01(\x0c\"[\n\nIntrinsics\x12\n\n\x02\x66x\x18\x01 \x01(\x01\x12\n\n\x02\x66y\x18\x02 \x01(\x01\x12\n\n\x02\x63x\x18\x03 \x01(\x01\x12\n\n\x02\x63y\x18\x04 \x01(\x01\x12\r\n\x05width\x18\x05 \x01(\x05\x12\x0e\n\x06height\x18\x06 \x01(\x05\"\x16\n\tTransform\x12\t\n\x01m\x18\x01 \x03(\x01\"\xc2\x01\n\x05\x46rame\x12 \n\x03rgb\x18\x01 \x01(\x0b\x32\x13.ovalgrasp.v1.Image\x12\"\n\x05\x64\x65pth\x18\x02 \x01(\x0b\x32\x13.ovalgrasp.v1.Image\x12,\n\nintrinsics\x18\x03 \x01(\x0b\x32\x18.ovalgrasp.v1.Intrinsics\x12,\n\x0bT_world_cam\x18\x04 \x01(\x0b\x32\x17.ovalgrasp.v1.Transform\x12\x17\n\x0fhas_T_world_cam\x18\x05 \x01(\x08\"\x83\x01\n\rDecomposition\x12\x0e\n\x06object\x18\x01 \x01(\t\x12\x11\n\tdesirable\x18\x02 \x03(\t\x12\x13\n\x0bundesirable\x18\x03 \x03(\t\x12\x12\n\nattributes\x18\x04 \x03(\t\x12\x12\n\nanalogy_of\x18\x05 \x01(\t\x12\x12\n\nsimilarity\x18\x06 \x01(\x02\"p\n\nTargetHint\x12$\n\x05point\x18\x01 \x01(\x0b\x32\x13.ovalgrasp.v1.PointH\x00\x12 \n\x03\x62ox\x18\x02 \x01(\x0b\x32\x11.ovalgrasp.v1.BoxH\x00\x12\x12\n\x08mask_png\x18\x03 \x01(\x0cH\x00\x42\x06\n\x04hint\"\x1d\n\x05Point\x12\t\n\x01u\x18\x01 \x01(\x01\x12\t\n\x01v\x18\x02 \x01(\x01\"5\n\x03\x42ox\x12\n\n\x02x0\x18\x01 \x01(\x01\x12\n\n\x02y0\x18\x02 \x01(\x01\x12\n\n\x02x1\x18\x03 \x01(\x01\x12\n\n\x02y1\x18\x04 \x01(\x01\"9\n\tCandidate\x12\x1e\n\x03\x62ox\x18\x01 \x01(\x0b\x32\x11.ovalgrasp.v1.Box\x12\x0c\n\x04\x63ost\x18\x02 \x01(\x01\"\x7f\n\x08PartMask\x12\x0c\n\x04name\x18\x01 \x01(\t\x12\x0c\n\x04role\x18\x02 \x01(\t\x12\r\n\x05\x66ound\x18\x03 \x01(\x08\x12\x12\n\nconfidence\x18\x04 \x01(\x02\x12\x10\n\x08mask_png\x18\x05 \x01(\x0c\x12\x0f\n\x07\x65\x64ge_px\x18\x06 \x01(\x02\x12\x11\n\tmask_bits\x18\x07 \x01(\x0c\"i\n\x06Grasps\x12\x13\n\x0bT_cam_grasp\x18\x01 \x03(\x01\x12\x11\n\tcontact_m\x18\x02 \x03(\x01\x12\x0f\n\x07width_m\x18\x03 \x03(\x01\x12\x16\n\x0eproposer_score\x18\x04 \x03(\x01\x12\x0e\n\x06source\x18\x05 \x03(\t\"-\n\x0bStageTiming\x12\r\n\x05stage\x18\x01 \x01(\t\x12\x0f\n\x07seconds\x18\x02 \x01(\x01\"<\n\x0b\x45rrorDetail\x12\r\n\x05\x66ield\x18\x01 \x01(\t\x12\x0f\n\x07problem\x18\x02 \x01(\t\x12\r\n\x05stage\x18\x03 \x01(\tb\x06proto3')
+DESCRIPTOR = _descriptor_pool.Default().AddSerializedFile(b'\n\x19ovalgrasp/v1/common.proto\x12\x0covalgrasp.v1\"\x87\x01\n\x05Image\x12\r\n\x03png\x18\x01 \x01(\x0cH\x00\x12%\n\x03raw\x18\x02 \x01(\x0b\x32\x16.ovalgrasp.v1.RawArrayH\x00\x12+\n\x06shared\x18\x04 \x01(\x0b\x32\x19.ovalgrasp.v1.SharedArrayH\x00\x12\x13\n\x0b\x64\x65pth_scale\x18\x03 \x01(\x02\x42\x06\n\x04\x64\x61ta\"I\n\x0bSharedArray\x12\x0c\n\x04\x66ile\x18\x01 \x01(\t\x12\r\n\x05\x64type\x18\x02 \x01(\t\x12\r\n\x05shape\x18\x03 \x03(\x05\x12\x0e\n\x06offset\x18\x04 \x01(\x03\"6\n\x08RawArray\x12\r\n\x05\x64type\x18\x01 \x01(\t\x12\r\n\x05shape\x18\x02 \x03(\x05\x12\x0c\n\x04\x64\x61ta\x18\x03 \x01(\x0c\"[\n\nIntrinsics\x12\n\n\x02\x66x\x18\x01 \x01(\x01\x12\n\n\x02\x66y\x18\x02 \x01(\x01\x12\n\n\x02\x63x\x18\x03 \x01(\x01\x12\n\n\x02\x63y\x18\x04 \x01(\x01\x12\r\n\x05width\x18\x05 \x01(\x05\x12\x0e\n\x06height\x18\x06 \x01(\x05\"\x16\n\tTransform\x12\t\n\x01m\x18\x01 \x03(\x01\"\xc2\x01\n\x05\x46rame\x12 \n\x03rgb\x18\x01 \x01(\x0b\x32\x13.ovalgrasp.v1.Image\x12\"\n\x05\x64\x65pth\x18\x02 \x01(\x0b\x32\x13.ovalgrasp.v1.Image\x12,\n\nintrinsics\x18\x03 \x01(\x0b\x32\x18.ovalgrasp.v1.Intrinsics\x12,\n\x0bT_world_cam\x18\x04 \x01(\x0b\x32\x17.ovalgrasp.v1.Transform\x12\x17\n\x0fhas_T_world_cam\x18\x05 \x01(\x08\"\x83\x01\n\rDecomposition\x12\x0e\n\x06object\x18\x01 \x01(\t\x12\x11\n\tdesirable\x18\x02 \x03(\t\x12\x13\n\x0bundesirable\x18\x03 \x03(\t\x12\x12\n\nattributes\x18\x04 \x03(\t\x12\x12\n\nanalogy_of\x18\x05 \x01(\t\x12\x12\n\nsimilarity\x18\x06 \x01(\x02\"p\n\nTargetHint\x12$\n\x05point\x18\x01 \x01(\x0b\x32\x13.ovalgrasp.v1.PointH\x00\x12 \n\x03\x62ox\x18\x02 \x01(\x0b\x32\x11.ovalgrasp.v1.BoxH\x00\x12\x12\n\x08mask_png\x18\x03 \x01(\x0cH\x00\x42\x06\n\x04hint\"\x1d\n\x05Point\x12\t\n\x01u\x18\x01 \x01(\x01\x12\t\n\x01v\x18\x02 \x01(\x01\"5\n\x03\x42ox\x12\n\n\x02x0\x18\x01 \x01(\x01\x12\n\n\x02y0\x18\x02 \x01(\x01\x12\n\n\x02x1\x18\x03 \x01(\x01\x12\n\n\x02y1\x18\x04 \x01(\x01\"9\n\tCandidate\x12\x1e\n\x03\x62ox\x18\x01 \x01(\x0b\x32\x11.ovalgrasp.v1.Box\x12\x0c\n\x04\x63ost\x18\x02 \x01(\x01\"\x7f\n\x08PartMask\x12\x0c\n\x04name\x18\x01 \x01(\t\x12\x0c\n\x04role\x18\x02 \x01(\t\x12\r\n\x05\x66ound\x18\x03 \x01(\x08\x12\x12\n\nconfidence\x18\x04 \x01(\x02\x12\x10\n\x08mask_png\x18\x05 \x01(\x0c\x12\x0f\n\x07\x65\x64ge_px\x18\x06 \x01(\x02\x12\x11\n\tmask_bits\x18\x07 \x01(\x0c\"i\n\x06Grasps\x12\x13\n\x0bT_cam_grasp\x18\x01 \x03(\x01\x12\x11\n\tcontact_m\x18\x02 \x03(\x01\x12\x0f\n\x07width_m\x18\x03 \x03(\x01\x12\x16\n\x0eproposer_score\x18\x04 \x03(\x01\x12\x0e\n\x06source\x18\x05 \x03(\t\"-\n\x0bStageTiming\x12\r\n\x05stage\x18\x01 \x01(\t\x12\x0f\n\x07seconds\x18\x02 \x01(\x01\"<\n\x0b\x45rrorDetail\x12\r\n\x05\x66ield\x18\x01 \x01(\t\x12\x0f\n\x07problem\x18\x02 \x01(\t\x12\r\n\x05stage\x18\x03 \x01(\tb\x06proto3')
 
 _globals = globals()
 _builder.BuildMessageAndEnumDescriptors(DESCRIPTOR, _globals)
 _builder.BuildTopDescriptorsAndMessages(DESCRIPTOR, 'ovalgrasp.v1.common_pb2', _globals)
 if not _descriptor._USE_C_DESCRIPTORS:
   DESCRIPTOR._loaded_options = None
-  _globals['_IMAGE']._serialized_start=43
-  _globals['_IMAGE']._serialized_end=133
-  _globals['_RAWARRAY']._serialized_start=135
-  _globals['_RAWARRAY']._serialized_end=189
-  _globals['_INTRINSICS']._serialized_start=191
-  _globals['_INTRINSICS']._serialized_end=282
-  _globals['_TRANSFORM']._serialized_start=284
-  _globals['_TRANSFORM']._serialized_end=306
-  _globals['_FRAME']._serialized_start=309
-  _globals['_FRAME']._serialized_end=503
-  _globals['_DECOMPOSITION']._serialized_start=506
-  _globals['_DECOMPOSITION']._serialized_end=637
-  _globals['_TARGETHINT']._serialized_start=639
-  _globals['_TARGETHINT']._serialized_end=751
-  _globals['_POINT']._serialized_start=753
-  _globals['_POINT']._serialized_end=782
-  _globals['_BOX']._serialized_start=784
-  _globals['_BOX']._serialized_end=837
-  _globals['_CANDIDATE']._serialized_start=839
-  _globals['_CANDIDATE']._serialized_end=896
-  _globals['_PARTMASK']._serialized_start=898
-  _globals['_PARTMASK']._serialized_end=1025
-  _globals['_GRASPS']._serialized_start=1027
-  _globals['_GRASPS']._serialized_end=1132
-  _globals['_STAGETIMING']._serialized_start=1134
-  _globals['_STAGETIMING']._serialized_end=1179
-  _globals['_ERRORDETAIL']._serialized_start=1181
-  _globals['_ERRORDETAIL']._serialized_end=1241
+  _globals['_IMAGE']._serialized_start=44
+  _globals['_IMAGE']._serialized_end=179
+  _globals['_SHAREDARRAY']._serialized_start=181
+  _globals['_SHAREDARRAY']._serialized_end=254
+  _globals['_RAWARRAY']._serialized_start=256
+  _globals['_RAWARRAY']._serialized_end=310
+  _globals['_INTRINSICS']._serialized_start=312
+  _globals['_INTRINSICS']._serialized_end=403
+  _globals['_TRANSFORM']._serialized_start=405
+  _globals['_TRANSFORM']._serialized_end=427
+  _globals['_FRAME']._serialized_start=430
+  _globals['_FRAME']._serialized_end=624
+  _globals['_DECOMPOSITION']._serialized_start=627
+  _globals['_DECOMPOSITION']._serialized_end=758
+  _globals['_TARGETHINT']._serialized_start=760
+  _globals['_TARGETHINT']._serialized_end=872
+  _globals['_POINT']._serialized_start=874
+  _globals['_POINT']._serialized_end=903
+  _globals['_BOX']._serialized_start=905
+  _globals['_BOX']._serialized_end=958
+  _globals['_CANDIDATE']._serialized_start=960
+  _globals['_CANDIDATE']._serialized_end=1017
+  _globals['_PARTMASK']._serialized_start=1019
+  _globals['_PARTMASK']._serialized_end=1146
+  _globals['_GRASPS']._serialized_start=1148
+  _globals['_GRASPS']._serialized_end=1253
+  _globals['_STAGETIMING']._serialized_start=1255
+  _globals['_STAGETIMING']._serialized_end=1300
+  _globals['_ERRORDETAIL']._serialized_start=1302
+  _globals['_ERRORDETAIL']._serialized_end=1362
 # @@protoc_insertion_point(module_scope)

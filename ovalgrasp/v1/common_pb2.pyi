@@ -7,14 +7,28 @@ from typing import ClassVar as _ClassVar, Optional as _Optional, Union as _Union
 DESCRIPTOR: _descriptor.FileDescriptor
 
 class Image(_message.Message):
-    __slots__ = ("png", "raw", "depth_scale")
+    __slots__ = ("png", "raw", "shared", "depth_scale")
     PNG_FIELD_NUMBER: _ClassVar[int]
     RAW_FIELD_NUMBER: _ClassVar[int]
+    SHARED_FIELD_NUMBER: _ClassVar[int]
     DEPTH_SCALE_FIELD_NUMBER: _ClassVar[int]
     png: bytes
     raw: RawArray
+    shared: SharedArray
     depth_scale: float
-    def __init__(self, png: _Optional[bytes] = ..., raw: _Optional[_Union[RawArray, _Mapping]] = ..., depth_scale: _Optional[float] = ...) -> None: ...
+    def __init__(self, png: _Optional[bytes] = ..., raw: _Optional[_Union[RawArray, _Mapping]] = ..., shared: _Optional[_Union[SharedArray, _Mapping]] = ..., depth_scale: _Optional[float] = ...) -> None: ...
+
+class SharedArray(_message.Message):
+    __slots__ = ("file", "dtype", "shape", "offset")
+    FILE_FIELD_NUMBER: _ClassVar[int]
+    DTYPE_FIELD_NUMBER: _ClassVar[int]
+    SHAPE_FIELD_NUMBER: _ClassVar[int]
+    OFFSET_FIELD_NUMBER: _ClassVar[int]
+    file: str
+    dtype: str
+    shape: _containers.RepeatedScalarFieldContainer[int]
+    offset: int
+    def __init__(self, file: _Optional[str] = ..., dtype: _Optional[str] = ..., shape: _Optional[_Iterable[int]] = ..., offset: _Optional[int] = ...) -> None: ...
 
 class RawArray(_message.Message):
     __slots__ = ("dtype", "shape", "data")

@@ -31,6 +31,7 @@ from ovalgrasp.client import (Busy, FieldError, GraspJSONRequest, GraspMultipart
                               NotFound, Readiness, StageError)
 from ovalgrasp.codecs import decode_depth, decode_rgb, encode_png
 from ovalgrasp.errors import InvalidInput, StageUnavailable, UnknownObject
+from ovalgrasp.host_share import share_folder
 from ovalgrasp.service import request_id_var
 from ovalgrasp.types import Frame, TargetHint
 from ovalgrasp.wire import check_frame, target_from, validate_camera_pose
@@ -524,7 +525,7 @@ def _stages_from_env():
         return LocalStages(decomposer_image=s.decomposer_image)
     deadlines = Deadlines(s.deadline_decompose_s, s.deadline_segment_s, s.deadline_propose_s, s.deadline_score_s)
     return GrpcStages(s.decomposer_addr, s.segmenter_addr, s.proposer_addr, s.scorer_addr, deadlines,
-                      decomposer_image=s.decomposer_image, tls=s.grpc_tls)
+                      decomposer_image=s.decomposer_image, tls=s.grpc_tls, frame_share=share_folder())
 
 
 def main(argv=None):

@@ -4,7 +4,11 @@ from __future__ import annotations
 import asyncio
 import ipaddress
 import json
+import logging
+import threading
 import time
+import weakref
+from collections import OrderedDict
 from contextvars import ContextVar
 from dataclasses import dataclass
 
@@ -13,6 +17,7 @@ import numpy as np
 
 from ovalgrasp.codecs import encode_mask_png
 from ovalgrasp.errors import InvalidInput, StageUnavailable, UnknownObject
+from ovalgrasp.host_share import HostFrames, SharedFrame
 from ovalgrasp.service import GRPC_OPTIONS, MAX_MESSAGE_BYTES
 from ovalgrasp.types import Decomposition, Frame, GraspSet, Heatmap, ScoredGrasps, Segmentation, TargetHint
 from ovalgrasp.v1 import (decomposer_pb2, decomposer_pb2_grpc, proposer_pb2, proposer_pb2_grpc, scorer_pb2,
@@ -21,6 +26,11 @@ from ovalgrasp.wire import (decomposition_from_pb, decomposition_to_pb, depth_to
                             grasps_to_pb, intrinsics_to_pb, part_to_pb, rgb_bytes, segmentation_from_pb, target_to_pb)
 
 STAGES = ("decompose", "segment", "propose", "score")
+SHARED_IN_FLIGHT = 8  # frames whose shared files a client holds (the requests in flight); older ones are let go
+# A stage that this many times in a row could not map a frame's file has no share folder, or another one: it is
+# sent frames inline from then on. (Once is also a frame let go while its request was still queued.)
+SHARE_MISSES = 3
+log = logging.getLogger("ovalgrasp.orchestrator")
 # time.monotonic() by which the current request must be answered; every stage call gets what is left of it.
 request_deadline: ContextVar[float | None] = ContextVar("request_deadline", default=None)
 
@@ -157,12 +167,48 @@ CHANNEL_OPTIONS = [*GRPC_OPTIONS, ("grpc.enable_retries", 1),
                    ("grpc.initial_reconnect_backoff_ms", 200), ("grpc.max_reconnect_backoff_ms", 2000)]
 
 
+class _SharedFrames:
+    """Each frame written once to the host's share folder for the stages on this host, by depth array (the pipeline
+    hands every stage the same Frame); its file is let go when the frame is freed or SHARED_IN_FLIGHT newer ones
+    were written. None: the folder failed (the frame goes inline)."""
+
+    def __init__(self, folder: str):
+        self.frames = HostFrames(folder)
+        self.lock = threading.Lock()
+        self.entries: OrderedDict[int, tuple[weakref.ref, SharedFrame]] = OrderedDict()
+
+    def get(self, frame: Frame) -> SharedFrame | None:
+        key = id(frame.depth)
+        with self.lock:
+            entry = self.entries.get(key)
+            if entry is not None and entry[0]() is frame.depth:
+                return entry[1]
+        shared = self.frames.put({"depth": np.ascontiguousarray(frame.depth, np.float32),
+                                  "rgb": np.ascontiguousarray(frame.rgb, np.uint8)})
+        if shared is None:
+            return None
+        with self.lock:
+            self.entries[key] = (weakref.ref(frame.depth, lambda _, key=key: self._drop(key)), shared)
+            while len(self.entries) > SHARED_IN_FLIGHT:
+                self.entries.popitem(last=False)[1][1].close()
+        return shared
+
+    def _drop(self, key: int) -> None:
+        with self.lock:
+            entry = self.entries.get(key)
+            if entry is not None and entry[0]() is None:
+                del self.entries[key]
+                entry[1].close()
+
+
 class GrpcStages:
     """Each stage a separate service, balanced over its replicas; addresses as `stage_target` takes them. `tls`: an
-    ovalgrasp.tls.TlsSettings (TLS when it names a CA)."""
+    ovalgrasp.tls.TlsSettings (TLS when it names a CA). `frame_share`: the host's share folder
+    (`host_share.share_folder()`), through which stages on this host get each frame's arrays without their bytes
+    on the wire."""
 
     def __init__(self, decomposer: str, segmenter: str, proposer: str, scorer: str, deadlines: Deadlines = Deadlines(),
-                 decomposer_image: bool = False, tls=None):
+                 decomposer_image: bool = False, tls=None, frame_share: str | None = None):
         self.decomposer_image = decomposer_image
         self.addresses = {"decompose": decomposer, "segment": segmenter, "propose": proposer, "score": scorer}
         names = {"decompose": "ovalgrasp.v1.Decomposer", "segment": "ovalgrasp.v1.Segmenter",
@@ -184,6 +230,11 @@ class GrpcStages:
         self.segmenter_rgb = "raw" if on_this_host(segmenter) else "encoded"
         # Masks cross between processes of this host as packed bits: no PNG encoded and decoded at each boundary.
         self.segmenter_bits, self.scorer_bits = on_this_host(segmenter), on_this_host(scorer)
+        self._shared_frames = _SharedFrames(frame_share) if frame_share else None
+        # Stages that take frames through the share folder; one that answers it has none is sent them inline.
+        self.sharing = {s: self._shared_frames is not None and on_this_host(self.addresses[s])
+                        for s in ("segment", "propose", "score")}
+        self._share_misses = dict.fromkeys(self.sharing, 0)
         self._decomposer = decomposer_pb2_grpc.DecomposerStub(self.channels["decompose"])
         self._segmenter = segmenter_pb2_grpc.SegmenterStub(self.channels["segment"])
         self._proposer = proposer_pb2_grpc.GraspProposerStub(self.channels["propose"])
@@ -220,34 +271,60 @@ class GrpcStages:
         self.backends["decompose"] = r.backend
         return decomposition_from_pb(r.decomposition)
 
+    async def _call_with_frame(self, stage: str, method, frame: Frame, request_for):
+        """`_call` with the request `request_for(shared)` builds: naming the frame's shared file where the stage
+        takes them, else (and after a stage answers that it cannot map it) with the arrays inline."""
+        shared = self._shared_frames.get(frame) if self.sharing[stage] else None
+        if shared is None:
+            return await self._call(stage, method, request_for(None))
+        try:
+            answer = await self._call(stage, method, request_for(shared))
+        except InvalidInput as exc:
+            if not exc.field.endswith(".shared"):
+                raise
+            self._share_misses[stage] += 1
+            if self._share_misses[stage] >= SHARE_MISSES:
+                log.warning("%s cannot take frames through the share folder (%s: %s): sending them inline", stage,
+                            exc.field, exc.problem)
+                self.sharing[stage] = False
+            return await self._call(stage, method, request_for(None))
+        self._share_misses[stage] = 0
+        return answer
+
     async def segment(self, rid: str, frame: Frame, d: Decomposition, target: TargetHint | None = None
                       ) -> Segmentation:
-        request = segmenter_pb2.SegmentRequest(request_id=rid, decomposition=decomposition_to_pb(d),
-                                               has_target=target is not None, masks_as_bits=self.segmenter_bits)
-        frame_to_pb(frame, rgb=self.segmenter_rgb, into=request.frame)
-        if target is not None:
-            request.target.CopyFrom(target_to_pb(target))
-        r = await self._call("segment", self._segmenter.Segment, request)
+        def request_for(shared):
+            request = segmenter_pb2.SegmentRequest(request_id=rid, decomposition=decomposition_to_pb(d),
+                                                   has_target=target is not None, masks_as_bits=self.segmenter_bits)
+            frame_to_pb(frame, rgb=self.segmenter_rgb, into=request.frame, shared=shared)
+            if target is not None:
+                request.target.CopyFrom(target_to_pb(target))
+            return request
+        r = await self._call_with_frame("segment", self._segmenter.Segment, frame, request_for)
         self.backends["segment"] = r.backend
         return segmentation_from_pb(r.object, r.parts, frame.depth.shape, r.ambiguous, r.candidates)
 
     async def propose(self, rid: str, frame: Frame, focus: np.ndarray | None = None) -> GraspSet:
-        request = proposer_pb2.ProposeRequest(request_id=rid)
-        frame_to_pb(frame, rgb=None, into=request.frame)
-        if focus is not None:
-            request.object_mask_png = encode_mask_png(focus)
-        r = await self._call("propose", self._proposer.Propose, request)
+        def request_for(shared):
+            request = proposer_pb2.ProposeRequest(request_id=rid)
+            frame_to_pb(frame, rgb=None, into=request.frame, shared=shared)
+            if focus is not None:
+                request.object_mask_png = encode_mask_png(focus)
+            return request
+        r = await self._call_with_frame("propose", self._proposer.Propose, frame, request_for)
         self.backends["propose"] = r.backend
         return grasps_from_pb(r.grasps)
 
     async def score(self, rid: str, frame: Frame, seg: Segmentation, grasps: GraspSet
                     ) -> tuple[ScoredGrasps, Heatmap]:
-        request = scorer_pb2.ScoreRequest(request_id=rid, intrinsics=intrinsics_to_pb(frame.intrinsics),
-                                          object=part_to_pb(seg.object, self.scorer_bits),
-                                          parts=[part_to_pb(p, self.scorer_bits) for p in seg.parts],
-                                          grasps=grasps_to_pb(grasps))
-        depth_to_pb(frame.depth, into=request.depth)
-        r = await self._call("score", self._scorer.Score, request)
+        def request_for(shared):
+            request = scorer_pb2.ScoreRequest(request_id=rid, intrinsics=intrinsics_to_pb(frame.intrinsics),
+                                              object=part_to_pb(seg.object, self.scorer_bits),
+                                              parts=[part_to_pb(p, self.scorer_bits) for p in seg.parts],
+                                              grasps=grasps_to_pb(grasps))
+            depth_to_pb(frame.depth, into=request.depth, shared=shared)
+            return request
+        r = await self._call_with_frame("score", self._scorer.Score, frame, request_for)
         self.backends["score"] = "heatmap"
         n = len(grasps)
         scores = [np.array(v, float) for v in (r.total_score, r.contact_score, r.z_axis_score)]
