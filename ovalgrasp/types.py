@@ -204,8 +204,13 @@ class Heatmap:
         from .codecs import decode_png_gray
         return decode_png_gray(self.png).astype(np.float32)
 
+    @property
+    def gray(self) -> np.ndarray:
+        """uint8 (H,W): the array as the PNG holds it."""
+        return np.clip(self.array, 0, 255).astype(np.uint8)
+
     @cached_property
     def png(self) -> bytes:
         """8-bit gray PNG."""
         from .codecs import encode_png
-        return encode_png(np.clip(self.array, 0, 255).astype(np.uint8))
+        return encode_png(self.gray)

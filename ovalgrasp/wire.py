@@ -9,7 +9,7 @@ import numpy as np
 from .camera import Intrinsics
 from .codecs import decode_depth, decode_mask, decode_rgb, encode_mask_png, encode_png
 from .errors import InvalidInput
-from .types import Candidate, Decomposition, Frame, GraspSet, PartMask, Segmentation, TargetHint
+from .types import Candidate, Decomposition, Frame, GraspSet, Heatmap, PartMask, Segmentation, TargetHint
 from .v1 import common_pb2 as pb
 
 
@@ -63,6 +63,25 @@ def _raw_to_pb(array: np.ndarray, into: pb.RawArray) -> None:
     into.dtype = array.dtype.name
     into.shape[:] = array.shape
     into.data = array.tobytes()
+
+
+def heatmap_to_pb(heatmap: Heatmap, into, as_raw: bool = False) -> None:
+    """A ScoreResponse's heatmap: raw 8-bit for a caller on this host (a PNG costs 3 ms to encode at 1280×720),
+    else as PNG."""
+    if as_raw:
+        _raw_to_pb(heatmap.gray, into.heatmap_raw)
+    else:
+        into.heatmap_png = heatmap.png
+
+
+def heatmap_from_pb(msg, shape: tuple[int, int]) -> Heatmap:
+    """The heatmap of a ScoreResponse, in the form it came in."""
+    if msg.HasField("heatmap_raw"):
+        gray = _raw_array(msg.heatmap_raw, "heatmap_raw")
+        if gray.dtype != np.uint8 or gray.shape != tuple(shape):
+            raise InvalidInput("heatmap_raw", f"must be uint8 {shape}, got {gray.dtype} {gray.shape}")
+        return Heatmap(gray.astype(np.float32))
+    return Heatmap(png=msg.heatmap_png)
 
 
 def _shared_array(msg: pb.SharedArray, field: str) -> np.ndarray:

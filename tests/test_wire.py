@@ -122,6 +122,25 @@ def test_a_heatmap_is_converted_at_most_once():
         Heatmap()
 
 
+def test_a_heatmap_goes_to_a_caller_on_this_host_raw_and_elsewhere_as_png():
+    from ovalgrasp.errors import InvalidInput
+    from ovalgrasp.v1 import scorer_pb2
+    from ovalgrasp.wire import heatmap_from_pb, heatmap_to_pb
+    array = np.linspace(-20, 300, 48 * 64, dtype=np.float32).reshape(48, 64)  # clipped to [0, 255] either way
+    got = {}
+    for as_raw in (True, False):
+        response = scorer_pb2.ScoreResponse()
+        heatmap_to_pb(Heatmap(array), response, as_raw)
+        assert response.HasField("heatmap_raw") == as_raw and bool(response.heatmap_png) != as_raw
+        got[as_raw] = heatmap_from_pb(scorer_pb2.ScoreResponse.FromString(response.SerializeToString()), (48, 64))
+    assert np.array_equal(got[True].array, got[False].array) and got[True].png == got[False].png
+    wrong = scorer_pb2.ScoreResponse()
+    heatmap_to_pb(Heatmap(array[:, :32]), wrong, True)
+    with pytest.raises(InvalidInput) as err:
+        heatmap_from_pb(wrong, (48, 64))
+    assert err.value.field == "heatmap_raw"
+
+
 def test_a_frame_sent_twice_is_decoded_once_and_its_tabletop_lifted_once(scene):
     """The proposer's second call on a frame (the parts to grasp) finds the array, and so the tabletop analysis, of
     its first; another frame is decoded anew, and only the last two are kept."""

@@ -25,7 +25,7 @@ _sym_db = _symbol_database.Default()
 from ovalgrasp.v1 import common_pb2 as ovalgrasp_dot_v1_dot_common__pb2
 
 
-DESCRIPTOR = _descriptor_pool.Default().AddSerializedFile(b'\n\x19ovalgrasp/v1/scorer.proto\x12\x0covalgrasp.v1\x1a\x19ovalgrasp/v1/common.proto\"\xfe\x01\n\x0cScoreRequest\x12\x12\n\nrequest_id\x18\x01 \x01(\t\x12,\n\nintrinsics\x18\x02 \x01(\x0b\x32\x18.ovalgrasp.v1.Intrinsics\x12\"\n\x05\x64\x65pth\x18\x03 \x01(\x0b\x32\x13.ovalgrasp.v1.Image\x12&\n\x06object\x18\x04 \x01(\x0b\x32\x16.ovalgrasp.v1.PartMask\x12%\n\x05parts\x18\x05 \x03(\x0b\x32\x16.ovalgrasp.v1.PartMask\x12\r\n\x05top_k\x18\x07 \x01(\x05\x12$\n\x06grasps\x18\x08 \x01(\x0b\x32\x14.ovalgrasp.v1.GraspsJ\x04\x08\x06\x10\x07\"\x94\x01\n\rScoreResponse\x12\x13\n\x0bheatmap_png\x18\x02 \x01(\x0c\x12\r\n\x05order\x18\x03 \x03(\x05\x12\x13\n\x0btotal_score\x18\x04 \x03(\x01\x12\x15\n\rcontact_score\x18\x05 \x03(\x01\x12\x14\n\x0cz_axis_score\x18\x06 \x03(\x01\x12\x17\n\x0fz_axis_fallback\x18\x07 \x03(\x08J\x04\x08\x01\x10\x02\x32J\n\x06Scorer\x12@\n\x05Score\x12\x1a.ovalgrasp.v1.ScoreRequest\x1a\x1b.ovalgrasp.v1.ScoreResponseb\x06proto3')
+DESCRIPTOR = _descriptor_pool.Default().AddSerializedFile(b'\n\x19ovalgrasp/v1/scorer.proto\x12\x0covalgrasp.v1\x1a\x19ovalgrasp/v1/common.proto\"\x96\x02\n\x0cScoreRequest\x12\x12\n\nrequest_id\x18\x01 \x01(\t\x12,\n\nintrinsics\x18\x02 \x01(\x0b\x32\x18.ovalgrasp.v1.Intrinsics\x12\"\n\x05\x64\x65pth\x18\x03 \x01(\x0b\x32\x13.ovalgrasp.v1.Image\x12&\n\x06object\x18\x04 \x01(\x0b\x32\x16.ovalgrasp.v1.PartMask\x12%\n\x05parts\x18\x05 \x03(\x0b\x32\x16.ovalgrasp.v1.PartMask\x12\r\n\x05top_k\x18\x07 \x01(\x05\x12$\n\x06grasps\x18\x08 \x01(\x0b\x32\x14.ovalgrasp.v1.Grasps\x12\x16\n\x0eheatmap_as_raw\x18\t \x01(\x08J\x04\x08\x06\x10\x07\"\xc1\x01\n\rScoreResponse\x12\x13\n\x0bheatmap_png\x18\x02 \x01(\x0c\x12\r\n\x05order\x18\x03 \x03(\x05\x12\x13\n\x0btotal_score\x18\x04 \x03(\x01\x12\x15\n\rcontact_score\x18\x05 \x03(\x01\x12\x14\n\x0cz_axis_score\x18\x06 \x03(\x01\x12\x17\n\x0fz_axis_fallback\x18\x07 \x03(\x08\x12+\n\x0bheatmap_raw\x18\x08 \x01(\x0b\x32\x16.ovalgrasp.v1.RawArrayJ\x04\x08\x01\x10\x02\x32J\n\x06Scorer\x12@\n\x05Score\x12\x1a.ovalgrasp.v1.ScoreRequest\x1a\x1b.ovalgrasp.v1.ScoreResponseb\x06proto3')
 
 _globals = globals()
 _builder.BuildMessageAndEnumDescriptors(DESCRIPTOR, _globals)
@@ -33,9 +33,9 @@ _builder.BuildTopDescriptorsAndMessages(DESCRIPTOR, 'ovalgrasp.v1.scorer_pb2', _
 if not _descriptor._USE_C_DESCRIPTORS:
   DESCRIPTOR._loaded_options = None
   _globals['_SCOREREQUEST']._serialized_start=71
-  _globals['_SCOREREQUEST']._serialized_end=325
-  _globals['_SCORERESPONSE']._serialized_start=328
-  _globals['_SCORERESPONSE']._serialized_end=476
-  _globals['_SCORER']._serialized_start=478
-  _globals['_SCORER']._serialized_end=552
+  _globals['_SCOREREQUEST']._serialized_end=349
+  _globals['_SCORERESPONSE']._serialized_start=352
+  _globals['_SCORERESPONSE']._serialized_end=545
+  _globals['_SCORER']._serialized_start=547
+  _globals['_SCORER']._serialized_end=621
 # @@protoc_insertion_point(module_scope)

@@ -23,7 +23,8 @@ from ovalgrasp.types import Decomposition, Frame, GraspSet, Heatmap, ScoredGrasp
 from ovalgrasp.v1 import (decomposer_pb2, decomposer_pb2_grpc, proposer_pb2, proposer_pb2_grpc, scorer_pb2,
                           scorer_pb2_grpc, segmenter_pb2, segmenter_pb2_grpc)
 from ovalgrasp.wire import (decomposition_from_pb, decomposition_to_pb, depth_to_pb, frame_to_pb, grasps_from_pb,
-                            grasps_to_pb, intrinsics_to_pb, part_to_pb, rgb_bytes, segmentation_from_pb, target_to_pb)
+                            grasps_to_pb, heatmap_from_pb, intrinsics_to_pb, part_to_pb, rgb_bytes,
+                            segmentation_from_pb, target_to_pb)
 
 STAGES = ("decompose", "segment", "propose", "score")
 SHARED_IN_FLIGHT = 8  # frames whose shared files a client holds (the requests in flight); older ones are let go
@@ -321,7 +322,7 @@ class GrpcStages:
             request = scorer_pb2.ScoreRequest(request_id=rid, intrinsics=intrinsics_to_pb(frame.intrinsics),
                                               object=part_to_pb(seg.object, self.scorer_bits),
                                               parts=[part_to_pb(p, self.scorer_bits) for p in seg.parts],
-                                              grasps=grasps_to_pb(grasps))
+                                              grasps=grasps_to_pb(grasps), heatmap_as_raw=self.scorer_bits)
             depth_to_pb(frame.depth, into=request.depth, shared=shared)
             return request
         r = await self._call_with_frame("score", self._scorer.Score, frame, request_for)
@@ -331,7 +332,11 @@ class GrpcStages:
         order = np.array(r.order, int)
         if any(len(v) != n for v in scores) or len(r.z_axis_fallback) != n or ((order < 0) | (order >= n)).any():
             raise StageUnavailable("score", f"its scores or order do not fit the {n} grasps sent")
-        return ScoredGrasps(order, *scores, np.array(r.z_axis_fallback, bool)), Heatmap(png=r.heatmap_png)
+        try:
+            heatmap = heatmap_from_pb(r, frame.depth.shape)
+        except InvalidInput as exc:  # the scorer's answer at fault, not the client's request
+            raise StageUnavailable("score", f"its heatmap: {exc}") from None
+        return ScoredGrasps(order, *scores, np.array(r.z_axis_fallback, bool)), heatmap
 
     async def health(self) -> dict[str, bool]:
         from grpc_health.v1 import health_pb2, health_pb2_grpc

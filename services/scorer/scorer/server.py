@@ -6,7 +6,7 @@ import asyncio
 from ovalgrasp.service import rpc, serve_main
 from ovalgrasp.types import Heatmap
 from ovalgrasp.v1 import scorer_pb2, scorer_pb2_grpc
-from ovalgrasp.wire import depth_from_pb, grasps_from_pb, intrinsics_from_pb, segmentation_from_pb
+from ovalgrasp.wire import depth_from_pb, grasps_from_pb, heatmap_to_pb, intrinsics_from_pb, segmentation_from_pb
 
 from .core import ScoringConfig, score_segmented
 
@@ -25,10 +25,11 @@ class ScorerServicer(scorer_pb2_grpc.ScorerServicer):
         grasps = grasps_from_pb(request.grasps)
         scored, heatmap = await asyncio.to_thread(score_segmented, seg, grasps, depth, intr, self.config)
         order = scored.order[: request.top_k] if request.top_k > 0 else scored.order
-        return scorer_pb2.ScoreResponse(heatmap_png=Heatmap(heatmap).png, order=order.tolist(),
-                                        total_score=scored.total.tolist(), contact_score=scored.contact.tolist(),
-                                        z_axis_score=scored.z_axis.tolist(),
-                                        z_axis_fallback=scored.z_fallback.tolist())
+        response = scorer_pb2.ScoreResponse(order=order.tolist(), total_score=scored.total.tolist(),
+                                            contact_score=scored.contact.tolist(), z_axis_score=scored.z_axis.tolist(),
+                                            z_axis_fallback=scored.z_fallback.tolist())
+        heatmap_to_pb(Heatmap(heatmap), response, request.heatmap_as_raw)
+        return response
 
 
 def make_servicers():
