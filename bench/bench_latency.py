@@ -88,7 +88,7 @@ def measure_all(runs: int) -> list[dict]:
         a = cluster.addresses
 
         # As the orchestrator `ovalgrasp up` starts gets it: the cluster's share folder (on code that takes one).
-        share = cluster.env.get("OVALGRASP_TABLETOP_SHARE_DIR")
+        share = getattr(cluster, "env", {}).get("OVALGRASP_TABLETOP_SHARE_DIR")
         sharing = {"frame_share": share} if "frame_share" in inspect.signature(GrpcStages).parameters else {}
 
         async def both(frame, parallel):
