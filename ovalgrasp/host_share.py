@@ -134,6 +134,8 @@ def _map_shared(path: Path) -> mmap.mmap:
     descriptor): no writer reuses the file under it. FileNotFoundError, ValueError (empty) as the caller's."""
     with open(path, "rb") as f:
         fcntl.flock(f, fcntl.LOCK_SH)
+        if os.stat(path).st_ino != os.fstat(f.fileno()).st_ino:  # reused for another frame before the lock
+            raise FileNotFoundError(path)
         # Every page is read: mapped at once (20 MB in 2.5 ms, page by page on first touch 3.3 ms).
         return mmap.mmap(f.fileno(), 0, flags=mmap.MAP_SHARED | getattr(mmap, "MAP_POPULATE", 0),
                          prot=mmap.PROT_READ)
@@ -280,6 +282,7 @@ class HostFrames:
         tmp = _temporary(path)
         fd = None
         try:
+            self.folder.mkdir(parents=True, exist_ok=True)
             reused = _reuse(self.folder, FRAME_SUFFIX, self.keep, tmp)
             fd = reused[0] if reused is not None else os.open(tmp, os.O_CREAT | os.O_EXCL | os.O_RDWR, 0o600)
             offsets = _write_arrays(fd, arrays, 0)

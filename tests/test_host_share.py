@@ -6,6 +6,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from ovalgrasp import host_share
 from ovalgrasp.contracts import warm_up_frame
@@ -19,6 +20,7 @@ FIELDS = ("pixels", "points_cam", "points_world", "height", "background", "exten
 CHILD = """
 import ovalgrasp, json, pickle, sys
 import numpy as np
+import pytest
 from ovalgrasp.geometry import shared_tabletop
 from ovalgrasp.host_share import host_tabletops
 depth = np.load(sys.argv[1])
@@ -155,3 +157,26 @@ def test_a_frames_file_is_reused_only_once_no_request_holds_it_and_no_stage_maps
     assert inodes[4] not in inodes[2:4]
     assert np.array_equal(shared_array(shared[3].file, "float32", (48, 64), 0, "d"), depths[3])
     assert len(list(tmp_path.glob("*.frame"))) == 2 and not list(tmp_path.glob("*.tmp*"))
+
+
+def test_a_reader_that_opened_a_file_just_before_a_writer_reused_it_finds_no_file(tmp_path, monkeypatch):
+    """Opened by its old name, locked only after another frame went into it: not that frame's."""
+    from ovalgrasp.errors import InvalidInput
+    from ovalgrasp.host_share import HostFrames, shared_array
+    monkeypatch.setenv(SHARE_DIR_VARIABLE, str(tmp_path))
+    frames = HostFrames(tmp_path, keep=2)
+    old = frames.put({"depth": np.zeros((8, 8), np.float32)})
+    frames.put({"depth": np.ones((8, 8), np.float32)}).close()
+    old.close()  # its request is done: the oldest file is free to reuse
+    flock, reused = host_share.fcntl.flock, []
+
+    def reuse_first(fd, operation):  # the reader's first lock waits on a writer that takes its file meanwhile
+        if operation == host_share.fcntl.LOCK_SH and not reused:
+            reused.append(None)  # once (the writer locks too)
+            reused[0] = frames.put({"depth": np.full((8, 8), 2, np.float32)})
+        return flock(fd, operation)
+    monkeypatch.setattr(host_share.fcntl, "flock", reuse_first)
+    with pytest.raises(InvalidInput) as err:
+        shared_array(old.file, "float32", (8, 8), 0, "depth.shared")
+    assert "no file" in err.value.problem
+    assert (tmp_path / reused[0].file).exists() and not (tmp_path / old.file).exists()  # the old file, renamed
