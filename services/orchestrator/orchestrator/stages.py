@@ -175,7 +175,8 @@ class _SharedFrames:
 
     def __init__(self, folder: str):
         self.frames = HostFrames(folder)
-        self.lock = threading.Lock()
+        # Re-entrant: a frame freed by a collection while the lock is held calls _drop on this thread.
+        self.lock = threading.RLock()
         self.entries: OrderedDict[int, tuple[weakref.ref, SharedFrame]] = OrderedDict()
 
     def get(self, frame: Frame) -> SharedFrame | None:
