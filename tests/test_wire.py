@@ -322,6 +322,7 @@ def test_stages_on_this_host_take_each_frame_through_the_share_folder_or_inline(
                     grasps = await stages.propose("t", frame)
                     answers.append((seg, grasps, (await stages.score("t", frame, seg, grasps))[0],
                                     set(s for s, on in stages.sharing.items() if on)))
+                    assert not stages._shared_frames.entries  # let go after the pipeline's last call, score
                 return answers
             finally:
                 await stages.close()
@@ -334,7 +335,7 @@ def test_stages_on_this_host_take_each_frame_through_the_share_folder_or_inline(
     assert [a[3] for a in answers["share"]] == [every] * SHARE_MISSES
     # Inline each time; sharing stops after SHARE_MISSES misses in a row (one may be a frame let go too early).
     assert [a[3] for a in answers["elsewhere"]] == [every] * (SHARE_MISSES - 1) + [set()]
-    assert len(list((tmp_path / "share").glob("*.frame"))) == 1  # one file for the three stages
+    assert len(list((tmp_path / "share").glob("*.frame"))) == SHARE_MISSES  # one per pipeline, for its three stages
     for seg, grasps, scored, _ in [*answers["share"], *answers["elsewhere"]]:
         for got, expected in zip([seg.object, *seg.parts], [want_seg.object, *want_seg.parts]):
             assert np.array_equal(got.mask, expected.mask) and got.confidence == pytest.approx(expected.confidence)

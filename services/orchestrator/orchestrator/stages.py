@@ -27,7 +27,9 @@ from ovalgrasp.wire import (decomposition_from_pb, decomposition_to_pb, depth_to
                             segmentation_from_pb, target_to_pb)
 
 STAGES = ("decompose", "segment", "propose", "score")
-SHARED_IN_FLIGHT = 8  # frames whose shared files a client holds (the requests in flight); older ones are let go
+# Frames whose shared files a client holds: a frame's is let go after its score call (a pipeline's last), and at
+# most this many (the requests in flight; one that failed before scoring) are kept.
+SHARED_IN_FLIGHT = 32
 # A stage that this many times in a row could not map a frame's file has no share folder, or another one: it is
 # sent frames inline from then on. (Once is also a frame let go while its request was still queued.)
 SHARE_MISSES = 3
@@ -170,8 +172,8 @@ CHANNEL_OPTIONS = [*GRPC_OPTIONS, ("grpc.enable_retries", 1),
 
 class _SharedFrames:
     """Each frame written once to the host's share folder for the stages on this host, by depth array (the pipeline
-    hands every stage the same Frame); its file is let go when the frame is freed or SHARED_IN_FLIGHT newer ones
-    were written. None: the folder failed (the frame goes inline)."""
+    hands every stage the same Frame); its file is let go by `release`, when the frame is freed, or when
+    SHARED_IN_FLIGHT newer ones were written. None: the folder failed (the frame goes inline)."""
 
     def __init__(self, folder: str):
         self.frames = HostFrames(folder)
@@ -194,6 +196,14 @@ class _SharedFrames:
             while len(self.entries) > SHARED_IN_FLIGHT:
                 self.entries.popitem(last=False)[1][1].close()
         return shared
+
+    def release(self, frame: Frame) -> None:
+        """The frame's file let go: no stage call of this request needs it any more."""
+        with self.lock:
+            entry = self.entries.get(id(frame.depth))
+            if entry is not None and entry[0]() is frame.depth:
+                del self.entries[id(frame.depth)]
+                entry[1].close()
 
     def _drop(self, key: int) -> None:
         with self.lock:
@@ -326,7 +336,11 @@ class GrpcStages:
                                               grasps=grasps_to_pb(grasps), heatmap_as_raw=self.scorer_bits)
             depth_to_pb(frame.depth, into=request.depth, shared=shared)
             return request
-        r = await self._call_with_frame("score", self._scorer.Score, frame, request_for)
+        try:
+            r = await self._call_with_frame("score", self._scorer.Score, frame, request_for)
+        finally:
+            if self._shared_frames is not None:  # the pipeline's last call on the frame
+                self._shared_frames.release(frame)
         self.backends["score"] = "heatmap"
         n = len(grasps)
         scores = [np.array(v, float) for v in (r.total_score, r.contact_score, r.z_axis_score)]
