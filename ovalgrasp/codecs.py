@@ -135,6 +135,11 @@ def decode_depth(data: bytes, field: str = "depth", depth_scale: float | None = 
         if img.ndim != 2 or img.dtype != np.uint16:
             raise InvalidInput(field, "PNG depth must be single-channel 16-bit (millimetres)")
         depth = img.astype(np.float32) * (depth_scale or 0.001)
+    return zero_invalid_depth(depth)
+
+
+def zero_invalid_depth(depth: np.ndarray) -> np.ndarray:
+    """`depth` (float metres) with every pixel that has no reading (NaN, inf, negative) set to 0, in place."""
     depth[~np.isfinite(depth) | (depth < 0)] = 0.0
     return depth
 

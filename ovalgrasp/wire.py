@@ -7,7 +7,7 @@ from collections import OrderedDict
 import numpy as np
 
 from .camera import Intrinsics
-from .codecs import decode_depth, decode_mask, decode_rgb, encode_mask_png, encode_png
+from .codecs import decode_depth, decode_mask, decode_rgb, encode_mask_png, encode_png, zero_invalid_depth
 from .errors import InvalidInput
 from .types import Candidate, Decomposition, Frame, GraspSet, Heatmap, PartMask, Segmentation, TargetHint
 from .v1 import common_pb2 as pb
@@ -116,9 +116,7 @@ def depth_from_pb(msg: pb.Image, field: str = "depth") -> np.ndarray:
         with np.errstate(invalid="ignore"):
             if (depth >= 0).all() and (depth < np.inf).all():  # as its writer checked it: the mapping itself
                 return depth
-        depth = depth.copy()  # else cleaned as a raw one is
-        depth[~np.isfinite(depth) | (depth < 0)] = 0
-        return depth
+        return zero_invalid_depth(depth.copy())  # else cleaned, in a copy, as a raw one is
     if msg.WhichOneof("data") == "raw":
         arr = _raw_array(msg.raw, field)
         if arr.ndim != 2:
@@ -126,10 +124,7 @@ def depth_from_pb(msg: pb.Image, field: str = "depth") -> np.ndarray:
         factor = scale or (0.001 if arr.dtype == np.uint16 else 1.0)
         # `arr` is this call's own copy: metres as float32 already need no second and third one.
         depth = arr if arr.dtype == np.float32 and factor == 1.0 else arr.astype(np.float32) * np.float32(factor)
-        bad = ~np.isfinite(depth)
-        bad |= depth < 0
-        depth[bad] = 0
-        return depth
+        return zero_invalid_depth(depth)
     return decode_depth(msg.png, field, scale)
 
 

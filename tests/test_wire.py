@@ -341,3 +341,12 @@ def test_stages_on_this_host_take_each_frame_through_the_share_folder_or_inline(
             assert np.array_equal(got.mask, expected.mask) and got.confidence == pytest.approx(expected.confidence)
         np.testing.assert_allclose(grasps.poses, want_grasps.poses, atol=1e-9)
         assert list(scored.order) == list(want.order)
+
+
+def test_a_frame_is_shared_without_its_pixels_when_no_segmenter_on_this_host_reads_them(scene, tmp_path):
+    from orchestrator.stages import _SharedFrames
+    frame = Frame(scene.rgb, scene.depth, scene.intrinsics, scene.T_world_cam)
+    depth_only = _SharedFrames(str(tmp_path / "a")).get(frame, with_rgb=False)
+    both = _SharedFrames(str(tmp_path / "b")).get(frame, with_rgb=True)
+    assert set(depth_only.offsets) == {"depth"} and set(both.offsets) == {"depth", "rgb"}
+    assert (tmp_path / "a" / depth_only.file).stat().st_size == frame.depth.nbytes

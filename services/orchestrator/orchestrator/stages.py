@@ -181,14 +181,17 @@ class _SharedFrames:
         self.lock = threading.RLock()
         self.entries: OrderedDict[int, tuple[weakref.ref, SharedFrame]] = OrderedDict()
 
-    def get(self, frame: Frame) -> SharedFrame | None:
+    def get(self, frame: Frame, with_rgb: bool) -> SharedFrame | None:
+        """with_rgb: the pixels too (for a segmenter on this host; the proposer and the scorer read depth only)."""
         key = id(frame.depth)
         with self.lock:
             entry = self.entries.get(key)
             if entry is not None and entry[0]() is frame.depth:
                 return entry[1]
-        shared = self.frames.put({"depth": np.ascontiguousarray(frame.depth, np.float32),
-                                  "rgb": np.ascontiguousarray(frame.rgb, np.uint8)})
+        arrays = {"depth": np.ascontiguousarray(frame.depth, np.float32)}
+        if with_rgb:
+            arrays["rgb"] = np.ascontiguousarray(frame.rgb, np.uint8)
+        shared = self.frames.put(arrays)
         if shared is None:
             return None
         with self.lock:
@@ -286,7 +289,7 @@ class GrpcStages:
     async def _call_with_frame(self, stage: str, method, frame: Frame, request_for):
         """`_call` with the request `request_for(shared)` builds: naming the frame's shared file where the stage
         takes them, else (and after a stage answers that it cannot map it) with the arrays inline."""
-        shared = self._shared_frames.get(frame) if self.sharing[stage] else None
+        shared = self._shared_frames.get(frame, self.sharing["segment"]) if self.sharing[stage] else None
         if shared is None:
             return await self._call(stage, method, request_for(None))
         try:
